@@ -1,0 +1,1 @@
+"""Instructor tooling: build the site, the student notebooks and the autograders; grade."""

@@ -1,0 +1,136 @@
+"""The planar 2R arm (lecture: "Example: direct kinematics of 2R arm").
+
+Joint space ``q = (q1, q2)``, operational space ``r = (px, py, theta)``, and ``r = f(q)``:
+``px = l1 cos q1 + l2 cos(q1 + q2)``, ``py = l1 sin q1 + l2 sin(q1 + q2)``, ``theta = q1 + q2``.
+"""
+
+import numpy as np
+
+from ._validate import broadcast, choice, finite_result, positive_array, real_array
+from .rotations import rotz
+from .transforms import compose_transforms, homogeneous
+
+__all__ = ["fk_2r", "joint_positions_2r", "fk_2r_chain", "ik_2r", "jacobian_2r", "is_singular_2r"]
+
+
+def _arm_args(q1, q2, l1, l2):
+    return broadcast(q1=real_array("q1", q1), q2=real_array("q2", q2),
+                     l1=positive_array("l1", l1), l2=positive_array("l2", l2))
+
+
+def fk_2r(q1, q2, l1, l2):
+    """Forward kinematics: ``[px, py, theta]`` of the tip; a batch gives shape (N, 3).
+
+    >>> fk_2r(0.0, np.pi / 2, 1.0, 0.5).round(12)
+    array([1.        , 0.5       , 1.57079633])
+    """
+    q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
+    theta = q1 + q2
+    px = l1 * np.cos(q1) + l2 * np.cos(theta)
+    py = l1 * np.sin(q1) + l2 * np.sin(theta)
+    return finite_result("fk_2r", np.stack([px, py, theta], axis=-1))
+
+
+def joint_positions_2r(q1, q2, l1, l2):
+    """The base, elbow and tip points, as rows of a (3, 2) array (a batch gives (N, 3, 2)).
+
+    >>> joint_positions_2r(0.0, 0.0, 1.0, 0.5)
+    array([[0. , 0. ],
+           [1. , 0. ],
+           [1.5, 0. ]])
+    """
+    q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
+    elbow = np.stack([l1 * np.cos(q1), l1 * np.sin(q1)], axis=-1)
+    tip = elbow + np.stack([l2 * np.cos(q1 + q2), l2 * np.sin(q1 + q2)], axis=-1)
+    return finite_result("joint_positions_2r", np.stack([np.zeros_like(tip), elbow, tip], axis=-2))
+
+
+def fk_2r_chain(q1, q2, l1, l2):
+    """The same FK as a chain of homogeneous transforms: ``T_0E = Rz(q1) Tx(l1) Rz(q2) Tx(l2)``.
+
+    Returns the 4x4 pose of the tip frame in the base frame; its translation is (px, py, 0) and its
+    rotation is rotz(q1 + q2).
+
+    >>> fk_2r_chain(0.0, np.pi / 2, 1.0, 0.5)[:3, 3].round(12)
+    array([1. , 0.5, 0. ])
+    """
+    q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
+    no_shift = np.zeros(q1.shape + (3,))
+    return compose_transforms(homogeneous(rotz(q1), no_shift), _along_x(l1),
+                              homogeneous(rotz(q2), no_shift), _along_x(l2))
+
+
+def _along_x(length):
+    p = np.zeros(length.shape + (3,))
+    p[..., 0] = length
+    return homogeneous(np.eye(3), p)
+
+
+def ik_2r(px, py, l1, l2, elbow="down", unreachable="raise"):
+    """Inverse kinematics: joint angles ``(q1, q2)`` that put the tip at ``(px, py)``.
+
+    ``elbow="down"`` gives the branch with ``q2 >= 0``, ``elbow="up"`` the one with ``q2 <= 0``.
+    A target outside the annulus ``|l1 - l2| <= |p| <= l1 + l2`` raises ``ValueError``, or gives NaN
+    with ``unreachable="nan"`` (for workspace plots). ``q1`` is wrapped to (-pi, pi].
+
+    >>> [round(float(q), 12) for q in ik_2r(1.0, 0.5, 1.0, 0.5)]
+    [0.0, 1.570796326795]
+    >>> ik_2r(3.0, 0.0, 1.0, 0.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: target (px, py) = (3, 0) is out of reach: its distance 3 from the base is outside [0.5, 1.5] = [|l1 - l2|, l1 + l2]
+    """
+    choice("elbow", elbow, ("down", "up"))
+    choice("unreachable", unreachable, ("raise", "nan"))
+    px, py, l1, l2 = broadcast(px=real_array("px", px), py=real_array("py", py),
+                               l1=positive_array("l1", l1), l2=positive_array("l2", l2))
+    r2 = px * px + py * py
+    c2 = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    slack = 1e-12
+    out = np.abs(c2) > 1 + slack
+    if out.any() and unreachable == "raise":
+        k = np.unravel_index(np.argmax(out), out.shape) if out.ndim else ()
+        where = f" at index {tuple(map(int, k))}" if out.ndim else ""
+        raise ValueError(
+            f"target (px, py) = ({px[k]:.6g}, {py[k]:.6g}){where} is out of reach: its distance "
+            f"{np.sqrt(r2[k]):.6g} from the base is outside [{abs(l1[k] - l2[k]):.6g}, "
+            f"{l1[k] + l2[k]:.6g}] = [|l1 - l2|, l1 + l2]")
+    c2 = np.clip(c2, -1.0, 1.0)
+    s2 = np.sqrt((1.0 - c2) * (1.0 + c2))
+    if elbow == "up":
+        s2 = -s2
+    q2 = np.arctan2(s2, c2)
+    q1 = np.arctan2(py, px) - np.arctan2(l2 * s2, l1 + l2 * c2)
+    q1 = np.pi - np.mod(np.pi - q1, 2 * np.pi)
+    if out.any():
+        q1 = np.where(out, np.nan, q1)
+        q2 = np.where(out, np.nan, q2)
+    return q1, q2
+
+
+def jacobian_2r(q1, q2, l1, l2):
+    """Position Jacobian ``d(px, py) / d(q1, q2)``, a 2x2 matrix (a batch gives (N, 2, 2)).
+
+    >>> jacobian_2r(0.0, np.pi / 2, 1.0, 1.0).round(12)
+    array([[-1., -1.],
+           [ 1.,  0.]])
+    """
+    q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
+    s1, c1 = np.sin(q1), np.cos(q1)
+    s12, c12 = np.sin(q1 + q2), np.cos(q1 + q2)
+    J = np.stack([np.stack([-l1 * s1 - l2 * s12, -l2 * s12], -1),
+                  np.stack([l1 * c1 + l2 * c12, l2 * c12], -1)], -2)
+    return finite_result("jacobian_2r", J)
+
+
+def is_singular_2r(q1, q2, l1, l2, tol=1e-9):
+    """True where the arm is singular: ``det J = l1 l2 sin q2`` vanishes (arm straight or folded).
+
+    >>> is_singular_2r(0.3, 0.0, 1.0, 1.0), is_singular_2r(0.3, np.pi, 1.0, 1.0), is_singular_2r(0.3, 1.0, 1.0, 1.0)
+    (True, True, False)
+    """
+    tol = float(positive_array("tol", tol))
+    det = np.linalg.det(jacobian_2r(q1, q2, l1, l2))
+    _, _, l1, l2 = _arm_args(q1, q2, l1, l2)
+    singular = np.abs(det) <= tol * l1 * l2
+    return bool(singular) if singular.ndim == 0 else singular

@@ -1,0 +1,161 @@
+"""Differential-drive kinematics and odometry of the e-puck (lecture: "Forward Kinematics of a
+differential wheel robot", "Odometry").
+
+Wheel radius ``r``, axle length ``d`` (the full distance between the two wheels). Robot frame {R}:
+x forward. Body velocity ``xi_R = [r (phi_dot_l + phi_dot_r) / 2, 0, r (phi_dot_r - phi_dot_l) / d]``;
+in the inertial frame ``xi_I = rotz(theta) @ xi_R``.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validate import broadcast, choice, finite_result, positive_array, real_array
+from .rotations import rotz
+
+__all__ = ["DiffDrive", "EPUCK", "wheel_distance", "body_velocity", "body_to_inertial",
+           "ticks_to_radians", "odometry_step", "integrate_odometry", "METHODS"]
+
+METHODS = ("euler", "midpoint", "exact")
+
+
+@dataclass(frozen=True)
+class DiffDrive:
+    """Parameters of a differential-drive robot, in metres, steps and rad/s."""
+
+    wheel_radius: float
+    axle_length: float
+    steps_per_rev: int
+    max_wheel_speed: float
+
+
+EPUCK = DiffDrive(wheel_radius=0.0205, axle_length=0.052, steps_per_rev=1000, max_wheel_speed=6.28)
+"""The e-puck: r = 20.5 mm, d = 52 mm, 1000 encoder steps per revolution, 6.28 rad/s top speed."""
+
+
+def wheel_distance(phi, r):
+    """Distance rolled by a wheel of radius ``r`` turned by ``phi`` radians: ``x = r phi``.
+
+    >>> float(wheel_distance(2 * np.pi, EPUCK.wheel_radius))
+    0.12880529879718153
+    """
+    return real_array("phi", phi) * positive_array("r", r)
+
+
+def body_velocity(phi_dot_l, phi_dot_r, r, d):
+    """Velocity ``[x_dot_R, y_dot_R, theta_dot]`` in the robot frame from the wheel speeds (rad/s).
+
+    >>> body_velocity(1.0, 1.0, 0.02, 0.05)  # both wheels alike: straight ahead
+    array([0.02, 0.  , 0.  ])
+    >>> body_velocity(0.0, 1.0, 0.02, 0.05)  # right wheel only: half the speed, turning left
+    array([0.01, 0.  , 0.4 ])
+    """
+    wl, wr, r, d = broadcast(phi_dot_l=real_array("phi_dot_l", phi_dot_l),
+                             phi_dot_r=real_array("phi_dot_r", phi_dot_r),
+                             r=positive_array("r", r), d=positive_array("d", d))
+    out = np.stack([r * (wl + wr) / 2, np.zeros_like(wl), r * (wr - wl) / d], axis=-1)
+    return finite_result("body_velocity", out)
+
+
+def body_to_inertial(xi_R, theta):
+    """Rotate a body velocity into the inertial frame: ``rotz(theta) @ xi_R`` (theta_dot passes).
+
+    >>> body_to_inertial([1.0, 0.0, 0.5], np.pi / 2).round(12)
+    array([0. , 1. , 0.5])
+    """
+    xi_R = real_array("xi_R", xi_R, tail=(3,))
+    theta = real_array("theta", theta)
+    try:
+        np.broadcast_shapes(xi_R.shape[:-1], theta.shape)
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: xi_R {xi_R.shape}, theta {theta.shape}") \
+            from None
+    return np.einsum("...ij,...j->...i", rotz(theta), xi_R)
+
+
+def ticks_to_radians(ticks, steps_per_rev=EPUCK.steps_per_rev):
+    """Wheel angle in radians from encoder steps: ``2 pi ticks / steps_per_rev``.
+
+    >>> float(ticks_to_radians(500))
+    3.141592653589793
+    """
+    return 2 * np.pi * real_array("ticks", ticks) / positive_array("steps_per_rev", steps_per_rev)
+
+
+def _increments(dphi_l, dphi_r, r, d):
+    """Distance travelled and heading change of one step, from the wheel increments."""
+    dl, dr, r, d = broadcast(dphi_l=real_array("dphi_l", dphi_l),
+                             dphi_r=real_array("dphi_r", dphi_r),
+                             r=positive_array("r", r), d=positive_array("d", d))
+    return r * (dl + dr) / 2, r * (dr - dl) / d
+
+
+def _displacement(ds, dtheta, theta, method):
+    """Inertial (dx, dy) of a step that starts at heading ``theta``."""
+    if method == "euler":
+        heading, length = theta, ds
+    elif method == "midpoint":
+        heading, length = theta + dtheta / 2, ds
+    else:  # the exact circular arc: chord = ds * sinc(dtheta / 2); np.sinc(x) = sin(pi x)/(pi x)
+        heading, length = theta + dtheta / 2, ds * np.sinc(dtheta / (2 * np.pi))
+    return length * np.cos(heading), length * np.sin(heading)
+
+
+def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):
+    """One odometry update of ``pose = [x, y, theta]`` from the wheel increments ``dphi`` (rad).
+
+    ``method``: ``"euler"`` (heading at the start of the step), ``"midpoint"`` (heading halfway) or
+    ``"exact"`` (the circular arc driven at constant wheel speeds).
+
+    >>> odometry_step([0.0, 0.0, 0.0], 1.0, 1.0, 0.02, 0.05)
+    array([0.02, 0.  , 0.  ])
+    >>> odometry_step([0.0, 0.0, 0.0], -1.0, 1.0, 0.02, 0.05, method="exact")  # turn on the spot
+    array([0. , 0. , 0.8])
+    """
+    choice("method", method, METHODS)
+    pose = real_array("pose", pose, tail=(3,))
+    ds, dtheta = _increments(dphi_l, dphi_r, r, d)
+    try:
+        np.broadcast_shapes(pose.shape[:-1], ds.shape)
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: pose {pose.shape}, wheel increments "
+                         f"{ds.shape}") from None
+    theta = pose[..., 2]
+    dx, dy = _displacement(ds, dtheta, theta, method)
+    return finite_result("odometry_step", pose + np.stack([dx, dy, dtheta + 0 * theta], axis=-1))
+
+
+def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exact"):
+    """Poses ``(N + 1, 3)`` from N wheel increments, starting at ``pose0``; vectorised, no loop.
+
+    Headings are cumulative sums of the heading changes; each step's displacement then follows.
+
+    >>> integrate_odometry([1.0, 1.0], [1.0, 1.0], 0.02, 0.05)
+    array([[0.  , 0.  , 0.  ],
+           [0.02, 0.  , 0.  ],
+           [0.04, 0.  , 0.  ]])
+    """
+    choice("method", method, METHODS)
+    dl = real_array("dphi_l", dphi_l)
+    dr = real_array("dphi_r", dphi_r)
+    if dl.ndim != 1 or dr.shape != dl.shape:
+        raise ValueError(f"dphi_l and dphi_r must be 1-D arrays of the same length (one increment "
+                         f"per step); got shapes {dl.shape} and {dr.shape}")
+    pose0 = real_array("pose0", pose0)
+    if pose0.shape != (3,):
+        raise ValueError(f"pose0 must have shape (3,) = [x, y, theta]; got shape {pose0.shape}")
+    r = positive_array("r", r)
+    d = positive_array("d", d)
+    if r.ndim or d.ndim:
+        raise ValueError(f"r and d must be scalars here; got shapes {r.shape} and {d.shape}")
+    ds, dtheta = _increments(dl, dr, r, d)
+    poses = np.empty((dl.size + 1, 3))
+    poses[0] = pose0
+    theta = np.cumsum(np.concatenate(([pose0[2]], dtheta)))
+    dx, dy = _displacement(ds, dtheta, theta[:-1], method)
+    poses[1:, 0] = dx
+    poses[1:, 1] = dy
+    np.cumsum(poses[:, 0], out=poses[:, 0])
+    np.cumsum(poses[:, 1], out=poses[:, 1])
+    poses[:, 2] = theta
+    return finite_result("integrate_odometry", poses)

@@ -1,0 +1,190 @@
+"""Rotation matrices (lecture: "Introduction to Rotations", "Nested Coordinate Systems: Projection").
+
+Active rotations acting on column vectors. ``R_AB`` (the lecture's ^A_B R) maps coordinates in {B}
+to coordinates in {A}: ``p_A = R_AB @ p_B``; column j of ``R_AB`` is B's j-th axis expressed in A.
+"""
+
+import numpy as np
+
+from ._validate import broadcast, real_array, square_matrices
+
+__all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rotation_from_axes", "is_rotation",
+           "require_rotation", "compose", "invert_rotation"]
+
+
+def rot2d(theta):
+    """2x2 rotation by ``theta`` radians (counter-clockwise); broadcasts over ``theta``.
+
+    >>> rot2d(np.pi / 2).round(12)
+    array([[ 0., -1.],
+           [ 1.,  0.]])
+    """
+    theta = real_array("theta", theta)
+    c, s = np.cos(theta), np.sin(theta)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
+
+
+def _elementary(theta, axis):
+    theta = real_array("theta", theta)
+    c, s = np.cos(theta), np.sin(theta)
+    R = np.zeros(theta.shape + (3, 3))
+    i, j = [k for k in range(3) if k != axis]
+    R[..., axis, axis] = 1.0
+    R[..., i, i] = c
+    R[..., j, j] = c
+    R[..., i, j] = -s if axis != 1 else s
+    R[..., j, i] = s if axis != 1 else -s
+    return R
+
+
+def rotx(theta):
+    """3x3 rotation by ``theta`` about the x axis.
+
+    >>> rotx(np.pi / 2).round(12)
+    array([[ 1.,  0.,  0.],
+           [ 0.,  0., -1.],
+           [ 0.,  1.,  0.]])
+    """
+    return _elementary(theta, 0)
+
+
+def roty(theta):
+    """3x3 rotation by ``theta`` about the y axis.
+
+    >>> roty(np.pi / 2).round(12)
+    array([[ 0.,  0.,  1.],
+           [ 0.,  1.,  0.],
+           [-1.,  0.,  0.]])
+    """
+    return _elementary(theta, 1)
+
+
+def rotz(theta):
+    """3x3 rotation by ``theta`` about the z axis.
+
+    >>> rotz(np.pi / 2).round(12)
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    return _elementary(theta, 2)
+
+
+def rpy(roll, pitch, yaw):
+    """Rotation from roll, pitch, yaw angles: ``rotz(yaw) @ roty(pitch) @ rotx(roll)``.
+
+    Roll about x, then pitch about the fixed y, then yaw about the fixed z (the airplane's axes).
+
+    >>> rpy(0, 0, np.pi / 2).round(12)[0]
+    array([ 0., -1.,  0.])
+    """
+    roll, pitch, yaw = broadcast(roll=real_array("roll", roll), pitch=real_array("pitch", pitch),
+                                 yaw=real_array("yaw", yaw))
+    return rotz(yaw) @ roty(pitch) @ rotx(roll)
+
+
+def rotation_from_axes(axes_A, axes_B):
+    """``R_AB`` from the axes of two frames: ``R_AB[i, j] = A_i . B_j`` (the matrix of dot products).
+
+    The rows of ``axes_X`` are the unit x, y (and z) axes of frame X expressed in one common frame.
+
+    Lecture example, with {S} as the common frame: x_C = z_S, y_C = -x_S, z_C = -y_S.
+
+    >>> axes_S = np.eye(3)
+    >>> axes_C = np.array([[0, 0, 1], [-1, 0, 0], [0, -1, 0]])
+    >>> rotation_from_axes(axes_S, axes_C).astype(int)
+    array([[ 0, -1,  0],
+           [ 0,  0, -1],
+           [ 1,  0,  0]])
+    """
+    A = require_rotation("axes_A", axes_A)
+    B = require_rotation("axes_B", axes_B)
+    if A.shape[-1] != B.shape[-1]:
+        raise ValueError(f"axes_A and axes_B must be of the same dimension; got shapes {A.shape} "
+                         f"and {B.shape}")
+    return A @ np.swapaxes(B, -1, -2)
+
+
+def _rotation_defects(R, tol):
+    """Per matrix: max |R^T R - I| and det R (for messages and for is_rotation)."""
+    n = R.shape[-1]
+    gram = np.swapaxes(R, -1, -2) @ R
+    ortho = np.abs(gram - np.eye(n)).max(axis=(-2, -1))
+    return ortho, np.linalg.det(R)
+
+
+def is_rotation(R, tol=1e-9):
+    """True where ``R`` is a rotation: R^T R = I and det R = +1, to within ``tol``.
+
+    A batch of matrices (..., n, n) gives an array of booleans.
+
+    >>> is_rotation(rotz(0.3)), is_rotation(-np.eye(3)), is_rotation(2 * np.eye(2))
+    (True, False, False)
+    """
+    R = square_matrices("R", R)
+    tol = float(real_array("tol", tol))
+    if tol <= 0:
+        raise ValueError(f"tol must be positive; got {tol}")
+    ortho, det = _rotation_defects(R, tol)
+    ok = (ortho <= tol) & (np.abs(det - 1) <= tol)
+    return bool(ok) if ok.ndim == 0 else ok
+
+
+def require_rotation(name, R, tol=1e-9):
+    """Return ``R`` as an array if it is a rotation; otherwise say which property failed and by how much.
+
+    >>> require_rotation("R_AB", np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: R_AB is not a rotation matrix: det R = -1 (a reflection, not a rotation)
+    """
+    R = square_matrices(name, R)
+    ortho, det = _rotation_defects(R, tol)
+    worst = np.unravel_index(np.argmax(ortho), ortho.shape) if ortho.ndim else ()
+    where = f" (matrix at index {tuple(map(int, worst))})" if ortho.ndim else ""
+    if ortho[worst] > tol:
+        raise ValueError(f"{name} is not a rotation matrix{where}: R^T R differs from the identity "
+                         f"by {ortho[worst]:.3g} (columns must be orthonormal)")
+    bad = np.abs(det - 1) > tol
+    if bad.any():
+        idx = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
+        where = f" (matrix at index {tuple(map(int, idx))})" if bad.ndim else ""
+        raise ValueError(f"{name} is not a rotation matrix{where}: det R = {det[idx]:.6g} "
+                         f"(a reflection, not a rotation)")
+    return R
+
+
+def compose(*Rs):
+    """Product of rotations, left to right: ``compose(R_AB, R_BC) = R_AB @ R_BC = R_AC``.
+
+    >>> compose(rotz(0.1), rotz(0.2)).round(12).tolist() == rotz(0.3).round(12).tolist()
+    True
+    """
+    if not Rs:
+        raise TypeError("compose needs at least one rotation matrix")
+    mats = [square_matrices(f"Rs[{k}]", R) for k, R in enumerate(Rs)]
+    return _chain("Rs", mats)
+
+
+def _chain(name, mats):
+    sizes = {M.shape[-1] for M in mats}
+    if len(sizes) > 1:
+        raise ValueError(f"{name} must all have the same size; got shapes "
+                         f"{', '.join(str(M.shape) for M in mats)}")
+    out = mats[0]
+    for k, M in enumerate(mats[1:], 1):
+        try:
+            out = out @ M
+        except ValueError:
+            raise ValueError(f"{name}[{k}] of shape {M.shape} does not broadcast with the product "
+                             f"so far, of shape {out.shape}") from None
+    return out
+
+
+def invert_rotation(R):
+    """Inverse of a rotation: its transpose. Refuses a matrix that is not a rotation.
+
+    >>> invert_rotation(rotz(0.5)).round(12).tolist() == rotz(-0.5).round(12).tolist()
+    True
+    """
+    return np.swapaxes(require_rotation("R", R), -1, -2).copy()

@@ -1,0 +1,105 @@
+"""Homogeneous transforms (lecture: "Homogenous Transform").
+
+``T_AB = [[R_AB, p_A], [0, 1]]`` expresses a point known in {B} in {A}:
+``Q_A = R_AB @ Q_B + p_A``, where ``p_A`` is the origin of {B} seen from {A}.
+Works for 3D (4x4) and planar (3x3) transforms alike.
+"""
+
+import numpy as np
+
+from ._validate import real_array, square_matrices
+from .rotations import _chain, require_rotation
+
+__all__ = ["homogeneous", "transform_point", "invert_transform", "compose_transforms",
+           "require_transform"]
+
+
+def homogeneous(R, p):
+    """The homogeneous transform with rotation ``R`` (n x n) and translation ``p`` (n).
+
+    >>> homogeneous(np.eye(3), [1.0, 2.0, 3.0])
+    array([[1., 0., 0., 1.],
+           [0., 1., 0., 2.],
+           [0., 0., 1., 3.],
+           [0., 0., 0., 1.]])
+    """
+    R = require_rotation("R", R)
+    n = R.shape[-1]
+    p = real_array("p", p, tail=(n,))
+    try:
+        batch = np.broadcast_shapes(R.shape[:-2], p.shape[:-1])
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: R {R.shape}, p {p.shape}") from None
+    T = np.zeros(batch + (n + 1, n + 1))
+    T[..., :n, :n] = R
+    T[..., :n, n] = p
+    T[..., n, n] = 1.0
+    return T
+
+
+def require_transform(name, T, rotation=False, tol=1e-9):
+    """Return ``T`` if it is a homogeneous transform (last row 0 ... 0 1; optionally a rotation block).
+
+    >>> require_transform("T", np.zeros((4, 4)))
+    Traceback (most recent call last):
+    ...
+    ValueError: T must have last row [0, 0, 0, 1]; got [0.0, 0.0, 0.0, 0.0]
+    """
+    T = square_matrices(name, T, sizes=(3, 4))
+    n = T.shape[-1] - 1
+    want = np.zeros(n + 1)
+    want[n] = 1.0
+    last = T[..., n, :]
+    bad = np.abs(last - want).max(axis=-1) > tol
+    if bad.any():
+        got = last[np.unravel_index(np.argmax(bad), bad.shape)] if bad.ndim else last
+        raise ValueError(f"{name} must have last row [{', '.join(['0'] * n)}, 1]; got {got.tolist()}")
+    if rotation:
+        require_rotation(f"the rotation block {name}[:{n}, :{n}]", T[..., :n, :n], tol)
+    return T
+
+
+def transform_point(T, q):
+    """Express a point ``q`` known in {B} in {A}: ``R q + p``. ``q`` is a vector or a batch of rows.
+
+    >>> T_AB = homogeneous(np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]), [1.0, 0, 0])
+    >>> transform_point(T_AB, [1.0, 0, 0])
+    array([1., 1., 0.])
+    """
+    T = require_transform("T", T)
+    n = T.shape[-1] - 1
+    q = real_array("q", q, tail=(n,))
+    try:
+        np.broadcast_shapes(T.shape[:-2], q.shape[:-1])
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: T {T.shape}, q {q.shape}") from None
+    return np.einsum("...ij,...j->...i", T[..., :n, :n], q) + T[..., :n, n]
+
+
+def invert_transform(T):
+    """Inverse of a rigid transform: ``[[R^T, -R^T p], [0, 1]]``. Refuses a non-rotation block.
+
+    >>> T = homogeneous(np.eye(3), [1.0, 2.0, 3.0])
+    >>> invert_transform(T)[:3, 3]
+    array([-1., -2., -3.])
+    """
+    T = require_transform("T", T, rotation=True)
+    n = T.shape[-1] - 1
+    Rt = np.swapaxes(T[..., :n, :n], -1, -2)
+    out = np.zeros_like(T)
+    out[..., :n, :n] = Rt
+    out[..., :n, n] = -np.einsum("...ij,...j->...i", Rt, T[..., :n, n])
+    out[..., n, n] = 1.0
+    return out
+
+
+def compose_transforms(*Ts):
+    """Chain of frames, left to right: ``compose_transforms(T_AB, T_BC) = T_AC``.
+
+    >>> T = compose_transforms(homogeneous(np.eye(3), [1.0, 0, 0]), homogeneous(np.eye(3), [0, 2.0, 0]))
+    >>> T[:3, 3]
+    array([1., 2., 0.])
+    """
+    if not Ts:
+        raise TypeError("compose_transforms needs at least one transform")
+    return _chain("Ts", [require_transform(f"Ts[{k}]", T) for k, T in enumerate(Ts)])
