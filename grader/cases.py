@@ -1,0 +1,91 @@
+"""Graded cases from the reference: expected values and mistake values, as plain data.
+
+A case is what :mod:`kinlab.checks` runs (see its docstring for the format). This module computes
+it from :mod:`solutions` and :mod:`grader.mistakes`, so no expected value is ever typed by hand.
+
+>>> case = make_case("rotz", 0.5)
+>>> case["expect"]["shape"], [m["name"] for m in case["mistakes"]]
+([3, 3], ['transpose', 'degrees'])
+"""
+
+import json
+from pathlib import Path
+
+from kinlab.checks import _matches, encode
+from solutions import arm2r, diffdrive, frames, rotations, transforms
+
+from .mistakes import MISTAKES
+
+GRADED = {
+    "frames": (frames, ["from_coords", "to_coords"]),
+    "rotations": (rotations, ["rot2d", "rotx", "roty", "rotz", "rotation_from_axes", "is_rotation"]),
+    "transforms": (transforms, ["homogeneous", "transform_point", "invert_transform"]),
+    "arm2r": (arm2r, ["fk_2r", "joint_positions_2r", "ik_2r"]),
+    "odometry": (diffdrive, ["body_velocity", "body_to_inertial", "odometry_step",
+                             "integrate_odometry"]),
+}
+"""Graded functions per assignment, and the reference module that defines them."""
+
+REFERENCE = {name: getattr(module, name) for module, names in GRADED.values() for name in names}
+"""Reference callables by graded function name (trusted runners pass this to ``judge``)."""
+
+TOLERANCE = {"how": "allclose", "rtol": 1e-9, "atol": 1e-9}
+COMPARE = {
+    "fk_2r": dict(TOLERANCE, angle_index=[2]),
+    "odometry_step": dict(TOLERANCE, angle_index=[2]),
+    "integrate_odometry": dict(TOLERANCE, angle_index=[2]),
+    "is_rotation": {"how": "exact"},
+}
+
+
+def _outcome(func, args, kwargs):
+    """Encoded result of a trusted call, or the exception type it raised."""
+    try:
+        return encode(func(*args, **kwargs))
+    except (ValueError, TypeError) as err:
+        return {"kind": "error", "type": type(err).__name__, "message": str(err)}
+
+
+def make_case(function, *args, points=1, hidden=False, note=None, **kwargs):
+    """One case of ``function`` on ``args``: expected value, comparison, and mistake values."""
+    if function not in REFERENCE:
+        raise ValueError(f"function must be one of the graded functions {sorted(REFERENCE)}; "
+                         f"got {function!r}")
+    expect = _outcome(REFERENCE[function], args, kwargs)
+    compare = COMPARE.get(function, TOLERANCE)
+    if function == "ik_2r" and expect["kind"] != "error":
+        px, py, l1, l2 = (float(a) if not hasattr(a, "tolist") else a.tolist() for a in args[:4])
+        compare = dict(TOLERANCE, how="ik_2r", angles=True, target=_stack_xy(px, py), l1=l1, l2=l2,
+                       elbow=kwargs.get("elbow", args[4] if len(args) > 4 else "down"))
+    mistakes = []
+    for m in MISTAKES.get(function, ()):
+        value = _outcome(m.wrong, args, kwargs)
+        if value["kind"] != "error" and not _matches(value, expect, compare):
+            mistakes.append({"name": m.name, "hint": m.hint, "value": value})
+    case = {"function": function, "args": [encode(a) for a in args],
+            "kwargs": {k: encode(v) for k, v in kwargs.items()}, "points": points,
+            "hidden": hidden, "expect": expect, "compare": compare, "mistakes": mistakes}
+    if note:
+        case["note"] = note
+    return case
+
+
+def _stack_xy(px, py):
+    import numpy as np
+    return np.stack(np.broadcast_arrays(np.asarray(px, float), np.asarray(py, float)), -1).tolist()
+
+
+def number_cases(questions):
+    """Give every case a stable id ``<question>-<n>`` (in place) and return ``questions``."""
+    for q, cases in questions.items():
+        for n, case in enumerate(cases, 1):
+            case["id"] = f"{q}-{n}"
+    return questions
+
+
+def write_cases(assignment, questions, path, hidden):
+    """Write the public (``hidden=False``) or hidden cases of an assignment as JSON."""
+    chosen = {q: [c for c in cases if c["hidden"] == hidden] for q, cases in questions.items()}
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(json.dumps({"assignment": assignment, "questions": chosen}, indent=1))
+    return path

@@ -1,0 +1,202 @@
+"""The usual mistakes, as wrong versions of the graded functions (instructor side).
+
+Each :class:`Mistake` computes what a student who made that mistake would return, built from the
+reference. The case generator (:mod:`grader.cases`) evaluates them on every case, so feedback can
+say "likely mistake: ..." by matching a student's answer against these values; the hint never
+shows reference code.
+
+>>> [m.name for m in MISTAKES["rotz"]]
+['transpose', 'degrees']
+"""
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from solutions import arm2r, diffdrive, frames, rotations, transforms
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A named mistake: ``wrong(*args, **kwargs)`` returns what that mistake returns."""
+
+    name: str
+    hint: str
+    wrong: Callable
+
+
+def _swap_last(M):
+    return np.swapaxes(M, -1, -2)
+
+
+def _transposed(ref):
+    return lambda *a, **k: _swap_last(ref(*a, **k))
+
+
+def _angle_in_degrees(ref):
+    return lambda theta, *a, **k: ref(np.radians(theta), *a, **k)
+
+
+TRANSPOSE_HINT = ("your matrix is the transpose of the expected one: the passive rotation instead "
+                  "of the active one, or the angle with the opposite sign (the minus sign belongs "
+                  "on the sine above the diagonal, row 0 column 1 for rot2d/rotz)")
+DEGREES_HINT = ("the angle was treated as degrees; all angles in code are radians (do not call "
+                "np.radians/np.deg2rad on them)")
+
+
+def _rotation_mistakes(ref):
+    return [Mistake("transpose", TRANSPOSE_HINT, _transposed(ref)),
+            Mistake("degrees", DEGREES_HINT, _angle_in_degrees(ref))]
+
+
+def _fk_q2_for_sum(q1, q2, l1, l2):
+    q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+    return np.stack(np.broadcast_arrays(l1 * np.cos(q1) + l2 * np.cos(q2),
+                                        l1 * np.sin(q1) + l2 * np.sin(q2), q1 + q2), axis=-1)
+
+
+def _fk_theta_q2(q1, q2, l1, l2):
+    out = arm2r.fk_2r(q1, q2, l1, l2).copy()
+    out[..., 2] = np.broadcast_to(q2, out[..., 2].shape)
+    return out
+
+
+def _joints_q2_for_sum(q1, q2, l1, l2):
+    out = arm2r.joint_positions_2r(q1, q2, l1, l2).copy()
+    elbow = out[..., 1, :]
+    q2 = np.broadcast_to(np.asarray(q2, float), elbow.shape[:-1])
+    out[..., 2, :] = elbow + np.stack([l2 * np.cos(q2), l2 * np.sin(q2)], axis=-1)
+    return out
+
+
+def _ik_other_branch(px, py, l1, l2, elbow="down", unreachable="raise"):
+    return arm2r.ik_2r(px, py, l1, l2, "up" if elbow == "down" else "down", unreachable)
+
+
+def _homogeneous_row(R, p):
+    return _swap_last(transforms.homogeneous(_swap_last(R), p))
+
+
+def _transform_no_translation(T, q):
+    T = np.asarray(T, float)
+    return np.einsum("...ij,...j->...i", T[..., :3, :3], q)
+
+
+def _invert_minus_p(T):
+    out = transforms.invert_transform(T)
+    out[..., :3, 3] = -np.asarray(T, float)[..., :3, 3]
+    return out
+
+
+def _invert_plus(T):
+    out = transforms.invert_transform(T)
+    out[..., :3, 3] *= -1
+    return out
+
+
+def _not_rotated(xi_R, theta):
+    return np.broadcast_to(np.asarray(xi_R, float),
+                           np.broadcast_shapes(np.shape(xi_R), np.shape(theta) + (3,))).copy()
+
+
+def _step_rotated(sign):
+    """odometry_step whose displacement is rotated by sign * heading (0: not rotated at all)."""
+    def wrong(pose, dphi_l, dphi_r, r, d, method="euler"):
+        pose = np.asarray(pose, float)
+        ds, dtheta = diffdrive._increments(dphi_l, dphi_r, r, d)
+        dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * pose[..., 2], method)
+        return pose + np.stack(np.broadcast_arrays(dx, dy, dtheta), axis=-1)
+    return wrong
+
+
+def _swap_wheels(ref):
+    return lambda *a, **k: ref(*_swapped(a), **k)
+
+
+def _swapped(a):
+    a = list(a)
+    i = 1 if len(a) > 4 else 0  # odometry_step(pose, l, r, ...) vs body_velocity(l, r, ...)
+    a[i], a[i + 1] = a[i + 1], a[i]
+    return a
+
+
+def _call_axle(ref, factor, a, k):
+    names = {"body_velocity": 3, "odometry_step": 4, "integrate_odometry": 3}
+    i = names[ref.__name__]
+    a[i] = a[i] * factor
+    return ref(*a, **k)
+
+
+def _axle_mistakes(ref):
+    return [
+        Mistake("half axle", "theta_dot is twice too large: d is the full distance between the "
+                "wheels, do not halve it", lambda *a, **k: _call_axle(ref, 0.5, list(a), k)),
+        Mistake("double axle", "theta_dot is half the expected value: divide by d, the full axle "
+                "length, not by 2 d", lambda *a, **k: _call_axle(ref, 2.0, list(a), k)),
+        Mistake("wheels swapped", "the left and right wheels are swapped: theta_dot = "
+                "r (phi_dot_r - phi_dot_l) / d turns left when the right wheel is faster",
+                _swap_wheels(ref)),
+    ]
+
+
+MISTAKES = {
+    "from_coords": [Mistake("rows as basis", "you combined the rows of B; the basis vectors are "
+                            "its columns (p = B @ c)", lambda B, c: frames.from_coords(_swap_last(
+                                np.asarray(B, float)), c))],
+    "to_coords": [Mistake("no transpose", "coordinates are projections on the basis vectors: "
+                          "c = B.T @ p (for an orthonormal basis the inverse is the transpose)",
+                          lambda B, p: frames.from_coords(B, p))],
+    "rot2d": _rotation_mistakes(rotations.rot2d),
+    "rotx": _rotation_mistakes(rotations.rotx),
+    "roty": _rotation_mistakes(rotations.roty),
+    "rotz": _rotation_mistakes(rotations.rotz),
+    "rotation_from_axes": [Mistake("transpose", "you built R_BA (B_i . A_j); R_AB[i, j] = A_i . B_j: "
+                                   "columns are B's axes expressed in A",
+                                   lambda A, B: rotations.rotation_from_axes(B, A))],
+    "homogeneous": [Mistake("translation in the last row", "the translation p goes in the last "
+                            "column; the last row is [0, 0, 0, 1]", _homogeneous_row)],
+    "transform_point": [Mistake("translation missing", "you rotated the point but did not add the "
+                                "translation: Q_A = R Q_B + p", _transform_no_translation)],
+    "invert_transform": [
+        Mistake("transposed the whole matrix", "only the rotation block is transposed; the "
+                "translation of the inverse is -R^T p", lambda T: _swap_last(np.asarray(T, float))),
+        Mistake("translation not rotated", "the translation of the inverse is -R^T p, not -p",
+                _invert_minus_p),
+        Mistake("translation sign", "the translation of the inverse is -R^T p (note the minus)",
+                _invert_plus),
+    ],
+    "fk_2r": [
+        Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2 (angles add along the "
+                "chain), not q2", _fk_q2_for_sum),
+        Mistake("theta = q2", "the tip's orientation is theta = q1 + q2", _fk_theta_q2),
+        Mistake("l1 and l2 swapped", "l1 is the first link (from the base), l2 the second",
+                lambda q1, q2, l1, l2: arm2r.fk_2r(q1, q2, l2, l1)),
+        Mistake("degrees", DEGREES_HINT,
+                lambda q1, q2, l1, l2: arm2r.fk_2r(np.radians(q1), np.radians(q2), l1, l2)),
+    ],
+    "joint_positions_2r": [
+        Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2, not q2",
+                _joints_q2_for_sum),
+        Mistake("l1 and l2 swapped", "l1 is the first link (from the base), l2 the second",
+                lambda q1, q2, l1, l2: arm2r.joint_positions_2r(q1, q2, l2, l1)),
+    ],
+    "ik_2r": [Mistake("other elbow", "you returned the other elbow branch: elbow='down' has "
+                      "q2 >= 0, elbow='up' has q2 <= 0", _ik_other_branch)],
+    "body_velocity": _axle_mistakes(diffdrive.body_velocity),
+    "body_to_inertial": [
+        Mistake("not rotated", "the body velocity must be rotated into the inertial frame: "
+                "rotz(theta) @ xi_R", _not_rotated),
+        Mistake("rotated by -theta", "you rotated by -theta (the transpose of rotz(theta)); "
+                "the inertial velocity is rotz(theta) @ xi_R",
+                lambda xi_R, theta: diffdrive.body_to_inertial(xi_R, -np.asarray(theta, float))),
+    ],
+    "odometry_step": _axle_mistakes(diffdrive.odometry_step) + [
+        Mistake("not rotated", "the displacement must be rotated into the inertial frame by the "
+                "heading theta", _step_rotated(0)),
+        Mistake("rotated by -theta", "the displacement is rotated by the heading theta, not by "
+                "-theta (rotz(theta), not its transpose)", _step_rotated(-1)),
+    ],
+    "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry),
+}
+"""Mistakes to look for, per graded function."""
