@@ -56,6 +56,22 @@ def positive_array(name, value):
     return arr
 
 
+def positive_scalar(name, value):
+    """Return ``value`` as a positive finite float (a tolerance, a count); arrays are refused.
+
+    >>> positive_scalar("tol", [1e-9, 1e-6])
+    Traceback (most recent call last):
+    ...
+    ValueError: tol must be a single number; got shape (2,)
+    """
+    arr = real_array(name, value)
+    if arr.ndim:
+        raise ValueError(f"{name} must be a single number; got shape {arr.shape}")
+    if arr <= 0:
+        raise ValueError(f"{name} must be positive; got {float(arr)}")
+    return float(arr)
+
+
 def square_matrices(name, value, sizes=(2, 3)):
     """Return ``value`` as a finite array of shape (..., n, n) with n in ``sizes``.
 

@@ -6,7 +6,8 @@ Joint space ``q = (q1, q2)``, operational space ``r = (px, py, theta)``, and ``r
 
 import numpy as np
 
-from ._validate import broadcast, choice, finite_result, positive_array, real_array
+from ._validate import (broadcast, choice, finite_result, positive_array, positive_scalar,
+                        real_array)
 from .rotations import rotz
 from .transforms import compose_transforms, homogeneous
 
@@ -26,9 +27,11 @@ def fk_2r(q1, q2, l1, l2):
     """
     q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
     theta = q1 + q2
-    px = l1 * np.cos(q1) + l2 * np.cos(theta)
-    py = l1 * np.sin(q1) + l2 * np.sin(theta)
-    return finite_result("fk_2r", np.stack([px, py, theta], axis=-1))
+    out = np.empty(theta.shape + (3,))  # written in place: no stacking copy
+    np.add(l1 * np.cos(q1), l2 * np.cos(theta), out=out[..., 0])
+    np.add(l1 * np.sin(q1), l2 * np.sin(theta), out=out[..., 1])
+    out[..., 2] = theta
+    return finite_result("fk_2r", out)
 
 
 def joint_positions_2r(q1, q2, l1, l2):
@@ -55,6 +58,7 @@ def fk_2r_chain(q1, q2, l1, l2):
     array([1. , 0.5, 0. ])
     """
     q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
+    finite_result("fk_2r_chain", l1 + l2)  # bounds the tip's distance: no overflow past this
     no_shift = np.zeros(q1.shape + (3,))
     return compose_transforms(homogeneous(rotz(q1), no_shift), _along_x(l1),
                               homogeneous(rotz(q2), no_shift), _along_x(l2))
@@ -86,6 +90,8 @@ def ik_2r(px, py, l1, l2, elbow="down", unreachable="raise"):
                                l1=positive_array("l1", l1), l2=positive_array("l2", l2))
     r2 = px * px + py * py
     c2 = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    if np.isnan(c2).any():  # inf - inf or 0 / 0: the inputs over- or underflowed float64
+        raise ValueError("ik_2r overflowed: px, py, l1, l2 are too large or too small for float64")
     slack = 1e-12
     out = np.abs(c2) > 1 + slack
     if out.any() and unreachable == "raise":
@@ -129,7 +135,7 @@ def is_singular_2r(q1, q2, l1, l2, tol=1e-9):
     >>> is_singular_2r(0.3, 0.0, 1.0, 1.0), is_singular_2r(0.3, np.pi, 1.0, 1.0), is_singular_2r(0.3, 1.0, 1.0, 1.0)
     (True, True, False)
     """
-    tol = float(positive_array("tol", tol))
+    tol = positive_scalar("tol", tol)
     det = np.linalg.det(jacobian_2r(q1, q2, l1, l2))
     _, _, l1, l2 = _arm_args(q1, q2, l1, l2)
     singular = np.abs(det) <= tol * l1 * l2

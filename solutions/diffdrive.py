@@ -10,7 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import broadcast, choice, finite_result, positive_array, real_array
+from ._blocks import BLOCK
+from ._validate import (broadcast, choice, finite_result, positive_array, positive_scalar,
+                        real_array)
 from .rotations import rotz
 
 __all__ = ["DiffDrive", "EPUCK", "wheel_distance", "body_velocity", "body_to_inertial",
@@ -28,6 +30,10 @@ class DiffDrive:
     steps_per_rev: int
     max_wheel_speed: float
 
+    def __post_init__(self):
+        for field in ("wheel_radius", "axle_length", "steps_per_rev", "max_wheel_speed"):
+            positive_scalar(field, getattr(self, field))
+
 
 EPUCK = DiffDrive(wheel_radius=0.0205, axle_length=0.052, steps_per_rev=1000, max_wheel_speed=6.28)
 """The e-puck: r = 20.5 mm, d = 52 mm, 1000 encoder steps per revolution, 6.28 rad/s top speed."""
@@ -39,7 +45,7 @@ def wheel_distance(phi, r):
     >>> float(wheel_distance(2 * np.pi, EPUCK.wheel_radius))
     0.12880529879718153
     """
-    return real_array("phi", phi) * positive_array("r", r)
+    return finite_result("wheel_distance", real_array("phi", phi) * positive_array("r", r))
 
 
 def body_velocity(phi_dot_l, phi_dot_r, r, d):
@@ -70,7 +76,7 @@ def body_to_inertial(xi_R, theta):
     except ValueError:
         raise ValueError(f"batch shapes do not broadcast: xi_R {xi_R.shape}, theta {theta.shape}") \
             from None
-    return np.einsum("...ij,...j->...i", rotz(theta), xi_R)
+    return finite_result("body_to_inertial", np.einsum("...ij,...j->...i", rotz(theta), xi_R))
 
 
 def ticks_to_radians(ticks, steps_per_rev=EPUCK.steps_per_rev):
@@ -79,7 +85,8 @@ def ticks_to_radians(ticks, steps_per_rev=EPUCK.steps_per_rev):
     >>> float(ticks_to_radians(500))
     3.141592653589793
     """
-    return 2 * np.pi * real_array("ticks", ticks) / positive_array("steps_per_rev", steps_per_rev)
+    return finite_result("ticks_to_radians", 2 * np.pi * real_array("ticks", ticks)
+                         / positive_array("steps_per_rev", steps_per_rev))
 
 
 def _increments(dphi_l, dphi_r, r, d):
@@ -87,18 +94,24 @@ def _increments(dphi_l, dphi_r, r, d):
     dl, dr, r, d = broadcast(dphi_l=real_array("dphi_l", dphi_l),
                              dphi_r=real_array("dphi_r", dphi_r),
                              r=positive_array("r", r), d=positive_array("d", d))
+    return _step_increments(dl, dr, r, d)
+
+
+def _step_increments(dl, dr, r, d):
+    """``ds = r (dl + dr) / 2`` and ``dtheta = r (dr - dl) / d``, of inputs already checked."""
     return r * (dl + dr) / 2, r * (dr - dl) / d
 
 
-def _displacement(ds, dtheta, theta, method):
-    """Inertial (dx, dy) of a step that starts at heading ``theta``."""
+def _displacement(ds, dtheta, theta, method, out=(None, None)):
+    """Inertial (dx, dy) of a step that starts at heading ``theta`` (into ``out`` if given)."""
     if method == "euler":
         heading, length = theta, ds
     elif method == "midpoint":
         heading, length = theta + dtheta / 2, ds
     else:  # the exact circular arc: chord = ds * sinc(dtheta / 2); np.sinc(x) = sin(pi x)/(pi x)
         heading, length = theta + dtheta / 2, ds * np.sinc(dtheta / (2 * np.pi))
-    return length * np.cos(heading), length * np.sin(heading)
+    return (np.multiply(length, np.cos(heading), out=out[0]),
+            np.multiply(length, np.sin(heading), out=out[1]))
 
 
 def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):
@@ -148,14 +161,28 @@ def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exac
     d = positive_array("d", d)
     if r.ndim or d.ndim:
         raise ValueError(f"r and d must be scalars here; got shapes {r.shape} and {d.shape}")
-    ds, dtheta = _increments(dl, dr, r, d)
     poses = np.empty((dl.size + 1, 3))
     poses[0] = pose0
-    theta = np.cumsum(np.concatenate(([pose0[2]], dtheta)))
-    dx, dy = _displacement(ds, dtheta, theta[:-1], method)
-    poses[1:, 0] = dx
-    poses[1:, 1] = dy
-    np.cumsum(poses[:, 0], out=poses[:, 0])
-    np.cumsum(poses[:, 1], out=poses[:, 1])
-    poses[:, 2] = theta
-    return finite_result("integrate_odometry", poses)
+    for start in range(0, dl.size, _BLOCK_STEPS):  # blocks of steps keep the temporaries in cache
+        steps = slice(start, start + _BLOCK_STEPS)
+        _integrate_block(poses[start:start + _BLOCK_STEPS + 1], dl[steps], dr[steps], r, d, method)
+    finite_result("integrate_odometry", poses[-1])  # a NaN or inf carries on to the last pose
+    return poses
+
+
+_BLOCK_STEPS = 4 * BLOCK
+
+
+def _integrate_block(poses, dl, dr, r, d, method):
+    """Fill ``poses[1:]`` from ``poses[0]`` and the wheel increments of each step in between.
+
+    The cumulative sums run in order from ``poses[0]``, so integrating block after block gives
+    exactly the numbers of one pass over all the steps.
+    """
+    ds, dtheta = _step_increments(dl, dr, r, d)
+    x, y, theta = poses[:, 0], poses[:, 1], poses[:, 2]
+    theta[1:] = dtheta
+    np.cumsum(theta, out=theta)
+    _displacement(ds, dtheta, theta[:-1], method, out=(x[1:], y[1:]))
+    np.cumsum(x, out=x)
+    np.cumsum(y, out=y)

@@ -6,7 +6,7 @@ travel along each.
 
 import numpy as np
 
-from ._validate import real_array, square_matrices
+from ._validate import finite_result, positive_scalar, real_array, square_matrices
 
 __all__ = ["from_coords", "to_coords", "require_orthonormal"]
 
@@ -34,7 +34,7 @@ def from_coords(B, c):
     array([0., 1.])
     """
     B, c = _basis_and_vector(B, "c", c)
-    return np.einsum("...ij,...j->...i", B, c)
+    return finite_result("from_coords", np.einsum("...ij,...j->...i", B, c))
 
 
 def require_orthonormal(name, B, tol=1e-9):
@@ -46,8 +46,9 @@ def require_orthonormal(name, B, tol=1e-9):
     ValueError: B must have orthonormal columns (B^T B = I); B^T B differs from I by 3
     """
     B = square_matrices(name, B)
-    defect = np.abs(np.swapaxes(B, -1, -2) @ B - np.eye(B.shape[-1])).max()
-    if defect > tol:
+    tol = positive_scalar("tol", tol)
+    defect = np.abs(np.swapaxes(B, -1, -2) @ B - np.eye(B.shape[-1])).max(initial=0.0)
+    if not defect <= tol:  # written so that a NaN (from overflow) fails too
         raise ValueError(f"{name} must have orthonormal columns (B^T B = I); B^T B differs from I "
                          f"by {defect:.3g}")
     return B
@@ -62,4 +63,4 @@ def to_coords(B, p):
     array([1., 0.])
     """
     B, p = _basis_and_vector(require_orthonormal("B", B), "p", p)
-    return np.einsum("...ji,...j->...i", B, p)
+    return finite_result("to_coords", np.einsum("...ji,...j->...i", B, p))

@@ -6,7 +6,8 @@ to coordinates in {A}: ``p_A = R_AB @ p_B``; column j of ``R_AB`` is B's j-th ax
 
 import numpy as np
 
-from ._validate import broadcast, real_array, square_matrices
+from ._blocks import blockwise
+from ._validate import broadcast, finite_result, positive_scalar, real_array, square_matrices
 
 __all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rotation_from_axes", "is_rotation",
            "require_rotation", "compose", "invert_rotation"]
@@ -20,21 +21,30 @@ def rot2d(theta):
            [ 1.,  0.]])
     """
     theta = real_array("theta", theta)
-    c, s = np.cos(theta), np.sin(theta)
-    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
+    R = np.empty(theta.shape + (2, 2))  # sin and cos are written straight into place
+    c = np.cos(theta, out=R[..., 0, 0])
+    s = np.sin(theta, out=R[..., 1, 0])
+    np.negative(s, out=R[..., 0, 1])
+    R[..., 1, 1] = c
+    return R
 
 
 def _elementary(theta, axis):
     theta = real_array("theta", theta)
-    c, s = np.cos(theta), np.sin(theta)
-    R = np.zeros(theta.shape + (3, 3))
+    return blockwise(lambda R, t: _fill_elementary(R, t, axis), (3, 3), theta)
+
+
+def _fill_elementary(R, theta, axis):
+    """Write the rotations by ``theta`` about ``axis`` into the block of matrices ``R``."""
     i, j = [k for k in range(3) if k != axis]
-    R[..., axis, axis] = 1.0
-    R[..., i, i] = c
-    R[..., j, j] = c
-    R[..., i, j] = -s if axis != 1 else s
-    R[..., j, i] = s if axis != 1 else -s
-    return R
+    if axis == 1:  # about y the sine below the diagonal is positive: R[0, 2] = +s, R[2, 0] = -s
+        i, j = j, i
+    R.fill(0.0)
+    R[:, axis, axis] = 1.0
+    c = np.cos(theta, out=R[:, i, i])  # sin and cos are written straight into place
+    R[:, j, j] = c
+    s = np.sin(theta, out=R[:, j, i])
+    np.negative(s, out=R[:, i, j])
 
 
 def rotx(theta):
@@ -80,7 +90,28 @@ def rpy(roll, pitch, yaw):
     """
     roll, pitch, yaw = broadcast(roll=real_array("roll", roll), pitch=real_array("pitch", pitch),
                                  yaw=real_array("yaw", yaw))
-    return rotz(yaw) @ roty(pitch) @ rotx(roll)
+    return blockwise(_fill_rpy, (3, 3), roll, pitch, yaw)
+
+
+def _fill_rpy(R, roll, pitch, yaw):
+    """Write ``rotz(yaw) @ roty(pitch) @ rotx(roll)``, multiplied out, into the block ``R``.
+
+    ``rotz(yaw) @ roty(pitch)`` has the columns (cy cp, sy cp, -sp), (-sy, cy, 0) and
+    (cy sp, sy sp, cp); ``@ rotx(roll)`` keeps the first and turns the other two by the roll.
+    """
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    cy_sp, sy_sp = cy * sp, sy * sp
+    R[:, 0, 0] = cy * cp
+    R[:, 1, 0] = sy * cp
+    R[:, 2, 0] = -sp
+    R[:, 0, 1] = cy_sp * sr - sy * cr
+    R[:, 1, 1] = sy_sp * sr + cy * cr
+    R[:, 2, 1] = cp * sr
+    R[:, 0, 2] = cy_sp * cr + sy * sr
+    R[:, 1, 2] = sy_sp * cr - cy * sr
+    R[:, 2, 2] = cp * cr
 
 
 def rotation_from_axes(axes_A, axes_B):
@@ -122,9 +153,7 @@ def is_rotation(R, tol=1e-9):
     (True, False, False)
     """
     R = square_matrices("R", R)
-    tol = float(real_array("tol", tol))
-    if tol <= 0:
-        raise ValueError(f"tol must be positive; got {tol}")
+    tol = positive_scalar("tol", tol)
     ortho, det = _rotation_defects(R, tol)
     ok = (ortho <= tol) & (np.abs(det - 1) <= tol)
     return bool(ok) if ok.ndim == 0 else ok
@@ -139,13 +168,16 @@ def require_rotation(name, R, tol=1e-9):
     ValueError: R_AB is not a rotation matrix: det R = -1 (a reflection, not a rotation)
     """
     R = square_matrices(name, R)
+    tol = positive_scalar("tol", tol)
+    if R.size == 0:  # an empty batch holds no bad matrix
+        return R
     ortho, det = _rotation_defects(R, tol)
     worst = np.unravel_index(np.argmax(ortho), ortho.shape) if ortho.ndim else ()
     where = f" (matrix at index {tuple(map(int, worst))})" if ortho.ndim else ""
-    if ortho[worst] > tol:
+    if not ortho[worst] <= tol:  # written so that a NaN (from overflow) fails too
         raise ValueError(f"{name} is not a rotation matrix{where}: R^T R differs from the identity "
                          f"by {ortho[worst]:.3g} (columns must be orthonormal)")
-    bad = np.abs(det - 1) > tol
+    bad = ~(np.abs(det - 1) <= tol)
     if bad.any():
         idx = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
         where = f" (matrix at index {tuple(map(int, idx))})" if bad.ndim else ""
@@ -178,7 +210,7 @@ def _chain(name, mats):
         except ValueError:
             raise ValueError(f"{name}[{k}] of shape {M.shape} does not broadcast with the product "
                              f"so far, of shape {out.shape}") from None
-    return out
+    return finite_result(f"the product of {name}", out)
 
 
 def invert_rotation(R):

@@ -7,7 +7,7 @@ Works for 3D (4x4) and planar (3x3) transforms alike.
 
 import numpy as np
 
-from ._validate import real_array, square_matrices
+from ._validate import finite_result, positive_scalar, real_array, square_matrices
 from .rotations import _chain, require_rotation
 
 __all__ = ["homogeneous", "transform_point", "invert_transform", "compose_transforms",
@@ -46,11 +46,15 @@ def require_transform(name, T, rotation=False, tol=1e-9):
     ValueError: T must have last row [0, 0, 0, 1]; got [0.0, 0.0, 0.0, 0.0]
     """
     T = square_matrices(name, T, sizes=(3, 4))
+    tol = positive_scalar("tol", tol)
+    if not isinstance(rotation, (bool, np.bool_)):
+        raise TypeError(f"rotation must be True or False; got {type(rotation).__name__} "
+                        f"{rotation!r:.60}")
     n = T.shape[-1] - 1
     want = np.zeros(n + 1)
     want[n] = 1.0
     last = T[..., n, :]
-    bad = np.abs(last - want).max(axis=-1) > tol
+    bad = ~(np.abs(last - want).max(axis=-1) <= tol)
     if bad.any():
         got = last[np.unravel_index(np.argmax(bad), bad.shape)] if bad.ndim else last
         raise ValueError(f"{name} must have last row [{', '.join(['0'] * n)}, 1]; got {got.tolist()}")
@@ -73,7 +77,8 @@ def transform_point(T, q):
         np.broadcast_shapes(T.shape[:-2], q.shape[:-1])
     except ValueError:
         raise ValueError(f"batch shapes do not broadcast: T {T.shape}, q {q.shape}") from None
-    return np.einsum("...ij,...j->...i", T[..., :n, :n], q) + T[..., :n, n]
+    return finite_result("transform_point", np.einsum("...ij,...j->...i", T[..., :n, :n], q)
+                         + T[..., :n, n])
 
 
 def invert_transform(T):
@@ -90,7 +95,7 @@ def invert_transform(T):
     out[..., :n, :n] = Rt
     out[..., :n, n] = -np.einsum("...ij,...j->...i", Rt, T[..., :n, n])
     out[..., n, n] = 1.0
-    return out
+    return finite_result("invert_transform", out)
 
 
 def compose_transforms(*Ts):
