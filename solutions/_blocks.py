@@ -27,7 +27,7 @@ def blockwise(fill, item_shape, *args, block=BLOCK):
     item_shape = tuple(item_shape)
     out = np.empty(args[0].shape + item_shape)
     items = out.reshape((-1,) + item_shape)
-    flat = [np.ravel(a) for a in args]
+    flat = [a.reshape(-1) for a in args]  # views where possible: no copy of a broadcast 1-D input
     for start in range(0, items.shape[0], block):
         part = slice(start, start + block)
         fill(items[part], *(a[part] for a in flat))

@@ -6,6 +6,7 @@ Joint space ``q = (q1, q2)``, operational space ``r = (px, py, theta)``, and ``r
 
 import numpy as np
 
+from ._blocks import blockwise
 from ._validate import (broadcast, choice, finite_result, positive_array, positive_scalar,
                         real_array)
 from .rotations import rotz
@@ -26,12 +27,14 @@ def fk_2r(q1, q2, l1, l2):
     array([1.        , 0.5       , 1.57079633])
     """
     q1, q2, l1, l2 = _arm_args(q1, q2, l1, l2)
-    theta = q1 + q2
-    out = np.empty(theta.shape + (3,))  # written in place: no stacking copy
-    np.add(l1 * np.cos(q1), l2 * np.cos(theta), out=out[..., 0])
-    np.add(l1 * np.sin(q1), l2 * np.sin(theta), out=out[..., 1])
-    out[..., 2] = theta
-    return finite_result("fk_2r", out)
+    return finite_result("fk_2r", blockwise(_fill_fk_2r, (3,), q1, q2, l1, l2))
+
+
+def _fill_fk_2r(out, q1, q2, l1, l2):
+    """Write the rows ``[px, py, theta]`` of a block of configurations into ``out``."""
+    theta = np.add(q1, q2, out=out[:, 2])
+    np.add(l1 * np.cos(q1), l2 * np.cos(theta), out=out[:, 0])
+    np.add(l1 * np.sin(q1), l2 * np.sin(theta), out=out[:, 1])
 
 
 def joint_positions_2r(q1, q2, l1, l2):
