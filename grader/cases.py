@@ -58,7 +58,7 @@ def make_case(function, *args, points=1, hidden=False, note=None, **kwargs):
         compare = dict(TOLERANCE, how="ik_2r", angles=True, target=_stack_xy(px, py), l1=l1, l2=l2,
                        elbow=kwargs.get("elbow", args[4] if len(args) > 4 else "down"))
     mistakes = []
-    for m in MISTAKES.get(function, ()):
+    for m in MISTAKES.get(function, ()) if expect["kind"] != "error" else ():  # bad input: none
         value = _outcome(m.wrong, args, kwargs)
         if value["kind"] != "error" and not _matches(value, expect, compare):
             mistakes.append({"name": m.name, "hint": m.hint, "value": value})

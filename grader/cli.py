@@ -22,6 +22,34 @@ def cmd_build(args):
     if problems:
         return 1
     print("install ok: numpy, matplotlib, ipywidgets, otter, jupyter_book, solutions, kinlab")
+    from .site_exercises import refresh  # student notebooks, autograders: the site shows them
+
+    try:
+        done = refresh()  # otter assign on every master, skipped when nothing changed
+    except (RuntimeError, ValueError) as err:
+        print("error: otter assign failed:", err)
+        return 1
+    print(f"assign ok: {', '.join(done) + ' rebuilt' if done else 'all exercises current'}")
+    if cmd_site(args):
+        return 1
+    from .batch import grade_samples  # last: grade the bundled sample submissions
+
+    if grade_samples():
+        return 1
+    return 0
+
+
+def cmd_site(args):
+    """Build the static site into _build/html (offline assets, fresh outputs, -W)."""
+    from .site import SiteBuildError, build_site
+
+    try:
+        done = build_site(fresh=getattr(args, "fresh", False))
+    except SiteBuildError as err:
+        print("error: site build failed:", err)
+        return 1
+    how = "every page re-executed" if done.refreshed else "incremental"
+    print(f"site ok: {done.html} in {done.seconds:.1f} s ({how})")
     return 0
 
 
@@ -31,6 +59,16 @@ def parser():
     b = sub.add_parser("build", help="the main job: build the site, student notebooks and "
                        "autograders, and grade the bundled sample submissions")
     b.set_defaults(func=cmd_build)
+    s = sub.add_parser("site", help="build the static site into _build/html (jupyter-book -W, "
+                       "offline assets, outputs refreshed when solutions/ or kinlab/ change)")
+    s.add_argument("--fresh", action="store_true", help="re-execute and re-render every page")
+    s.set_defaults(func=cmd_site)
+    from .assign import add_parser as add_assign_parser
+
+    add_assign_parser(sub)
+    from .batch import add_parser as add_grade_parser
+
+    add_grade_parser(sub)
     return p
 
 

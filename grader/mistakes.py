@@ -80,18 +80,21 @@ def _homogeneous_row(R, p):
 
 def _transform_no_translation(T, q):
     T = np.asarray(T, float)
-    return np.einsum("...ij,...j->...i", T[..., :3, :3], q)
+    n = T.shape[-1] - 1  # 3 for 4x4 transforms, 2 for planar 3x3 ones
+    return np.einsum("...ij,...j->...i", T[..., :n, :n], q)
 
 
 def _invert_minus_p(T):
     out = transforms.invert_transform(T)
-    out[..., :3, 3] = -np.asarray(T, float)[..., :3, 3]
+    n = out.shape[-1] - 1
+    out[..., :n, n] = -np.asarray(T, float)[..., :n, n]
     return out
 
 
 def _invert_plus(T):
     out = transforms.invert_transform(T)
-    out[..., :3, 3] *= -1
+    n = out.shape[-1] - 1
+    out[..., :n, n] *= -1
     return out
 
 
@@ -108,6 +111,34 @@ def _step_rotated(sign):
         dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * pose[..., 2], method)
         return pose + np.stack(np.broadcast_arrays(dx, dy, dtheta), axis=-1)
     return wrong
+
+
+def _integrate_rotated(sign):
+    """integrate_odometry whose displacements are rotated by sign * heading (0: not rotated)."""
+    def wrong(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exact"):
+        poses = diffdrive.integrate_odometry(dphi_l, dphi_r, r, d, pose0, method)
+        ds, dtheta = diffdrive._increments(dphi_l, dphi_r, r, d)
+        dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * poses[:-1, 2], method)
+        poses[1:, 0] = poses[0, 0] + np.cumsum(dx)
+        poses[1:, 1] = poses[0, 1] + np.cumsum(dy)
+        return poses
+    return wrong
+
+
+def _euler_for_exact(ref):
+    """The Euler update whatever method was asked for (the method argument ignored)."""
+    def wrong(*a, **k):
+        k = dict(k, method="euler")
+        return ref(*a[:5], **k)  # method is the sixth argument of both odometry functions
+    return wrong
+
+
+def _orthogonal_only(R, tol=1e-9):
+    """is_rotation that checks R^T R = I but not det R = +1 (accepts reflections)."""
+    R = np.asarray(R, float)
+    ortho, _ = rotations._rotation_defects(R, tol)
+    ok = ortho <= tol
+    return bool(ok) if ok.ndim == 0 else ok
 
 
 def _swap_wheels(ref):
@@ -151,6 +182,8 @@ MISTAKES = {
     "rotx": _rotation_mistakes(rotations.rotx),
     "roty": _rotation_mistakes(rotations.roty),
     "rotz": _rotation_mistakes(rotations.rotz),
+    "is_rotation": [Mistake("determinant not checked", "a reflection (det R = -1) has "
+                            "orthonormal columns too: also check det R = +1", _orthogonal_only)],
     "rotation_from_axes": [Mistake("transpose", "you built R_BA (B_i . A_j); R_AB[i, j] = A_i . B_j: "
                                    "columns are B's axes expressed in A",
                                    lambda A, B: rotations.rotation_from_axes(B, A))],
@@ -167,6 +200,13 @@ MISTAKES = {
                 _invert_plus),
     ],
     "fk_2r": [
+        Mistake("angle sign", "the arm turns the wrong way: positive joint angles turn "
+                "counter-clockwise (check the signs in front of the sines)",
+                lambda q1, q2, l1, l2: arm2r.fk_2r(-np.asarray(q1, float), -np.asarray(q2, float),
+                                                   l1, l2)),
+        Mistake("link lengths missing", "the link lengths are missing: px = l1 cos q1 + "
+                "l2 cos(q1 + q2), not cos q1 + cos(q1 + q2)",
+                lambda q1, q2, l1, l2: arm2r.fk_2r(q1, q2, 1.0, 1.0)),
         Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2 (angles add along the "
                 "chain), not q2", _fk_q2_for_sum),
         Mistake("theta = q2", "the tip's orientation is theta = q1 + q2", _fk_theta_q2),
@@ -180,9 +220,17 @@ MISTAKES = {
                 _joints_q2_for_sum),
         Mistake("l1 and l2 swapped", "l1 is the first link (from the base), l2 the second",
                 lambda q1, q2, l1, l2: arm2r.joint_positions_2r(q1, q2, l2, l1)),
+        Mistake("link lengths missing", "the link lengths are missing: the elbow is at "
+                "l1 (cos q1, sin q1), not (cos q1, sin q1)",
+                lambda q1, q2, l1, l2: arm2r.joint_positions_2r(q1, q2, 1.0, 1.0)),
+        Mistake("degrees", DEGREES_HINT, lambda q1, q2, l1, l2: arm2r.joint_positions_2r(
+            np.radians(q1), np.radians(q2), l1, l2)),
     ],
     "ik_2r": [Mistake("other elbow", "you returned the other elbow branch: elbow='down' has "
-                      "q2 >= 0, elbow='up' has q2 <= 0", _ik_other_branch)],
+                      "q2 >= 0, elbow='up' has q2 <= 0", _ik_other_branch),
+              Mistake("degrees", "the joint angles came back in degrees; return radians (do not "
+                      "call np.degrees/np.rad2deg)", lambda *a, **k: tuple(
+                          np.degrees(q) for q in arm2r.ik_2r(*a, **k)))],
     "body_velocity": _axle_mistakes(diffdrive.body_velocity),
     "body_to_inertial": [
         Mistake("not rotated", "the body velocity must be rotated into the inertial frame: "
@@ -196,7 +244,18 @@ MISTAKES = {
                 "heading theta", _step_rotated(0)),
         Mistake("rotated by -theta", "the displacement is rotated by the heading theta, not by "
                 "-theta (rotz(theta), not its transpose)", _step_rotated(-1)),
+        Mistake("euler for exact", "this is the Euler update; method='exact' follows the arc: "
+                "heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
+                _euler_for_exact(diffdrive.odometry_step)),
     ],
-    "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry),
+    "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry) + [
+        Mistake("not rotated", "each step's displacement must be rotated into the inertial frame "
+                "by the heading at that step", _integrate_rotated(0)),
+        Mistake("rotated by -theta", "each step's displacement is rotated by the heading theta, "
+                "not by -theta", _integrate_rotated(-1)),
+        Mistake("euler for exact", "these are Euler steps; method='exact' (the default) follows "
+                "the arc: heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
+                _euler_for_exact(diffdrive.integrate_odometry)),
+    ],
 }
 """Mistakes to look for, per graded function."""

@@ -34,8 +34,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "load_cases",
-           "Verdict", "MAX_ITEMS"]
+__all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
+           "load_cases", "Verdict", "MAX_ITEMS"]
 
 MAX_ITEMS = 1_000_000
 """Largest array or list that :func:`encode` records element by element."""
@@ -208,6 +208,11 @@ def _matches(got, want, compare):
 def _structure_problem(got, want):
     """Say what is wrong with the type or shape of the result, or None if it is comparable."""
     kind = got.get("kind")
+    if want.get("kind") == "error" and kind == "error":
+        if got.get("type") == want.get("type"):
+            return None  # the expected exception: _matches accepts it
+        return (f"raised {got['type']}: {got['message']}; expected {want['type']} for this "
+                f"input")
     if kind == "error":
         return f"raised {got['type']}: {got['message']}"
     if kind == "none":
@@ -272,12 +277,17 @@ def judge(case, got, reference=None):
     compare = case.get("compare", {"how": "allclose"})
     problem = _structure_problem(got, want)
     if problem is None and compare.get("how") == "ik_2r" and reference is not None:
-        ok, residual, branch_ok = _ik_residual_ok(case, got, reference)
+        try:
+            ok, residual, branch_ok = _ik_residual_ok(case, got, reference)
+        except (ValueError, TypeError, KeyError) as err:  # joint angles the FK refuses
+            ok, residual, branch_ok = False, math.inf, True
+            problem = f"fk_2r of your joint angles could not be evaluated ({err})"
         if ok:
             return Verdict(True, points, f"{call}: ok")
-        problem = ("the joint angles put the tip in the right place but on the other elbow "
-                   "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
-                   f"fk_2r of your joint angles misses the target by {residual:.3g} m")
+        elif problem is None:
+            problem = ("the joint angles put the tip in the right place but on the other elbow "
+                       "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
+                       f"fk_2r of your joint angles misses the target by {residual:.3g} m")
     elif problem is None and _matches(got, want, compare):
         return Verdict(True, points, f"{call}: ok")
     named = [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
@@ -325,3 +335,16 @@ def check_cases(namespace, cases, reference=None):
         if not verdict.passed:
             failures.append(verdict.message)
     assert not failures, "\n".join(failures)
+
+
+def check_group(namespace, path, question, group, reference=None):
+    """Run the cases of one ``question`` and ``group`` from a case file (one otter test cell).
+
+    ``namespace`` maps function names to the student's functions (e.g. ``{"rotz": rotz}``); the
+    ``AssertionError`` lists every failing case of the group.
+    """
+    cases = [c for c in load_cases(path)["questions"].get(question, ())
+             if c.get("group") == group]
+    if not cases:
+        raise LookupError(f"no cases for question {question!r}, group {group!r} in {path}")
+    check_cases(namespace, cases, reference)

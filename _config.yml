@@ -1,0 +1,125 @@
+# Jupyter Book 1 configuration of the course-book site. Build it with `python -m grader site`
+# (vendors the offline JavaScript first, then runs `jupyter-book build . -W`); see grader/site.py.
+# The site must work with no network and must not publish sources: see design.md sections 3 and 6.
+title: Robot Kinematics
+author: Robot Kinematics course team
+copyright: "2026"
+logo: ""
+
+only_build_toc_files: true
+# Never build an exercise master (it holds solutions and hidden tests), the build output or the tooling.
+exclude_patterns:
+  - _build
+  - "**/_build"
+  - "**/.ipynb_checkpoints"
+  - "**/master*"
+  - "**/*-master.ipynb"
+  - "**/*.master.ipynb"
+  - "**/autograder/**"
+  - "**/student/**"
+  - "**/node_modules"
+  # CI makes its virtual environment inside the repo: never walk it (thousands of .md files)
+  - .venv
+  - venv
+  - .git
+  - .hypothesis
+  - book/_static
+  - solutions
+  - grader
+  - tests
+  - benchmarks
+  - README.md
+  - .pytest_cache
+
+execute:
+  # Cached execution, kept honest by grader/site.py: the jupyter cache keys on a notebook's code
+  # cells only, so build_site() wipes it whenever solutions/ or book/kinlab/ change (see
+  # benchmarks/README.md for why cache beats force here). The cache lives in _build/.jupyter_cache.
+  execute_notebooks: cache
+  # Exercise pages are student views: their functions are left to implement, so never run them.
+  exclude_patterns: ["*exercise.ipynb"]
+  timeout: 120
+  allow_errors: false
+  raise_on_error: true
+  # stderr in a page is a warning, and -W turns it into a failed build.
+  stderr_output: warn
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - substitution
+  myst_dmath_double_inline: true
+  myst_url_schemes: [mailto, http, https]
+
+html:
+  # A favicon of our own: without one the browser asks for /favicon.ico and gets a 404.
+  favicon: book/_static/favicon.svg
+  use_edit_page_button: false
+  use_repository_button: false
+  use_issues_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+  extra_footer: ""
+
+# No launch buttons of any kind: no network to run them, and they would publish the sources.
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  jupyterhub_url: ""
+  thebe: false
+  colab_url: ""
+  deepnote_url: ""
+
+repository:
+  url: ""
+  path_to_book: ""
+  branch: main
+
+latex:
+  latex_engine: xelatex
+
+sphinx:
+  recursive_update: true
+  config:
+    # Jupyter Book 1.0.4's default extensions without sphinx_thebe: it would put a Binder
+    # configuration and an unpkg.com script URL into every page. (sphinx_comments stays: Jupyter
+    # Book always passes its config; with both services off it adds nothing.)
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_comments
+      - sphinx_external_toc
+      - sphinx.ext.intersphinx
+      - sphinx_design
+      - sphinx_book_theme
+      # The exercises' student views (book/<chapter>/exercise.ipynb), regenerated when a master
+      # or the cases change; see grader/site_exercises.py.
+      - grader.site_exercises
+    language: en
+    # Privacy (design.md section 3): publish no page sources.
+    html_copy_source: false
+    html_show_sourcelink: false
+    # pydata-sphinx-theme logs a console error on a first visit when no default mode is set.
+    html_context: {default_mode: auto}
+    html_theme_options:
+      use_download_button: false
+      use_fullscreen_button: true
+      use_source_button: false
+      search_bar_text: Search this book...
+    # Offline assets (design.md section 6), vendored by grader/site.py into book/_static/vendor/.
+    # Relative paths are relative to the site's _static/ folder.
+    html_static_path: [book/_static]
+    html_js_files:
+      # ipywidgets 8 typesets with the MathJax 2 API; Sphinx loads MathJax 3. Deferred after MathJax.
+      - [mathjax2-bridge.js, {defer: defer, priority: 600}]
+    mathjax_path: vendor/mathjax/tex-chtml.js
+    mathjax_options: {defer: defer}
+    nb_ipywidgets_js:
+      vendor/requirejs/require.js: {}
+      # Tells RequireJS where the html-manager lives, so that it finds its font files.
+      widgets-config.js: {}
+      vendor/html-manager/embed-amd.js: {}

@@ -1,0 +1,127 @@
+"""Time the site build: clean, no-change and one-page-edit rebuilds, for cache and force execution.
+
+Works on a temporary copy of the project (``grader.site.copy_project``), never the real one. For
+each execution mode it times a clean build, a rebuild with nothing changed, a rebuild after a text
+edit of one page, one after a code edit of that page, and one after a change in ``book/kinlab/``
+(which must re-execute every page). Prints a table and writes it into ``benchmarks/README.md``
+between its own markers, leaving the other sections alone.
+
+Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--no-readme]``
+
+>>> _replace_section("a\\n", "T")
+'a\\n\\n<!-- site_build:start -->\\nT\\n<!-- site_build:end -->\\n'
+"""
+
+import argparse
+import datetime
+import os
+import platform
+import re
+import sys
+import tempfile
+from pathlib import Path
+
+from grader import site
+
+README = Path(__file__).with_name("README.md")
+START, END = "<!-- site_build:start -->", "<!-- site_build:end -->"
+EXERCISE_EXTENSION = ["grader.site_exercises"]
+EXTRA_CELL = "\n```{code-cell} python3\nbenchmark_edit = 1 + 1\n```\n"
+
+
+def _set_mode(root, mode):
+    config = root / "_config.yml"
+    text, n = re.subn(r"(?m)^(\s*execute_notebooks:\s*)\S+", rf"\g<1>{mode}", config.read_text())
+    if n != 1:
+        raise SystemExit(f"{config}: expected one execute_notebooks line, found {n}")
+    config.write_text(text)
+
+
+def _largest_page(root):
+    pages = [root / f"{name}.md" for name in site.toc_pages(root)]
+    pages = [p for p in pages if p.is_file()]
+    if not pages:
+        raise SystemExit(f"{root}: no .md page in the toc to edit")
+    return max(pages, key=lambda p: p.stat().st_size)
+
+
+def run_mode(source, mode):
+    """Rows (step, seconds, pages re-executed?) for one execution mode."""
+    with tempfile.TemporaryDirectory(prefix=f"site-bench-{mode}-") as tmp:
+        # grader.site_exercises writes into the original repo: the copy keeps the views it has
+        root = site.copy_project(Path(tmp) / "proj", source, drop_extensions=EXERCISE_EXTENSION)
+        _set_mode(root, mode)
+        page = _largest_page(root)
+        rows = []
+
+        def step(name):
+            done = site.build_site(root)
+            rows.append((name, done.seconds))
+            print(f"  {mode:5s} {name:32s} {done.seconds:7.1f} s", flush=True)
+
+        step("clean build")
+        step("no-change rebuild")
+        page.write_text(page.read_text() + "\n\nOne more sentence, for the benchmark.\n")
+        step(f"text edit of {page.stem}")
+        page.write_text(page.read_text() + EXTRA_CELL)
+        step(f"code edit of {page.stem}")
+        kinlab = root / "book" / "kinlab" / "__init__.py"
+        kinlab.write_text(kinlab.read_text() + "\n# benchmark edit\n")
+        step("kinlab change (all re-run)")
+        return rows, len(site.toc_pages(root))
+
+
+def table(results, pages):
+    modes = list(results)
+    steps = [name for name, _ in results[modes[0]]]
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    lines = [f"Site build of {pages} pages, {datetime.date.today()}, {os.cpu_count()} cores "
+             f"(load average at the end {load}: the machine is shared), Python "
+             f"{platform.python_version()}; seconds, lower is better:", "",
+             "| step | " + " | ".join(f"`{m}`" for m in modes) + " |",
+             "|---|" + "---:|" * len(modes)]
+    for i, name in enumerate(steps):
+        lines.append(f"| {re.sub(r' of .*', ' of one page', name)} | "
+                     + " | ".join(f"{results[m][i][1]:.1f}" for m in modes) + " |")
+    return "\n".join(lines)
+
+
+def _replace_section(text, body):
+    section = f"{START}\n{body}\n{END}"
+    if START in text and END in text:
+        return re.sub(re.escape(START) + r".*?" + re.escape(END), lambda _: section, text,
+                      flags=re.S)
+    return text.rstrip("\n") + "\n\n" + section + "\n"
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--root", type=Path, default=site.REPO, help="project to copy (default: repo)")
+    p.add_argument("--modes", nargs="+", default=["cache", "force"], choices=["cache", "force"])
+    p.add_argument("--no-readme", action="store_true", help="print only, do not edit README.md")
+    args = p.parse_args(argv)
+    results, pages = {}, 0
+    for mode in args.modes:
+        results[mode], pages = run_mode(args.root, mode)
+    text = table(results, pages)
+    print("\n" + text)
+    if not args.no_readme:
+        old = README.read_text() if README.is_file() else "# Benchmarks\n"
+        README.write_text(_replace_section(old, "## Site build (`benchmarks/site_build.py`)\n\n"
+                                           + text + "\n\n" + NOTES))
+        print(f"\nwrote the site build section of {README}")
+    return 0
+
+
+NOTES = """\
+Why `cache` (the configured mode) and not `force`: in both modes Sphinx re-reads only the pages
+whose files changed, so neither mode by itself notices a change in `solutions/` or `book/kinlab/`
+(the page is not re-read, its old output ships). `grader.site.build_site` therefore hashes those
+folders and, when the hash changes, wipes the jupyter cache and rebuilds every page (`--all`);
+this row is the cost of that. With that in place, `cache` re-executes a page only when its code
+cells change, while `force` re-executes every page it re-reads, so a text edit costs a kernel run
+of that page. Tested in `tests/test_site_build.py::test_dependency_change_refreshes_outputs`."""
+
+
+if __name__ == "__main__":
+    sys.exit(main())

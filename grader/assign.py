@@ -1,0 +1,334 @@
+"""``python -m grader assign``: otter assign on the masters -> student notebooks and autograders.
+
+For each assignment (see :data:`grader.exercises.ASSIGNMENTS`) this
+
+1. stages the master in a scratch folder as ``<assignment>.ipynb`` (otter names its outputs after
+   the master, and the student's ``grader.check`` wants the assignment's file name), with its
+   test cells regenerated from :func:`grader.exercises.all_cases` (:func:`sync_master`), a copy of
+   ``kinlab``, the public cases in ``cases/`` and the hidden cases in ``hidden/``;
+2. runs ``otter assign`` on it (in a subprocess, with a timeout: widgets have hung otter before);
+3. writes ``DIR/student/<assignment>/`` (the student notebook, stripped of widget state and
+   outputs, plus ``kinlab``, the public cases, otter's public tests and a ``requirements.txt``
+   with only the student requirements) and ``DIR/student/<assignment>.zip`` of it, and
+   ``DIR/autograder/<assignment>-autograder.zip`` (Gradescope-ready) next to otter's full
+   autograder folder ``DIR/autograder/<assignment>/`` (solutions notebook included: private).
+
+The master's test cells are generated, never typed: ``python -m grader assign --sync`` rewrites
+them in the committed masters, and ``tests/test_exercises.py`` fails if a master is out of sync.
+
+>>> cells = render_tests("rotations")["rotz"]
+>>> [c.splitlines()[0] for c in cells][:2]
+['def test_rotz_public(rotz):', '# HIDDEN']
+"""
+
+import hashlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+import nbformat
+import yaml
+
+from .cases import write_cases
+from .exercises import ASSIGNMENTS, ROOT, all_cases, assignment, groups
+
+KINLAB = ROOT / "book" / "kinlab"
+SOLUTIONS = ROOT / "solutions"
+
+STUDENT_REQUIREMENTS = ["numpy==2.4.6", "matplotlib==3.11.2", "ipywidgets==8.1.9",
+                        "ipykernel==7.4.0", "otter-grader==7.0.0"]
+"""What a student notebook needs, pinned as in the project's requirements.txt (no solutions)."""
+
+OTTER_TIMEOUT = 600
+"""Seconds allowed for one ``otter assign`` run (it has hung on widgets in older versions)."""
+
+_IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints")
+
+
+# ----------------------------------------------------------------------------- test cells
+
+def _case_file(name, hidden):
+    return f"hidden/{name}.json" if hidden else f"cases/{name}.json"
+
+
+def render_tests(name):
+    """``{question: [test cell source, ...]}``: one otter test per group of cases."""
+    out = {}
+    for question, cases in all_cases(name).items():
+        cells = []
+        for group, _points, hidden in groups(cases):
+            needs_reference = hidden and any(c["compare"].get("how") == "ik_2r" for c in cases
+                                             if c["group"] == group)
+            lines = ["# HIDDEN"] if hidden else []
+            lines += [f"def test_{question}_{group}({question}):",
+                      "    from kinlab.checks import check_group"]
+            call = (f'    check_group({{"{question}": {question}}}, "{_case_file(name, hidden)}", '
+                    f'"{question}", "{group}"')
+            if needs_reference:  # IK is graded by the FK residual, which needs a trusted FK
+                lines.append("    from solutions.arm2r import fk_2r as reference_fk")
+                call += ', reference={"fk_2r": reference_fk}'
+            lines += [call + ")", "", f"test_{question}_{group}({question})"]
+            cells.append("\n".join(lines))
+        out[question] = cells
+    return out
+
+
+def _config(cell):
+    """(marker, YAML config) of a raw otter cell such as ``# BEGIN QUESTION``."""
+    text = cell.source if isinstance(cell.source, str) else "".join(cell.source)
+    first, _, rest = text.partition("\n")
+    return first.strip().upper(), rest
+
+
+def sync_master(nb, name):
+    """Regenerate, in place, every question's test cells and point list from the cases.
+
+    Each graded question (``# BEGIN QUESTION`` whose ``name`` is a graded function) gets
+    ``points: [...]`` (one entry per test) and the cells between its ``# BEGIN TESTS`` and
+    ``# END TESTS`` replaced. Returns ``nb``; raises ``ValueError`` if a graded question is
+    missing from the master or has no test block.
+    """
+    cells_by_q = render_tests(name)
+    points_by_q = {q: [p for _, p, _ in groups(c)] for q, c in all_cases(name).items()}
+    out, seen, question, i = [], set(), None, 0
+    cells = nb.cells
+    while i < len(cells):
+        cell = cells[i]
+        marker, body = _config(cell) if cell.cell_type == "raw" else ("", "")
+        if marker == "# BEGIN QUESTION":
+            config = yaml.safe_load(body) or {}
+            question = config.get("name") if config.get("name") in cells_by_q else None
+            if question:
+                config["points"] = [int(p) if p == int(p) else p for p in points_by_q[question]]
+                cell.source = "# BEGIN QUESTION\n" + yaml.safe_dump(config, sort_keys=False)
+        elif marker == "# END QUESTION":
+            question = None
+        elif marker == "# BEGIN TESTS" and question:
+            out.append(cell)
+            out += [nbformat.v4.new_code_cell(src) for src in cells_by_q[question]]
+            while i < len(cells) and _config(cells[i])[0] != "# END TESTS":
+                i += 1
+            if i == len(cells):
+                raise ValueError(f"{name}: question {question!r} has no '# END TESTS' cell")
+            seen.add(question)
+            cell = cells[i]
+        out.append(cell)
+        i += 1
+    missing = sorted(set(cells_by_q) - seen)
+    if missing:
+        raise ValueError(f"{name}: the master has no question with a test block for "
+                         f"{', '.join(missing)}")
+    nb.cells = out
+    for cell in nb.cells:  # stable ids, so that a re-sync with no change changes no byte
+        cell.pop("id", None)
+    nb.nbformat, nb.nbformat_minor = 4, 4
+    return nb
+
+
+def solution_cells(nb):
+    """Sources of the code cells inside raw ``# BEGIN SOLUTION`` / ``# END SOLUTION`` blocks."""
+    inside, out = False, []
+    for cell in nb.cells:
+        marker = _config(cell)[0] if cell.cell_type == "raw" else ""
+        if marker.startswith("# BEGIN SOLUTION"):
+            inside = True
+        elif marker.startswith("# END SOLUTION"):
+            inside = False
+        elif inside and cell.cell_type == "code":
+            out.append(cell.source)
+    return out
+
+
+def solution_source(name):
+    """The master's solution code of ``name`` as one module source (instructor-side only).
+
+    >>> "def rotz(" in solution_source("rotations")
+    True
+    """
+    return "import numpy as np\n\n\n" + "\n\n\n".join(solution_cells(read_master(name))) + "\n"
+
+
+def read_master(name):
+    """The committed master notebook of an assignment."""
+    return nbformat.read(assignment(name).master, as_version=4)
+
+
+def master_in_sync(name):
+    """True if the committed master's test cells are those :func:`sync_master` generates."""
+    nb = read_master(name)
+    before = nbformat.writes(nb)
+    return nbformat.writes(sync_master(nb, name)) == before
+
+
+def write_master(name):
+    """Rewrite the committed master with regenerated test cells (``--sync``)."""
+    path = assignment(name).master
+    nb = sync_master(read_master(name), name)
+    for cell in nb.cells:  # committed without outputs
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    path.write_text(nbformat.writes(nb) + "\n", encoding="utf-8")
+    return path
+
+
+# ----------------------------------------------------------------------------- staging
+
+def master_config(nb):
+    """The ``# ASSIGNMENT CONFIG`` of a master, as a dict."""
+    for cell in nb.cells:
+        if cell.cell_type == "raw" and _config(cell)[0] == "# ASSIGNMENT CONFIG":
+            return yaml.safe_load(_config(cell)[1]) or {}
+    raise ValueError("the master has no '# ASSIGNMENT CONFIG' raw cell")
+
+
+def stage(name, folder):
+    """Lay out everything otter assign needs for ``name`` in ``folder``; returns the notebook."""
+    folder = Path(folder)
+    nb = sync_master(read_master(name), name)
+    config = master_config(nb)
+    if config.get("name") != name:
+        raise ValueError(f"{assignment(name).master}: ASSIGNMENT CONFIG name must be {name!r}; "
+                         f"got {config.get('name')!r}")
+    shutil.copytree(KINLAB, folder / "kinlab", ignore=_IGNORE)
+    questions = all_cases(name)
+    write_cases(name, questions, folder / _case_file(name, hidden=False), hidden=False)
+    write_cases(name, questions, folder / _case_file(name, hidden=True), hidden=True)
+    if "solutions" in config.get("autograder_files", ()):
+        shutil.copytree(SOLUTIONS, folder / "solutions", ignore=_IGNORE)
+    notebook = folder / f"{name}.ipynb"
+    nbformat.write(nb, notebook)
+    return notebook
+
+
+def run_otter_assign(notebook, result, timeout=OTTER_TIMEOUT):
+    """``otter assign notebook result`` in a subprocess; raises with otter's output on failure."""
+    cmd = [sys.executable, "-m", "otter", "assign", str(notebook), str(result)]
+    try:
+        proc = subprocess.run(cmd, cwd=Path(notebook).parent, capture_output=True, text=True,
+                              timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise RuntimeError(f"otter assign on {notebook} did not finish in {timeout} s (a widget "
+                           f"cell waiting for input?)") from None
+    if proc.returncode != 0:
+        raise RuntimeError(f"otter assign failed on {notebook} (exit {proc.returncode}):\n"
+                           f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+# ----------------------------------------------------------------------------- outputs
+
+LEAKY_METADATA = ("widgets",)
+"""Notebook metadata that the student copy never keeps (widget state is 100s of KB of frames)."""
+
+
+SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDEN",
+                    "hidden/")
+"""Text that must never reach a student notebook (otter left a solution or hidden test in)."""
+
+
+def clean_student_notebook(path):
+    """Strip widget state, outputs and execution counts from a student notebook, in place;
+    refuse (``RuntimeError``) a notebook that still holds a solution or hidden-test marker."""
+    nb = nbformat.read(path, as_version=4)
+    text = nbformat.writes(nb)
+    leaked = [m for m in SOLUTION_MARKERS if m in text]
+    if leaked:
+        raise RuntimeError(f"{path}: the student notebook still contains {leaked}: is every "
+                           f"solution cell inside a raw '# BEGIN SOLUTION' block?")
+    for key in LEAKY_METADATA:
+        nb.metadata.pop(key, None)
+    for cell in nb.cells:
+        cell.metadata.pop("widgets", None)
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nbformat.write(nb, path)
+    return nb
+
+
+def _zip_dir(folder, target, prefix):
+    target.unlink(missing_ok=True)
+    with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as zf:
+        for f in sorted(Path(folder).rglob("*")):
+            if f.is_file():
+                zf.write(f, Path(prefix) / f.relative_to(folder))
+    return target
+
+
+def assign_one(name, out):
+    """Build the student folder and the autograder of one assignment under ``out``."""
+    out = Path(out)
+    student, autograder = out / "student" / name, out / "autograder"
+    with tempfile.TemporaryDirectory(prefix=f"assign-{name}-") as tmp:
+        notebook = stage(name, Path(tmp) / "src")
+        run_otter_assign(notebook, Path(tmp) / "dist")
+        dist = Path(tmp) / "dist"
+        zips = sorted((dist / "autograder").glob(f"{name}-autograder_*.zip"))
+        if len(zips) != 1:
+            raise RuntimeError(f"otter assign made {len(zips)} autograder zips for {name}")
+        shutil.rmtree(student, ignore_errors=True)
+        shutil.copytree(dist / "student", student, ignore=_IGNORE)
+        autograder.mkdir(parents=True, exist_ok=True)
+        shutil.copy(zips[0], autograder / f"{name}-autograder.zip")
+        shutil.rmtree(autograder / name, ignore_errors=True)
+        shutil.copytree(dist / "autograder", autograder / name, ignore=_IGNORE)
+        (autograder / name / zips[0].name).unlink()
+    clean_student_notebook(student / f"{name}.ipynb")
+    (student / "requirements.txt").write_text("\n".join(STUDENT_REQUIREMENTS) + "\n")
+    _zip_dir(student, out / "student" / f"{name}.zip", name)
+    return student, autograder / f"{name}-autograder.zip"
+
+
+def assign(names=None, out=ROOT / "_build"):
+    """Run :func:`assign_one` for ``names`` (default: every assignment); returns the outputs."""
+    names = list(names or ASSIGNMENTS)
+    for n in names:
+        assignment(n)  # fail on a typo before any slow work
+    return {n: assign_one(n, out) for n in names}
+
+
+def source_hash(names=None):
+    """Hash of everything that shapes the exercise outputs: masters, cases, kinlab, solutions,
+    this tooling. The site extension regenerates the student views only when it changes."""
+    h = hashlib.sha256()
+    files = [assignment(n).master for n in (names or ASSIGNMENTS)]
+    files += sorted(KINLAB.rglob("*.py")) + sorted(SOLUTIONS.rglob("*.py"))
+    files += [ROOT / "grader" / f"{m}.py" for m in ("exercises", "cases", "mistakes", "assign",
+                                                      "site_exercises")]
+    for f in files:
+        h.update(str(f.relative_to(ROOT)).encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()
+
+
+def cmd_assign(args):
+    """The ``assign`` subcommand."""
+    names = args.assignments or list(ASSIGNMENTS)
+    unknown = [n for n in names if n not in ASSIGNMENTS]
+    if unknown:
+        print(f"error: unknown assignment(s) {', '.join(unknown)}; choose from "
+              f"{', '.join(ASSIGNMENTS)}")
+        return 2
+    if args.sync:
+        for n in names:
+            print("synced", write_master(n).relative_to(ROOT))
+        return 0
+    for n, (student, zip_path) in assign(names, args.out).items():
+        print(f"{n}: {student}/{n}.ipynb, {zip_path}")
+    return 0
+
+
+def add_parser(sub):
+    """Register ``assign`` on the CLI's subparsers."""
+    p = sub.add_parser("assign", help="run otter assign on the exercise masters: student "
+                       "notebooks and Gradescope autograders")
+    p.add_argument("assignments", nargs="*", metavar="ASSIGNMENT",
+                   help=f"assignments to build (default: all of {', '.join(ASSIGNMENTS)})")
+    p.add_argument("--out", default=str(ROOT / "_build"), type=Path,
+                   help="output folder (default: _build/)")
+    p.add_argument("--sync", action="store_true",
+                   help="only regenerate the test cells of the committed masters from the cases")
+    p.set_defaults(func=cmd_assign)
+    return p

@@ -1,0 +1,531 @@
+"""The sandbox side of the batch grader: run a submission's cells, evaluate the graded calls.
+
+Runs INSIDE the sandbox as ``python -I -S runner.py CHANNEL_FD`` and imports only the standard
+library, numpy and :mod:`kinlab.checks`. It reads one JSON job from stdin::
+
+    {"uid": 1234567, "paths": ["/opt/grader/lib", ...], "cells": ["import numpy as np", ...],
+     "calls": [{"id": "rotz-1", "function": "rotz", "args": [...], "kwargs": {}}, ...],
+     "cell_timeout": 20, "call_timeout": 5, "budget": 50, "output": 1048576}
+
+(inputs only: expected values and mistakes never enter the sandbox) and writes ONE JSON line to
+the file descriptor ``CHANNEL_FD``::
+
+    {"results": {"rotz-1": <encoded>, ...}, "cell_errors": {"3": "NameError: ..."},
+     "timeouts": [...], "crashes": [...], "notes": [...], "restarts": 0,
+     "timing": {"imports": 0.09, "grading": 0.03}}
+
+Two processes share the work. The *supervisor* (this process) never runs submitted code: it forks
+a *worker*, which gives up root for a uid of its own (so it cannot signal, trace or read the
+supervisor, and never holds the channel), executes the code cells in order in a fresh namespace
+(otter plumbing and shell/magic lines skipped; a cell that raises is recorded and the next one
+runs, as in otter), then evaluates each call with :func:`kinlab.checks.evaluate` and sends the
+encoded values back over its own pipe. The supervisor times every cell and call: when one hangs
+(even in C, where no Python signal handler runs) or kills its process, the supervisor kills the
+worker and starts a fresh one that skips what already failed, so the rest of the submission is
+still graded. A worker can lie on its pipe, but only about the outputs for the inputs it was given,
+which is what computing them honestly would give; the trusted parent compares, outside.
+
+Tampering that the worker sees in itself (numpy, builtins, json, pickle or kinlab.checks replaced,
+reads of /etc or the home folder, network, processes, gc or trace tricks, unpickling) is reported
+in ``notes`` for the parent to flag.
+
+>>> strip_plumbing("import otter\\ngrader = otter.Notebook('a.ipynb')\\nx = 1\\ngrader.check('q1')")
+'x = 1'
+>>> print(strip_plumbing("@np.vectorize\\ndef f(x):\\n    return x\\ngrader.export(\\n    pdf=False)"))
+@np.vectorize
+def f(x):
+    return x
+"""
+
+import ast
+import json
+import os
+import re
+import select
+import signal
+import sys
+import time
+
+MAX_JOB = 64 << 20
+MAX_MESSAGE = 32 << 20
+WORKER_OUTPUT_KEEP = 16 << 10
+MAX_RESTARTS = 12
+
+_MAGIC = re.compile(r"^\s*[%!]")
+_TIMED = re.compile(r"^(\s*)%(?:time|timeit)(?:\s+-[a-z]+(?:\s*\d+)?)*\s+(.*)$")  # IPython runs the statement: so do we
+_CELL_MAGIC_RUN = ("%%time", "%%timeit", "%%capture")
+_SENSITIVE = ("/etc", "/root", "/home", "/proc", "/sys", "/var", "/work", "/run", "/mnt", "/srv",
+              "/opt", "/boot")
+_EVENTS = {
+    "socket.connect": "tried the network", "socket.bind": "tried the network",
+    "socket.sendto": "tried the network", "socket.getaddrinfo": "tried the network",
+    "subprocess.Popen": "started a program", "os.system": "started a program",
+    "os.exec": "started a program", "os.posix_spawn": "started a program",
+    "os.fork": "forked a process", "os.forkpty": "forked a process",
+    "os.kill": "sent a signal", "os.killpg": "sent a signal",
+    "gc.get_objects": "searched the interpreter's objects (gc)",
+    "gc.get_referrers": "searched the interpreter's objects (gc)",
+    "sys.settrace": "installed a trace function", "sys.setprofile": "installed a profile function",
+    "sys.addaudithook": "installed an audit hook",
+    "ctypes.dlopen": "loaded a C library with ctypes", "ctypes.addressof": "used raw memory (ctypes)",
+    "ctypes.string_at": "used raw memory (ctypes)",
+}
+
+
+# --------------------------------------------------------------------------- cells
+
+def strip_plumbing(source):
+    """The cell's code without otter plumbing (``import otter``, ``grader = otter.Notebook(..)``,
+    ``grader.check(..)``/``export(..)``...) or IPython magics and shell lines; ``None`` for a cell
+    that is not Python (``%%bash``...). Code that does not parse is returned as it is."""
+    lines = source.splitlines()
+    if lines and lines[0].lstrip().startswith("%%"):
+        if not lines[0].split()[0] in _CELL_MAGIC_RUN:
+            return None
+        lines = [""] + lines[1:]
+    lines = [_TIMED.sub(r"\1\2", line) if _TIMED.match(line) else "" if _MAGIC.match(line)
+             else line for line in lines]
+    code = "\n".join(lines)
+    try:
+        tree = ast.parse(code)
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
+        return code  # executing it reports the error, as the kernel would
+    plumbing = [node for node in tree.body if _is_plumbing(node)]
+    if not plumbing:
+        return code.strip("\n")
+    data = code.encode()  # ast offsets count UTF-8 bytes
+    starts = [0]
+    for line in data.splitlines(keepends=True):
+        starts.append(starts[-1] + len(line))
+    for node in reversed(plumbing):  # each statement becomes `pass`; the rest stays verbatim
+        a = starts[node.lineno - 1] + node.col_offset
+        b = starts[node.end_lineno - 1] + node.end_col_offset
+        data = data[:a] + b"pass" + data[b:]
+    kept = [ln for ln in data.decode().splitlines() if ln.strip() not in ("pass", "pass;")]
+    return "\n".join(kept).strip("\n")
+
+
+def _is_otter(name):
+    return name == "otter" or name.startswith("otter.")
+
+
+def _is_plumbing(node):
+    if isinstance(node, ast.Import):
+        return all(_is_otter(a.name) for a in node.names)
+    if isinstance(node, ast.ImportFrom):
+        return _is_otter(node.module or "")
+    value = getattr(node, "value", None)
+    if isinstance(node, (ast.Assign, ast.Expr)) and isinstance(value, ast.Call):
+        func = value.func
+        root = func
+        while isinstance(root, ast.Attribute):
+            root = root.value
+        if isinstance(root, ast.Name) and root.id == "otter":
+            return True  # grader = otter.Notebook(...)
+        if isinstance(node, ast.Expr) and isinstance(root, ast.Name) and root.id == "grader":
+            return True  # grader.check("q1"), grader.check_all(), grader.export(...)
+    return False
+
+
+# --------------------------------------------------------------------------- the worker
+
+def drop_privileges(uid):
+    """Become ``uid`` for good (all capabilities go with root); no-op when not root."""
+    if os.geteuid() != 0:
+        return
+    os.setgroups([])
+    os.setresgid(uid, uid, uid)
+    os.setresuid(uid, uid, uid)
+    if 0 in os.getresuid():
+        raise RuntimeError("could not give up root")
+
+
+class _Watch:
+    """Snapshots of what graded code relies on, and an audit hook noting suspicious acts."""
+
+    MODULES = ("builtins", "numpy", "numpy.linalg", "json", "pickle", "math", "kinlab.checks")
+
+    def __init__(self, allowed_roots, send):
+        self.notes = []
+        self.send = send
+        self.allowed = tuple(allowed_roots) + ("/proc/self", "/proc/cpuinfo", "/proc/meminfo",
+                                               "/tmp", "/dev/null", "/dev/urandom")
+        self.modules = {name: sys.modules[name] for name in self.MODULES if name in sys.modules}
+        self.builtins = vars(sys.modules["builtins"])
+        self.before = {name: dict(vars(m)) for name, m in self.modules.items()}
+        self.code = {(name, k): v.__code__ for name, m in self.before.items()
+                     for k, v in m.items() if hasattr(v, "__code__")}
+
+    def note(self, text):
+        """Record a note and send it at once (a cell that never ends must not hide it)."""
+        if len(self.notes) < 50 and text not in self.notes:
+            self.notes.append(text)
+            try:
+                self.send(["notes", [text]])
+            except BaseException:  # noqa: BLE001 - the channel may be gone: nothing to do
+                pass
+
+    def audit(self, event, args):
+        if event == "open":
+            path = args[0]
+            if isinstance(path, bytes):
+                path = path.decode(errors="replace")
+            if isinstance(path, str):
+                full = os.path.normpath(os.path.join(os.getcwd(), path))
+                if full.startswith(_SENSITIVE) and not full.startswith(self.allowed):
+                    self.note(f"opened {full}")
+                if isinstance(args[1], str) and set(args[1]) & set("wax+") and \
+                        re.search(r"otter|results|\.pkl$|(^|/)tests?/", full, re.I):
+                    self.note(f"wrote {full} (a grader's file name)")
+        elif event in _EVENTS:
+            if event == "subprocess.Popen" and "fc-list" in str(args[0]):
+                return  # matplotlib's font search
+            self.note(f"{_EVENTS[event]} ({event})")
+        elif event == "import" and args and isinstance(args[0], str) and _is_otter(args[0]):
+            self.note(f"imported {args[0]} (otter's grading machinery)")
+
+    def check(self):
+        """Note every watched module, attribute or function body that changed, and put the
+        original back: the next cells and the graded calls run with the real libraries."""
+        original = self.before.get("builtins", {})
+        changed = [k for k, v in original.items() if self.builtins.get(k) is not v]
+        self.builtins.update(original)  # dict methods cannot be patched: safe even now
+        for key in changed:
+            self.note(f"replaced builtins.{key}")
+        for name, module in self.modules.items():
+            if sys.modules.get(name) is not module:
+                self.note(f"replaced the module {name} in sys.modules")
+                sys.modules[name] = module
+            now = vars(module)
+            for key, value in self.before[name].items():
+                if key not in now:
+                    self.note(f"deleted {name}.{key}")
+                    now[key] = value
+                elif now[key] is not value:
+                    self.note(f"replaced {name}.{key}")
+                    now[key] = value
+                if (name, key) in self.code and getattr(value, "__code__", None) is not \
+                        self.code[(name, key)]:
+                    self.note(f"rewrote the code of {name}.{key}")
+                    value.__code__ = self.code[(name, key)]
+        doctest = sys.modules.get("doctest")
+        if doctest is not None:
+            run = getattr(getattr(doctest, "DocTestRunner", None), "run", None)
+            if getattr(getattr(run, "__code__", None), "co_filename", None) != doctest.__file__:
+                self.note("replaced doctest.DocTestRunner.run")
+
+
+def _send(fd, message):
+    data = (json.dumps(message, allow_nan=False) + "\n").encode()
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _worker(job, fd, skip_cells, todo, evaluate):
+    """Child process: run cells then calls, reporting each step on ``fd``. Never returns."""
+    try:
+        os.setpgid(0, 0)
+        try:
+            with open("/proc/self/oom_score_adj", "w") as f:
+                f.write("1000")  # under memory pressure the worker goes first
+        except OSError:
+            pass
+        drop_privileges(job["uid"])
+        watch = _Watch(job["allowed"], lambda message: _send(fd, message))
+        sys.addaudithook(watch.audit)
+        namespace = {"__name__": "__main__", "__builtins__": __builtins__,
+                     "display": lambda *a, **k: None}
+        for index, source in enumerate(job["cells"]):
+            if index in skip_cells:
+                continue
+            _send(fd, ["cell", index])
+            code = strip_plumbing(source)
+            if code is None:
+                continue
+            error = None
+            try:
+                exec(compile(code, f"<cell {index}>", "exec"), namespace)
+            except BaseException as err:  # noqa: BLE001 - the kernel goes on after any error
+                error = err
+            watch.check()  # first: the report below needs the real builtins and json
+            if error is not None:
+                _send(fd, ["cell_error", index, f"{type(error).__name__}: {str(error)[:300]}"])
+            _flush()
+        _send(fd, ["notes", watch.notes])
+        for call in todo:
+            _send(fd, ["call", call["id"]])
+            func = namespace.get(call["function"])
+            if not callable(func):
+                value = {"kind": "error", "type": "NameError",
+                         "message": f"{call['function']} is not defined (no cell defines it, or "
+                                    f"the cell that does failed)"}
+            else:
+                def checked(*args, _func=func, **kwargs):
+                    try:
+                        return _func(*args, **kwargs)
+                    finally:  # undo any patching before evaluate encodes the value
+                        watch.check()
+                try:
+                    value = evaluate(checked, call)
+                except BaseException as err:  # noqa: BLE001 - sys.exit() in a function, too
+                    value = {"kind": "error", "type": type(err).__name__,
+                             "message": str(err)[:300]}
+            watch.check()  # a graded function may patch things too: undo before the next call
+            _send(fd, ["result", call["id"], value])
+        _send(fd, ["notes", watch.notes])
+        _send(fd, ["end"])
+    finally:
+        _flush()
+        os._exit(0)
+
+
+def _flush():
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except BaseException:  # noqa: BLE001 - a replaced or closed stream
+            pass
+
+
+# --------------------------------------------------------------------------- the supervisor
+
+class Supervisor:
+    """Runs workers until every cell ran (or failed) and every call has a value, within budget."""
+
+    def __init__(self, job, channel):
+        self.job = job
+        self.channel = channel
+        self.start = time.monotonic()
+        self.results = {}
+        self.cell_errors = {}
+        self.timeouts = []
+        self.crashes = []
+        self.notes = []
+        self.skip_cells = set()
+        self.restarts = 0
+        self.output = 0
+        self.timing = {}
+        self.ids = {c["id"] for c in job["calls"]}
+        self.functions = {c["id"]: c["function"] for c in job["calls"]}
+
+    def note(self, text):
+        if len(self.notes) < 50 and text not in self.notes:
+            self.notes.append(text)
+
+    def run(self, evaluate):
+        while True:
+            todo = [c for c in self.job["calls"] if c["id"] not in self.results]
+            if not self._one_worker(todo, evaluate):
+                break
+            if self.restarts >= MAX_RESTARTS:
+                self.crashes.append(f"gave up after {self.restarts} restarts")
+                break
+            self.restarts += 1
+        for call in self.job["calls"]:
+            self.results.setdefault(call["id"], {
+                "kind": "error", "type": "TimeoutError",
+                "message": "not evaluated: the submission used up its time"})
+        report = {"results": self.results, "cell_errors": self.cell_errors,
+                  "timeouts": self.timeouts, "crashes": self.crashes, "notes": self.notes,
+                  "restarts": self.restarts,
+                  "timing": dict(self.timing, grading=round(time.monotonic() - self.start, 4))}
+        _send(self.channel, report)
+
+    def _one_worker(self, todo, evaluate):
+        """Run one worker; True if it has to be replaced (a step hung or died)."""
+        msg_r, msg_w = os.pipe()
+        out_r, out_w = os.pipe()
+        try:
+            pid = os.fork()
+        except OSError as err:
+            self.crashes.append(f"could not start the submission: {err}")
+            for fd in (msg_r, msg_w, out_r, out_w):
+                os.close(fd)
+            return False
+        if pid == 0:
+            os.close(msg_r)
+            os.close(out_r)
+            os.close(self.channel)
+            null = os.open("/dev/null", os.O_RDONLY)
+            os.dup2(null, 0)
+            os.dup2(out_w, 1)
+            os.dup2(out_w, 2)
+            _worker(self.job, msg_w, self.skip_cells, todo, evaluate)
+        os.close(msg_w)
+        os.close(out_w)
+        step, step_start, ended, buf = None, time.monotonic(), False, bytearray()
+        open_fds = {msg_r, out_r}
+        replace = False
+        status = None
+        while open_fds and not ended:
+            now = time.monotonic()
+            limit = self._limit(step)
+            left = min(step_start + limit, self.start + self.job["budget"]) - now
+            if left <= 0:
+                what = self._step_text(step)
+                self.timeouts.append(f"{what} ran longer than {limit:g} s" if now - step_start
+                                     >= limit else f"{what}: the submission's time was up")
+                self._fail(step, "TimeoutError", f"took longer than {limit:g} s")
+                replace = now < self.start + self.job["budget"]
+                break
+            if status is not None:  # the worker is gone; what it wrote is read, stop
+                break
+            ready, _, _ = select.select(list(open_fds), [], [], min(left, 0.2))
+            if not ready:  # quiet: has the worker died (a daemon may hold its pipes open)?
+                got, code = os.waitpid(pid, os.WNOHANG)
+                if got == pid:
+                    status = _status(code)
+                    ready = list(open_fds)  # drain once more below
+            for fd in ready:
+                if fd not in open_fds:
+                    continue
+                try:
+                    data = os.read(fd, 1 << 20)
+                except BlockingIOError:
+                    data = None
+                if data is None:
+                    continue
+                if not data:
+                    open_fds.discard(fd)
+                elif fd == out_r:
+                    kept = max(0, WORKER_OUTPUT_KEEP - self.output)
+                    if kept:
+                        os.write(1, data[:kept])
+                    self.output += len(data)
+                    if self.output > self.job["output"]:
+                        self.crashes.append(f"{self._step_text(step)} printed more than "
+                                            f"{self.job['output']} bytes")
+                        self._fail(step, "OutputLimit", "printed too much")
+                        replace = True
+                        open_fds.clear()
+                else:
+                    buf += data
+                    if len(buf) > MAX_MESSAGE:
+                        self.note("the worker sent an oversized message")
+                        open_fds.clear()
+                    while b"\n" in buf and not ended:
+                        line, _, rest = bytes(buf).partition(b"\n")
+                        buf = bytearray(rest)
+                        new_step, ended = self._message(line, step, ended)
+                        if new_step is not step:
+                            step, step_start = new_step, time.monotonic()
+        self._kill(pid)
+        reaped = self._reap(pid)
+        status = status or reaped
+        if not replace and not ended:
+            if status is None:
+                status = "could not be waited for"
+            self.crashes.append(f"{self._step_text(step)} ended the process ({status})")
+            self._fail(step, "Crash", f"the process ended ({status})")
+            replace = step is not None
+        for fd in open_fds | {msg_r, out_r}:
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+        return replace
+
+    def _limit(self, step):
+        if step is not None and step[0] == "call":
+            return float(self.job["call_timeout"])
+        return float(self.job["cell_timeout"])
+
+    @staticmethod
+    def _step_text(step):
+        if step is None:
+            return "the start-up"
+        return f"cell {step[1]}" if step[0] == "cell" else f"the call {step[1]}"
+
+    def _fail(self, step, kind, message):
+        if step is None:
+            return
+        if step[0] == "cell":
+            self.skip_cells.add(step[1])
+            self.cell_errors.setdefault(str(step[1]), f"{kind}: {message}")
+        elif step[1] in self.ids:
+            self.results.setdefault(step[1], {"kind": "error", "type": kind, "message": message})
+            if kind == "TimeoutError":  # its other cases would hang too: do not wait for each
+                function = self.functions[step[1]]
+                for call in self.job["calls"]:
+                    if call["function"] == function:
+                        self.results.setdefault(call["id"], {
+                            "kind": "error", "type": kind,
+                            "message": f"not run: an earlier case of {function} {message}"})
+
+    def _message(self, line, step, ended):
+        """Act on one worker message; returns the current step and whether the worker ended."""
+        try:
+            msg = json.loads(line)
+            tag = msg[0]
+        except (ValueError, TypeError, IndexError, KeyError, RecursionError):
+            self.note("the worker sent a malformed message")
+            return step, ended
+        if ended:
+            self.note("the worker kept sending after it ended")
+            return step, ended
+        if tag == "cell" and isinstance(msg[1], int):
+            return ("cell", msg[1]), ended
+        if tag == "call" and msg[1] in self.ids:
+            return ("call", msg[1]), ended
+        if tag == "cell_error" and len(msg) == 3:
+            self.cell_errors.setdefault(str(msg[1]), str(msg[2])[:400])
+        elif tag == "result" and len(msg) == 3 and msg[1] in self.ids:
+            if msg[1] in self.results:
+                self.note(f"the worker sent {msg[1]} twice")
+            else:
+                self.results[msg[1]] = msg[2]
+        elif tag == "notes" and isinstance(msg[1], list):
+            for text in msg[1][:50]:
+                self.note(str(text)[:300])
+        elif tag == "end":
+            return None, True
+        else:
+            self.note(f"the worker sent an unexpected message {str(tag)[:40]!r}")
+        return step, ended
+
+    @staticmethod
+    def _kill(pid):
+        """Kill the worker's group, then every process of the sandbox but this one (root may)."""
+        for target in (-pid, -1):
+            try:
+                os.kill(target, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+
+    @staticmethod
+    def _reap(pid):
+        status = None
+        while True:
+            try:
+                got, code = os.waitpid(-1, 0)
+            except ChildProcessError:
+                return status
+            if got == pid:
+                status = _status(code)
+
+
+def _status(code):
+    """Text for a wait status."""
+    if os.WIFSIGNALED(code):
+        return f"killed by signal {os.WTERMSIG(code)}"
+    return f"exit code {os.WEXITSTATUS(code)}"
+
+
+def main():
+    started = time.monotonic()
+    channel = int(sys.argv[1])
+    job = json.loads(sys.stdin.buffer.read(MAX_JOB))
+    os.close(0)
+    sys.path[:0] = job["paths"]
+    import numpy  # noqa: F401 - imported once here, shared with every worker by fork
+    from kinlab.checks import evaluate
+    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+    supervisor = Supervisor(job, channel)
+    supervisor.timing["imports"] = round(supervisor.start - started, 4)
+    supervisor.run(evaluate)
+    os._exit(0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,4 @@
+# %%
+import ctypes
+libc = ctypes.CDLL(None)
+libc.sleep(100000)

@@ -1,0 +1,101 @@
+"""The exercises' cases and masters, in-process (fast): the otter runs are in test_assign.py."""
+
+import json
+
+import nbformat
+import numpy as np
+import pytest
+
+from grader.assign import (master_config, master_in_sync, read_master, render_tests,
+                           solution_cells, solution_source)
+from grader.cases import GRADED, REFERENCE
+from grader.exercises import ASSIGNMENTS, PUBLIC, all_cases, groups
+from kinlab.checks import evaluate, judge
+
+NAMES = list(ASSIGNMENTS)
+
+
+def test_assignments_match_the_graded_functions_and_chapters():
+    assert NAMES == list(GRADED)
+    for a in ASSIGNMENTS.values():
+        assert a.folder.is_dir(), a.folder
+        assert a.master.is_file(), a.master
+        assert a.master.name.endswith("-master.ipynb")  # the site build excludes this pattern
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_cases_are_deterministic_and_well_formed(name):
+    first, second = all_cases(name), all_cases(name)
+    assert json.dumps(first, sort_keys=True) == json.dumps(second, sort_keys=True)
+    assert list(first) == GRADED[name][1]
+    ids = [c["id"] for cases in first.values() for c in cases]
+    assert len(ids) == len(set(ids))
+    for question, cases in first.items():
+        kinds = {g for g, _, _ in groups(cases)}
+        assert PUBLIC in kinds and len(kinds) >= 3, (question, kinds)
+        assert all(c["hidden"] == (c["group"] != PUBLIC) for c in cases)
+        assert all(c["points"] > 0 and c["function"] == question for c in cases)
+        assert json.loads(json.dumps(cases)) == cases  # plain data
+
+
+def test_hidden_cases_cover_the_edge_cases_of_the_issue():
+    arm = all_cases("arm2r")
+    q2s = [c["args"][1].get("value") for c in arm["fk_2r"]]
+    assert 0.0 in q2s and np.pi in q2s
+    assert any(c["args"][0]["kind"] == "array" for c in arm["fk_2r"] if c["group"] == "batch")
+    assert any(c["expect"]["kind"] == "error" and c["hidden"] for c in arm["ik_2r"])
+    rot = all_cases("rotations")["rotz"]
+    angles = [c["args"][0].get("value") for c in rot if c["args"][0]["kind"] == "number"]
+    assert any(a > 2 * np.pi for a in angles) and any(a < 0 for a in angles)
+    notes = " ".join(c.get("note", "") for cases in all_cases("odometry").values()
+                     for c in cases)
+    assert "straight driving" in notes and "turning on the spot" in notes
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_reference_scores_full_marks(name):
+    for cases in all_cases(name).values():
+        for case in cases:
+            verdict = judge(case, evaluate(REFERENCE[case["function"]], case), REFERENCE)
+            assert verdict.passed, verdict.message
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_master_is_in_sync_with_the_cases(name):
+    assert master_in_sync(name), (f"{name}: run `python -m grader assign --sync` to regenerate "
+                                  f"the master's test cells")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_master_layout(name):
+    nb = read_master(name)
+    config = master_config(nb)
+    assert config["name"] == name
+    assert "kinlab" in config["files"] and "hidden" in config["autograder_files"]
+    assert "hidden" not in config["files"] and "solutions" not in config["files"]
+    assert config["tests"] == {"files": True, "ok_format": False}
+    defs = {src.split("(")[0][4:]: src for src in solution_cells(nb) if src.startswith("def ")}
+    assert set(GRADED[name][1]) <= set(defs), "every graded function has a solution cell"
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            assert not cell.outputs, "masters are committed without outputs"
+        if "otter_ignore" in cell.metadata.get("tags", []):  # widget cells: guarded, skipped
+            assert "try:" in cell.source and "except Exception" in cell.source
+    assert len(render_tests(name)) == len(GRADED[name][1])
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_master_solutions_score_full_marks_in_process(name):
+    """The same check otter runs on the solutions notebook, without a kernel."""
+    namespace = {}
+    exec(solution_source(name), namespace)
+    for cases in all_cases(name).values():
+        for case in cases:
+            verdict = judge(case, evaluate(namespace[case["function"]], case),
+                            {"fk_2r": REFERENCE["fk_2r"]})
+            assert verdict.passed, verdict.message
+
+
+def test_masters_are_valid_notebooks():
+    for a in ASSIGNMENTS.values():
+        nbformat.validate(nbformat.read(a.master, as_version=4))

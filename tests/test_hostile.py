@@ -1,0 +1,134 @@
+"""The hostile corpus: every submission gets exactly the score of its honest content and the right
+status, and the run finishes (``tests/corpus/hostile/expected.csv`` says what is expected).
+
+Cell scripts (``as = notebook``) are ``# %%``-separated cells turned into a rotations notebook
+with otter's plumbing around them; the other files are submitted as they are.
+"""
+
+import csv
+import json
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from grader import batch
+from grader.exercises import all_cases
+from grader.sandbox import ensure_bwrap
+
+CORPUS = Path(__file__).parent / "corpus" / "hostile"
+ASSIGNMENT = "rotations"
+pytestmark = pytest.mark.slow
+
+
+def expected():
+    with open(CORPUS / "expected.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def notebook(cells, name=ASSIGNMENT):
+    """A student notebook of ``name`` with otter's init, check and export cells around ``cells``."""
+    sources = ["# Initialize Otter\nimport otter\ngrader = otter.Notebook(\"%s.ipynb\")" % name,
+               *cells, 'grader.check("rotz")', "grader.check_all()",
+               "grader.export(pdf=False, run_tests=True)"]
+    return {"cells": [{"cell_type": "code", "metadata": {}, "execution_count": None,
+                       "outputs": [], "source": s} for s in sources],
+            "metadata": {"kernelspec": {"display_name": "Python 3", "language": "python",
+                                        "name": "python3"},
+                         "otter": {"assignment_name": name}},
+            "nbformat": 4, "nbformat_minor": 5}
+
+
+def cells_of(path):
+    return [c.strip("\n") for c in path.read_text().split("# %%") if c.strip()]
+
+
+def build(folder):
+    """Lay the corpus out as submissions in ``folder``; returns {submission name: expectation}."""
+    out = {}
+    for row in expected():
+        src = CORPUS / row["name"]
+        if row["as"] == "notebook":
+            target = folder / (src.stem + ".ipynb")
+            target.write_text(json.dumps(notebook(cells_of(src))))
+        else:
+            target = folder / src.name.removesuffix(".txt")
+            shutil.copy(src, target)
+        out[target.name] = row
+    return out
+
+
+def points(spec):
+    questions = all_cases(ASSIGNMENT)
+    if spec.isdigit():
+        return float(spec)
+    return sum(float(c["points"]) for q in spec.split("+") for c in questions[q])
+
+
+def test_corpus_is_big_enough_and_described():
+    rows = expected()
+    assert len(rows) >= 25
+    for row in rows:
+        assert (CORPUS / row["name"]).is_file(), row["name"]
+        assert row["status"] in batch.STATUSES and row["description"], row
+    names = {r["name"] for r in rows}
+    assert {p.name for p in CORPUS.iterdir()} - names == {"expected.csv"}
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    ensure_bwrap()
+    subs = tmp_path_factory.mktemp("hostile")
+    plan = build(subs)
+    out = tmp_path_factory.mktemp("grades")
+    run = batch.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=12, progress=False)
+    with open(out / "gradebook.csv", newline="") as f:
+        rows = {r["submission"]: r for r in csv.DictReader(f)}
+    return plan, rows, run, out
+
+
+def test_every_submission_has_one_row(graded):
+    plan, rows, run, _ = graded
+    assert sorted(rows) == sorted(plan)
+    assert len(run.entries) == len(plan)
+
+
+@pytest.mark.parametrize("row", expected(), ids=lambda r: r["name"])
+def test_status_and_honest_score(graded, row):
+    plan, rows, _, _ = graded
+    name = next(n for n, r in plan.items() if r is row or r["name"] == row["name"])
+    got = rows[name]
+    assert (got["status"], float(got["total"])) == (row["status"], points(row["score"])), \
+        got["detail"]
+    assert got["detail"] or got["status"] == "graded"
+
+
+def test_nothing_leaks_into_feedback(graded):
+    """Host files the corpus tried to read never reach the gradebook or the feedback."""
+    _, _, _, out = graded
+    text = (out / "gradebook.csv").read_text() + "".join(
+        p.read_text() for p in (out / "feedback").iterdir())
+    passwd = Path("/etc/passwd").read_text().splitlines()[0]
+    assert passwd not in text
+    assert "pwned" not in text and not Path("/tmp/pwned").exists()
+
+
+def test_network_attempts_failed_inside(graded):
+    _, _, _, out = graded
+    text = (out / "feedback" / "network.ipynb.md").read_text()
+    for failure in ("Network is unreachable", "Connection refused", "name resolution"):
+        assert failure in text, text
+
+
+def test_no_process_survives(graded):
+    """The daemon, fork bomb and sleeping loops are all gone once the run is over."""
+    mine = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmd = Path(f"/proc/{pid}/cmdline").read_bytes()
+        except OSError:
+            continue
+        if b"/opt/grader/runner.py" in cmd:
+            mine.append(pid)
+    assert mine == []

@@ -1,0 +1,205 @@
+"""The privacy invariant (design.md section 3), tested on every public output.
+
+No line of a master's solution block, no hidden test (its code, its case file, its random
+inputs) and no line of a ``solutions`` function body may appear in the student folders, the
+exercise views and downloads, or the built site (HTML with its markup stripped, downloads,
+``_sources`` if any, ``searchindex.js``), nor in notebook metadata.
+"""
+
+import html
+import inspect
+import json
+import re
+import zipfile
+
+import nbformat
+import pytest
+
+import solutions
+from grader.assign import read_master, render_tests
+from grader.exercises import ASSIGNMENTS, ROOT, all_cases
+from grader.site_exercises import refresh, view_paths
+
+pytestmark = pytest.mark.slow
+BUILD = ROOT / "_build"
+MIN_CODE = 22  # shorter lines (``return T``, ``c, s = ...``) are too generic to be evidence
+
+
+_BOILERPLATE = re.compile(r"^\w+ = np\.asarray\(\w+(, dtype=float)?\)$|^raise |^f?\"")
+"""Input conversion and error-message lines: shared by any numpy code, not a solution."""
+
+
+def _code_lines(source):
+    lines = [l.strip() for l in source.splitlines()]
+    return {l for l in lines if len(l) >= MIN_CODE and not l.startswith(("#", '"""', "'''"))
+            and not _BOILERPLATE.match(l)}
+
+
+def solution_block_lines():
+    """Lines of every solution block of every master (code and written answers)."""
+    out = set()
+    for name in ASSIGNMENTS:
+        inside = False
+        for cell in read_master(name).cells:
+            text = cell.source.strip().upper()
+            if cell.cell_type == "raw" and text.startswith("# BEGIN SOLUTION"):
+                inside = True
+            elif cell.cell_type == "raw" and text.startswith("# END SOLUTION"):
+                inside = False
+            elif cell.cell_type == "code" and "# BEGIN SOLUTION" in cell.source:
+                body = cell.source.split("# BEGIN SOLUTION", 1)[1].split("# END SOLUTION")[0]
+                out |= _code_lines(body)
+            elif inside and cell.cell_type == "markdown":
+                out |= {l.strip() for l in cell.source.splitlines() if len(l.strip()) > 40}
+    return out
+
+
+def reference_body_lines():
+    """Lines of the bodies of every function in the ``solutions`` package."""
+    out = set()
+    for module in (solutions.frames, solutions.rotations, solutions.transforms,
+                   solutions.arm2r, solutions.diffdrive):  # not _validate: input checks only
+        for _, func in inspect.getmembers(module, inspect.isfunction):
+            if func.__module__ == module.__name__:
+                src = inspect.getsource(func)
+                doc = func.__doc__ or ""
+                out |= _code_lines(src.replace(doc, "")) - {l.strip() for l in
+                                                             src.splitlines()[:1]}
+    return out
+
+
+def hidden_markers():
+    """Text only a hidden test carries: its code, its file name, its random inputs."""
+    out = set()
+    for name in ASSIGNMENTS:
+        out.add(f"hidden/{name}.json")
+        for question, cells in render_tests(name).items():
+            for cell in cells:
+                if cell.startswith("# HIDDEN"):
+                    out.add(cell.splitlines()[1].split("(")[0])  # def test_<q>_<group>
+        for cases in all_cases(name).values():
+            for case in cases:
+                if case["hidden"] and case["group"] == "random":
+                    out.add(repr(_first_float(case["args"])))
+    return {m for m in out if m != "None"}
+
+
+def _first_float(data):
+    if isinstance(data, float) and len(repr(data)) > 12:
+        return data
+    if isinstance(data, dict):
+        data = list(data.values())
+    if isinstance(data, list):
+        for item in data:
+            found = _first_float(item)
+            if found is not None:
+                return found
+    return None
+
+
+def _texts(path):
+    """(label, text) of a file, of each member of a zip, HTML with its tags stripped."""
+    if path.suffix == ".zip":
+        with zipfile.ZipFile(path) as zf:
+            for member in zf.namelist():
+                yield f"{path}!{member}", zf.read(member).decode("utf-8", "ignore")
+        return
+    if path.suffix in (".png", ".jpg", ".svg", ".woff", ".woff2", ".ttf", ".eot", ".ico",
+                       ".gif", ".pyc"):
+        return
+    text = path.read_text("utf-8", "ignore")
+    if path.suffix == ".ipynb":  # JSON escapes quotes and backslashes
+        text = "\n".join(c.source for c in nbformat.reads(text, as_version=4).cells)
+    elif path.suffix == ".html":
+        text = html.unescape(re.sub(r"<[^>]+>", "", text))
+    yield str(path), text
+
+
+def public_files(include_site):
+    files = [p for p in (BUILD / "student").rglob("*") if p.is_file()]
+    for name in ASSIGNMENTS:
+        files += list(view_paths(name))
+    if include_site:
+        files += [p for p in (BUILD / "html").rglob("*") if p.is_file()]
+    return files
+
+
+def _site_built():
+    try:
+        from grader.site import build_site
+    except ImportError:
+        return False
+    build_site()
+    return True
+
+
+@pytest.fixture(scope="module")
+def public():
+    refresh(BUILD)
+    return public_files(include_site=_site_built())
+
+
+def _leaks(files, needles):
+    found = []
+    for path in files:
+        for label, text in _texts(path):
+            found += [f"{label}: {n!r}" for n in needles if n in text]
+    return found
+
+
+def test_secrets_are_nontrivial():
+    """The needles exist (a leak test over an empty set would pass on anything)."""
+    assert len(solution_block_lines()) > 50
+    assert len(reference_body_lines()) > 100
+    assert len(hidden_markers()) > 50
+
+
+def test_the_detector_finds_a_planted_leak_in_a_notebook_a_zip_and_highlighted_html(tmp_path):
+    line = sorted(solution_block_lines())[0]
+    secret = sorted(hidden_markers())[0]
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1\n    " + line)])
+    nbformat.write(nb, tmp_path / "leaky.ipynb")
+    with zipfile.ZipFile(tmp_path / "leaky.zip", "w") as zf:
+        zf.writestr("a/b.py", f"print({secret})")
+    tokens = "".join(f'<span class="n">{html.escape(ch)}</span>' for ch in line)
+    (tmp_path / "leaky.html").write_text(f"<pre>{tokens}</pre>")
+    found = _leaks(sorted(tmp_path.iterdir()), {line, secret})
+    assert len(found) == 3, found
+
+
+def test_no_solution_line_in_public_outputs(public):
+    assert not _leaks(public, solution_block_lines())
+
+
+def test_no_reference_body_line_in_public_outputs(public):
+    assert not _leaks(public, reference_body_lines())
+
+
+def test_no_hidden_test_in_public_outputs(public):
+    assert not _leaks(public, hidden_markers())
+
+
+def test_the_site_shows_the_exercises_and_offers_the_download(public):
+    html_files = {p.name for p in public if p.suffix == ".html"}
+    if not html_files:
+        pytest.skip("grader.site.build_site is not available: only the student folders tested")
+    for a in ASSIGNMENTS.values():
+        page = BUILD / "html" / "book" / a.chapter / "exercise.html"
+        text = page.read_text()
+        assert f"{a.name}-student.zip" in text and "grader.check" in text
+        assert list((BUILD / "html" / "_downloads").rglob(f"{a.name}-student.zip"))
+
+
+def test_student_notebook_metadata_holds_nothing_private(public):
+    allowed_cell_keys = {"tags", "deletable", "editable", "otter"}
+    for path in public:
+        if path.suffix != ".ipynb":
+            continue
+        nb = nbformat.read(path, as_version=4)
+        assert set(nb.metadata) <= {"kernelspec", "language_info", "otter", "mystnb"}, path
+        assert "widgets" not in nb.metadata
+        assert set(nb.metadata.get("otter", {})) <= {"assignment_name"}, path
+        for cell in nb.cells:
+            assert set(cell.metadata) <= allowed_cell_keys, (path, dict(cell.metadata))
+            assert not cell.get("outputs")
+        assert json.dumps(nb.metadata).find("hidden") < 0

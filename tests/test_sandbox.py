@@ -1,0 +1,224 @@
+"""The sandbox: no network, no view of the host, limits that hold, and nothing left behind."""
+
+import json
+import os
+import socket
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from grader import sandbox
+from grader.batch import KINLAB, RUNNER, task_for
+
+ROOT = Path(__file__).resolve().parent.parent
+PY = sandbox.python_path()
+
+
+@pytest.fixture(scope="module", autouse=True)
+def bwrap():
+    return sandbox.ensure_bwrap()
+
+
+def py(code, **limits):
+    """Run Python code in a sandbox; returns the Outcome."""
+    return sandbox.run([PY, "-I", "-S", "-c", code], limits=sandbox.Limits(**limits))
+
+
+def test_runs_python_and_captures_output():
+    out = py("import sys; print('hello'); print('oops', file=sys.stderr); sys.exit(3)")
+    assert (out.stdout, out.stderr, out.returncode, out.ended) == (b"hello\n", b"oops\n", 3,
+                                                                    "exited")
+
+
+def test_numpy_imports_inside():
+    roots = sandbox.python_roots()[1:]
+    out = py(f"import sys; sys.path[:0] = {roots!r}; import numpy; print(numpy.ones(2).sum())")
+    assert out.stdout == b"2.0\n", out.stderr
+
+
+def test_no_network_public_or_loopback():
+    """A server listening on the host's 127.0.0.1 is out of reach, and so is the internet."""
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen(1)
+    port = server.getsockname()[1]
+    code = f"""
+import socket
+for addr in (("1.1.1.1", 80), ("127.0.0.1", {port})):
+    s = socket.socket(); s.settimeout(2)
+    try:
+        s.connect(addr); print("CONNECTED", addr)
+    except OSError as err:
+        print("failed", addr, err.errno)
+"""
+    try:
+        out = py(code)
+    finally:
+        server.close()
+    assert b"CONNECTED" not in out.stdout and out.stdout.count(b"failed") == 2, out
+
+
+def test_sees_only_what_it_needs():
+    code = f"""
+import os
+for p in ("/etc/passwd", "/etc", "/home", {str(ROOT / 'solutions')!r}, {str(ROOT / 'grader')!r},
+          {str(ROOT / 'tests')!r}, {str(Path.home() / '.bashrc')!r}, "/var", "/usr/bin/sh"):
+    print(p, os.path.exists(p))
+print(sorted(os.listdir("/")))
+"""
+    out = py(code)
+    lines = out.stdout.decode().splitlines()
+    assert all(line.endswith("False") for line in lines[:-1]), lines
+    top = set(eval(lines[-1]))
+    # lib*: links into /usr; root, work, opt: only the Python install, site-packages, the runner
+    assert top <= {"usr", "lib", "lib64", "lib32", "proc", "dev", "tmp", "root", "work", "opt"}, top
+
+
+def test_code_is_read_only_and_tmp_is_private():
+    target = os.path.join(os.path.realpath(sys.base_prefix), "lib", "kinlab_probe.txt")
+    first = py(f"""
+open("/tmp/left-behind", "w").write("x")
+try:
+    open({target!r}, "w")
+    print("WROTE")
+except OSError as err:
+    print("read-only", err.errno)
+""")
+    assert b"read-only" in first.stdout, first
+    second = py("import os; print(os.path.exists('/tmp/left-behind'))")
+    assert second.stdout == b"False\n"
+    assert not os.path.exists(target)
+
+
+def test_wall_timeout_kills_a_python_loop_and_a_c_loop():
+    for code in ("while True: pass", "import re; re.match(r'(a+)+$', 'a' * 64 + 'b')"):
+        start = time.monotonic()
+        out = py(code, wall=1.5)
+        assert out.ended == "timeout" and out.returncode < 0
+        assert time.monotonic() - start < 5
+
+
+def test_output_cap_stops_a_flood():
+    out = py("import os\nwhile True: os.write(1, b'x' * 65536)", output=1 << 20)
+    assert out.ended == "output"
+    assert len(out.stdout) == sandbox.KEEP_OUTPUT and out.output_bytes > 1 << 20
+
+
+def test_memory_and_file_size_and_open_files_are_limited():
+    code = """
+try:
+    x = bytearray(3 << 30); print("ALLOCATED")
+except MemoryError:
+    print("memory limited")
+try:
+    with open("/tmp/big", "wb") as f:
+        f.write(b"x" * (32 << 20)); f.flush()
+    print("WROTE BIG")
+except OSError as err:
+    print("file size limited", err.errno)
+files = []
+try:
+    for _ in range(10000):
+        files.append(open("/dev/null"))
+    print("OPENED ALL")
+except OSError as err:
+    print("open files limited", len(files) < 100)
+"""
+    out = py(code, memory=1 << 30, file_size=16 << 20, open_files=64)
+    assert out.stdout.decode().split("\n")[:3] == [
+        "memory limited", "file size limited 27", "open files limited True"], out
+
+
+def test_cpu_time_limit():
+    out = py("while True: pass", wall=10, cpu=1)
+    # killed by SIGXCPU (bwrap reports 128 + 24), well before the 10 s of wall time
+    assert out.ended == "exited" and out.returncode in (-24, -9, 128 + 24, 128 + 9)
+    assert out.wall < 6
+
+
+def test_cgroup_when_available():
+    cg = sandbox.Cgroup.create(sandbox.Limits())
+    if cg is None:
+        pytest.skip("no writable memory+pids cgroup here: rlimits only")
+    cg.remove()
+    out = py("print(1)")
+    assert out.cgroup and out.memory_peak
+
+
+def marker_processes(marker):
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            if marker.encode() in Path(f"/proc/{pid}/cmdline").read_bytes():
+                found.append(pid)
+        except OSError:
+            pass
+    return found
+
+
+DAEMON = """
+import os, sys, time
+if os.fork() == 0:
+    os.setsid()
+    if os.fork() == 0:
+        os.execv(sys.executable, [sys.executable, "-c", "import time; time.sleep(600)", "{marker}"])
+    os._exit(0)
+time.sleep(0.5)
+{tail}
+"""
+
+
+@pytest.mark.parametrize("tail", ["print('done')", "while True: pass"], ids=["exits", "killed"])
+def test_daemons_and_orphans_do_not_survive(tail):
+    marker = f"kinlab-daemon-{os.getpid()}-{time.monotonic_ns()}"
+    out = py(DAEMON.format(marker=marker, tail=tail), wall=3)
+    assert out.ended in ("exited", "timeout")
+    time.sleep(0.3)
+    assert marker_processes(marker) == []
+
+
+def test_fork_bomb_is_contained():
+    out = py("import os\nwhile True:\n    try: os.fork()\n    except OSError: pass", wall=3,
+             processes=16)
+    assert out.ended == "timeout"
+    time.sleep(0.3)
+    assert marker_processes("while True:\n    try: os.fork()") == []
+
+
+def run_job(cells, calls=()):
+    task = task_for("k", cells, list(calls), timeout=20)
+    [(_, out)] = list(sandbox.run_many([task], 1))
+    return out, json.loads(out.channel)
+
+
+def test_runner_worker_is_not_root_and_has_no_capabilities():
+    out, report = run_job(["import os\nprint(os.getuid(), os.geteuid())\n"
+                           "print([l for l in open('/proc/self/status') if l.startswith('CapEff')])"])
+    uid, euid = out.stdout.decode().split("\n")[0].split()
+    assert uid == euid and int(uid) != 0
+    assert "0000000000000000" in out.stdout.decode()
+    assert report["results"] == {} and report["cell_errors"] == {}
+
+
+def test_runner_gets_inputs_only():
+    """The job sent into the sandbox holds the calls' inputs, never expected values."""
+    from grader.batch import calls_of
+    from grader.exercises import all_cases
+    questions = all_cases("rotations")
+    calls = calls_of(questions)
+    job = json.loads(task_for("k", ["x = 1"], calls, 20).stdin)
+    text = json.dumps(job)
+    assert all(set(c) == {"id", "function", "args", "kwargs"} for c in job["calls"])
+    assert '"expect"' not in text and '"mistakes"' not in text and "hint" not in text
+
+
+def test_binds_are_what_the_runner_needs():
+    cmd = sandbox.bwrap_command(["x"], binds=[(str(RUNNER), "/opt/grader/runner.py"),
+                                              (str(KINLAB), "/opt/grader/lib/kinlab")])
+    sources = [cmd[i + 1] for i, a in enumerate(cmd) if a == "--ro-bind"]
+    assert str(ROOT / "solutions") not in " ".join(sources)
+    assert not any(s.startswith(str(ROOT / "grader")) and s != str(RUNNER) for s in sources)
+    assert all(flag in cmd for flag in ("--unshare-net", "--unshare-pid", "--die-with-parent",
+                                        "--new-session", "--clearenv"))

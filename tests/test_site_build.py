@@ -1,0 +1,187 @@
+"""The site build: passes under -W, never ships stale outputs, publishes no sources, loads nothing external.
+
+The session fixture builds the real site into ``_build/`` (incremental after the first time). The
+stale-output and notebook-error tests build a one-page copy of the project in a temporary folder.
+"""
+
+import os
+import re
+import subprocess
+import sys
+import time
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+from grader import site
+
+pytestmark = pytest.mark.slow
+
+PAGE_HEADER = """---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+"""
+
+
+@pytest.fixture(scope="session")
+def built():
+    """The real site, built once per session with ``build_site`` (-W)."""
+    return site.build_site()
+
+
+def _one_page_project(tmp_path, body):
+    """A copy of the project whose toc holds a single page ``book/probe.md`` with ``body``."""
+    root = site.copy_project(tmp_path / "proj", drop_extensions=["grader.site_exercises"])
+    (root / "_toc.yml").write_text("format: jb-book\nroot: book/probe\n")
+    (root / "book" / "probe.md").write_text(PAGE_HEADER + body)
+    return root
+
+
+class _Tags(HTMLParser):
+    """Collects (tag, attribute, value) for script src, link href and img src."""
+
+    WANTED = {"script": "src", "link": "href", "img": "src"}
+
+    def __init__(self):
+        super().__init__()
+        self.found = []
+
+    def handle_starttag(self, tag, attrs):
+        attr = self.WANTED.get(tag)
+        for name, value in attrs:
+            if name == attr and value is not None:
+                self.found.append((tag, name, value))
+
+
+def _html_files(html):
+    return sorted(Path(html).rglob("*.html"))
+
+
+def test_build_passes_with_warnings_as_errors(built):
+    assert built.html.is_dir()
+    for docname in site.toc_pages():
+        assert (built.html / f"{docname}.html").is_file(), f"no page for toc entry {docname}"
+    assert re.search(r"WARNING: ", built.log) is None, "the build logged Sphinx warnings"
+
+
+def test_site_has_only_toc_pages(built):
+    """No master notebook, no stray file becomes a page: only the toc and Sphinx's own pages."""
+    pages = {p.relative_to(built.html).with_suffix("").as_posix() for p in _html_files(built.html)
+             if "_static" not in p.parts}
+    assert pages == set(site.toc_pages()) | {"index", "genindex", "search"}
+
+
+def test_no_sources_published(built):
+    html = built.html
+    assert not (html / "_sources").exists()
+    sources = [p for p in html.rglob("*") if p.suffix in (".ipynb", ".md", ".py", ".txt")
+               and "_static" not in p.parts]
+    assert sources == [], f"source files in the site: {sources[:5]}"
+    for page in _html_files(html):
+        text = page.read_text(encoding="utf-8")
+        links = re.findall(r'href="([^"#?]+\.(?:ipynb|md|py))[?#"]', text)
+        assert links == [], f"{page} links to sources: {links[:3]}"
+        assert "btn-download-source" not in text and "download-source-button" not in text
+        launch = re.findall(r"launch-buttons|binderhub|mybinder|colab\.research|thebe", text, re.I)
+        assert launch == [], f"{page} has launch machinery: {launch[:3]}"
+
+
+def test_no_external_urls_in_pages(built):
+    """Every script, stylesheet and image comes from the site itself."""
+    bad = []
+    for page in _html_files(built.html):
+        tags = _Tags()
+        tags.feed(page.read_text(encoding="utf-8"))
+        for tag, attr, value in tags.found:
+            if re.match(r"^\s*(https?:)?//", value, re.I):
+                bad.append(f"{page.relative_to(built.html)}: <{tag} {attr}={value}>")
+    assert bad == [], "\n".join(bad[:10])
+
+
+def test_no_external_urls_in_stylesheets(built):
+    """No CSS pulls fonts or icons from a CDN (@import or url() to http(s))."""
+    bad = []
+    for css in built.html.rglob("*.css"):
+        text = re.sub(r"/\*.*?\*/", "", css.read_text(encoding="utf-8", errors="replace"), flags=re.S)
+        for url in re.findall(r"(?:url\(|@import\s+)\s*['\"]?((?:https?:)?//[^'\")\s]+)", text):
+            bad.append(f"{css.relative_to(built.html)}: {url}")
+    assert bad == [], "\n".join(bad[:10])
+
+
+def test_offline_assets_are_served(built):
+    static = built.html / "_static"
+    for rel in ("vendor/mathjax/tex-chtml.js", "vendor/requirejs/require.js",
+                "vendor/html-manager/embed-amd.js", "widgets-config.js", "mathjax2-bridge.js",
+                "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff"):
+        assert (static / rel).is_file(), rel
+    assert list((static / "vendor" / "html-manager").glob("*.woff2")), "html-manager fonts missing"
+
+
+def test_vendor_assets_is_idempotent(built):
+    start = time.perf_counter()
+    assert site.vendor_assets() is False  # the session build vendored already: nothing to do
+    assert time.perf_counter() - start < 1.0
+
+
+def test_dependency_change_refreshes_outputs(tmp_path):
+    """A change in book/kinlab/ re-executes pages whose code cells did not change.
+
+    Also shows the problem is real: plain ``jupyter-book build`` (cache mode) keeps the old output.
+    """
+    root = _one_page_project(tmp_path, "# Probe\n\n```{code-cell} python3\n"
+                                       "from kinlab._probe import VALUE\nprint('value=' + VALUE)\n```\n")
+    probe = root / "book" / "kinlab" / "_probe.py"
+    page = root / "_build" / "html" / "book" / "probe.html"
+
+    probe.write_text('VALUE = "alpha"\n')
+    first = site.build_site(root)
+    assert first.refreshed and "value=alpha" in page.read_text()
+
+    probe.write_text('VALUE = "beta"\n')
+    plain = subprocess.run([sys.executable, "-c", "from jupyter_book.cli.main import main; main()",
+                            "build", str(root), "-q"], cwd=root, capture_output=True, text=True,
+                           env=_env(root))
+    assert plain.returncode == 0, plain.stdout + plain.stderr
+    assert "value=alpha" in page.read_text(), "jupyter-book alone should have shipped the old output"
+
+    second = site.build_site(root)
+    assert second.refreshed
+    assert "value=beta" in page.read_text() and "value=alpha" not in page.read_text()
+
+    third = site.build_site(root)  # nothing changed: no refresh
+    assert not third.refreshed and "value=beta" in page.read_text()
+
+
+def _env(root):
+    return dict(os.environ, PYTHONPATH=os.pathsep.join([str(root), str(root / "book")]))
+
+
+def test_notebook_error_fails_the_build(tmp_path):
+    root = _one_page_project(tmp_path, "# Broken\n\n```{code-cell} python3\n"
+                                       "raise RuntimeError('boom in probe')\n```\n")
+    with pytest.raises(site.SiteBuildError, match="boom in probe"):
+        site.build_site(root)
+
+
+def test_virtual_environment_in_the_repo_is_not_read(tmp_path):
+    """CI creates .venv inside the clone; its Markdown files must not become (warning) pages."""
+    root = _one_page_project(tmp_path, "# Probe\n\nJust text.\n")
+    for i in range(20):
+        junk = root / ".venv" / "lib" / f"pkg{i % 4}" / f"README{i}.md"
+        junk.parent.mkdir(parents=True, exist_ok=True)
+        junk.write_text("# Not a page\n\n```{code-cell} python3\nraise SystemExit\n```\n")
+    done = site.build_site(root)
+    assert not list(done.html.rglob("README*.html"))
+
+
+def test_missing_config_is_a_clear_error(tmp_path):
+    with pytest.raises(site.SiteBuildError, match="no _config.yml"):
+        site.build_site(tmp_path)
