@@ -10,8 +10,9 @@ exactly as the otter tests in the autograder zip score.
 Outputs in ``DIR`` (default ``_build/grades/<assignment>/``): ``gradebook.csv`` (one row per
 submission: ``submission, <question>..., total, possible, status, detail``), ``feedback/<name>.md``,
 ``summary.txt`` and ``summary.png``, and ``journal.jsonl``, one fsync'd line per finished
-submission keyed by its path, its content hash and a hash of the cases and the runner: a rerun skips what is done, so a run killed at any
-moment (SIGKILL included) and run again grades every submission exactly once.
+submission keyed by its path, its content hash and a hash of the cases and the runner: a rerun
+skips what is done, so a run killed at any moment (SIGKILL included) and run again grades every
+submission exactly once.
 
 Status: ``graded``; ``timeout`` (a cell or call ran out of time); ``crashed`` (the submission
 killed its own process, or printed too much); ``invalid`` (not a notebook of this assignment; the
@@ -24,10 +25,10 @@ A loose ``.ipynb`` may have any file name (it is the student's); its notebook me
 name another assignment. Inside an otter export zip the notebook must be ``<assignment>.ipynb``,
 the name otter gives it.
 
->>> read_notebook(b'{"cells": []', "rotations")
+>>> read_notebook(b'{"cells": [], "nbformat": 4}', "rotations")
 Traceback (most recent call last):
 ...
-grader.batch.Invalid: not valid JSON (a corrupt notebook?): Expecting ',' delimiter: line 1 column 13 (char 12)
+grader.batch.Invalid: the notebook has no code cells
 """
 
 import csv
@@ -132,7 +133,8 @@ def read_notebook(data, name):
             continue
         m = cell.get("metadata") if isinstance(cell.get("metadata"), dict) else {}
         tags = m.get("tags") if isinstance(m.get("tags"), list) else []
-        if "otter_ignore" in tags or (isinstance(m.get("otter"), dict) and m["otter"].get("ignore")):
+        ignored = isinstance(m.get("otter"), dict) and m["otter"].get("ignore")
+        if "otter_ignore" in tags or ignored:
             continue
         cells.append(_cell_source(cell, index))
     if not cells:
@@ -517,7 +519,8 @@ class Journal:
 
     def add(self, key, graded):
         entry = {"key": key, **graded.row(), "scores": graded.scores,
-                 "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256, "seconds": round(graded.seconds, 3)}
+                 "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256,
+                 "seconds": round(graded.seconds, 3)}
         os.write(self._fd, (json.dumps(entry) + "\n").encode())
         os.fsync(self._fd)
         self.done[key] = entry

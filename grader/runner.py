@@ -31,7 +31,7 @@ in ``notes`` for the parent to flag.
 
 >>> strip_plumbing("import otter\\ngrader = otter.Notebook('a.ipynb')\\nx = 1\\ngrader.check('q1')")
 'x = 1'
->>> print(strip_plumbing("@np.vectorize\\ndef f(x):\\n    return x\\ngrader.export(\\n    pdf=False)"))
+>>> print(strip_plumbing("@np.vectorize\\ndef f(x):\\n    return x\\ngrader.export(\\n  pdf=0)"))
 @np.vectorize
 def f(x):
     return x
@@ -52,7 +52,8 @@ WORKER_OUTPUT_KEEP = 16 << 10
 MAX_RESTARTS = 12
 
 _MAGIC = re.compile(r"^\s*[%!]")
-_TIMED = re.compile(r"^(\s*)%(?:time|timeit)(?:\s+-[a-z]+(?:\s*\d+)?)*\s+(.*)$")  # IPython runs the statement: so do we
+# %time/%timeit run their statement in IPython: so do we
+_TIMED = re.compile(r"^(\s*)%(?:time|timeit)(?:\s+-[a-z]+(?:\s*\d+)?)*\s+(.*)$")
 _CELL_MAGIC_RUN = ("%%time", "%%timeit", "%%capture")
 _SENSITIVE = ("/etc", "/root", "/home", "/proc", "/sys", "/var", "/work", "/run", "/mnt", "/srv",
               "/opt", "/boot")
@@ -67,7 +68,8 @@ _EVENTS = {
     "gc.get_referrers": "searched the interpreter's objects (gc)",
     "sys.settrace": "installed a trace function", "sys.setprofile": "installed a profile function",
     "sys.addaudithook": "installed an audit hook",
-    "ctypes.dlopen": "loaded a C library with ctypes", "ctypes.addressof": "used raw memory (ctypes)",
+    "ctypes.dlopen": "loaded a C library with ctypes",
+    "ctypes.addressof": "used raw memory (ctypes)",
     "ctypes.string_at": "used raw memory (ctypes)",
 }
 

@@ -18,7 +18,8 @@ process rlimit counts that sandbox alone). Without root, bwrap uses an unprivile
 namespace, and the process rlimit is left alone (it would count every process of the user).
 
 >>> limits = Limits(wall=5)
->>> outcome = run([python_path(), "-I", "-S", "-c", "print(6 * 7)"], limits=limits)  # doctest: +SKIP
+>>> outcome = run([python_path(), "-I", "-S", "-c", "print(6 * 7)"],
+...               limits=limits)  # doctest: +SKIP
 >>> outcome.stdout, outcome.returncode  # doctest: +SKIP
 (b'42\\n', 0)
 """
@@ -137,7 +138,7 @@ def python_path():
 
 
 def python_roots():
-    """Directories the sandbox needs for Python: the install prefix and the site-packages on sys.path.
+    """Directories the sandbox needs for Python: the install prefix and sys.path's site-packages.
 
     >>> python_roots()[0] == os.path.realpath(sys.base_prefix)
     True
@@ -199,7 +200,7 @@ def _sweep(base):
 
 
 def _cgroup_memory(limits):
-    """Memory cap of the whole sandbox: each process may map ``limits.memory``; all together 1.5x."""
+    """Memory cap of the whole sandbox: each process may map ``limits.memory``, all 1.5x that."""
     return int(limits.memory * 1.5)
 
 
@@ -406,8 +407,8 @@ class _Running:
         self.ended = None
         self.pending = memoryview(task.stdin)
         self.open = 0
-        for name, fd in (("stdout", self.proc.stdout.fileno()), ("stderr", self.proc.stderr.fileno()),
-                         ("channel", r_chan)):
+        for name, fd in (("stdout", self.proc.stdout.fileno()),
+                         ("stderr", self.proc.stderr.fileno()), ("channel", r_chan)):
             os.set_blocking(fd, False)
             sel.register(fd, selectors.EVENT_READ, (self, name))
             self.open += 1

@@ -1,4 +1,5 @@
-"""The batch grader: reading submissions, strict results, scoring, outputs, resuming, otter parity."""
+"""The batch grader: reading submissions, strict results, scoring, outputs, resuming, and scores
+equal to otter's."""
 
 import csv
 import json
@@ -276,19 +277,69 @@ def otter_scores(zip_path, notebook, out):
     return {t["name"]: float(t["score"]) for t in tests if "score" in t}
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", ["frames", "rotations", "transforms", "arm2r", "odometry"])
-def test_scores_equal_otter_run(tmp_path, name):
-    """Correct, blank and known-wrong samples: our per-question scores are otter's own."""
+ASSIGNMENTS = ["frames", "rotations", "transforms", "arm2r", "odometry"]
+WRONG = ROOT / "tests" / "corpus" / "wrong"
+
+
+def otter_outputs(name, tmp_path):
+    """(build folder, autograder zip) of ``name``: ``_build`` if assigned, else built here."""
     build = ROOT / "_build"
     zip_path = build / "autograder" / f"{name}-autograder.zip"
     if not zip_path.exists() or not (build / "student" / name / f"{name}.ipynb").exists():
         from grader.assign import assign_one
         build = tmp_path / "build"
         zip_path = assign_one(name, build)[1]
+    return build, zip_path
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ASSIGNMENTS)
+def test_scores_equal_otter_run(tmp_path, name):
+    """Correct, blank, partial and float32 samples: our per-question scores are otter's own."""
+    build, zip_path = otter_outputs(name, tmp_path)
     folder = samples.write(name, build, tmp_path / "samples")
     run = batch.grade(name, [folder], tmp_path / "ours", jobs=2, progress=False, summary=False)
     ours = {Path(e["submission"]).stem: e["scores"] for e in run.entries}
     for kind in samples.KINDS:
         theirs = otter_scores(zip_path, folder / f"{kind}.ipynb", tmp_path / f"otter-{kind}")
         assert ours[kind] == theirs, kind
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ASSIGNMENTS)
+def test_known_wrong_scores_equal_otter_run(tmp_path, name):
+    """The known-wrong corpus (``tests/corpus/wrong/<a>/``): each wrong definition is appended to
+    the correct sample; notebooks hold at most one wrong version of each function, so a handful
+    of otter runs covers the corpus. Our per-question scores must be otter's own."""
+    files = sorted((WRONG / name).glob("*.py"))
+    if not files:
+        pytest.skip(f"no known-wrong corpus for {name}")
+    build, zip_path = otter_outputs(name, tmp_path)
+    correct = samples.make(name, build)["correct"]
+    rounds = []
+    for f in files:
+        function = next(line.split("(")[0][4:] for line in f.read_text().splitlines()
+                        if line.startswith("def ") and line.split("(")[0][4:] in
+                        all_cases(name))
+        spot = next((r for r in rounds if function not in r), None)
+        if spot is None:
+            spot = {}
+            rounds.append(spot)
+        spot[function] = f
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for k, chosen in enumerate(rounds):
+        nb_ = json.loads(json.dumps(correct))
+        nb_["cells"] += [{"cell_type": "code", "metadata": {}, "outputs": [],
+                          "execution_count": None, "source": f.read_text()}
+                         for f in chosen.values()]
+        (subs / f"wrong{k}.ipynb").write_text(json.dumps(nb_))
+    run = batch.grade(name, [subs], tmp_path / "ours", jobs=2, progress=False, summary=False)
+    ours = {Path(e["submission"]).stem: e for e in run.entries}
+    for k, chosen in enumerate(rounds):
+        mine = ours[f"wrong{k}"]
+        assert mine["status"] == "graded", mine["detail"]
+        for function in chosen:  # each wrong function loses points somewhere
+            assert mine["scores"][function] < mine["possible_q"][function], (function, chosen)
+        theirs = otter_scores(zip_path, subs / f"wrong{k}.ipynb", tmp_path / f"otter-{k}")
+        assert mine["scores"] == theirs, [f.name for f in chosen.values()]

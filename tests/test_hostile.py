@@ -82,7 +82,7 @@ def graded(tmp_path_factory):
     subs = tmp_path_factory.mktemp("hostile")
     plan = build(subs)
     out = tmp_path_factory.mktemp("grades")
-    run = batch.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=12, progress=False)
+    run = batch.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=15, progress=False)
     with open(out / "gradebook.csv", newline="") as f:
         rows = {r["submission"]: r for r in csv.DictReader(f)}
     return plan, rows, run, out

@@ -195,7 +195,7 @@ def run_job(cells, calls=()):
 
 def test_runner_worker_is_not_root_and_has_no_capabilities():
     out, report = run_job(["import os\nprint(os.getuid(), os.geteuid())\n"
-                           "print([l for l in open('/proc/self/status') if l.startswith('CapEff')])"])
+                           "print([x for x in open('/proc/self/status') if 'CapEff' in x])"])
     uid, euid = out.stdout.decode().split("\n")[0].split()
     assert uid == euid and int(uid) != 0
     assert "0000000000000000" in out.stdout.decode()

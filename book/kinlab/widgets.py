@@ -309,7 +309,8 @@ def nested_frames_widget(frame_B, transform_point, q_B, controls=None, limit=2.0
     """
     q_B = D._array("q_B", q_B, (2,))
     if controls is None:
-        controls = [angle_control("θ of {B}", np.radians(np.arange(-180, 180, 15)))]
+        controls = [angle_control("θ of {B}", np.radians(np.arange(-180, 180, 15)),
+                                  initial=np.radians(30))]
     fname = getattr(frame_B, "__name__", "frame_B")
     tname = getattr(transform_point, "__name__", "transform_point")
 

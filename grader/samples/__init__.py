@@ -44,7 +44,8 @@ def _source(cell):
 def _set(cell, text):
     cell["source"] = text
     cell["outputs"], cell["execution_count"] = [], None
-    tags = [t for t in cell.get("metadata", {}).get("tags", []) if t != "otter_assign_solution_cell"]
+    tags = [t for t in cell.get("metadata", {}).get("tags", [])
+            if t != "otter_assign_solution_cell"]
     cell.setdefault("metadata", {})["tags"] = tags + ["otter_answer_cell"]
 
 
@@ -72,8 +73,9 @@ def make(name, build):
     wrong = json.loads(json.dumps(correct))
     first = next(iter(answers))
     cell = wrong["cells"][blanks[first]]
-    _set(cell, _source(cell) + f"\n\n\n_{first}_float64 = {first}\n\n\ndef {first}(*args, **kwargs):"
-               f"\n    return np.asarray(_{first}_float64(*args, **kwargs), dtype=np.float32)\n")
+    _set(cell, _source(cell) + f"\n\n\n_{first}_float64 = {first}\n\n\n"
+               f"def {first}(*args, **kwargs):\n"
+               f"    return np.asarray(_{first}_float64(*args, **kwargs), dtype=np.float32)\n")
     for nb in (correct, blank, partial, wrong):
         for c in nb["cells"]:
             if c["cell_type"] == "code":

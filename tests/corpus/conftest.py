@@ -1,3 +1,4 @@
-"""The hostile corpus is data, never test code: pytest (``--doctest-modules``) must not import it."""
+"""The corpora (hostile and known-wrong submissions) are data, never test code: pytest
+(``--doctest-modules``) must not import them."""
 
-collect_ignore_glob = ["hostile/*"]
+collect_ignore_glob = ["hostile/*", "wrong/*"]
