@@ -2,11 +2,11 @@
 
 Works on a temporary copy of the project (``grader.site.copy_project``), never the real one. For
 each execution mode it times a clean build, a rebuild with nothing changed, a rebuild after a text
-edit of one page, one after a code edit of that page, and one after a change in ``book/kinlab/``
-(which must re-execute every page). Prints a table and writes it into ``benchmarks/README.md``
+edit of one page (both the median of ``--repeat`` runs), one after a code edit of that page, and
+one after a change in ``book/kinlab/`` (which must re-execute every page). Prints a table and writes it into ``benchmarks/README.md``
 between its own markers, leaving the other sections alone.
 
-Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--no-readme]``
+Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--repeat N] [--no-readme]``
 
 >>> _replace_section("a\\n", "T")
 'a\\n\\n<!-- site_build:start -->\\nT\\n<!-- site_build:end -->\\n'
@@ -17,6 +17,8 @@ import datetime
 import os
 import platform
 import re
+import resource
+import statistics
 import sys
 import tempfile
 from pathlib import Path
@@ -45,8 +47,14 @@ def _largest_page(root):
     return max(pages, key=lambda p: p.stat().st_size)
 
 
-def run_mode(source, mode):
-    """Rows (step, seconds, pages re-executed?) for one execution mode."""
+def _children_cpu():
+    """User + system CPU seconds of all finished child processes (builds, kernels) so far."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def run_mode(source, mode, repeat=3):
+    """Rows (step, seconds) for one execution mode; quick steps take the median of ``repeat``."""
     with tempfile.TemporaryDirectory(prefix=f"site-bench-{mode}-") as tmp:
         # grader.site_exercises writes into the original repo: the copy keeps the views it has
         root = site.copy_project(Path(tmp) / "proj", source, drop_extensions=EXERCISE_EXTENSION)
@@ -54,35 +62,49 @@ def run_mode(source, mode):
         page = _largest_page(root)
         rows = []
 
-        def step(name):
-            done = site.build_site(root)
-            rows.append((name, done.seconds))
-            print(f"  {mode:5s} {name:32s} {done.seconds:7.1f} s", flush=True)
+        def step(name, times=1, before=lambda: None):
+            wall, cpu = [], []
+            for _ in range(times):
+                before()
+                used = _children_cpu()
+                wall.append(site.build_site(root).seconds)
+                cpu.append(_children_cpu() - used)
+            rows.append((name, statistics.median(wall), statistics.median(cpu)))
+            print(f"  {mode:5s} {name:32s} {rows[-1][1]:7.1f} s wall {rows[-1][2]:7.1f} s cpu "
+                  "(wall of each run: " + ", ".join(f"{x:.1f}" for x in wall) + ")", flush=True)
+
+        def text_edit():
+            page.write_text(page.read_text() + "\n\nOne more sentence, for the benchmark.\n")
+
+        def code_edit():
+            page.write_text(page.read_text() + EXTRA_CELL)
+
+        def kinlab_edit():
+            kinlab = root / "book" / "kinlab" / "__init__.py"
+            kinlab.write_text(kinlab.read_text() + "\n# benchmark edit\n")
 
         step("clean build")
-        step("no-change rebuild")
-        page.write_text(page.read_text() + "\n\nOne more sentence, for the benchmark.\n")
-        step(f"text edit of {page.stem}")
-        page.write_text(page.read_text() + EXTRA_CELL)
-        step(f"code edit of {page.stem}")
-        kinlab = root / "book" / "kinlab" / "__init__.py"
-        kinlab.write_text(kinlab.read_text() + "\n# benchmark edit\n")
-        step("kinlab change (all re-run)")
+        step("no-change rebuild", repeat)
+        step(f"text edit of {page.stem}", repeat, text_edit)
+        step(f"code edit of {page.stem}", 1, code_edit)
+        step("kinlab change (all re-run)", 1, kinlab_edit)
         return rows, len(site.toc_pages(root))
 
 
 def table(results, pages):
     modes = list(results)
-    steps = [name for name, _ in results[modes[0]]]
+    steps = [row[0] for row in results[modes[0]]]
     load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
     lines = [f"Site build of {pages} pages, {datetime.date.today()}, {os.cpu_count()} cores "
              f"(load average at the end {load}: the machine is shared), Python "
-             f"{platform.python_version()}; seconds, lower is better:", "",
+             f"{platform.python_version()}; wall seconds (CPU seconds of the build and its "
+             "kernels), lower is better:", "",
              "| step | " + " | ".join(f"`{m}`" for m in modes) + " |",
              "|---|" + "---:|" * len(modes)]
     for i, name in enumerate(steps):
         lines.append(f"| {re.sub(r' of .*', ' of one page', name)} | "
-                     + " | ".join(f"{results[m][i][1]:.1f}" for m in modes) + " |")
+                     + " | ".join(f"{results[m][i][1]:.1f} ({results[m][i][2]:.1f})"
+                                  for m in modes) + " |")
     return "\n".join(lines)
 
 
@@ -98,11 +120,12 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--root", type=Path, default=site.REPO, help="project to copy (default: repo)")
     p.add_argument("--modes", nargs="+", default=["cache", "force"], choices=["cache", "force"])
+    p.add_argument("--repeat", type=int, default=3, help="runs of the quick steps (median)")
     p.add_argument("--no-readme", action="store_true", help="print only, do not edit README.md")
     args = p.parse_args(argv)
     results, pages = {}, 0
     for mode in args.modes:
-        results[mode], pages = run_mode(args.root, mode)
+        results[mode], pages = run_mode(args.root, mode, args.repeat)
     text = table(results, pages)
     print("\n" + text)
     if not args.no_readme:

@@ -4,6 +4,7 @@ The session fixture builds the real site into ``_build/`` (incremental after the
 stale-output and notebook-error tests build a one-page copy of the project in a temporary folder.
 """
 
+import json
 import os
 import re
 import subprocess
@@ -125,6 +126,24 @@ def test_offline_assets_are_served(built):
     assert list((static / "vendor" / "html-manager").glob("*.woff2")), "html-manager fonts missing"
 
 
+def test_widgets_are_embedded_and_kernel_free(built):
+    """Widget pages carry their state, and their controls drive the figures by jslink (no kernel)."""
+    widget_pages = 0
+    for page in _html_files(built.html):
+        text = page.read_text(encoding="utf-8")
+        views = text.count("application/vnd.jupyter.widget-view+json")
+        if not views:
+            continue
+        widget_pages += 1
+        state = re.search(r'<script type="application/vnd.jupyter.widget-state\+json">(.*?)</script>',
+                          text, re.S)
+        assert state, f"{page}: {views} widget views but no embedded widget state"
+        models = json.loads(state.group(1))["state"].values()
+        names = {m["model_name"] for m in models}
+        assert "LinkModel" in names, f"{page}: widgets without jslink cannot move without a kernel"
+    assert widget_pages >= 1, "no page of the site has a widget"
+
+
 def test_vendor_assets_is_idempotent(built):
     start = time.perf_counter()
     assert site.vendor_assets() is False  # the session build vendored already: nothing to do
@@ -164,10 +183,14 @@ def _env(root):
     return dict(os.environ, PYTHONPATH=os.pathsep.join([str(root), str(root / "book")]))
 
 
-def test_notebook_error_fails_the_build(tmp_path):
-    root = _one_page_project(tmp_path, "# Broken\n\n```{code-cell} python3\n"
-                                       "raise RuntimeError('boom in probe')\n```\n")
-    with pytest.raises(site.SiteBuildError, match="boom in probe"):
+@pytest.mark.parametrize("code, message", [
+    ("raise RuntimeError('boom in probe')", "boom in probe"),
+    ("import sys\nprint('a warning', file=sys.stderr)", "stderr was found in the cell outputs"),
+], ids=["exception", "stderr"])
+def test_notebook_problem_fails_the_build(tmp_path, code, message):
+    """An error in a page, or stderr in its output (a warning shown to readers), fails the build."""
+    root = _one_page_project(tmp_path, f"# Broken\n\n```{{code-cell}} python3\n{code}\n```\n")
+    with pytest.raises(site.SiteBuildError, match=message):
         site.build_site(root)
 
 

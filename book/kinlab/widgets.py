@@ -170,8 +170,9 @@ def frame_stack(draw, controls, width=260, height=260, alt=""):
     Each frame is rendered once, now; the controls flip between them with ``jslink``. Each
     picture gets a text description in ``box.alts`` (same order as ``box.images``): ``alt``, the
     control settings, and whatever string ``draw`` returns (e.g. the numbers it printed in the
-    picture). It is not synced to the browser: a ``tooltip`` on any widget stops the offline
-    widget manager from rendering it, so the page's prose must describe the widget.
+    picture). It is not synced to the browser: ``tooltip`` would be the place, but the widget
+    manager's ``updateTooltip`` reads ``model.description.length``, which an Image or a Stack
+    lacks, so the view fails to render. The page's prose must describe the widget.
     """
     controls = list(controls)
     if not controls or not all(isinstance(c, Control) for c in controls):
