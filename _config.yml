@@ -113,6 +113,9 @@ sphinx:
     # Offline assets (design.md section 6), vendored by grader/site.py into book/_static/vendor/.
     # Relative paths are relative to the site's _static/ folder.
     html_static_path: [book/_static]
+    # Copied to the site root: /favicon.ico, which browsers fetch for pages without an icon link
+    # (the root index.html redirect of sphinx-external-toc).
+    html_extra_path: [book/_static/root]
     html_js_files:
       # ipywidgets 8 typesets with the MathJax 2 API; Sphinx loads MathJax 3. Deferred after MathJax.
       - [mathjax2-bridge.js, {defer: defer, priority: 600}]

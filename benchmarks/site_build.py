@@ -3,10 +3,11 @@
 Works on a temporary copy of the project (``grader.site.copy_project``), never the real one. For
 each execution mode it times a clean build, a rebuild with nothing changed, a rebuild after a text
 edit of one page (both the median of ``--repeat`` runs), one after a code edit of that page, and
-one after a change in ``book/kinlab/`` (which must re-execute every page). Prints a table and writes it into ``benchmarks/README.md``
-between its own markers, leaving the other sections alone.
+one after a change in ``book/kinlab/`` (which must re-execute every page). Prints a table and
+writes it into ``benchmarks/README.md`` between its own markers, leaving the other sections alone.
 
-Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--repeat N] [--no-readme]``
+Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--repeat N]
+[--no-readme]``
 
 >>> _replace_section("a\\n", "T")
 'a\\n\\n<!-- site_build:start -->\\nT\\n<!-- site_build:end -->\\n'
@@ -137,13 +138,26 @@ def main(argv=None):
 
 
 NOTES = """\
+What the rows mean: *clean* is a first build (every page executed); *no-change* and *text edit*
+(a sentence appended to the largest page) are the medians of `--repeat` runs; *code edit* adds a
+code cell to that page; *kinlab change* edits `book/kinlab/__init__.py`, which must re-execute
+every page. The copy leaves out `grader.site_exercises` (it writes into the original repo), so
+no row includes regenerating the exercises (otter assign, about a minute, only when a master or
+the cases change).
+
 Why `cache` (the configured mode) and not `force`: in both modes Sphinx re-reads only the pages
 whose files changed, so neither mode by itself notices a change in `solutions/` or `book/kinlab/`
-(the page is not re-read, its old output ships). `grader.site.build_site` therefore hashes those
-folders and, when the hash changes, wipes the jupyter cache and rebuilds every page (`--all`);
-this row is the cost of that. With that in place, `cache` re-executes a page only when its code
-cells change, while `force` re-executes every page it re-reads, so a text edit costs a kernel run
-of that page. Tested in `tests/test_site_build.py::test_dependency_change_refreshes_outputs`."""
+(the page is not re-read and its old output ships). `grader.site.build_site` therefore hashes
+those folders and, when the hash changes, wipes the jupyter cache and rebuilds every page
+(`--all`); the last row is that cost. With that in place, `cache` re-executes a page only when
+its code cells change, while `force` re-executes every page it re-reads, so a text edit costs a
+kernel run of the page. Tested in
+`tests/test_site_build.py::test_dependency_change_refreshes_outputs`.
+
+Every build also globs all files under the repo (sphinx-external-toc, for
+`only_build_toc_files`), hidden folders excepted: keep big trees (npm installs, virtual
+environments) out of the repo or in hidden folders. `npm ci` for the site assets runs in a
+temporary folder for that reason (a `node_modules` of 12,000 files cost about 9 s a build)."""
 
 
 if __name__ == "__main__":

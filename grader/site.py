@@ -1,4 +1,4 @@
-"""Build the course-book website: vendor its JavaScript, keep executed outputs fresh, run Jupyter Book.
+"""Build the course-book website: vendor its JavaScript, keep outputs fresh, run Jupyter Book.
 
 The site must work with no network (design.md section 6), so MathJax 3, RequireJS and the Jupyter
 widgets HTML manager come from pinned npm packages (``grader/site_assets/package-lock.json``),
@@ -50,6 +50,11 @@ FONT_DIR = "@jupyter-widgets/html-manager/dist"
 # Inputs of the executed pages that Sphinx does not track: any file here changes figures.
 DEPENDENCIES = ("solutions", "book/kinlab", "requirements.txt")
 DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter_cache
+# The site's own static files (scripts, favicon, vendored assets): a change re-writes every page.
+STATIC = ("book/_static",)
+STATIC_STAMP = ".site-static.sha256"
+# A kernel that could not start because its port was taken meanwhile: worth one retry.
+KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")
 
 
 class SiteBuildError(RuntimeError):
@@ -220,17 +225,21 @@ def build_site(root=REPO, output=None, fresh=False, quiet=True):
 def _build_locked(root, output, build, fresh, quiet, start):
     vendored = vendor_assets(root)
 
-    stamp = build / DEPS_STAMP
-    deps = dependency_hash(root)
+    stamp, static_stamp = build / DEPS_STAMP, build / STATIC_STAMP
+    deps, static = dependency_hash(root), _sha256_files(root, STATIC)
     refreshed = fresh or not stamp.is_file() or stamp.read_text().strip() != deps
     if refreshed:  # outputs may be stale: execute every notebook again, re-read every page
         shutil.rmtree(build / ".jupyter_cache", ignore_errors=True)
         stamp.unlink(missing_ok=True)
+    # Sphinx copies static files only when some page is out of date: a changed script in
+    # book/_static (or a new vendored version) alone would never reach the site.
+    restatic = not static_stamp.is_file() or static_stamp.read_text().strip() != static
+    static_stamp.unlink(missing_ok=True)
 
     cmd = _jupyter_book() + ["build", str(root), "--path-output", str(output),
                              "-W", "--keep-going"]
-    if refreshed:
-        cmd.append("--all")
+    if refreshed or restatic:
+        cmd.append("--all")  # re-read and re-write every page; the jupyter cache is kept
     if quiet:
         cmd.append("-q")
     env = dict(os.environ, PYTHONUNBUFFERED="1")
@@ -241,10 +250,17 @@ def _build_locked(root, output, build, fresh, quiet, start):
         [str(root), str(root / "book")] + [p for p in [env.get("PYTHONPATH")] if p])
     done = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
     log = done.stdout + done.stderr
+    if done.returncode and KERNEL_RACE.search(log):
+        # jupyter_client picks a free TCP port, closes it, then the kernel binds it: on a busy
+        # machine another process can take it first. Executed pages are cached; run once more.
+        done = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
+        log += "\n[site] a kernel did not start (port race); retried once\n"
+        log += done.stdout + done.stderr
     if done.returncode:
         raise SiteBuildError(f"`{' '.join(cmd)}` failed with exit code {done.returncode}:\n"
                              + log[-8000:])
     stamp.write_text(deps + "\n")
+    static_stamp.write_text(static + "\n")
     return SiteBuild(build / "html", time.perf_counter() - start, vendored, refreshed, log)
 
 

@@ -18,7 +18,9 @@ from grader.browser import CHROMIUM_ARGS, ensure_chromium
 pytestmark = pytest.mark.slow
 
 ROOT = site.REPO
-PAGES = site.toc_pages(ROOT) + ["index", "genindex", "search"]
+TOC = site.toc_pages(ROOT)
+PAGES = TOC + ["index", "genindex", "search"]
+REDIRECTS = {"index": TOC[0]}  # sphinx-external-toc writes index.html as a redirect to the root
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 
 # Text left on the page after removing code, scripts and typeset math: none of it may be TeX.
@@ -100,7 +102,8 @@ class _Watch:
         self.outside, self.failed, self.errors = [], [], []
         page.on("request", self._request)
         page.on("requestfailed", lambda r: self.failed.append(f"{r.url}: {r.failure}"))
-        page.on("response", lambda r: r.status >= 400 and self.failed.append(f"{r.url}: {r.status}"))
+        page.on("response",
+                lambda r: r.status >= 400 and self.failed.append(f"{r.url}: {r.status}"))
         page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
         page.on("pageerror", lambda e: self.errors.append(f"uncaught: {e}"))
 
@@ -146,6 +149,9 @@ def test_page_in_browser(served, browser, docname):
     watch = _Watch(page, served)
     try:
         page.goto(served + docname + ".html", wait_until="networkidle")
+        if docname in REDIRECTS:
+            page.wait_for_url(served + REDIRECTS[docname] + ".html")
+            page.wait_for_load_state("networkidle")
 
         math = page.evaluate(MATH_STATE_JS)
         assert math["typeset"] == math["math"], f"{math['math'] - math['typeset']} of " \
@@ -158,7 +164,10 @@ def test_page_in_browser(served, browser, docname):
                 ".filter(e => e.querySelector('.jupyter-widgets')).length >= n", arg=views,
                 timeout=20000)
             # the html-manager's icon font resolves next to its vendored module
-            page.evaluate("() => document.fonts.load('900 16px \"Font Awesome 5 Free\"')")
+            fonts = page.evaluate("() => document.fonts.load('900 16px \"Font Awesome 5 Free\"')"
+                                  ".then(f => f.length, e => String(e))")
+            assert fonts == 1, f"the widgets' icon font did not load ({fonts}): check the " \
+                "require.config paths in book/_static/widgets-config.js"
         page.wait_for_load_state("networkidle")
 
         text = page.evaluate(VISIBLE_TEXT_JS)

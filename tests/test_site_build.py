@@ -1,4 +1,4 @@
-"""The site build: passes under -W, never ships stale outputs, publishes no sources, loads nothing external.
+"""The site build: passes under -W, ships no stale output and no source, loads nothing external.
 
 The session fixture builds the real site into ``_build/`` (incremental after the first time). The
 stale-output and notebook-error tests build a one-page copy of the project in a temporary folder.
@@ -111,7 +111,8 @@ def test_no_external_urls_in_stylesheets(built):
     """No CSS pulls fonts or icons from a CDN (@import or url() to http(s))."""
     bad = []
     for css in built.html.rglob("*.css"):
-        text = re.sub(r"/\*.*?\*/", "", css.read_text(encoding="utf-8", errors="replace"), flags=re.S)
+        text = css.read_text(encoding="utf-8", errors="replace")
+        text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)  # comments may name a CDN
         for url in re.findall(r"(?:url\(|@import\s+)\s*['\"]?((?:https?:)?//[^'\")\s]+)", text):
             bad.append(f"{css.relative_to(built.html)}: {url}")
     assert bad == [], "\n".join(bad[:10])
@@ -127,7 +128,7 @@ def test_offline_assets_are_served(built):
 
 
 def test_widgets_are_embedded_and_kernel_free(built):
-    """Widget pages carry their state, and their controls drive the figures by jslink (no kernel)."""
+    """Widget pages carry their state; their controls drive the figures by jslink (no kernel)."""
     widget_pages = 0
     for page in _html_files(built.html):
         text = page.read_text(encoding="utf-8")
@@ -135,8 +136,8 @@ def test_widgets_are_embedded_and_kernel_free(built):
         if not views:
             continue
         widget_pages += 1
-        state = re.search(r'<script type="application/vnd.jupyter.widget-state\+json">(.*?)</script>',
-                          text, re.S)
+        state = re.search(r'<script type="application/vnd.jupyter.widget-state\+json">'
+                          r'(.*?)</script>', text, re.S)
         assert state, f"{page}: {views} widget views but no embedded widget state"
         models = json.loads(state.group(1))["state"].values()
         names = {m["model_name"] for m in models}
@@ -156,7 +157,8 @@ def test_dependency_change_refreshes_outputs(tmp_path):
     Also shows the problem is real: plain ``jupyter-book build`` (cache mode) keeps the old output.
     """
     root = _one_page_project(tmp_path, "# Probe\n\n```{code-cell} python3\n"
-                                       "from kinlab._probe import VALUE\nprint('value=' + VALUE)\n```\n")
+                                       "from kinlab._probe import VALUE\n"
+                                       "print('value=' + VALUE)\n```\n")
     probe = root / "book" / "kinlab" / "_probe.py"
     page = root / "_build" / "html" / "book" / "probe.html"
 
@@ -169,7 +171,7 @@ def test_dependency_change_refreshes_outputs(tmp_path):
                             "build", str(root), "-q"], cwd=root, capture_output=True, text=True,
                            env=_env(root))
     assert plain.returncode == 0, plain.stdout + plain.stderr
-    assert "value=alpha" in page.read_text(), "jupyter-book alone should have shipped the old output"
+    assert "value=alpha" in page.read_text(), "plain jupyter-book should ship the old output"
 
     second = site.build_site(root)
     assert second.refreshed
@@ -181,6 +183,17 @@ def test_dependency_change_refreshes_outputs(tmp_path):
 
 def _env(root):
     return dict(os.environ, PYTHONPATH=os.pathsep.join([str(root), str(root / "book")]))
+
+
+def test_static_change_reaches_the_site(tmp_path):
+    """Sphinx copies _static only when a page is outdated; build_site must notice a script edit."""
+    root = _one_page_project(tmp_path, "# Probe\n\nJust text.\n")
+    site.build_site(root)
+    script = root / "book" / "_static" / "mathjax2-bridge.js"
+    script.write_text(script.read_text() + "\n/* edited by the test */\n")
+    site.build_site(root)
+    served = root / "_build" / "html" / "_static" / "mathjax2-bridge.js"
+    assert served.read_text().endswith("/* edited by the test */\n")
 
 
 @pytest.mark.parametrize("code, message", [
