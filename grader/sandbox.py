@@ -36,6 +36,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .debian import ensure_program
+
 BWRAP = "/usr/bin/bwrap"
 CHANNEL = "{channel}"
 """Placeholder in a task's argv for the number of the result channel's file descriptor: the
@@ -111,25 +113,7 @@ def ensure_bwrap(path=BWRAP):
     >>> ensure_bwrap().endswith("bwrap")  # doctest: +SKIP
     True
     """
-    if os.access(path, os.X_OK):
-        return path
-    found = shutil.which("bwrap")
-    if found:
-        return found
-    if os.geteuid() != 0:
-        raise RuntimeError(f"{path} is missing and only root can install it: "
-                           "run `apt-get update && apt-get install -y bubblewrap` as root")
-    if shutil.which("apt-get") is None:
-        raise RuntimeError(f"{path} is missing and there is no apt-get to install bubblewrap with")
-    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-    for cmd in (["apt-get", "update"], ["apt-get", "install", "-y", "bubblewrap"]):
-        done = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        if done.returncode:
-            raise RuntimeError(f"{' '.join(cmd)} failed with exit code {done.returncode}:\n"
-                               f"{(done.stdout + done.stderr)[-2000:]}")
-    if not os.access(path, os.X_OK):
-        raise RuntimeError(f"apt-get installed bubblewrap but {path} is still not executable")
-    return path
+    return ensure_program(path, "bubblewrap")
 
 
 def python_path():
@@ -328,8 +312,11 @@ def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
         for parent in reversed(Path(dst).parents[:-1]):
             if str(parent) not in parents:
                 parents.append(str(parent))
+    # the private /tmp first: binds below it (a venv under /tmp) must land on top of it
+    cmd += ["--size", str(limits.tmpfs), "--tmpfs", "/tmp", "--chmod", "1777", "/tmp"]
     for parent in parents:
-        cmd += ["--perms", "0755", "--dir", parent]
+        if parent != "/tmp":
+            cmd += ["--perms", "0755", "--dir", parent]
     for link in ("/lib", "/lib64", "/lib32"):
         if os.path.islink(link):
             cmd += ["--symlink", os.readlink(link), link]
@@ -337,9 +324,7 @@ def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
             mounts.append((link, link))
     for src, dst in mounts:
         cmd += ["--ro-bind", src, dst]
-    cmd += ["--proc", "/proc", "--dev", "/dev",
-            "--size", str(limits.tmpfs), "--tmpfs", "/tmp", "--chmod", "1777", "/tmp",
-            "--remount-ro", "/"]
+    cmd += ["--proc", "/proc", "--dev", "/dev", "--remount-ro", "/"]
     env = {"HOME": "/tmp", "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "PYTHONHASHSEED": "0",
            "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg", "MPLCONFIGDIR": "/tmp/.mpl",
            "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}

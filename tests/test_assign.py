@@ -126,7 +126,7 @@ def test_otter_scores_solutions_full_blank_zero_and_wrong_less(built, name, tmp_
 def student_venv():
     """A venv with only the student requirements, cached under _build/ by their hash."""
     req = "\n".join(STUDENT_REQUIREMENTS) + "\n"
-    venv = BUILD / f"student-venv-{hashlib.sha256(req.encode()).hexdigest()[:12]}"
+    venv = BUILD / f".student-venv-{hashlib.sha256(req.encode()).hexdigest()[:12]}"
     python = venv / "bin" / "python"
     if not (venv / ".complete").is_file():
         subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
