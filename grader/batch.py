@@ -570,6 +570,7 @@ def summary_figure(path, name, questions, entries):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
     graded = [e for e in entries if e["status"] != "invalid"]
     keys = [*questions, "total"]
     cols = min(4, len(keys))
@@ -584,6 +585,7 @@ def summary_figure(path, name, questions, entries):
         ax.set_title(f"{q} (of {_num(cap)})", fontsize=9)
         ax.set_xlabel("points", fontsize=8)
         ax.set_ylabel("submissions", fontsize=8)
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts are whole numbers
         ax.tick_params(labelsize=7)
     for ax in list(axes.flat)[len(keys):]:
         ax.axis("off")
