@@ -6,6 +6,7 @@ embedded widget state), small palette PNGs sharing one Layout, and clear errors 
 function returns the wrong thing. Angle lists are kept short so the module runs in seconds.
 """
 
+import base64
 import doctest
 import io
 import json
@@ -25,8 +26,8 @@ from solutions.transforms import homogeneous, transform_point
 QUARTERS = np.radians([0, 90, 180, 270])
 
 
-def frames_differ(images):
-    return len({im.value for im in images}) == len(images)
+def frames_differ(box):
+    return len(set(box.pngs)) == len(box.pngs) == len(box.images)
 
 
 def assert_linked(box):
@@ -49,7 +50,7 @@ def test_rotation_widget_2d():
     box = widgets.rotation_widget(rot2d, QUARTERS)
     assert len(box.images) == 4 and len(box.stacks) == 1
     assert_linked(box)
-    assert frames_differ(box.images)
+    assert frames_differ(box)
     slider = box.controls[0]
     assert isinstance(slider, W.SelectionSlider)
     labels, values = zip(*slider.options)
@@ -60,11 +61,11 @@ def test_rotation_widget_2d():
 
 def test_frames_are_small_palette_pngs_sharing_one_layout():
     box = widgets.rotation_widget(rot2d, QUARTERS, width=200)
-    for im in box.images:
-        png = Image.open(io.BytesIO(im.value))
+    for raw in box.pngs:
+        png = Image.open(io.BytesIO(raw))
         assert png.format == "PNG" and png.mode == "P" and png.width == 200
         assert len(png.getcolors()) <= 16
-        assert len(im.value) < 8000
+        assert len(raw) < 8000
     assert len({id(im.layout) for im in box.images}) == 1
 
 
@@ -73,7 +74,7 @@ def test_rotation_widget_3d_with_axis_buttons():
     assert isinstance(box.controls[0], W.ToggleButtons) and len(box.controls) == 2
     assert len(box.images) == 6 and len(box.stacks) == 1 + 3
     assert_linked(box)
-    assert frames_differ(box.images)  # the title names the axis, so even angle 0 differs
+    assert frames_differ(box)  # the title names the axis, so even angle 0 differs
 
 
 def test_embedded_state_keeps_the_links_and_stays_small():
@@ -98,7 +99,7 @@ def test_nested_frames_widget_uses_the_functions_it_is_given():
     box = widgets.nested_frames_widget(frame_B, transform_point, [0.8, 0.3],
                                        controls=[widgets.angle_control("θ", QUARTERS)])
     np.testing.assert_allclose(calls, QUARTERS)
-    assert len(box.images) == 4 and frames_differ(box.images)
+    assert len(box.images) == 4 and frames_differ(box)
     assert_linked(box)
 
 
@@ -109,7 +110,7 @@ def test_nested_frames_widget_with_two_controls():
                                        show_matrix=True)
     assert len(box.images) == 4 and len(box.stacks) == 3
     assert_linked(box)
-    assert frames_differ(box.images)
+    assert frames_differ(box)
 
 
 def test_arm_widget_two_sliders_stack_of_stacks():
@@ -119,7 +120,7 @@ def test_arm_widget_two_sliders_stack_of_stacks():
     outer = box.stacks[0]
     assert [len(inner.children) for inner in outer.children] == [2, 2, 2]
     assert_linked(box)
-    assert frames_differ(box.images)
+    assert frames_differ(box)
     # the sliders start where the stacks do
     assert box.controls[0].index == outer.selected_index
     assert all(inner.selected_index == box.controls[1].index for inner in outer.children)
@@ -128,8 +129,8 @@ def test_arm_widget_two_sliders_stack_of_stacks():
 def test_arm_widget_joint_space_panel():
     box = widgets.arm_widget(joint_positions_2r, 1.0, 0.7, QUARTERS[:2], QUARTERS[:2],
                              joint_space=True)
-    assert Image.open(io.BytesIO(box.images[0].value)).width == 400
-    assert frames_differ(box.images)
+    assert Image.open(io.BytesIO(box.pngs[0])).width == 400
+    assert frames_differ(box)
 
 
 def test_epuck_widget_feeds_constant_wheel_increments():
@@ -143,7 +144,7 @@ def test_epuck_widget_feeds_constant_wheel_increments():
     box = widgets.epuck_widget(integrate, r, d, speeds=[-2.0, 3.0], duration=1.28, dt=0.064)
     assert len(box.images) == 4 and len(box.stacks) == 3
     assert_linked(box)
-    assert frames_differ(box.images)
+    assert frames_differ(box)
     dl, dr, rr, dd = seen[1]  # left -2 rad/s, right 3 rad/s
     assert dl.shape == dr.shape == (20,) and (rr, dd) == (r, d)
     np.testing.assert_allclose(dl, -2.0 * 0.064)
@@ -153,7 +154,7 @@ def test_epuck_widget_feeds_constant_wheel_increments():
 def test_a_students_wrong_function_is_drawn_as_it_is():
     reference = widgets.rotation_widget(rot2d, QUARTERS)
     transposed = widgets.rotation_widget(lambda t: rot2d(t).T, QUARTERS)
-    same = [a.value == b.value for a, b in zip(reference.images, transposed.images)]
+    same = [a == b for a, b in zip(reference.pngs, transposed.pngs)]
     assert same == [True, False, True, False]  # R^T = R only at 0 and 180 degrees
 
 
@@ -197,5 +198,7 @@ def test_every_frame_has_a_text_alternative():
     box = widgets.arm_widget(joint_positions_2r, 1.0, 0.7, [0.0], np.radians([0, 90]),
                              is_singular=is_singular_2r)
     assert all(im.tooltip is None for im in box.images)  # a tooltip breaks the offline page
+    for im, png, alt in zip(box.images, box.pngs, box.alts):  # the alt text is on the <img>
+        assert f'alt="{alt}"' in im.value and base64.b64encode(png).decode() in im.value
     assert box.alts == ["2R arm (q₁ = 0°, q₂ = 0°: tip (+1.70, +0.00)  singular!)",
                     "2R arm (q₁ = 0°, q₂ = 90°: tip (+1.00, +0.70))"]

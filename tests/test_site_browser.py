@@ -188,6 +188,9 @@ def test_page_in_browser(served, browser, docname):
             widget.scroll_into_view_if_needed()
             controls = widget.locator(CONTROLS)
             assert controls.count() >= 1, f"widget {i} has no control to move"
+            no_alt = widget.evaluate("w => Array.from(w.querySelectorAll('img'))"
+                                     ".filter(im => !(im.getAttribute('alt') || '').trim()).length")
+            assert no_alt == 0, f"widget {i}: {no_alt} picture(s) without alt text"
             for j in range(controls.count()):
                 before = _figure_shot(page, widget)
                 _move(page, controls.nth(j))

@@ -8,7 +8,8 @@ live notebook. Two controls make a stack of stacks (the outer one follows the fi
 inner one the second).
 
 Frames are small 16-colour palette PNGs sharing one ``Layout``, so a page with ~100 frames stays
-a few hundred KB.
+a few hundred KB. Each frame is an ``<img>`` with its own ``alt`` text (the control settings and
+what the picture shows), inside an ``HTML`` widget: the ``Image`` widget has no alt text.
 
 >>> import numpy as np
 >>> w = frame_stack(lambda fig, a: fig.subplots().plot([0, a]), [angle_control("a", [0, 1])])
@@ -16,6 +17,8 @@ a few hundred KB.
 (2, 1)
 """
 
+import base64
+import html
 import io
 from dataclasses import dataclass
 
@@ -157,10 +160,17 @@ class FrameStack(W.VBox):
     """The widget returned by :func:`frame_stack`: controls above, pictures below.
 
     Python attributes (not synced): ``controls`` (the control widgets), ``stacks`` (every Stack,
-    outermost first), ``images`` (every Image, in row-major order of the control values),
-    ``alts`` (a text description of each image) and ``links`` (the jslinks between control
-    indices and stack indices).
+    outermost first), ``images`` (every frame's ``HTML`` widget, in row-major order of the control
+    values), ``pngs`` (each frame's PNG bytes), ``alts`` (each frame's alt text) and ``links``
+    (the jslinks between control indices and stack indices).
     """
+
+
+def _img_tag(png, alt, width):
+    """An ``<img>`` showing ``png`` inline (a data URI), with its alt text."""
+    data = base64.b64encode(png).decode("ascii")
+    return (f'<img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" width="{width}" '
+            f'style="max-width: 100%; height: auto; display: block">')
 
 
 def frame_stack(draw, controls, width=260, height=260, alt=""):
@@ -168,11 +178,10 @@ def frame_stack(draw, controls, width=260, height=260, alt=""):
 
     ``controls`` is a list of :class:`Control` (one or two, more work but multiply the frames).
     Each frame is rendered once, now; the controls flip between them with ``jslink``. Each
-    picture gets a text description in ``box.alts`` (same order as ``box.images``): ``alt``, the
+    picture's ``alt`` text (also in ``box.alts``, same order as ``box.images``) is ``alt``, the
     control settings, and whatever string ``draw`` returns (e.g. the numbers it printed in the
-    picture). It is not synced to the browser: ``tooltip`` would be the place, but the widget
-    manager's ``updateTooltip`` reads ``model.description.length``, which an Image or a Stack
-    lacks, so the view fails to render. The page's prose must describe the widget.
+    picture). (Not a ``tooltip``: the widget manager's ``updateTooltip`` reads
+    ``model.description.length``, which an Image or a Stack lacks, so the view fails to render.)
     """
     controls = list(controls)
     if not controls or not all(isinstance(c, Control) for c in controls):
@@ -183,6 +192,7 @@ def frame_stack(draw, controls, width=260, height=260, alt=""):
     widgets = [c.widget() for c in controls]
     box = FrameStack(children=[*widgets])
     box.controls, box.stacks, box.images, box.links, box.alts = widgets, [], [], [], []
+    box.pngs = []
 
     def describe(labels, said):
         text = ", ".join(f"{c.description} = {label}" for c, label in zip(controls, labels))
@@ -201,8 +211,10 @@ def frame_stack(draw, controls, width=260, height=260, alt=""):
                 continue
             said = []
             png = render_png(lambda fig: said.append(draw(fig, *chosen, value)), width, height)
-            image = W.Image(value=png, format="png", layout=image_layout)
-            box.alts.append(describe((*labels, label), said[0]))
+            text = describe((*labels, label), said[0])
+            image = W.HTML(value=_img_tag(png, text, width), layout=image_layout)
+            box.alts.append(text)
+            box.pngs.append(png)
             box.images.append(image)
             children.append(image)
         stack.children = children
