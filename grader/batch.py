@@ -685,6 +685,8 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     assignment(name)
     if not timeout > 0:
         raise ValueError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    if jobs is not None and not (isinstance(jobs, int) and jobs >= 1):
+        raise ValueError(f"jobs must be a whole number of sandboxes, at least 1; got {jobs!r}")
     out = Path(out) if out else ROOT / "_build" / "grades" / name
     (out / "feedback").mkdir(parents=True, exist_ok=True)
     questions = all_cases(name)

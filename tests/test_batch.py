@@ -343,3 +343,18 @@ def test_known_wrong_scores_equal_otter_run(tmp_path, name):
             assert mine["scores"][function] < mine["possible_q"][function], (function, chosen)
         theirs = otter_scores(zip_path, subs / f"wrong{k}.ipynb", tmp_path / f"otter-{k}")
         assert mine["scores"] == theirs, [f.name for f in chosen.values()]
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"jobs": 0}, "jobs must be a whole number of sandboxes, at least 1; got 0"),
+    ({"jobs": 1.5}, "jobs must be"),
+    ({"timeout": 0}, "timeout must be a positive number of seconds"),
+])
+def test_bad_options_are_refused_by_name(tmp_path, kwargs, words):
+    with pytest.raises(ValueError, match=words):
+        batch.grade("rotations", [tmp_path], tmp_path / "out", progress=False, **kwargs)
+
+
+def test_unknown_assignment_is_refused_by_name(tmp_path):
+    with pytest.raises(ValueError, match="assignment must be one of frames, rotations"):
+        batch.grade("nosuch", [tmp_path], tmp_path / "out", progress=False)
