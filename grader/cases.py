@@ -11,6 +11,8 @@ it from :mod:`solutions` and :mod:`grader.mistakes`, so no expected value is eve
 import json
 from pathlib import Path
 
+import numpy as np
+
 from kinlab.checks import _matches, encode
 from solutions import arm2r, diffdrive, frames, rotations, transforms
 
@@ -71,7 +73,7 @@ def make_case(function, *args, points=1, hidden=False, note=None, **kwargs):
 
 
 def _stack_xy(px, py):
-    import numpy as np
+    """The IK targets as rows [px, py] (plain lists, for the case's JSON)."""
     return np.stack(np.broadcast_arrays(np.asarray(px, float), np.asarray(py, float)), -1).tolist()
 
 
