@@ -141,20 +141,21 @@ def _orthogonal_only(R, tol=1e-9):
     return bool(ok) if ok.ndim == 0 else ok
 
 
+# Where the wheel arguments (left, then right) and the axle length d sit in each signature.
+_WHEELS_AT = {"body_velocity": 0, "odometry_step": 1, "integrate_odometry": 0}
+_AXLE_AT = {"body_velocity": 3, "odometry_step": 4, "integrate_odometry": 3}
+
+
 def _swap_wheels(ref):
-    return lambda *a, **k: ref(*_swapped(a), **k)
-
-
-def _swapped(a):
-    a = list(a)
-    i = 1 if len(a) > 4 else 0  # odometry_step(pose, l, r, ...) vs body_velocity(l, r, ...)
-    a[i], a[i + 1] = a[i + 1], a[i]
-    return a
+    def wrong(*a, **k):
+        a, i = list(a), _WHEELS_AT[ref.__name__]
+        a[i], a[i + 1] = a[i + 1], a[i]
+        return ref(*a, **k)
+    return wrong
 
 
 def _call_axle(ref, factor, a, k):
-    names = {"body_velocity": 3, "odometry_step": 4, "integrate_odometry": 3}
-    i = names[ref.__name__]
+    i = _AXLE_AT[ref.__name__]
     a[i] = a[i] * factor
     return ref(*a, **k)
 
