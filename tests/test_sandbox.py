@@ -72,8 +72,10 @@ print(sorted(os.listdir("/")))
     lines = out.stdout.decode().splitlines()
     assert all(line.endswith("False") for line in lines[:-1]), lines
     top = set(eval(lines[-1]))
-    # lib*: links into /usr; root, work, opt: only the Python install, site-packages, the runner
-    assert top <= {"usr", "lib", "lib64", "lib32", "proc", "dev", "tmp", "root", "work", "opt"}, top
+    # lib*: links into /usr; besides, only the top folders of the Python install and site-packages
+    # (a venv inside a checkout puts the checkout's top folder there, wherever CI clones it)
+    python_tops = {Path(root).parts[1] for root in sandbox.python_roots()}
+    assert top <= {"usr", "lib", "lib64", "lib32", "proc", "dev", "tmp"} | python_tops, top
 
 
 def test_code_is_read_only_and_tmp_is_private():
