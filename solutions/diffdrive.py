@@ -98,8 +98,11 @@ def _increments(dphi_l, dphi_r, r, d):
 
 
 def _step_increments(dl, dr, r, d):
-    """``ds = r (dl + dr) / 2`` and ``dtheta = r (dr - dl) / d``, of inputs already checked."""
-    return r * (dl + dr) / 2, r * (dr - dl) / d
+    """``ds = r (dl + dr) / 2`` and ``dtheta = r (dr - dl) / d``, of inputs already checked.
+
+    The constant factors ``r / 2`` and ``r / d`` come first, as in :func:`_integrate_block`.
+    """
+    return (dl + dr) * (r / 2), (dr - dl) * (r / d)
 
 
 def _displacement(ds, dtheta, theta, method, out=(None, None)):
@@ -163,9 +166,12 @@ def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exac
         raise ValueError(f"r and d must be scalars here; got shapes {r.shape} and {d.shape}")
     poses = np.empty((dl.size + 1, 3))
     poses[0] = pose0
+    scratch = np.empty((4, min(dl.size, _BLOCK_STEPS) + 1))  # the temporaries, reused block by block
+    factors = float(r) / 2, float(r) / float(d)  # Python floats: cheaper per call than 0-d arrays
     for start in range(0, dl.size, _BLOCK_STEPS):  # blocks of steps keep the temporaries in cache
         steps = slice(start, start + _BLOCK_STEPS)
-        _integrate_block(poses[start:start + _BLOCK_STEPS + 1], dl[steps], dr[steps], r, d, method)
+        _integrate_block(poses[start:start + _BLOCK_STEPS + 1], dl[steps], dr[steps], *factors,
+                         method, scratch)
     finite_result("integrate_odometry", poses[-1])  # a NaN or inf carries on to the last pose
     return poses
 
@@ -173,17 +179,31 @@ def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exac
 _BLOCK_STEPS = 4 * BLOCK  # longer blocks than elsewhere: measured fastest from 16384 steps on
 
 
-def _integrate_block(poses, dl, dr, r, d, method):
+def _integrate_block(poses, dl, dr, half_r, r_over_d, method, scratch):
     """Fill ``poses[1:]`` from ``poses[0]`` and the wheel increments of each step in between.
 
     The cumulative sums run in order from ``poses[0]``, so integrating block after block gives
-    exactly the numbers of one pass over all the steps.
+    exactly the numbers of one pass over all the steps. The temporaries are contiguous rows of
+    ``scratch``, computed in place: numpy's elementwise loops run fastest on those. Cumulative
+    sums call ``np.add.accumulate``, the loop behind ``np.cumsum`` without its Python wrapper.
     """
-    ds, dtheta = _step_increments(dl, dr, r, d)
-    x, y, theta = poses[:, 0], poses[:, 1], poses[:, 2]
-    theta[1:] = dtheta
-    np.cumsum(theta, out=theta)
-    _displacement(ds, dtheta, theta[:-1], method, out=(x[1:], y[1:]))
+    n = dl.size
+    theta_steps = scratch[0, :n + 1]
+    ds, heading_mid, trig = scratch[1:, :n]
+    theta_steps[0] = poses[0, 2]
+    dtheta = np.subtract(dr, dl, out=theta_steps[1:])  # as in _step_increments
+    dtheta *= r_over_d
+    np.add.accumulate(theta_steps, out=poses[:, 2])
+    np.add(dl, dr, out=ds)
+    ds *= half_r
+    heading = poses[:-1, 2]
+    if method != "euler":
+        half_turn = np.multiply(dtheta, 0.5, out=heading_mid)
+        if method == "exact":  # the chord, as in _displacement
+            ds *= np.sinc(half_turn / np.pi)
+        heading = np.add(heading, half_turn, out=heading_mid)
+    np.multiply(ds, np.cos(heading, out=trig), out=poses[1:, 0])
+    np.multiply(ds, np.sin(heading, out=trig), out=poses[1:, 1])
     # x and y summed as one complex x + iy: the same additions, in half the time of two cumsums
     xy = poses[:, :2].view(np.complex128)[:, 0]
-    np.cumsum(xy, out=xy)
+    np.add.accumulate(xy, out=xy)

@@ -8,6 +8,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
+from solutions import diffdrive
 from solutions.diffdrive import (EPUCK, METHODS, DiffDrive, body_to_inertial, body_velocity,
                                  integrate_odometry, odometry_step, ticks_to_radians,
                                  wheel_distance)
@@ -273,7 +274,20 @@ def test_integrate_equals_a_loop_of_steps(method, steps, pose0, r, d):
     np.testing.assert_array_equal(poses[0], pose)
     for k in range(len(steps)):
         pose = odometry_step(pose, dl[k], dr[k], r, d, method=method)
-        np.testing.assert_allclose(poses[k + 1], pose, rtol=0, atol=1e-9)
+        np.testing.assert_array_equal(poses[k + 1], pose)  # the same operations in the same order
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("block", [1, 2, 7])
+def test_integration_in_blocks_is_one_pass(method, block, monkeypatch):
+    """Block boundaries change no bit: the running sums carry on from the last pose of a block."""
+    rng = np.random.default_rng(block)
+    dl, dr = rng.normal(0.3, 0.2, (2, 40))
+    dr[:3] = dl[:3]  # straight steps too
+    args = (dl, dr, 0.0205, 0.052, (0.5, -1.0, 3.0), method)
+    one_pass = integrate_odometry(*args)
+    monkeypatch.setattr(diffdrive, "_BLOCK_STEPS", block)
+    np.testing.assert_array_equal(integrate_odometry(*args), one_pass)
 
 
 @settings(max_examples=40)
