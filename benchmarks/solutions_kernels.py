@@ -12,8 +12,10 @@ and extrapolated to the kernel's N (marked ``~``), and (c) the practical limit: 
 ``np.sin`` + ``np.cos`` throughput times k, the number of trig evaluations the kernel needs per
 item. The limit is given two ways: on angles uniform in [-pi, pi] ("limit") and on the very
 arguments the kernel feeds to its trig functions ("own-argument limit"; sin/cos cost more on
-larger arguments, such as q1 + q2 or the cumulative headings of a long odometry run). For the
-odometry a "floor" adds the prefix sums that it cannot skip (np.cumsum of theta and of x + iy).
+larger arguments, such as q1 + q2 or the cumulative headings of a long odometry run). A "floor"
+adds to that what the kernel cannot skip besides its trig: for FK and the rotations, filling a
+fresh array of the output's shape once; for the odometry, the prefix sums (np.cumsum of theta and
+of x + iy, which write its output).
 
 Times are the CPU time of the benchmark's thread (``--clock wall`` for elapsed time), which leaves
 out the time slices that a shared machine gives to other processes. Every case runs once per
@@ -112,6 +114,19 @@ def trig_limit(angle_arrays):
     return run
 
 
+def output_floor(angle_arrays, shape):
+    """The own-argument limit plus writing the kernel's output once: a fresh array, filled.
+
+    Any kernel that returns a new array of that shape pays at least this much.
+    """
+    trig = trig_limit(angle_arrays)
+
+    def run():
+        trig()
+        np.empty(shape).fill(0.0)
+    return run
+
+
 def wrapped(theta):
     return (np.asarray(theta) + np.pi) % (2 * np.pi) - np.pi
 
@@ -140,6 +155,8 @@ def fk_group(rng, N, n_loop, n_oracle):
     cases += fk_oracles(q1[:n_oracle], q2[:n_oracle], want[:n_oracle])
     cases.append(Case("own-argument limit: sin+cos of q1 and q1+q2",
                       trig_limit([q1, theta]), N, "own"))
+    cases.append(Case(f"floor: own-argument limit + filling a fresh ({fmt_n(N)}, 3) output",
+                      output_floor([q1, theta], want.shape), N, "floor"))
     return Group("fk_2r", N, 4, cases, kernel_of)
 
 
@@ -252,11 +269,15 @@ def rotation_groups(rng, N, n_loop, n_oracle):
                                               pitch[:n_oracle].tolist()):
             check_same(label, oracle(), want[:n_oracle])
             cases.append(Case(label, oracle, n_oracle, "oracle"))
+        angles = [roll, pitch, theta] if name == "rpy" else [theta]
         if name == "rpy":
             cases.append(Case("own-argument limit: sin+cos of roll, pitch, yaw",
-                              trig_limit([roll, pitch, theta]), N, "own"))
+                              trig_limit(angles), N, "own"))
         else:
             cases.append(Case("own-argument limit: sin+cos of theta", own, N, "own"))
+        shape = ", ".join([fmt_n(N)] + [str(n) for n in want.shape[1:]])
+        cases.append(Case(f"floor: own-argument limit + filling a fresh ({shape}) output",
+                          output_floor(angles, want.shape), N, "floor"))
         groups.append(Group(name, N, k, cases, kernel_of))
     return groups
 
@@ -497,7 +518,7 @@ def report(groups):
                         median_ratio(kernel, own), floor and median_ratio(kernel, floor)))
     lines += ["### summary: each kernel against its limit", "",
               "| kernel | N | ns/item | × limit | × own-argument limit "
-              "| × floor with the prefix sums | within 1.3× of the limit |",
+              "| × floor | within 1.3× of the limit |",
               "|---|---:|---:|---:|---:|---:|---|"]
     for g, ns, x_lim, x_own, x_floor in summary:
         lines.append(f"| {g.name} | {fmt_n(g.N)} | {fmt_ns(ns)} | {x_lim:.2f} | {x_own:.2f} "
