@@ -37,6 +37,7 @@ VENDORED = {
     "mathjax/output": "mathjax/es5/output",  # output/chtml/fonts/woff-v2 holds the math fonts
     "mathjax/ui": "mathjax/es5/ui",
     "mathjax/a11y": "mathjax/es5/a11y",
+    "mathjax/sre": "mathjax/es5/sre",  # the speech rules the menu's accessibility options load
     "mathjax/adaptors": "mathjax/es5/adaptors",
     "mathjax/LICENSE": "mathjax/LICENSE",
     "requirejs/require.js": "requirejs/require.js",

@@ -203,3 +203,30 @@ def test_page_in_browser(served, browser, docname):
         assert watch.errors == [], f"console errors: {watch.errors[:5]}"
     finally:
         page.close()
+
+
+SPEECH_JS = """async () => {
+  await MathJax.startup.promise;
+  MathJax.startup.document.menu.menu.pool.lookup('explorer').setValue(true);
+  for (let i = 0; i < 100 && !(MathJax._.a11y && MathJax._.a11y.sre); i++) {
+    await new Promise(r => setTimeout(r, 100));
+  }
+  const Sre = MathJax._.a11y.sre.Sre;
+  await Sre.sreReady();
+  return Sre.toSpeech('<math><msup><mi>x</mi><mn>2</mn></msup></math>');
+}"""
+
+
+def test_math_speech_works_offline(served, browser):
+    """The MathJax menu's accessibility explorer loads the speech rules from the site itself."""
+    page = browser.new_page()
+    watch = _Watch(page, served)
+    try:
+        page.goto(served + "book/03-rotations/rotations.html", wait_until="networkidle")
+        assert page.evaluate(SPEECH_JS) == "x squared"
+        page.wait_for_load_state("networkidle")
+        assert watch.outside == [], f"requests outside 127.0.0.1: {watch.outside[:5]}"
+        assert watch.failed == [], f"failed requests: {watch.failed[:5]}"
+        assert watch.errors == [], f"console errors: {watch.errors[:5]}"
+    finally:
+        page.close()
