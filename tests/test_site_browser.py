@@ -107,6 +107,12 @@ class _Watch:
         page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
         page.on("pageerror", lambda e: self.errors.append(f"uncaught: {e}"))
 
+    def assert_clean(self):
+        """No request left 127.0.0.1, none failed, no console error."""
+        assert self.outside == [], f"requests outside 127.0.0.1: {self.outside[:5]}"
+        assert self.failed == [], f"failed requests: {self.failed[:5]}"
+        assert self.errors == [], f"console errors: {self.errors[:5]}"
+
     def _request(self, request):
         url = request.url
         if url.startswith("data:"):
@@ -198,9 +204,7 @@ def test_page_in_browser(served, browser, docname):
                 assert before != after, f"widget {i}: moving control {j} left its figure unchanged"
 
         page.wait_for_load_state("networkidle")
-        assert watch.outside == [], f"requests outside 127.0.0.1: {watch.outside[:5]}"
-        assert watch.failed == [], f"failed requests: {watch.failed[:5]}"
-        assert watch.errors == [], f"console errors: {watch.errors[:5]}"
+        watch.assert_clean()
     finally:
         page.close()
 
@@ -225,8 +229,6 @@ def test_math_speech_works_offline(served, browser):
         page.goto(served + "book/03-rotations/rotations.html", wait_until="networkidle")
         assert page.evaluate(SPEECH_JS) == "x squared"
         page.wait_for_load_state("networkidle")
-        assert watch.outside == [], f"requests outside 127.0.0.1: {watch.outside[:5]}"
-        assert watch.failed == [], f"failed requests: {watch.failed[:5]}"
-        assert watch.errors == [], f"console errors: {watch.errors[:5]}"
+        watch.assert_clean()
     finally:
         page.close()
