@@ -2,8 +2,8 @@
 # Only files listed here are built (`only_build_toc_files: true` in _config.yml).
 format: jb-book
 root: book/index
-options:  # chapters numbered 1-6; equations and figures numbered per chapter: (3.2)
-  numbered: true
+options:  # chapters numbered 1-6, sections 3.1...; equations and figures per chapter: (3.2)
+  numbered: 2  # chapter and section numbers only: the exercise questions keep their own
 chapters:
   - file: book/01-introduction/introduction
   - file: book/02-frames/frames
