@@ -82,12 +82,32 @@ def refresh(out=ROOT / "_build", force=False):
         return list(ASSIGNMENTS)
 
 
+def check_source(srcdir):
+    """Refuse to build the exercises of another checkout than the one ``grader`` comes from.
+
+    The views are generated from, and written into, the checkout of the imported ``grader``: a
+    build of another folder would get that checkout's exercises, or none.
+
+    >>> check_source(ROOT)
+    >>> check_source("/elsewhere")
+    Traceback (most recent call last):
+    ...
+    ValueError: the book in /elsewhere is built with the grader package of ...
+    """
+    if Path(srcdir).resolve() != ROOT.resolve():
+        raise ValueError(f"the book in {srcdir} is built with the grader package of {ROOT}, "
+                         f"which would generate that checkout's exercises and write them there; "
+                         f"build from the environment of {srcdir} (pip install -e {srcdir}) or "
+                         f"remove grader.site_exercises from its _config.yml")
+
+
 def _on_config_inited(app, config):
     from sphinx.errors import ExtensionError
     from sphinx.util import logging
 
     out = Path(app.outdir).parent if Path(app.outdir).name == "html" else Path(app.outdir)
     try:
+        check_source(app.srcdir)
         done = refresh(out)
     except Exception as err:  # an otter failure must fail the build, loudly
         raise ExtensionError(f"grader.site_exercises: could not build the exercises: {err}") \

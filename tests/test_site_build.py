@@ -16,6 +16,8 @@ from pathlib import Path
 import pytest
 
 from grader import site
+from grader.exercises import ASSIGNMENTS
+from grader.site_exercises import view_paths
 
 pytestmark = pytest.mark.slow
 
@@ -221,3 +223,14 @@ def test_virtual_environment_in_the_repo_is_not_read(tmp_path):
 def test_missing_config_is_a_clear_error(tmp_path):
     with pytest.raises(site.SiteBuildError, match="no _config.yml"):
         site.build_site(tmp_path)
+
+
+def test_another_checkout_is_refused_by_the_exercise_extension(tmp_path):
+    """Building a second checkout with this checkout's grader would put our exercises in its site."""
+    root = site.copy_project(tmp_path / "other")  # keeps grader.site_exercises in _config.yml
+    before = {p: p.stat().st_mtime_ns for n in ASSIGNMENTS for p in view_paths(n) if p.exists()}
+    with pytest.raises(site.SiteBuildError, match=rf"the book in {re.escape(str(root))} is built "
+                       rf"with the grader package of {re.escape(str(site.REPO))}"):
+        site.build_site(root)
+    after = {p: p.stat().st_mtime_ns for p in before}
+    assert after == before, "the exercises of this checkout were rewritten"
