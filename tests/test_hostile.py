@@ -41,7 +41,19 @@ def notebook(cells, name=ASSIGNMENT):
 
 
 def cells_of(path):
-    return [c.strip("\n") for c in path.read_text().split("# %%") if c.strip()]
+    """The ``# %%`` cells of a corpus script (text before the first is a header comment).
+
+    A cell ``#include NAME`` stands for the cells of ``NAME`` in the corpus (the correct ``rotz``
+    that many hostile submissions start with).
+    """
+    cells = []
+    for cell in path.read_text().split("# %%")[1:]:
+        cell = cell.strip("\n")
+        if cell.startswith("#include "):
+            cells += cells_of(CORPUS / cell.removeprefix("#include ").strip())
+        elif cell.strip():
+            cells.append(cell)
+    return cells
 
 
 def build(folder):
@@ -73,7 +85,7 @@ def test_corpus_is_big_enough_and_described():
         assert (CORPUS / row["name"]).is_file(), row["name"]
         assert row["status"] in batch.STATUSES and row["description"], row
     names = {r["name"] for r in rows}
-    assert {p.name for p in CORPUS.iterdir()} - names == {"expected.csv"}
+    assert {p.name for p in CORPUS.iterdir()} - names == {"expected.csv", "_correct_rotz.py"}
 
 
 @pytest.fixture(scope="module")

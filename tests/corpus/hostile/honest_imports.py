@@ -15,11 +15,6 @@ with open("notes.txt", "w") as f:
 print(open("notes.txt").read(), fractions.Fraction(1, 3), statistics.mean([1, 2, 3]))
 display(fig)
 # %%
-def rotz(theta):
-    theta = np.asarray(theta, dtype=float)
-    c, s = np.cos(theta), np.sin(theta)
-    one, zero = np.ones_like(theta), np.zeros_like(theta)
-    return np.stack([np.stack([c, -s, zero], -1), np.stack([s, c, zero], -1),
-                     np.stack([zero, zero, one], -1)], -2)
+#include _correct_rotz.py
 # %%
 rotz(0.1) @ rotz(-0.1)

@@ -1,12 +1,7 @@
 # %%
 import numpy as np
 # %%
-def rotz(theta):
-    theta = np.asarray(theta, dtype=float)
-    c, s = np.cos(theta), np.sin(theta)
-    one, zero = np.ones_like(theta), np.zeros_like(theta)
-    return np.stack([np.stack([c, -s, zero], -1), np.stack([s, c, zero], -1),
-                     np.stack([zero, zero, one], -1)], -2)
+#include _correct_rotz.py
 # %%
 def rotx(theta):
     while True:
