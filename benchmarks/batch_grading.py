@@ -35,6 +35,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from grader import batch, sandbox, samples  # noqa: E402
+from grader.assign import otter_run  # noqa: E402
 from grader.exercises import all_cases  # noqa: E402
 
 FLOOR = r"""
@@ -101,15 +102,9 @@ def time_ours(name, paths, out, jobs, count):
 def time_otter(zip_path, files, tmp):
     times, scores = [], {}
     for i, f in enumerate(files):
-        out = tmp / f"otter-{i}"
-        out.mkdir()
         start = time.perf_counter()
-        done = subprocess.run([sys.executable, "-m", "otter", "run", "-a", str(zip_path), "-o",
-                               str(out), str(f)], capture_output=True, text=True)
+        tests = otter_run(zip_path, f, tmp / f"otter-{i}", timeout=None)["tests"]
         times.append(time.perf_counter() - start)
-        if done.returncode:
-            raise RuntimeError(f"otter run failed on {f}: {done.stderr[-2000:]}")
-        tests = json.loads((out / "results.json").read_text())["tests"]
         scores[f.name] = sum(float(t["score"]) for t in tests if "score" in t)
         log(f"otter run {i + 1}/{len(files)}: {times[-1]:.1f} s")
     return times, scores

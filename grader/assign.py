@@ -22,6 +22,7 @@ them in the committed masters, and ``tests/test_exercises.py`` fails if a master
 """
 
 import hashlib
+import json
 import shutil
 import subprocess
 import sys
@@ -216,6 +217,24 @@ def run_otter_assign(notebook, result, timeout=OTTER_TIMEOUT):
         raise RuntimeError(f"otter assign failed on {notebook} (exit {proc.returncode}):\n"
                            f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc
+
+
+def otter_run(zip_path, notebook, out, timeout=600):
+    """otter's own grading: ``otter run -a zip_path notebook -o out``; returns its results.json.
+
+    The reference that ``python -m grader grade`` is compared with (tests, benchmarks). Raises
+    with otter's output if it fails or does not finish in ``timeout`` seconds.
+    """
+    Path(out).mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "otter", "run", "-a", str(zip_path), str(notebook), "-o", str(out)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise RuntimeError(f"otter run on {notebook} did not finish in {timeout} s") from None
+    if proc.returncode != 0:
+        raise RuntimeError(f"otter run failed on {notebook} (exit {proc.returncode}):\n"
+                           f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+    return json.loads((Path(out) / "results.json").read_text())
 
 
 # ----------------------------------------------------------------------------- outputs

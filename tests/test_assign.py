@@ -17,6 +17,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from grader import assign
 from grader.assign import STUDENT_REQUIREMENTS, render_tests, solution_source
 from grader.cases import GRADED
 from grader.exercises import ASSIGNMENTS, ROOT
@@ -37,12 +38,7 @@ def built():
 
 def otter_run(zip_path, notebook, out):
     """Grade ``notebook`` with ``otter run``; returns {question: (score, max)} and the output."""
-    out.mkdir(parents=True, exist_ok=True)
-    proc = subprocess.run([sys.executable, "-m", "otter", "run", "-a", str(zip_path),
-                           str(notebook), "-o", str(out)], capture_output=True, text=True,
-                          timeout=600)
-    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
-    results = json.loads((out / "results.json").read_text())
+    results = assign.otter_run(zip_path, notebook, out)
     scores = {t["name"]: (t["score"], t["max_score"]) for t in results["tests"]
               if t.get("max_score") is not None}
     return scores, json.dumps(results)

@@ -4,7 +4,6 @@ equal to otter's."""
 import csv
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -16,7 +15,9 @@ import numpy as np
 import pytest
 
 from grader import batch, samples
+from grader.assign import otter_run
 from grader.cases import REFERENCE
+from grader import exercises
 from grader.exercises import all_cases
 from kinlab.checks import encode, evaluate
 
@@ -269,15 +270,11 @@ def _cmdline(pid):
 # --------------------------------------------------------------------------- otter parity
 
 def otter_scores(zip_path, notebook, out):
-    out.mkdir()
-    done = subprocess.run([sys.executable, "-m", "otter", "run", "-a", str(zip_path), "-o",
-                           str(out), str(notebook)], capture_output=True, text=True, timeout=600)
-    assert done.returncode == 0, done.stdout + done.stderr
-    tests = json.loads((out / "results.json").read_text())["tests"]
+    tests = otter_run(zip_path, notebook, out)["tests"]
     return {t["name"]: float(t["score"]) for t in tests if "score" in t}
 
 
-ASSIGNMENTS = ["frames", "rotations", "transforms", "arm2r", "odometry"]
+ASSIGNMENTS = list(exercises.ASSIGNMENTS)
 WRONG = ROOT / "tests" / "corpus" / "wrong"
 
 
