@@ -105,16 +105,20 @@ def _step_increments(dl, dr, r, d):
     return (dl + dr) * (r / 2), (dr - dl) * (r / d)
 
 
-def _displacement(ds, dtheta, theta, method, out=(None, None)):
-    """Inertial (dx, dy) of a step that starts at heading ``theta`` (into ``out`` if given)."""
-    if method == "euler":
-        heading, length = theta, ds
-    elif method == "midpoint":
-        heading, length = theta + dtheta / 2, ds
-    else:  # the exact circular arc: chord = ds * sinc(dtheta / 2); np.sinc(x) = sin(pi x)/(pi x)
-        heading, length = theta + dtheta / 2, ds * np.sinc(dtheta / (2 * np.pi))
-    return (np.multiply(length, np.cos(heading), out=out[0]),
-            np.multiply(length, np.sin(heading), out=out[1]))
+def _displacement(ds, dtheta, theta, method, out=(None, None), scratch=(None, None)):
+    """Inertial (dx, dy) of a step that starts at heading ``theta`` (into ``out`` if given).
+
+    ``scratch``: two arrays (the heading halfway, a cosine or sine) to compute in; fresh if None.
+    """
+    heading_mid, trig = scratch
+    heading, length = theta, ds
+    if method != "euler":
+        half_turn = np.multiply(dtheta, 0.5, out=heading_mid)
+        if method == "exact":  # the arc's chord: ds * sinc(dtheta / 2); np.sinc(x) = sin(pi x)/(pi x)
+            length = ds * np.sinc(half_turn / np.pi)
+        heading = np.add(theta, half_turn, out=heading_mid)
+    return (np.multiply(length, np.cos(heading, out=trig), out=out[0]),
+            np.multiply(length, np.sin(heading, out=trig), out=out[1]))
 
 
 def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):
@@ -196,14 +200,8 @@ def _integrate_block(poses, dl, dr, half_r, r_over_d, method, scratch):
     np.add.accumulate(theta_steps, out=poses[:, 2])
     np.add(dl, dr, out=ds)
     ds *= half_r
-    heading = poses[:-1, 2]
-    if method != "euler":
-        half_turn = np.multiply(dtheta, 0.5, out=heading_mid)
-        if method == "exact":  # the chord, as in _displacement
-            ds *= np.sinc(half_turn / np.pi)
-        heading = np.add(heading, half_turn, out=heading_mid)
-    np.multiply(ds, np.cos(heading, out=trig), out=poses[1:, 0])
-    np.multiply(ds, np.sin(heading, out=trig), out=poses[1:, 1])
+    _displacement(ds, dtheta, poses[:-1, 2], method, out=(poses[1:, 0], poses[1:, 1]),
+                  scratch=(heading_mid, trig))
     # x and y summed as one complex x + iy: the same additions, in half the time of two cumsums
     xy = poses[:, :2].view(np.complex128)[:, 0]
     np.add.accumulate(xy, out=xy)
