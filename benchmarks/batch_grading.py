@@ -2,7 +2,7 @@
 
 One run, on this machine, side by side:
 
-- **ours**: ``grader.batch.grade`` on N submissions of one assignment (default 100 of
+- **ours**: ``grader.grading.grade`` on N submissions of one assignment (default 100 of
   ``rotations``), sandbox on, ``--jobs`` = cores; and once more with ``--jobs 1`` on a subset, for
   the time one submission takes;
 - **otter**: ``otter run -a <assignment>-autograder.zip sub.ipynb`` in a sequential loop, on a
@@ -34,7 +34,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader import batch, sandbox, samples  # noqa: E402
+from grader import grade as grading, sandbox, samples  # noqa: E402
 from grader.assign import otter_run  # noqa: E402
 from grader.exercises import all_cases  # noqa: E402
 
@@ -91,7 +91,7 @@ def make_submissions(folder, n, out):
 
 def time_ours(name, paths, out, jobs, count):
     start = time.perf_counter()
-    run = batch.grade(name, paths, out, jobs=jobs, progress=False, summary=False)
+    run = grading.grade(name, paths, out, jobs=jobs, progress=False, summary=False)
     wall = time.perf_counter() - start
     if run.graded_now != count or set(run.statuses) - {"graded"} and \
             any(n for s, n in run.statuses.items() if s != "graded"):
@@ -111,11 +111,11 @@ def time_otter(zip_path, files, tmp):
 
 
 def time_floor(name, files):
-    calls = batch.calls_of(all_cases(name))
+    calls = grading.calls_of(all_cases(name))
     paths = json.dumps([str(ROOT / "book"), str(ROOT / "grader")] + sandbox.python_roots()[1:])
     times = []
     for f in files:
-        job = json.dumps({"cells": batch.read_submission(f, name), "calls": calls})
+        job = json.dumps({"cells": grading.read_submission(f, name), "calls": calls})
         start = time.perf_counter()
         done = subprocess.run([sandbox.python_path(), "-I", "-S", "-c", FLOOR, paths],
                               input=job, capture_output=True, text=True)
@@ -128,7 +128,7 @@ def time_floor(name, files):
 def breakdown(name, files, reps):
     """Median seconds of each stage of one submission, measured separately."""
     py = sandbox.python_path()
-    roots = sandbox.python_roots()[1:]
+    roots = sandbox.python_paths_inside()[1:]
     stages = {}
 
     def median_of(fn):
@@ -147,14 +147,14 @@ def breakdown(name, files, reps):
             f"import kinlab.checks")
     stages["sandbox: start Python + import numpy, kinlab.checks"] = median_of(
         lambda: sandbox.run([py, "-I", "-S", "-c", code],
-                            binds=[(str(batch.KINLAB), "/opt/grader/lib/kinlab")]))
+                            binds=[(str(grading.KINLAB), "/opt/grader/lib/kinlab")]))
     questions = all_cases(name)
-    calls = batch.calls_of(questions)
-    cells = batch.read_submission(files[0], name)
+    calls = grading.calls_of(questions)
+    cells = grading.read_submission(files[0], name)
     inside = []
     outcomes = []
     for _ in range(reps):
-        task = batch.task_for("k", cells, calls, 60)
+        task = grading.task_for("k", cells, calls, 60)
         start = time.perf_counter()
         [(_, outcome)] = list(sandbox.run_many([task], 1))
         outcomes.append(time.perf_counter() - start)
@@ -166,19 +166,19 @@ def breakdown(name, files, reps):
     stages["  inside: worker fork, the cells and the calls"] = \
         statistics.median(t["grading"] for t in inside)
     stages["parent: read + validate the notebook"] = median_of(
-        lambda: batch.read_submission(files[0], name))
-    graded = batch.assess("s", files[0], "0", questions, calls, outcome, 0.0)
+        lambda: grading.read_submission(files[0], name))
+    graded = grading.assess("s", files[0], "0", questions, calls, outcome, 0.0)
     stages["parent: parse the report + judge every case + feedback text"] = median_of(
-        lambda: batch.assess("s", files[0], "0", questions, calls, outcome, 0.0))
+        lambda: grading.assess("s", files[0], "0", questions, calls, outcome, 0.0))
     with tempfile.TemporaryDirectory() as tmp:
-        journal = batch.Journal(Path(tmp) / "journal.jsonl")
+        journal = grading.Journal(Path(tmp) / "journal.jsonl")
         counter = iter(range(10 ** 6))
 
         def record():  # what grade() does once a submission is judged, with 100 rows
             (Path(tmp) / "feedback.md").write_text(graded.feedback)
             journal.add(f"key-{next(counter)}", graded)
             rows = list(journal.done.values())[-100:]
-            batch.write_gradebook(Path(tmp) / "gradebook.csv", questions, rows)
+            grading.write_gradebook(Path(tmp) / "gradebook.csv", questions, rows)
         stages["parent: feedback file + journal line (fsync) + gradebook rewrite (100 rows)"] = \
             median_of(record)
         journal.close()

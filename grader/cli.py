@@ -32,7 +32,7 @@ def cmd_build(args):
     print(f"assign ok: {', '.join(done) + ' rebuilt' if done else 'all exercises current'}")
     if cmd_site(args):
         return 1
-    from .batch import grade_samples  # last: grade the bundled sample submissions
+    from .grade import grade_samples  # last: grade the bundled sample submissions
 
     if grade_samples():
         return 1
@@ -66,7 +66,7 @@ def parser():
     from .assign import add_parser as add_assign_parser
 
     add_assign_parser(sub)
-    from .batch import add_parser as add_grade_parser
+    from .grade import add_parser as add_grade_parser
 
     add_grade_parser(sub)
     return p

@@ -365,20 +365,3 @@ def groups(cases):
         points, hidden = out.get(case["group"], (0.0, case["hidden"]))
         out[case["group"]] = (points + float(case["points"]), hidden)
     return [(g, p, h) for g, (p, h) in out.items()]
-
-
-def group_scores(cases, passed):
-    """Points per group as otter gives them: a group (one otter test) earns its points only if
-    every one of its cases passed. ``passed`` maps case ids to True/False.
-
-    A batch grader that sums these reproduces the otter score exactly.
-
-    >>> cases = all_cases("frames")["to_coords"]
-    >>> group_scores(cases, {c["id"]: c["group"] != "edge" for c in cases})["edge"]
-    (0.0, 1.0)
-    """
-    out = {}
-    for group, points, _ in groups(cases):
-        ok = all(passed.get(c["id"], False) for c in cases if c["group"] == group)
-        out[group] = (points if ok else 0.0, points)
-    return out

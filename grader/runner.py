@@ -234,6 +234,7 @@ def _worker(job, fd, skip_cells, todo, evaluate):
         except OSError:
             pass
         drop_privileges(job["uid"])
+        from kinlab.schema import error as error_value  # imported already: no file is read
         watch = _Watch(job["allowed"], lambda message: _send(fd, message))
         sys.addaudithook(watch.audit)
         namespace = {"__name__": "__main__", "__builtins__": __builtins__,
@@ -252,7 +253,8 @@ def _worker(job, fd, skip_cells, todo, evaluate):
                 error = err
             watch.check()  # first: the report below needs the real builtins and json
             if error is not None:
-                _send(fd, ["cell_error", index, f"{type(error).__name__}: {str(error)[:300]}"])
+                value = error_value(error)
+                _send(fd, ["cell_error", index, f"{value['type']}: {value['message']}"])
             _flush()
         _send(fd, ["notes", watch.notes])
         for call in todo:
@@ -271,8 +273,7 @@ def _worker(job, fd, skip_cells, todo, evaluate):
                 try:
                     value = evaluate(checked, call)
                 except BaseException as err:  # noqa: BLE001 - sys.exit() in a function, too
-                    value = {"kind": "error", "type": type(err).__name__,
-                             "message": str(err)[:300]}
+                    value = error_value(err)
             watch.check()  # a graded function may patch things too: undo before the next call
             _send(fd, ["result", call["id"], value])
         _send(fd, ["notes", watch.notes])
@@ -470,8 +471,9 @@ class Supervisor:
             return ("cell", msg[1]), ended
         if tag == "call" and msg[1] in self.ids:
             return ("call", msg[1]), ended
-        if tag == "cell_error" and len(msg) == 3:
-            self.cell_errors.setdefault(str(msg[1]), str(msg[2])[:400])
+        if tag == "cell_error" and len(msg) == 3 and type(msg[1]) is int and \
+                type(msg[2]) is str:
+            self.cell_errors.setdefault(str(msg[1]), msg[2][:400])
         elif tag == "result" and len(msg) == 3 and msg[1] in self.ids:
             if msg[1] in self.results:
                 self.note(f"the worker sent {msg[1]} twice")

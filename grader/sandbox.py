@@ -5,7 +5,15 @@ a read-only view of only the Python install, the site-packages directories and t
 caller binds (never ``solutions/``, ``grader/``, ``tests/``, other submissions, the home folder or
 ``/etc``), a private size-limited ``/tmp``, and rlimits on CPU time, address space, processes,
 file size and open files. Where a cgroup can be created (root, cgroup v1 or v2 with the memory and
-pids controllers) it caps memory and the number of processes of the whole sandbox too.
+pids controllers) it caps memory and the number of processes of the whole sandbox too, and, with
+the cpu controller, its share of the processors (``Limits.cpus``, one by default), so that with
+several sandboxes at once no submission's threads slow its neighbours; BLAS and OpenMP are told
+to use one thread.
+
+Site-packages directories are mounted under ``/opt/python/`` (:func:`python_paths_inside`), not
+at their own paths, and the files that name where editable installs live (``__editable__*``,
+``*.pth``, ``*.egg-link``, ``direct_url.json``) are hidden: nothing inside shows where the
+instructor's checkout is.
 
 The parent enforces a wall-clock timeout and an output cap and, when the run ends for any reason,
 kills the sandbox's process group and every process left in its cgroup; ``--unshare-pid`` makes
@@ -24,6 +32,8 @@ namespace, and the process rlimit is left alone (it would count every process of
 (b'42\\n', 0)
 """
 
+import atexit
+import functools
 import os
 import random
 import resource
@@ -32,6 +42,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -63,10 +74,11 @@ class Limits:
     tmpfs: int = 64 << 20
     output: int = 1 << 20
     channel: int = 16 << 20
+    cpus: float = 1.0
 
     def __post_init__(self):
         for name in ("wall", "cpu", "memory", "processes", "file_size", "open_files", "tmpfs",
-                     "output", "channel"):
+                     "output", "channel", "cpus"):
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or not value > 0:
                 raise ValueError(f"Limits.{name} must be a positive number, got {value!r}")
@@ -91,6 +103,8 @@ class Outcome:
     cgroup: bool
     memory_peak: int | None = None
     leftovers: int = 0
+    cpu_throttled: int | None = None
+    """Times the cgroup's processor quota held the sandbox back (``None``: no cpu controller)."""
 
 
 @dataclass
@@ -136,6 +150,38 @@ def python_roots():
     return roots
 
 
+def python_paths_inside():
+    """Where :func:`python_roots` are seen inside the sandbox: the install prefix at its own path,
+    each site-packages directory as ``/opt/python/site-packages-<k>``.
+
+    >>> python_paths_inside()[1:2] in ([], ["/opt/python/site-packages-1"])
+    True
+    """
+    roots = python_roots()
+    return roots[:1] + [f"/opt/python/site-packages-{k}" for k in range(1, len(roots))]
+
+
+_REVEALING = ("__editable__*", "*.pth", "*.egg-link", "*.dist-info/direct_url.json")
+
+
+@functools.lru_cache(maxsize=None)
+def _revealing_files(root):
+    """Files in a site-packages directory (or the install's own) that name paths outside it."""
+    dirs = [Path(root), *Path(root).glob("lib/python3*/site-packages")]
+    return tuple(sorted({str(f) for d in dirs for pattern in _REVEALING for f in d.glob(pattern)
+                         if f.is_file()}))
+
+
+@functools.lru_cache(maxsize=None)
+def _empty_file():
+    """An empty read-only file to mount over hidden files (a device node would not open there)."""
+    fd, path = tempfile.mkstemp(prefix="kinlab-sandbox-empty-")
+    os.close(fd)
+    os.chmod(path, 0o444)
+    atexit.register(os.unlink, path)
+    return path
+
+
 def sandbox_uid():
     """A fresh unprivileged uid for one sandbox, so its process rlimit counts it alone."""
     return random.randrange(1_000_000, 2_000_000_000)
@@ -157,16 +203,17 @@ def _cgroup_dirs():
             if (root / "cgroup.controllers").exists():
                 ctl = (root / path.lstrip("/") / "cgroup.controllers")
                 have = ctl.read_text().split() if ctl.exists() else []
-                for c in ("memory", "pids"):
+                for c in _CONTROLLERS:
                     if c in have:
                         dirs.setdefault(c, root / path.lstrip("/"))
             continue
         for c in controllers.split(","):
-            if c in ("memory", "pids") and Path("/sys/fs/cgroup", c).is_dir():
+            if c in _CONTROLLERS and Path("/sys/fs/cgroup", c).is_dir():
                 dirs[c] = Path("/sys/fs/cgroup", c, path.lstrip("/"))
     return dirs
 
 
+_CONTROLLERS = ("memory", "pids", "cpu")
 _SWEPT = set()
 
 
@@ -189,7 +236,8 @@ def _cgroup_memory(limits):
 
 
 class Cgroup:
-    """A private memory + pids cgroup for one sandbox, or nothing when the system will not allow it.
+    """A private memory + pids (+ cpu, where there is one) cgroup for one sandbox, or nothing when
+    the system will not allow it.
 
     >>> cg = Cgroup.create(Limits())
     >>> cg is None or cg.procs() == []
@@ -205,7 +253,7 @@ class Cgroup:
     def create(cls, limits):
         """Make the cgroup and set its limits; ``None`` if either controller is unavailable."""
         base = _cgroup_dirs()
-        if set(base) != {"memory", "pids"}:
+        if not {"memory", "pids"} <= set(base):
             return None
         _sweep(base)
         name = f"kinlab-sandbox-{os.getpid()}-{random.randrange(1 << 30)}"
@@ -227,6 +275,15 @@ class Cgroup:
                 if (mem / "memory.swap.max").exists():
                     (mem / "memory.swap.max").write_text("0")
             (pids / "pids.max").write_text(str(limits.processes + 4))  # + bwrap and its reaper
+            cpu = made.get("cpu")
+            if cpu is not None:
+                period = 100_000
+                quota = str(max(1000, int(limits.cpus * period)))
+                if (cpu / "cpu.cfs_quota_us").exists():  # v1
+                    (cpu / "cpu.cfs_period_us").write_text(str(period))
+                    (cpu / "cpu.cfs_quota_us").write_text(quota)
+                else:  # v2
+                    (cpu / "cpu.max").write_text(f"{quota} {period}")
         except OSError:
             cls(made).remove()
             return None
@@ -245,6 +302,15 @@ class Cgroup:
             except OSError:
                 pass
         return sorted(pids)
+
+    def throttled(self):
+        """How many times the processor quota held the sandbox back, if there is a quota."""
+        cpu = self.dirs.get("cpu")
+        try:
+            stats = dict(line.split() for line in (cpu / "cpu.stat").read_text().splitlines())
+            return int(stats["nr_throttled"])
+        except (OSError, TypeError, ValueError, KeyError):
+            return None
 
     def memory_peak(self):
         """Peak memory use in bytes, if the kernel tells."""
@@ -302,7 +368,10 @@ def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
         cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
                 "--cap-add", "CAP_KILL"]
     mounts = [(lib, lib) for lib in ("/usr/lib", "/usr/lib64", "/usr/lib32") if os.path.isdir(lib)]
-    mounts += [(root, root) for root in python_roots()]
+    hidden = []
+    for root, inside in zip(python_roots(), python_paths_inside()):
+        mounts.append((root, inside))
+        hidden += [inside + f[len(root):] for f in _revealing_files(root)]
     for src, dst in binds:
         if not os.path.exists(src):
             raise FileNotFoundError(f"sandbox bind source {src} does not exist")
@@ -324,6 +393,8 @@ def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
             mounts.append((link, link))
     for src, dst in mounts:
         cmd += ["--ro-bind", src, dst]
+    for dst in hidden:  # after the mounts they sit in
+        cmd += ["--ro-bind", _empty_file(), dst]
     cmd += ["--proc", "/proc", "--dev", "/dev", "--remount-ro", "/"]
     env = {"HOME": "/tmp", "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "PYTHONHASHSEED": "0",
            "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg", "MPLCONFIGDIR": "/tmp/.mpl",
@@ -468,15 +539,16 @@ class _Running:
             f.close()
         self._close_stdin()
         os.close(self.chan_r)
-        peak = None
+        peak = throttled = None
         if self.cgroup:
             peak = self.cgroup.memory_peak()
+            throttled = self.cgroup.throttled()
             self.cgroup.remove()
         return Outcome(returncode=returncode, ended=self.ended or "exited",
                        stdout=bytes(self.bufs["stdout"]), stderr=bytes(self.bufs["stderr"]),
                        channel=bytes(self.bufs["channel"]), output_bytes=self.output_bytes,
                        wall=time.monotonic() - self.start, cgroup=self.cgroup is not None,
-                       memory_peak=peak, leftovers=leftovers)
+                       memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
 
 
 def run_many(tasks, jobs=None):
@@ -529,6 +601,7 @@ def describe():
     root = os.geteuid() == 0
     parts = [f"bubblewrap {ensure_bwrap()}", "namespaces: mount, pid, net, ipc, uts",
              "rlimits: cpu, as, fsize, nofile" + (", nproc" if root else " (no nproc: not root)"),
-             "cgroup: memory + pids" if cg else "cgroup: unavailable (rlimits only)",
+             (f"cgroup: {' + '.join(sorted(cg.dirs))}" if cg else
+              "cgroup: unavailable (rlimits only)"),
              "root dropped inside" if root else "unprivileged user namespace"]
     return "; ".join(parts)

@@ -1,5 +1,5 @@
-"""The batch grader: reading submissions, strict results, scoring, outputs, resuming, and scores
-equal to otter's."""
+"""The batch grader (:mod:`grader.grade`): reading submissions, strict results, scoring, outputs,
+resuming, and scores equal to otter's."""
 
 import csv
 import json
@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader import batch, samples
+from grader import grade, samples
 from grader.assign import otter_run
 from grader.cases import REFERENCE
 from grader import exercises
@@ -49,15 +49,15 @@ def nb(cells, **meta):
     (b"[" * 100000 + b"]" * 100000, "nested too deeply"),
 ])
 def test_bad_notebooks_are_invalid_with_a_reason(data, reason):
-    with pytest.raises(batch.Invalid, match=None) as err:
-        batch.read_notebook(data, "rotations")
+    with pytest.raises(grade.Invalid, match=None) as err:
+        grade.read_notebook(data, "rotations")
     assert reason in str(err.value) and "\n" not in str(err.value)
 
 
 def test_otter_ignore_cells_are_left_out():
     data = json.loads(nb(["a = 1", "b = 2"]))
     data["cells"][1]["metadata"]["tags"] = ["otter_ignore"]
-    assert batch.read_notebook(json.dumps(data).encode(), "rotations") == ["a = 1"]
+    assert grade.read_notebook(json.dumps(data).encode(), "rotations") == ["a = 1"]
 
 
 def test_zip_rules(tmp_path):
@@ -68,18 +68,18 @@ def test_zip_rules(tmp_path):
                 zf.writestr(k, v)
         return path
     good = make("good.zip", {"rotations.ipynb": nb(["x = 1"]), ".OTTER_LOG": b""})
-    assert batch.read_submission(good, "rotations") == ["x = 1"]
+    assert grade.read_submission(good, "rotations") == ["x = 1"]
     for files, reason in (({"a.txt": b"x"}, "0 notebooks"),
                           ({"frames.ipynb": nb(["x"])}, "expected 'rotations.ipynb'"),
                           ({"rotations.ipynb": nb(["x"]), "b.ipynb": nb(["y"])}, "2 notebooks")):
-        with pytest.raises(batch.Invalid, match=reason):
-            batch.read_submission(make("z.zip", files), "rotations")
+        with pytest.raises(grade.Invalid, match=reason):
+            grade.read_submission(make("z.zip", files), "rotations")
     (tmp_path / "fake.zip").write_bytes(b"PK not a zip")
-    with pytest.raises(batch.Invalid, match="not a readable zip"):
-        batch.read_submission(tmp_path / "fake.zip", "rotations")
+    with pytest.raises(grade.Invalid, match="not a readable zip"):
+        grade.read_submission(tmp_path / "fake.zip", "rotations")
     (tmp_path / "s.py").write_text("x = 1")
-    with pytest.raises(batch.Invalid, match="a Python file"):
-        batch.read_submission(tmp_path / "s.py", "rotations")
+    with pytest.raises(grade.Invalid, match="a Python file"):
+        grade.read_submission(tmp_path / "s.py", "rotations")
 
 
 def test_find_submissions_walks_folders(tmp_path):
@@ -89,8 +89,9 @@ def test_find_submissions_walks_folders(tmp_path):
     (tmp_path / "a" / ".ipynb_checkpoints" / "x-checkpoint.ipynb").write_text("{}")
     (tmp_path / "a" / "notes.txt").write_text("")
     (tmp_path / "y.zip").write_text("")
-    found = batch.find_submissions([tmp_path / "a", tmp_path / "y.zip", tmp_path / "a" / "x.ipynb"])
-    assert [f.name for f in found] == ["x.ipynb", "y.zip"]
+    found = grade.find_submissions([tmp_path / "a", tmp_path / "y.zip", tmp_path / "a" / "x.ipynb"])
+    # every file has a row; a hidden folder is one entry, not entered; a path given twice is one
+    assert [f.name for f in found] == [".ipynb_checkpoints", "notes.txt", "x.ipynb", "y.zip"]
 
 
 # --------------------------------------------------------------------------- strict results
@@ -105,7 +106,7 @@ def report(results, **extra):
 
 def test_report_accepts_plain_data():
     value = encode(np.eye(3))
-    got, problems = batch.parse_report(report({"rotz-1": value}), CALLS)
+    got, problems = grade.parse_report(report({"rotz-1": value}), CALLS)
     assert got["results"] == {"rotz-1": value} and problems == []
 
 
@@ -123,7 +124,7 @@ def test_report_accepts_plain_data():
     (b"garbage\n", "could not be read"),
 ])
 def test_report_rejects_anything_else(channel, problem):
-    got, problems = batch.parse_report(channel, CALLS)
+    got, problems = grade.parse_report(channel, CALLS)
     assert any(problem in p for p in problems), problems
     assert got is None or all(k == "rotz-1" for k in got["results"]) and \
         "hidden-99" not in got["results"]
@@ -139,15 +140,17 @@ def reference_results(questions, skip=()):
 def test_score_is_per_group_all_or_nothing():
     questions = all_cases("rotations")
     results = reference_results(questions)
-    scores, possible, _ = batch.score(questions, results)
+    scores, possible, _ = grade.score(questions, results)
     assert scores == possible
     wrong = dict(results)
     first = questions["rotz"][0]["id"]
     wrong[first] = encode(np.zeros((3, 3)))
-    scores2, _, lines = batch.score(questions, wrong)
+    scores2, _, outcomes = grade.score(questions, wrong)
     public = sum(c["points"] for c in questions["rotz"] if c["group"] == "public")
     assert scores2["rotz"] == possible["rotz"] - public
-    assert any("**failed**" in line for line in lines)
+    [failed] = [g for g in outcomes["rotz"] if g.failed]
+    assert (failed.name, failed.earned, [c["id"] for c, _, _ in failed.failed]) == \
+        ("public", 0.0, [first])
 
 
 def test_hidden_feedback_shows_no_hidden_values():
@@ -156,9 +159,9 @@ def test_hidden_feedback_shows_no_hidden_values():
     hidden = [c for c in questions["rotz"] if c["hidden"]][0]
     results[hidden["id"]] = encode(np.asarray(REFERENCE["rotz"](*[np.asarray(a["value"])
                                               for a in hidden["args"]])).swapaxes(-1, -2))
-    _, _, lines = batch.score({"rotz": questions["rotz"]}, results)
-    text = "\n".join(lines)
-    assert f"hidden case `{hidden['id']}` failed" in text
+    scores, possible, outcomes = grade.score({"rotz": questions["rotz"]}, results)
+    text = grade.feedback_text("s", "graded", "", scores, possible, outcomes)
+    assert f"hidden test {hidden['id']} (a random case): returned a wrong value" in text
     assert "likely mistake (transpose)" in text
     after = text.split(hidden["id"])[1]
     assert "expected an array" not in after and ", got" not in after and "[[" not in after
@@ -175,11 +178,12 @@ def sample_folder(tmp_path, name="rotations"):
 
 def test_grade_samples_gradebook_feedback_summary(tmp_path):
     folder = sample_folder(tmp_path)
-    run = batch.grade("rotations", [folder], tmp_path / "out", jobs=2, timeout=30,
+    run = grade.grade("rotations", [folder], tmp_path / "out", jobs=2, timeout=30,
                       progress=False)
     rows = list(csv.DictReader(open(tmp_path / "out" / "gradebook.csv")))
     questions = list(all_cases("rotations"))
-    assert list(rows[0]) == ["submission", *questions, "total", "possible", "status", "detail"]
+    assert list(rows[0]) == ["submission", *questions, "total", "possible", "status", "detail",
+                             "file"]
     by = {r["submission"]: r for r in rows}
     assert by["correct.ipynb"]["total"] == by["correct.ipynb"]["possible"]
     assert float(by["blank.ipynb"]["total"]) == 0
@@ -207,8 +211,8 @@ def test_cli_grade(tmp_path):
 
 def test_rerun_skips_what_is_done(tmp_path):
     folder = sample_folder(tmp_path)
-    first = batch.grade("rotations", [folder], tmp_path / "o", progress=False, summary=False)
-    again = batch.grade("rotations", [folder], tmp_path / "o", progress=False, summary=False)
+    first = grade.grade("rotations", [folder], tmp_path / "o", progress=False, summary=False)
+    again = grade.grade("rotations", [folder], tmp_path / "o", progress=False, summary=False)
     assert first.graded_now == 4 and (again.graded_now, again.skipped) == (0, 4)
     assert len((tmp_path / "o" / "journal.jsonl").read_text().splitlines()) == 4
 
@@ -295,7 +299,7 @@ def test_scores_equal_otter_run(tmp_path, name):
     """Correct, blank, partial and float32 samples: our per-question scores are otter's own."""
     build, zip_path = otter_outputs(name, tmp_path)
     folder = samples.write(name, build, tmp_path / "samples")
-    run = batch.grade(name, [folder], tmp_path / "ours", jobs=2, progress=False, summary=False)
+    run = grade.grade(name, [folder], tmp_path / "ours", jobs=2, progress=False, summary=False)
     ours = {Path(e["submission"]).stem: e["scores"] for e in run.entries}
     for kind in samples.KINDS:
         theirs = otter_scores(zip_path, folder / f"{kind}.ipynb", tmp_path / f"otter-{kind}")
@@ -331,7 +335,7 @@ def test_known_wrong_scores_equal_otter_run(tmp_path, name):
                           "execution_count": None, "source": f.read_text()}
                          for f in chosen.values()]
         (subs / f"wrong{k}.ipynb").write_text(json.dumps(nb_))
-    run = batch.grade(name, [subs], tmp_path / "ours", jobs=2, progress=False, summary=False)
+    run = grade.grade(name, [subs], tmp_path / "ours", jobs=2, progress=False, summary=False)
     ours = {Path(e["submission"]).stem: e for e in run.entries}
     for k, chosen in enumerate(rounds):
         mine = ours[f"wrong{k}"]
@@ -349,9 +353,9 @@ def test_known_wrong_scores_equal_otter_run(tmp_path, name):
 ])
 def test_bad_options_are_refused_by_name(tmp_path, kwargs, words):
     with pytest.raises(ValueError, match=words):
-        batch.grade("rotations", [tmp_path], tmp_path / "out", progress=False, **kwargs)
+        grade.grade("rotations", [tmp_path], tmp_path / "out", progress=False, **kwargs)
 
 
 def test_unknown_assignment_is_refused_by_name(tmp_path):
     with pytest.raises(ValueError, match="assignment must be one of frames, rotations"):
-        batch.grade("nosuch", [tmp_path], tmp_path / "out", progress=False)
+        grade.grade("nosuch", [tmp_path], tmp_path / "out", progress=False)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from grader import batch
+from grader import grade
 from grader.exercises import all_cases
 from grader.sandbox import ensure_bwrap
 
@@ -83,7 +83,7 @@ def test_corpus_is_big_enough_and_described():
     assert len(rows) >= 25
     for row in rows:
         assert (CORPUS / row["name"]).is_file(), row["name"]
-        assert row["status"] in batch.STATUSES and row["description"], row
+        assert row["status"] in grade.STATUSES and row["description"], row
     names = {r["name"] for r in rows}
     assert {p.name for p in CORPUS.iterdir()} - names == {"expected.csv", "_correct_rotz.py"}
 
@@ -94,7 +94,7 @@ def graded(tmp_path_factory):
     subs = tmp_path_factory.mktemp("hostile")
     plan = build(subs)
     out = tmp_path_factory.mktemp("grades")
-    run = batch.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=15, progress=False)
+    run = grade.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=15, progress=False)
     with open(out / "gradebook.csv", newline="") as f:
         rows = {r["submission"]: r for r in csv.DictReader(f)}
     return plan, rows, run, out

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from grader import sandbox
-from grader.batch import KINLAB, RUNNER, task_for
+from grader.grade import KINLAB, RUNNER, task_for
 
 ROOT = Path(__file__).resolve().parent.parent
 PY = sandbox.python_path()
@@ -33,7 +33,7 @@ def test_runs_python_and_captures_output():
 
 
 def test_numpy_imports_inside():
-    roots = sandbox.python_roots()[1:]
+    roots = sandbox.python_paths_inside()[1:]
     out = py(f"import sys; sys.path[:0] = {roots!r}; import numpy; print(numpy.ones(2).sum())")
     assert out.stdout == b"2.0\n", out.stderr
 
@@ -74,8 +74,59 @@ print(sorted(os.listdir("/")))
     top = set(eval(lines[-1]))
     # lib*: links into /usr; besides, only the top folders of the Python install and site-packages
     # (a venv inside a checkout puts the checkout's top folder there, wherever CI clones it)
-    python_tops = {Path(root).parts[1] for root in sandbox.python_roots()}
+    python_tops = {Path(root).parts[1] for root in sandbox.python_paths_inside()}
     assert top <= {"usr", "lib", "lib64", "lib32", "proc", "dev", "tmp"} | python_tops, top
+
+
+def test_no_instructor_path_inside():
+    """Site-packages is mounted away from the checkout and the editable-install files that name
+    it (finder, .pth, direct_url.json) are empty: nothing inside tells where the checkout is."""
+    inside = sandbox.python_paths_inside()
+    code = f"""
+import glob, os, sys
+seen = []
+for root in {inside[1:]!r}:
+    for path in glob.glob(root + "/*") + glob.glob(root + "/*.dist-info/*"):
+        if os.path.isfile(path) and os.path.getsize(path) < 1 << 20:
+            seen.append(open(path, "rb").read())
+print(len(seen), {str(ROOT).encode()!r} in b"".join(seen), os.path.exists({str(ROOT)!r}))
+"""
+    out = py(code)
+    count, leaked, exists = out.stdout.decode().split()
+    assert int(count) > 100 and (leaked, exists) == ("False", "False"), out
+    assert any("__editable__" in f for root in sandbox.python_roots()
+               for f in sandbox._revealing_files(root)) or "site-packages" not in ROOT.as_posix()
+
+
+SPIN = """
+import hashlib, threading, time
+data = b"x" * (32 << 20)
+start, cpu = time.monotonic(), time.process_time()
+def spin():
+    while time.monotonic() - start < 2:
+        hashlib.sha256(data).digest()  # releases the GIL: threads run on every core they get
+threads = [threading.Thread(target=spin) for _ in range(4)]
+for t in threads: t.start()
+for t in threads: t.join()
+print((time.process_time() - cpu) / (time.monotonic() - start))
+"""
+
+
+def test_one_submission_gets_one_processor():
+    """Four busy threads in one sandbox get one processor's worth of time, not the machine's:
+    with --jobs N, a submission cannot take its neighbours' processors (cgroup cpu quota)."""
+    cg = sandbox.Cgroup.create(sandbox.Limits(cpus=1.5))
+    if cg is None or "cpu" not in cg.dirs:
+        pytest.skip("no writable cpu cgroup here")
+    quota = [cg.dirs["cpu"] / f for f in ("cpu.cfs_quota_us", "cpu.max")
+             if (cg.dirs["cpu"] / f).exists()][0].read_text().split()[0]
+    cg.remove()
+    assert quota == "150000"  # 1.5 processors of every 100 ms period
+    out = py(SPIN)
+    assert out.cpu_throttled is not None, out
+    # CPU seconds per wall second: one processor at most (a loaded machine gives less, never more)
+    assert float(out.stdout) < 1.2, out
+    assert "OPENBLAS_NUM_THREADS" in sandbox.bwrap_command(["x"])
 
 
 def test_code_is_read_only_and_tmp_is_private():
@@ -206,7 +257,7 @@ def test_runner_worker_is_not_root_and_has_no_capabilities():
 
 def test_runner_gets_inputs_only():
     """The job sent into the sandbox holds the calls' inputs, never expected values."""
-    from grader.batch import calls_of
+    from grader.grade import calls_of
     from grader.exercises import all_cases
     questions = all_cases("rotations")
     calls = calls_of(questions)

@@ -34,13 +34,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_TEXT, error, text
+
 __all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
-           "load_cases", "Verdict", "MAX_ITEMS"]
+           "hidden_feedback", "load_cases", "Verdict", "MAX_ITEMS"]
 
-MAX_ITEMS = 1_000_000
-"""Largest array or list that :func:`encode` records element by element."""
-
-_MAX_DEPTH = 4
 _DEFAULT_TOL = 1e-9
 
 
@@ -56,7 +54,8 @@ def _unnumber(x):
 
 
 def encode(value, _depth=0):
-    """Plain-data description (JSON-safe) of a value a function returned.
+    """Plain-data description (JSON-safe) of a value a function returned, in the schema of
+    :mod:`kinlab.schema` (which the batch grader checks).
 
     >>> encode(np.eye(2))
     {'kind': 'array', 'dtype': 'float64', 'shape': [2, 2], 'value': [[1.0, 0.0], [0.0, 1.0]]}
@@ -70,7 +69,7 @@ def encode(value, _depth=0):
     if type(value) in (int, float) or isinstance(value, (np.integer, np.floating)):
         return {"kind": "number", "value": _number(value)}
     if type(value) is str:
-        return {"kind": "str", "value": value[:200]}
+        return {"kind": "str", "value": text(value, MAX_TEXT)}
     if type(value) is np.ndarray and value.dtype.kind in "biuf":
         if value.size > MAX_ITEMS:
             return {"kind": "other", "type": "ndarray", "repr": f"array of shape {value.shape}"}
@@ -81,11 +80,11 @@ def encode(value, _depth=0):
         nested = np.array(flat, dtype=object).reshape(value.shape).tolist() if value.ndim else flat[0]
         return {"kind": "array", "dtype": str(value.dtype), "shape": list(value.shape),
                 "value": nested}
-    if type(value) in (list, tuple) and _depth < _MAX_DEPTH and len(value) <= 64:
+    if type(value) in (list, tuple) and _depth < MAX_DEPTH and len(value) <= MAX_LIST:
         return {"kind": type(value).__name__, "items": [encode(v, _depth + 1) for v in value]}
     if type(value) in (list, tuple):
         return {"kind": type(value).__name__, "items": None, "length": len(value)}
-    return {"kind": "other", "type": type(value).__name__}
+    return {"kind": "other", "type": text(type(value).__name__)}
 
 
 def decode(data):
@@ -142,7 +141,7 @@ def evaluate(func, case):
         kwargs = {k: decode(v) for k, v in case.get("kwargs", {}).items()}
         return encode(func(*args, **kwargs))
     except Exception as err:  # the student's exception is feedback, not a crash
-        return {"kind": "error", "type": type(err).__name__, "message": str(err)[:300]}
+        return error(err)
 
 
 @dataclass(frozen=True)
@@ -320,10 +319,84 @@ def load_cases(path):
         return json.load(fh)
 
 
+_GROUP_WORDS = {"random": "a random case", "edge": "an edge case", "batch": "a batch",
+                "errors": "a case that must raise an error"}
+
+
+def _case_kind(case):
+    """What kind of case this is, in words that show none of its inputs."""
+    group = case.get("group") or ""
+    kind = _GROUP_WORDS.get(group, f"a case of the kind {group!r}" if group else "a case")
+    first = case["args"][0] if case.get("args") else {}
+    if group == "batch" and first.get("kind") == "array" and first.get("shape"):
+        kind = f"a batch of {first['shape'][0]} inputs"
+    return kind + (f": {case['note']}" if case.get("note") else "")
+
+
+def _error_type(got):
+    """The exception's type name if it is one of Python's own, else a word for it: a class the
+    submission makes can be named after anything, its inputs included."""
+    import builtins
+    cls = getattr(builtins, str(got.get("type")), None)
+    if isinstance(cls, type) and issubclass(cls, BaseException):
+        return cls.__name__
+    return "an exception of its own class"
+
+
+def hidden_feedback(case, got, verdict):
+    """Feedback for a hidden case: what kind of case failed, how (the error type, the wrong
+    type/shape or value) and the named mistake, but never its inputs, its expected value or any
+    text the submission controls (an exception message, a repr).
+
+    >>> case = {"id": "double-9", "function": "double", "args": [encode(np.ones(6))],
+    ...         "kwargs": {}, "group": "batch", "expect": encode(2 * np.ones(6)),
+    ...         "mistakes": [{"name": "square", "hint": "you squared", "value": encode(np.ones(6))}]}
+    >>> got = evaluate(lambda x: x, case)
+    >>> print(hidden_feedback(case, got, judge(case, got)))
+    hidden test double-9 (a batch of 6 inputs): returned a wrong value
+      likely mistake (square): you squared
+    >>> got = evaluate(lambda x: 1 / 0 if x[0] else x, case)
+    >>> print(hidden_feedback(case, got, judge(case, got)))
+    hidden test double-9 (a batch of 6 inputs): raised ZeroDivisionError
+    """
+    head = f"hidden test {case['id']} ({_case_kind(case)})"
+    if verdict.passed:
+        return f"{head}: ok"
+    want = case["expect"]
+    if not isinstance(got, dict) or "kind" not in got:
+        how = "the result could not be read"
+    elif got["kind"] == "error":
+        how = f"raised {_error_type(got)}"
+        if want.get("kind") == "error":
+            how += f"; this case expects {want['type']}"
+    elif want.get("kind") == "error":
+        how = f"returned a value; this case expects it to raise {want['type']}"
+    elif got["kind"] == "none":
+        how = "returned None: did you forget the `return` statement?"
+    elif _structure_problem(got, want) is not None:
+        w = _as_numeric(want)
+        how = "returned a value of the wrong type or shape" + (
+            f" (expected an array of shape {tuple(w.shape)})" if w is not None and w.ndim else "")
+    else:
+        how = "returned a wrong value"
+        g, w = _as_numeric(got), _as_numeric(want)
+        if g is not None and w is not None and g.dtype != bool and w.dtype != bool:
+            worst = _close(g, w, case.get("compare", {}))[1]
+            if worst is not None and worst < 1e-3:
+                how += ": close, but outside the tolerance (float32 arithmetic or a rounded constant?)"
+    lines = [f"{head}: {how}"]
+    compare = case.get("compare", {"how": "allclose"})
+    if isinstance(got, dict) and "kind" in got:
+        lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in case.get("mistakes", ())
+                  if _matches(got, m["value"], compare)]
+    return "\n".join(lines)
+
+
 def check_cases(namespace, cases, reference=None):
     """Run several cases against functions looked up by name in ``namespace`` (e.g. ``globals()``).
 
     All cases run; the ``AssertionError`` lists every failure, so one test reports them together.
+    A hidden case (``"hidden": true``) reports only :func:`hidden_feedback`.
     """
     failures = []
     for case in cases:
@@ -331,9 +404,11 @@ def check_cases(namespace, cases, reference=None):
         if not callable(func):
             failures.append(f"{case['function']} is not defined: run the cell that defines it")
             continue
-        verdict = judge(case, evaluate(func, case), reference)
+        got = evaluate(func, case)
+        verdict = judge(case, got, reference)
         if not verdict.passed:
-            failures.append(verdict.message)
+            failures.append(hidden_feedback(case, got, verdict) if case.get("hidden")
+                            else verdict.message)
     assert not failures, "\n".join(failures)
 
 

@@ -1,0 +1,203 @@
+"""The ``grade`` command: every submission read, run in a sandbox, judged, written, journaled.
+
+One exception boundary per submission: reading, running, judging and writing the feedback of one
+submission may fail in any way; the failure becomes that submission's row (status ``error``, a
+one-line reason naming the cause), it is journaled, and the run goes on. Files are read one at a
+time as sandboxes free up, so every finished row is in the gradebook at once. The exit code of
+``python -m grader grade`` is 0 when every row is ``graded``, 1 when some row needs a look, 2 for
+a bad command line.
+"""
+
+import hashlib
+import json
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .. import sandbox
+from ..exercises import ROOT, all_cases, assignment
+from .protocol import RUNNER, calls_of, parse_report, task_for
+from .reports import (Graded, Journal, Progress, feedback_text, one_line, summary_figure,
+                      summary_table, write_gradebook)
+from .scoring import STATUSES, score, status_of
+from .submissions import (Invalid, feedback_name, file_hash, find_submissions, printable,
+                          read_submission, row_names)
+
+
+def _zero(questions):
+    scores = {q: 0.0 for q in questions}
+    possible = {q: sum(float(c["points"]) for c in cases) for q, cases in questions.items()}
+    return scores, possible
+
+
+def not_graded(name, path, sha, questions, status, detail):
+    """The row of a submission that was not run: ``invalid`` (it cannot be read) or ``error``."""
+    scores, possible = _zero(questions)
+    detail = one_line(detail)
+    return Graded(name, printable(str(path)), sha, scores, possible, status, detail,
+                  feedback_text(name, status, detail, scores, possible, None))
+
+
+def assess(name, path, sha, questions, calls, outcome, seconds):
+    """Judge one sandbox outcome: scores, status, one-line detail, feedback (trusted code)."""
+    report, problems = parse_report(outcome.channel, calls)
+    status, reasons = status_of(outcome, report, problems)
+    scores, possible, outcomes = score(questions, report["results"] if report else {})
+    detail = one_line("; ".join(reasons))
+    text = feedback_text(name, status, detail, scores, possible, outcomes,
+                         report["cell_errors"] if report else None)
+    return Graded(name, printable(str(path)), sha, scores, possible, status, detail, text, seconds)
+
+
+def _grader_error(stage, err):
+    return (f"the grader failed while {stage} this submission ({type(err).__name__}: "
+            f"{printable(str(err))[:160]}); a bug in the grader: please report it")
+
+
+@dataclass
+class Run:
+    """What :func:`grade` did: the output folder, the entries in submission order, counts."""
+
+    out: Path
+    entries: list
+    graded_now: int
+    skipped: int
+    seconds: float
+    summary: str = ""
+    statuses: dict = field(default_factory=dict)
+
+
+def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, summary=True):
+    """Grade ``submissions`` (files or folders) of assignment ``name`` into ``out``; returns a
+    :class:`Run`. Raises ``ValueError`` only for bad arguments, never for a bad submission."""
+    assignment(name)
+    if not timeout > 0:
+        raise ValueError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    if jobs is not None and not (isinstance(jobs, int) and jobs >= 1):
+        raise ValueError(f"jobs must be a whole number of sandboxes, at least 1; got {jobs!r}")
+    out = Path(out) if out else ROOT / "_build" / "grades" / name
+    (out / "feedback").mkdir(parents=True, exist_ok=True)
+    questions = all_cases(name)
+    calls = calls_of(questions)
+    files = find_submissions(submissions)
+    names = row_names(files)
+    journal = Journal(out / "journal.jsonl")
+    start = time.monotonic()
+    # the key also names the cases and the runner: new hidden tests or a fixed grader regrade
+    version = hashlib.sha256(json.dumps(questions, sort_keys=True).encode()
+                             + RUNNER.read_bytes()).hexdigest()[:16]
+    keys = {}
+    for f in files:
+        sha = file_hash(f)
+        keys[f] = (f"{os.path.abspath(f)}|{sha}|{version}", sha)
+    todo = [f for f in files if keys[f][0] not in journal.done]
+    bar = Progress(len(files), f"grading {name}") if progress else None
+    for _ in range(len(files) - len(todo)):
+        if bar:
+            bar.update("done before", ran=False)
+
+    def current():
+        return [journal.done[keys[f][0]] for f in files if keys[f][0] in journal.done]
+
+    def finish(f, graded):
+        try:
+            (out / "feedback" / feedback_name(graded.name)).write_text(graded.feedback,
+                                                                        encoding="utf-8")
+        except (OSError, ValueError) as err:
+            graded.status, graded.detail = "error", one_line(_grader_error("writing", err))
+        journal.add(keys[f][0], graded)
+        write_gradebook(out / "gradebook.csv", questions, current())
+        if bar:
+            bar.update(graded.status)
+
+    def row(f, status, detail):
+        return not_graded(names[f], f, keys[f][1], questions, status, detail)
+
+    def tasks():  # read lazily: a file is read when a sandbox is free for it
+        for f in todo:
+            try:
+                task = task_for(f, read_submission(f, name), calls, timeout)
+            except Invalid as err:
+                finish(f, row(f, "invalid", str(err)))
+                continue
+            except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
+                finish(f, row(f, "error", _grader_error("reading", err)))
+                continue
+            yield task
+
+    try:
+        for f, outcome in sandbox.run_many(tasks(), jobs):
+            try:
+                graded = assess(names[f], f, keys[f][1], questions, calls, outcome, outcome.wall)
+            except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
+                graded = row(f, "error", _grader_error("judging", err))
+            finish(f, graded)
+    finally:
+        journal.close()
+    entries = current()
+    write_gradebook(out / "gradebook.csv", questions, entries)
+    run = Run(out, entries, len(todo), len(files) - len(todo), time.monotonic() - start)
+    run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
+    if summary and entries:
+        run.summary = summary_table(questions, entries)
+        (out / "summary.txt").write_text(run.summary, encoding="utf-8")
+        summary_figure(out / "summary.png", name, questions, entries)
+    return run
+
+
+def cmd_grade(args):
+    """The ``grade`` subcommand: 0 if every row is graded, 1 if some row needs a look."""
+    try:
+        run = grade(args.assignment, args.submissions, args.out, args.jobs, args.timeout)
+    except ValueError as err:
+        print("error:", err, file=sys.stderr)
+        return 2
+    print(run.summary, end="")
+    print(f"gradebook: {run.out / 'gradebook.csv'} ({run.graded_now} graded now, "
+          f"{run.skipped} already in the journal, {run.seconds:.1f} s)")
+    look = {s: n for s, n in run.statuses.items() if n and s != "graded"}
+    if look:
+        print(f"{sum(look.values())} of {len(run.entries)} rows need a look ("
+              + ", ".join(f"{n} {s}" for s, n in look.items()) + "): see their detail column")
+        return 1
+    return 0
+
+
+def add_parser(sub):
+    """Register ``grade`` on the CLI's subparsers."""
+    g = sub.add_parser("grade", help="grade submissions in sandboxes: gradebook, feedback, summary")
+    g.add_argument("assignment", help="assignment name (frames, rotations, transforms, arm2r, "
+                   "odometry)")
+    g.add_argument("submissions", nargs="+", metavar="SUBMISSION",
+                   help=".ipynb files, otter export zips, or folders of them")
+    g.add_argument("--out", type=Path, default=None,
+                   help="output folder (default _build/grades/<assignment>/)")
+    g.add_argument("--jobs", type=int, default=None, help="sandboxes at once (default: cores)")
+    g.add_argument("--timeout", type=float, default=60.0,
+                   help="seconds allowed per submission (default 60)")
+    g.set_defaults(func=cmd_grade)
+    return g
+
+
+def grade_samples(names=None, build=ROOT / "_build", jobs=None):
+    """Regenerate and grade the bundled samples (:mod:`grader.samples`) of every assignment into
+    ``build/grades/<a>/`` (the last step of ``python -m grader build``); returns the number of
+    assignments whose samples could not be graded."""
+    from .. import samples
+    from ..exercises import ASSIGNMENTS
+
+    failures = 0
+    for name in names or ASSIGNMENTS:
+        try:
+            folder = samples.write(name, build)
+        except (OSError, ValueError, KeyError) as err:
+            print(f"error: samples of {name}: {err}", file=sys.stderr)
+            failures += 1
+            continue
+        run = grade(name, [folder], build / "grades" / name, jobs=jobs, progress=False)
+        totals = ", ".join(f"{Path(e['submission']).stem} {e['total']}/{e['possible']} "
+                           f"{e['status']}" for e in run.entries)
+        print(f"grade ok: {name}: {totals} -> {run.out / 'gradebook.csv'}")
+    return failures

@@ -1,0 +1,290 @@
+"""What a grading run writes: the journal, the gradebook, the feedback files, the summary and the
+progress bar (trusted code; the text a submission controls is data here, never markup).
+
+- ``journal.jsonl``: one fsync'd JSON line per finished submission (:class:`Journal`);
+- ``gradebook.csv``: one row per submission, every cell safe to open in a spreadsheet (a text
+  starting with ``= + - @``, a tab or a carriage return gets a leading ``'``: :func:`csv_cell`);
+- ``feedback/<name>.md``: the submission's text (file name, exception messages, notes) only
+  inside code spans and fenced blocks longer than any run of backticks in it, so it can neither
+  add markdown (a fake score) nor raw HTML (:func:`feedback_text`);
+- ``summary.txt``, ``summary.png``: per-question statistics.
+
+>>> csv_cell("=HYPERLINK(1)"), csv_cell("-3"), csv_cell(2.5)
+("'=HYPERLINK(1)", "'-3", 2.5)
+>>> md_code("a `b` c")
+'``a `b` c``'
+"""
+
+import csv
+import io
+import json
+import math
+import os
+import re
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from kinlab.checks import hidden_feedback
+
+from .scoring import STATUSES
+
+
+def num(x):
+    """A score as the gradebook shows it: whole numbers without ``.0``."""
+    return int(x) if float(x).is_integer() else round(float(x), 3)
+
+
+def one_line(text, limit=300):
+    """``text`` on one line, at most ``limit`` characters."""
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+@dataclass
+class Graded:
+    """One submission's outcome: the gradebook row and the feedback text."""
+
+    name: str
+    path: str
+    sha256: str
+    scores: dict
+    possible: dict
+    status: str
+    detail: str
+    feedback: str
+    seconds: float = 0.0
+
+    @property
+    def total(self):
+        return sum(self.scores.values())
+
+    def row(self):
+        return {"submission": self.name, **{q: num(v) for q, v in self.scores.items()},
+                "total": num(self.total), "possible": num(sum(self.possible.values())),
+                "status": self.status, "detail": self.detail, "file": self.path}
+
+
+# --------------------------------------------------------------------------- markdown
+
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")
+
+
+def _plain(text):
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", str(text))
+
+
+def _fence(text, least):
+    runs = [len(r) for r in re.findall(r"`+", text)]
+    return "`" * max(least, max(runs, default=0) + 1)
+
+
+def md_code(text):
+    """``text`` on one line as an inline code span that nothing inside can close."""
+    text = one_line(_plain(text), 400)
+    fence = _fence(text, 1)
+    pad = " " if text.startswith("`") or text.endswith("`") or not text.strip() else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
+
+
+def md_block(text, indent="  "):
+    """``text`` as a fenced code block (indented under a list item) that nothing inside closes."""
+    text = _plain(text)
+    fence = _fence(text, 3)
+    return [indent + fence, *(indent + line for line in text.splitlines()), indent + fence]
+
+
+def _group_lines(group):
+    hidden = " hidden," if group.hidden else ""
+    n = f"{group.size} case{'s' * (group.size != 1)}"
+    head = f"- `{group.name}` ({num(group.points)} points,{hidden} {n})"
+    if not group.failed:
+        return [f"{head}: passed"]
+    case, got, verdict = group.failed[0]
+    text = hidden_feedback(case, got, verdict) if case["hidden"] else verdict.message
+    return [f"{head}: **failed** ({len(group.failed)} of {group.size})", *md_block(text)]
+
+
+def feedback_text(name, status, detail, scores, possible, outcomes, cell_errors=None):
+    """The feedback file of one submission (markdown). ``outcomes`` is the third value of
+    :func:`grader.grade.scoring.score` (``None`` for a submission that was not run)."""
+    lines = [f"# Feedback for {md_code(name)}", "",
+             f"Score: **{num(sum(scores.values()))} / {num(sum(possible.values()))}** "
+             f"(status: {status})", ""]
+    if detail:
+        lines += [f"Why: {md_code(detail)}", ""]
+    if outcomes is None:
+        return "\n".join(lines)
+    lines += ["| question | score | possible |", "|---|---|---|"]
+    lines += [f"| {q} | {num(scores[q])} | {num(possible[q])} |" for q in scores] + [""]
+    if cell_errors:
+        lines += ["Cells that raised an error (counting code cells from 0):", ""]
+        lines += [f"- cell {k}: {md_code(v)}" for k, v in sorted(cell_errors.items(),
+                                                              key=lambda kv: int(kv[0]))] + [""]
+    for q, groups in outcomes.items():
+        lines += [f"## {q}: {num(scores[q])} / {num(possible[q])}", ""]
+        for group in groups:
+            lines += _group_lines(group)
+        lines.append("")
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------- journal, gradebook
+
+class Journal:
+    """Append-only record of finished submissions, one fsync'd JSON line each."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+        self.done = {}
+        if self.path.exists():
+            for line in self.path.read_bytes().splitlines():
+                try:
+                    entry = json.loads(line)
+                    self.done[entry["key"]] = entry
+                except (ValueError, KeyError, TypeError):
+                    continue  # a line cut short by a kill
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        if self.path.stat().st_size and not self.path.read_bytes().endswith(b"\n"):
+            os.write(self._fd, b"\n")  # end a torn line so the next entry starts clean
+
+    def add(self, key, graded):
+        entry = {"key": key, **graded.row(), "scores": graded.scores,
+                 "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256,
+                 "seconds": round(graded.seconds, 3)}
+        os.write(self._fd, (json.dumps(entry) + "\n").encode())
+        os.fsync(self._fd)
+        self.done[key] = entry
+
+    def close(self):
+        os.close(self._fd)
+
+
+_FORMULA = ("=", "+", "-", "@", "\t", "\r")
+
+
+def csv_cell(value):
+    """A gradebook cell that a spreadsheet shows as text, never runs as a formula."""
+    return "'" + value if isinstance(value, str) and value.startswith(_FORMULA) else value
+
+
+def gradebook_columns(questions):
+    return ["submission", *questions, "total", "possible", "status", "detail", "file"]
+
+
+def write_gradebook(path, questions, entries):
+    """Rewrite the gradebook (atomically) from journal entries."""
+    cols = gradebook_columns(questions)
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
+    w.writeheader()
+    for e in entries:
+        w.writerow({c: csv_cell(e.get(c, "")) for c in cols})
+    tmp = Path(path).with_suffix(".csv.tmp")
+    tmp.write_text(buf.getvalue(), encoding="utf-8")
+    os.replace(tmp, path)
+
+
+# --------------------------------------------------------------------------- summary, progress
+
+def _scored(entries):
+    return [e for e in entries if e["status"] not in ("invalid", "error")]
+
+
+def summary_table(questions, entries):
+    """The text summary: per question possible, mean, median, full marks, zeros; status counts."""
+    import statistics
+    graded = _scored(entries)
+    rows = [("question", "possible", "mean", "median", "full", "zero")]
+    for q in [*questions, "total"]:
+        vals = [float(e["total"] if q == "total" else e["scores"][q]) for e in graded]
+        cap = float(entries[0]["possible"] if q == "total" else entries[0]["possible_q"][q]) \
+            if entries else 0.0
+        if vals:
+            rows.append((q, f"{num(cap)}", f"{statistics.mean(vals):.2f}",
+                         f"{statistics.median(vals):.2f}", str(sum(v == cap for v in vals)),
+                         str(sum(v == 0 for v in vals))))
+        else:
+            rows.append((q, f"{num(cap)}", "-", "-", "0", "0"))
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    text = "\n".join("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
+                               for i, (c, w) in enumerate(zip(r, widths))) for r in rows)
+    counts = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
+    return (f"{len(entries)} submissions: " + ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+            + f" ({len(graded)} scored)\n" + text + "\n")
+
+
+def summary_figure(path, name, questions, entries):
+    """Per-question score distributions as a matplotlib figure (PNG)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
+    graded = _scored(entries)
+    keys = [*questions, "total"]
+    cols = min(4, len(keys))
+    rows = math.ceil(len(keys) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.4 * rows), squeeze=False)
+    for ax, q in zip(axes.flat, keys):
+        vals = [float(e["total"] if q == "total" else e["scores"][q]) for e in graded]
+        cap = float(entries[0]["possible"] if q == "total" else entries[0]["possible_q"][q]) \
+            if entries else 1.0
+        ax.hist(vals, bins=min(12, max(1, int(cap)) + 1), range=(0, cap or 1), color="#0072B2",
+                edgecolor="white")
+        ax.set_title(f"{q} (of {num(cap)})", fontsize=9)
+        ax.set_xlabel("points", fontsize=8)
+        ax.set_ylabel("submissions", fontsize=8)
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts are whole numbers
+        ax.tick_params(labelsize=7)
+    for ax in list(axes.flat)[len(keys):]:
+        ax.axis("off")
+    fig.suptitle(f"{name}: score distribution of {len(graded)} graded submissions", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+class Progress:
+    """A progress bar on stderr: counts per status and the estimated time left."""
+
+    def __init__(self, total, label, stream=None):
+        self.total, self.label = total, label
+        self.stream = stream or sys.stderr
+        self.counts = {}
+        self.done = 0
+        self.timed = 0
+        self.start = time.monotonic()
+        self.last = 0.0
+        self.tty = getattr(self.stream, "isatty", lambda: False)()
+
+    def update(self, status, ran=True):
+        self.done += 1
+        self.timed += ran
+        self.counts[status] = self.counts.get(status, 0) + 1
+        now = time.monotonic()
+        if self.tty or now - self.last >= 2 or self.done == self.total:
+            self.last = now
+            self.draw(now)
+
+    def draw(self, now):
+        elapsed = now - self.start
+        left = self.total - self.done
+        eta = elapsed / self.done * left if self.done else float("nan")
+        width = 24
+        fill = int(width * self.done / max(1, self.total))
+        counts = " ".join(f"{s} {n}" for s, n in sorted(self.counts.items()))
+        text = (f"{self.label} [{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} "
+                f"{counts}  {_clock(elapsed)} elapsed, ETA {_clock(eta)}")
+        self.stream.write(("\r" + text + "\x1b[K") if self.tty else text + "\n")
+        if self.tty and self.done == self.total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def _clock(seconds):
+    if not math.isfinite(seconds):
+        return "--:--"
+    m, s = divmod(int(round(seconds)), 60)
+    return f"{m}:{s:02d}"
