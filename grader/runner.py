@@ -459,7 +459,7 @@ class Supervisor:
     def _message(self, line, step, ended):
         """Act on one worker message; returns the current step and whether the worker ended."""
         try:
-            msg = json.loads(line)
+            msg = json.loads(line, parse_constant=_no_constant)  # NaN would break the report
             tag = msg[0]
         except (ValueError, TypeError, IndexError, KeyError, RecursionError):
             self.note("the worker sent a malformed message")
@@ -507,6 +507,10 @@ class Supervisor:
                 return status
             if got == pid:
                 status = _status(code)
+
+
+def _no_constant(name):
+    raise ValueError(f"{name} is not plain JSON")
 
 
 def _status(code):

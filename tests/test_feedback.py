@@ -129,3 +129,42 @@ def test_ik_residual_grading_accepts_equivalent_angles_and_survives_bad_ones():
     assert judge(case, evaluate(lambda *a, **k: (q1 + 2 * np.pi, q2), case), REFERENCE).passed
     huge = judge(case, evaluate(lambda *a, **k: (1e308, np.inf), case), REFERENCE)
     assert not huge.passed
+
+
+def test_hidden_cases_in_kernel_never_echo_inputs_or_submission_text():
+    """``check_cases`` on hidden cases (what Gradescope shows for the hidden tests) reports the
+    kind of case, the error type and the named mistake through ``hidden_feedback``: never the
+    inputs, the expected value, the submission's exception message or its return value."""
+    hidden = [c for c in all_cases("rotations")["rotx"] if c["hidden"]]
+
+    def echo(theta):
+        raise ValueError(f"you gave me {theta!r}")
+
+    def named_after(theta):
+        raise type(f"E_{abs(float(np.ravel(theta)[0])):.6f}".replace(".", "_"), (Exception,), {})()
+
+    def transposed(theta):
+        return np.swapaxes(REFERENCE["rotx"](theta), -1, -2)
+
+    for func in (echo, named_after, transposed, lambda theta: f"input {theta!r}"):
+        with pytest.raises(AssertionError) as err:
+            check_cases({"rotx": func}, hidden)
+        text = str(err.value)
+        # every case fails, except where a transpose is the answer (theta = 0 or pi)
+        assert text.count("hidden test rotx-") >= len(hidden) - (2 if func is transposed else 0)
+        for case in hidden:
+            value = np.ravel(case["args"][0]["value"])[0]
+            assert f"{abs(value):.6f}"[:7] not in text.replace("_", "."), (func, text)
+            assert "[[" not in text and "you gave me" not in text and "input " not in text
+    with pytest.raises(AssertionError) as err:
+        check_cases({"rotx": transposed}, hidden)
+    assert "likely mistake (transpose)" in str(err.value)
+    assert "raised an exception of its own class" in _message(check_cases, named_after, hidden)
+    assert "hidden test rotx-3 (a random case): raised ValueError" in _message(check_cases, echo,
+                                                                                hidden)
+
+
+def _message(run, func, cases):
+    with pytest.raises(AssertionError) as err:
+        run({"rotx": func}, cases)
+    return str(err.value)

@@ -43,14 +43,14 @@ def notebook(cells, name=ASSIGNMENT):
 def cells_of(path):
     """The ``# %%`` cells of a corpus script (text before the first is a header comment).
 
-    A cell ``#include NAME`` stands for the cells of ``NAME`` in the corpus (the correct ``rotz``
-    that many hostile submissions start with).
+    A cell ``#include NAME`` stands for the cells of ``NAME``, a path relative to the script's
+    folder (the correct ``rotz`` that many hostile submissions start with).
     """
     cells = []
     for cell in path.read_text().split("# %%")[1:]:
         cell = cell.strip("\n")
         if cell.startswith("#include "):
-            cells += cells_of(CORPUS / cell.removeprefix("#include ").strip())
+            cells += cells_of(path.parent / cell.removeprefix("#include ").strip())
         elif cell.strip():
             cells.append(cell)
     return cells

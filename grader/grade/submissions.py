@@ -170,7 +170,9 @@ def _cell_source(cell, index):
 
 
 def _short_error(err):
-    return " ".join(f"{type(err).__name__}: {err}".split())[:100]
+    kind = type(err)
+    name = kind.__name__ if kind.__module__ == "builtins" else f"{kind.__module__}.{kind.__name__}"
+    return " ".join(f"{name}: {err}".split())[:100]
 
 
 def read_notebook(data, name):
