@@ -3,11 +3,8 @@ resuming, and scores equal to otter's."""
 
 import csv
 import json
-import os
-import signal
 import subprocess
 import sys
-import time
 import zipfile
 from pathlib import Path
 
@@ -215,60 +212,6 @@ def test_rerun_skips_what_is_done(tmp_path):
     again = grade.grade("rotations", [folder], tmp_path / "o", progress=False, summary=False)
     assert first.graded_now == 4 and (again.graded_now, again.skipped) == (0, 4)
     assert len((tmp_path / "o" / "journal.jsonl").read_text().splitlines()) == 4
-
-
-@pytest.mark.slow
-def test_sigkill_mid_run_then_rerun_grades_each_exactly_once(tmp_path):
-    folder = sample_folder(tmp_path)
-    subs = tmp_path / "subs"
-    subs.mkdir()
-    for i in range(16):
-        src = folder / ("correct.ipynb", "blank.ipynb", "partial.ipynb", "float32.ipynb")[i % 4]
-        data = json.loads(src.read_text())
-        data["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [],
-                              "execution_count": None, "source": f"student = {i}"})
-        (subs / f"s{i:02d}.ipynb").write_text(json.dumps(data))
-    out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "grader", "grade", "rotations", str(subs), "--out", str(out),
-           "--jobs", "2"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
-    journal = out / "journal.jsonl"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if journal.exists() and len(journal.read_bytes().splitlines()) >= 4:
-            break
-        time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    time.sleep(0.5)  # bwrap's --die-with-parent takes the sandboxes down with the grader
-    assert not [p for p in os.listdir("/proc") if p.isdigit() and
-                b"/opt/grader/runner.py" in _cmdline(p)]
-    done_before = len([x for x in journal.read_bytes().splitlines() if x.strip()])
-    assert 4 <= done_before < 16, "the kill came too late to test anything"
-    rerun = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
-    assert rerun.returncode == 0, rerun.stderr
-    rows = list(csv.DictReader(open(out / "gradebook.csv")))
-    assert sorted(r["submission"] for r in rows) == [f"s{i:02d}.ipynb" for i in range(16)]
-    keys = []
-    for line in journal.read_bytes().splitlines():
-        try:
-            keys.append(json.loads(line)["key"])
-        except ValueError:
-            pass  # a line torn by the kill
-    assert len(keys) == len(set(keys)) == 16
-    assert f"{16 - done_before} graded now" in rerun.stdout or \
-        f"{16 - done_before + 1} graded now" in rerun.stdout  # + one torn mid-write
-    by = {r["submission"]: r for r in rows}
-    assert by["s00.ipynb"]["total"] == by["s00.ipynb"]["possible"]
-    assert float(by["s01.ipynb"]["total"]) == 0
-
-
-def _cmdline(pid):
-    try:
-        return Path(f"/proc/{pid}/cmdline").read_bytes()
-    except OSError:
-        return b""
 
 
 # --------------------------------------------------------------------------- otter parity

@@ -301,6 +301,9 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(tmp_path):
         time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
+    time.sleep(0.5)  # bwrap's --die-with-parent takes the sandboxes down with the grader
+    assert not [p for p in os.listdir("/proc") if p.isdigit() and
+                b"/opt/grader/runner.py" in _cmdline(p)]
     done_before = len(journal.read_bytes().splitlines())
     assert 0 < done_before < len(plan), "the kill came too late to test anything"
     rerun = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
@@ -317,3 +320,10 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(tmp_path):
     for row in plan.values():
         got = row_of(rows, row)
         assert (got["status"], float(got["total"])) == (row["status"], points(row["score"]))
+
+
+def _cmdline(pid):
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
