@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from grader import batch
+from grader import grade
 from grader.exercises import all_cases
 from grader.sandbox import ensure_bwrap
 
@@ -43,14 +43,14 @@ def notebook(cells, name=ASSIGNMENT):
 def cells_of(path):
     """The ``# %%`` cells of a corpus script (text before the first is a header comment).
 
-    A cell ``#include NAME`` stands for the cells of ``NAME`` in the corpus (the correct ``rotz``
-    that many hostile submissions start with).
+    A cell ``#include NAME`` stands for the cells of ``NAME``, a path relative to the script's
+    folder (the correct ``rotz`` that many hostile submissions start with).
     """
     cells = []
     for cell in path.read_text().split("# %%")[1:]:
         cell = cell.strip("\n")
         if cell.startswith("#include "):
-            cells += cells_of(CORPUS / cell.removeprefix("#include ").strip())
+            cells += cells_of(path.parent / cell.removeprefix("#include ").strip())
         elif cell.strip():
             cells.append(cell)
     return cells
@@ -83,7 +83,7 @@ def test_corpus_is_big_enough_and_described():
     assert len(rows) >= 25
     for row in rows:
         assert (CORPUS / row["name"]).is_file(), row["name"]
-        assert row["status"] in batch.STATUSES and row["description"], row
+        assert row["status"] in grade.STATUSES and row["description"], row
     names = {r["name"] for r in rows}
     assert {p.name for p in CORPUS.iterdir()} - names == {"expected.csv", "_correct_rotz.py"}
 
@@ -94,7 +94,7 @@ def graded(tmp_path_factory):
     subs = tmp_path_factory.mktemp("hostile")
     plan = build(subs)
     out = tmp_path_factory.mktemp("grades")
-    run = batch.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=15, progress=False)
+    run = grade.grade(ASSIGNMENT, [subs], out, jobs=2, timeout=15, progress=False)
     with open(out / "gradebook.csv", newline="") as f:
         rows = {r["submission"]: r for r in csv.DictReader(f)}
     return plan, rows, run, out
