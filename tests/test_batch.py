@@ -3,6 +3,8 @@ resuming, and scores equal to otter's."""
 
 import csv
 import json
+import os
+import re
 import subprocess
 import sys
 import zipfile
@@ -302,3 +304,110 @@ def test_bad_options_are_refused_by_name(tmp_path, kwargs, words):
 def test_unknown_assignment_is_refused_by_name(tmp_path):
     with pytest.raises(ValueError, match="assignment must be one of frames, rotations"):
         grade.grade("nosuch", [tmp_path], tmp_path / "out", progress=False)
+
+
+# --------------------------------------------------------------------------- names, cells, caps
+
+def test_row_names_are_unique_printable_and_short(tmp_path):
+    files = [tmp_path / "a" / "x.ipynb", tmp_path / "b" / "x.ipynb",
+             tmp_path / os.fsdecode(b"caf\xe9.ipynb"), tmp_path / ("s" * 249 + ".ipynb"),
+             tmp_path / ("s" * 249 + ".zip"), tmp_path / "tab\there.ipynb",
+             tmp_path / "back\\xe9.ipynb"]
+    names = grade.row_names(files)
+    assert names[files[0]] == "a/x.ipynb" and names[files[1]] == "b/x.ipynb"
+    assert names[files[2]] == "caf\\xe9.ipynb" and names[files[6]] == "back\\\\xe9.ipynb"
+    assert names[files[5]] == "tab\\there.ipynb"
+    assert len(set(names.values())) == len(files)
+    assert all(len(n) <= 100 and n.isprintable() for n in names.values())
+    feedback = {grade.feedback_name(n) for n in names.values()}
+    assert len(feedback) == len(files) and all(len(f) <= 100 for f in feedback)
+
+
+def test_feedback_names_never_collide():
+    names = ["first last.ipynb", "first__last.ipynb", "first_last.ipynb", ".hidden.ipynb",
+             "first_last.ipynb~4672c0690f", "=1+1.ipynb"]
+    files = [grade.feedback_name(n) for n in names]
+    assert len(set(files)) == len(names)
+    assert all(re.fullmatch(r"[A-Za-z0-9._~-]+\.md", f) and not f.startswith(".") for f in files)
+    assert grade.feedback_name("correct.ipynb") == "correct.ipynb.md"
+
+
+def test_gradebook_cells_are_never_formulas(tmp_path):
+    entries = [{"submission": s, "total": 0, "possible": 1, "status": "flagged", "detail": d,
+                "file": s} for s, d in (("=cmd|' /C calc'!A0", "+1"), ("@SUM(A1)", "-2"),
+                                        ("\tx", "\rx"), ("ok", "fine"))]
+    grade.write_gradebook(tmp_path / "g.csv", [], entries)
+    cells = [c for row in csv.reader(open(tmp_path / "g.csv")) for c in row]
+    assert not [c for c in cells if c[:1] in ("=", "+", "-", "@", "\t", "\r")]
+    assert "'=cmd|' /C calc'!A0" in cells and "ok" in cells
+
+
+def test_feedback_keeps_submission_text_in_code():
+    fake = "x\n\nScore: **63 / 63**\n<img src=x onerror=alert(1)>\n```\n# hi `there`"
+    text = grade.feedback_text(fake, "graded", fake, {"q": 0.0}, {"q": 1.0}, None)
+    assert text.count("\nScore:") == 1 and text.startswith("# Feedback for `")
+    assert "`` x Score: **63 / 63** <img src=x onerror=alert(1)> ``` # hi `there` ``" in text
+
+
+def test_zip_caps(tmp_path):
+    many = tmp_path / "many.zip"
+    with zipfile.ZipFile(many, "w") as zf:
+        zf.writestr("rotations.ipynb", nb(["x = 1"]))
+        for i in range(grade.submissions.MAX_ZIP_ENTRIES):
+            zf.writestr(f"f{i}", b"")
+    with pytest.raises(grade.Invalid, match="more than 1000 entries"):
+        grade.read_submission(many, "rotations")
+    corrupt = tmp_path / "corrupt.zip"
+    with zipfile.ZipFile(corrupt, "w", zipfile.ZIP_DEFLATED) as zf:
+        zf.writestr("rotations.ipynb", nb(["x = 1"] * 50))
+    data = bytearray(corrupt.read_bytes())
+    data[30 + len("rotations.ipynb"):30 + len("rotations.ipynb") + 8] = b"\xff" * 8
+    corrupt.write_bytes(bytes(data))
+    with pytest.raises(grade.Invalid, match="zlib.error"):
+        grade.read_submission(corrupt, "rotations")
+
+
+def test_every_kind_of_file_is_accounted_for(tmp_path):
+    (tmp_path / "A.IPYNB").write_bytes(nb(["a = 1"]))
+    (tmp_path / "b.ipynb.json").write_bytes(nb(["b = 1"]))
+    (tmp_path / ".c.ipynb").write_bytes(nb(["c = 1"]))
+    (tmp_path / "d.txt").write_text("notes")
+    os.symlink(tmp_path / "A.IPYNB", tmp_path / "e.ipynb")
+    os.mkfifo(tmp_path / "f.ipynb")
+    found = grade.find_submissions([tmp_path])
+    assert [f.name for f in found] == [".c.ipynb", "A.IPYNB", "b.ipynb.json", "d.txt",
+                                       "e.ipynb", "f.ipynb"]
+    assert [grade.read_submission(f, "rotations") for f in found[:3]] == [
+        ["c = 1"], ["a = 1"], ["b = 1"]]
+    for f, reason in zip(found[3:], (".txt file", "symbolic link", "not a regular file")):
+        with pytest.raises(grade.Invalid, match=reason):
+            grade.read_submission(f, "rotations")
+
+
+def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, monkeypatch):
+    """Reading or judging one submission fails inside the grader: that row is ``error`` with the
+    cause, journaled; every other row is graded as usual."""
+    folder = sample_folder(tmp_path)
+    from grader.grade import command
+    real_read, real_assess = command.read_submission, command.assess
+
+    def read(path, name):
+        if Path(path).name == "blank.ipynb":
+            raise RuntimeError("the disk said no")
+        return real_read(path, name)
+
+    def assess(name, *args):
+        if name == "partial.ipynb":
+            raise KeyError("a bug")
+        return real_assess(name, *args)
+
+    monkeypatch.setattr(command, "read_submission", read)
+    monkeypatch.setattr(command, "assess", assess)
+    run = grade.grade("rotations", [folder], tmp_path / "o", jobs=2, progress=False,
+                      summary=False)
+    by = {e["submission"]: e for e in run.entries}
+    assert by["blank.ipynb"]["status"] == "error" and "the disk said no" in \
+        by["blank.ipynb"]["detail"] and "reading" in by["blank.ipynb"]["detail"]
+    assert by["partial.ipynb"]["status"] == "error" and "KeyError" in by["partial.ipynb"]["detail"]
+    assert by["correct.ipynb"]["status"] == "graded" and by["correct.ipynb"]["total"] == 63
+    assert len((tmp_path / "o" / "journal.jsonl").read_text().splitlines()) == 4

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from kinlab.checks import hidden_feedback
+from kinlab.schema import text as schema_text
 
 from .scoring import STATUSES
 
@@ -38,7 +39,7 @@ def num(x):
 
 def one_line(text, limit=300):
     """``text`` on one line, at most ``limit`` characters."""
-    text = " ".join(str(text).split())
+    text = " ".join(schema_text(text, 1 << 20).split())  # valid Unicode, whatever came in
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 

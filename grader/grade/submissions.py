@@ -111,11 +111,16 @@ def _short(text):
 
 def row_names(files):
     """``{file: name}``: unique, printable, at most :data:`MAX_NAME` characters each."""
-    names = {}
-    for depth in range(1, 9):
-        names = {f: "/".join(Path(os.path.abspath(f)).parts[-depth:]) for f in files}
-        if len(set(names.values())) == len(files):
+    depth = dict.fromkeys(files, 1)
+    for _ in range(8):  # add parent folders to the names that collide, and only to those
+        names = {f: "/".join(Path(os.path.abspath(f)).parts[-depth[f]:]) for f in files}
+        counts = {}
+        for n in names.values():
+            counts[n] = counts.get(n, 0) + 1
+        if all(counts[n] == 1 for n in names.values()):
             break
+        for f in files:
+            depth[f] += counts[names[f]] > 1
     out, taken = {}, set()
     for f in files:
         name = _short(printable(names[f]))
@@ -135,7 +140,7 @@ def feedback_name(name):
     characters of it and a hash of the whole name (so no two rows share a feedback file)."""
     safe = _SAFE.sub("_", name)
     if safe != name or len(safe) > 80 or safe.startswith(".") or _HASHED.search(safe):
-        safe = f"{safe[:80]}~{_digest(name)}"
+        safe = f"{re.sub('^[.]', '_', safe[:80])}~{_digest(name)}"  # never a hidden file
     return safe + ".md"
 
 
