@@ -51,6 +51,20 @@ _IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints")
 
 # ----------------------------------------------------------------------------- test cells
 
+TRUSTED_TIP_2R = '''\
+def tip_2r(q1, q2, l1, l2):
+    """Tip (px, py) of the 2R arm, l1 e^(i q1) + l2 e^(i (q1 + q2)): the trusted FK residual."""
+    import numpy as np
+    q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
+    z = l1 * np.exp(1j * q1) + l2 * np.exp(1j * (q1 + q2))
+    return np.stack([z.real, z.imag], axis=-1)
+'''
+"""The FK that the hidden IK tests measure the residual with. It lives in those tests (autograder
+only, never in ``kinlab``), because the zip must not ship ``solutions``: a submission on Gradescope
+can import anything the zip holds. Written as a complex exponential, and checked against
+``solutions.arm2r.fk_2r`` in ``tests/test_exercises.py``."""
+
+
 def _case_file(name, hidden):
     return f"hidden/{name}.json" if hidden else f"cases/{name}.json"
 
@@ -61,16 +75,16 @@ def render_tests(name):
     for question, cases in all_cases(name).items():
         cells = []
         for group, _points, hidden in groups(cases):
-            needs_reference = hidden and any(c["compare"].get("how") == "ik_2r" for c in cases
-                                             if c["group"] == group)
+            needs_tip = hidden and any(c["compare"].get("how") == "ik_2r" for c in cases
+                                       if c["group"] == group)
             lines = ["# HIDDEN"] if hidden else []
             lines += [f"def test_{question}_{group}({question}):",
                       "    from kinlab.checks import check_group"]
             call = (f'    check_group({{"{question}": {question}}}, "{_case_file(name, hidden)}", '
                     f'"{question}", "{group}"')
-            if needs_reference:  # IK is graded by the FK residual, which needs a trusted FK
-                lines.append("    from solutions.arm2r import fk_2r as reference_fk")
-                call += ', reference={"fk_2r": reference_fk}'
+            if needs_tip:  # IK is graded by the FK residual: the tip formula, in the test itself
+                lines += ["    " + line if line else "" for line in TRUSTED_TIP_2R.splitlines()]
+                call += ', reference={"fk_2r": tip_2r}'
             lines += [call + ")", "", f"test_{question}_{group}({question})"]
             cells.append("\n".join(lines))
         out[question] = cells
@@ -197,8 +211,11 @@ def stage(name, folder):
     questions = all_cases(name)
     write_cases(name, questions, folder / _case_file(name, hidden=False), hidden=False)
     write_cases(name, questions, folder / _case_file(name, hidden=True), hidden=True)
-    if "solutions" in config.get("autograder_files", ()):
-        shutil.copytree(SOLUTIONS, folder / "solutions", ignore=_IGNORE)
+    shipped = [*config.get("files", ()), *config.get("autograder_files", ())]
+    if any(Path(f).parts[:1] == ("solutions",) for f in shipped):
+        raise ValueError(f"{assignment(name).master}: the reference package must not be shipped "
+                         f"(files/autograder_files list 'solutions'): a submission can import "
+                         f"whatever the zip holds")
     notebook = folder / f"{name}.ipynb"
     nbformat.write(nb, notebook)
     return notebook

@@ -93,6 +93,10 @@ def _from_coords(c):
     c.add(PUBLIC, B90, [1.0, 0.0], note="the columns of B are the basis vectors")
     c.add(PUBLIC, np.array([[1.0, 1.0], [0.0, 1.0]]), [2.0, -1.0],
           note="a basis need not be orthonormal: p = c_1 b_1 + c_2 b_2")
+    c.add(PUBLIC, B90, np.array([[1.0, 0.0], [2.0, -1.0]]),
+          note="a batch: N coordinate rows give N vectors, shape (N, 2)")
+    c.add(PUBLIC, np.eye(2), [1.0, 2.0, 3.0],
+          note="c must have as many entries as B has columns: raise ValueError")
     for _ in range(3):
         c.add("random", c.rng.normal(size=(3, 3)), c.rng.normal(size=3))
     c.add("random", c.rotation(), c.rng.normal(size=3))
@@ -111,6 +115,10 @@ def _to_coords(c):
     c.add(PUBLIC, np.eye(2), [3.0, -1.0])
     c.add(PUBLIC, B90, [0.0, 1.0])
     c.add(PUBLIC, R_.rotz(0.5), [1.0, 2.0, 3.0])
+    c.add(PUBLIC, B90, np.array([[0.0, 1.0], [3.0, -1.0]]),
+          note="a batch: N points as rows give N coordinate rows, shape (N, 2)")
+    c.add(PUBLIC, np.array([[1.0, 1.0], [0.0, 1.0]]), [1.0, 0.0],
+          note="c = B^T p holds only for an orthonormal basis: raise ValueError for any other B")
     for _ in range(3):
         c.add("random", c.rotation(), c.rng.normal(size=3))
     c.add("random", R_.rot2d(c.angles()), c.rng.normal(size=2))
@@ -129,6 +137,8 @@ def _elementary(c):
     """rot2d, rotx, roty, rotz: same kinds of inputs."""
     c.add(PUBLIC, np.pi / 2)
     c.add(PUBLIC, 0.3)
+    c.add(PUBLIC, np.array([0.0, np.pi / 2]),
+          note="a batch of N angles gives N matrices: shape (N, n, n)")
     for a in c.angles(3):
         c.add("random", float(a))
     c.add("edge", 0.0)
@@ -143,6 +153,10 @@ def _rotation_from_axes(c):
     axes_C = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
     c.add(PUBLIC, np.eye(3), axes_C, note="lecture example: x_C = z_S, y_C = -x_S, z_C = -y_S")
     c.add(PUBLIC, np.eye(2), R_.rot2d(0.5).T, note="the rows of axes_B are B's axes")
+    c.add(PUBLIC, np.stack([np.eye(3), axes_C]), np.eye(3),
+          note="a batch: axes_A of shape (N, 3, 3) gives N matrices")
+    c.add(PUBLIC, np.eye(2), np.array([[1.0, 0.0], [1.0, 1.0]]),
+          note="axes must be orthonormal unit vectors: raise ValueError for others")
     for _ in range(3):
         c.add("random", c.rotation(), c.rotation())
     c.add("edge", axes_C, axes_C, note="a frame seen from itself: the identity")
@@ -156,6 +170,8 @@ def _is_rotation(c):
     c.add(PUBLIC, R_.rotz(0.3))
     c.add(PUBLIC, -np.eye(3), note="det(-I) = -1 in 3D")
     c.add(PUBLIC, 2 * np.eye(2))
+    c.add(PUBLIC, np.stack([R_.rotz(0.3), -np.eye(3)]),
+          note="a batch of N matrices gives N booleans (a numpy array)")
     c.add("random", c.rotation())
     c.add("random", R_.rot2d(c.angles()))
     c.add("edge", np.diag([1.0, 1.0, -1.0]), note="a reflection: orthonormal columns, det = -1")
@@ -172,6 +188,11 @@ def _homogeneous(c):
     c.add(PUBLIC, np.eye(3), [1.0, 2.0, 3.0])
     c.add(PUBLIC, R_.rotz(np.pi / 2), [0.5, 0.0, -1.0])
     c.add(PUBLIC, R_.rot2d(0.3), [1.0, 2.0], note="planar: a 2x2 R and 2-vector p give 3x3")
+    c.add(PUBLIC, np.stack([np.eye(3), R_.rotz(np.pi / 2)]),
+          np.array([[1.0, 2.0, 3.0], [0.5, 0.0, -1.0]]),
+          note="a batch: R of shape (N, 3, 3) and p of shape (N, 3) give N transforms")
+    c.add(PUBLIC, 2 * np.eye(3), [0.0, 0.0, 0.0],
+          note="R must be a rotation matrix: raise ValueError for others")
     for _ in range(3):
         c.add("random", c.rotation(), c.rng.normal(size=3))
     c.add("batch", np.stack([c.rotation() for _ in range(4)]), c.rng.normal(size=(4, 3)),
@@ -184,6 +205,10 @@ def _transform_point(c):
     T = np.array([[0.0, -1, 0, 1], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
     c.add(PUBLIC, T, [1.0, 0.0, 0.0])
     c.add(PUBLIC, T, [0.0, 0.0, 0.0], note="the origin of {B} lands on the translation p")
+    c.add(PUBLIC, T, np.array([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0]]),
+          note="a batch: N points as rows, shape (N, 3), give N points")
+    c.add(PUBLIC, np.diag([1.0, 1.0, 1.0, 2.0]), [1.0, 0.0, 0.0],
+          note="T must have last row [0, 0, 0, 1]: raise ValueError for others")
     planar = np.eye(3)
     planar[:2, :2], planar[:2, 2] = R_.rot2d(0.5), [2.0, -1.0]
     c.add(PUBLIC, planar, [1.0, 1.0])
@@ -201,6 +226,9 @@ def _invert_transform(c):
     T = np.eye(4)
     T[:3, :3], T[:3, 3] = R_.rotz(np.pi / 2), [1.0, 2.0, 3.0]
     c.add(PUBLIC, T)
+    c.add(PUBLIC, np.stack([T, np.eye(4)]), note="a batch of N transforms gives N inverses")
+    c.add(PUBLIC, np.diag([2.0, 1.0, 1.0, 1.0]),
+          note="the rotation block must be a rotation: raise ValueError for others")
     planar = np.eye(3)
     planar[:2, :2], planar[:2, 2] = R_.rot2d(0.5), [2.0, -1.0]
     c.add(PUBLIC, planar)
@@ -225,6 +253,9 @@ L1, L2 = 1.0, 0.6
 def _arm_inputs(c, public_note):
     c.add(PUBLIC, 0.0, np.pi / 2, 1.0, 0.5, note=public_note)
     c.add(PUBLIC, np.pi / 4, np.pi / 3, L1, L2)
+    c.add(PUBLIC, np.array([0.0, np.pi / 4]), np.array([np.pi / 2, np.pi / 3]), L1, L2,
+          note="arrays of N joint angles give a batch (leading axis N)")
+    c.add(PUBLIC, 0.0, 0.0, 1.0, 0.0, note="a link length must be positive: raise ValueError")
     for q1, q2 in c.angles((3, 2)):
         c.add("random", float(q1), float(q2), L1, L2)
     c.add("edge", 0.4, 0.0, L1, L2, note="q2 = 0: the arm stretched out")
@@ -248,6 +279,8 @@ def _ik_2r(c):
     c.add(PUBLIC, 1.0, 0.5, 1.0, 0.5, note="elbow='down' is the branch with q2 >= 0")
     c.add(PUBLIC, 0.2, 1.1, L1, L2, elbow="up")
     c.add(PUBLIC, 3.0, 0.0, 1.0, 0.5, note="out of reach: raise ValueError")
+    c.add(PUBLIC, np.array([1.0, 0.2]), np.array([0.5, 1.1]), L1, L2,
+          note="arrays px, py of N targets give arrays q1, q2 of N angles")
     for (r, a), elbow in zip(np.column_stack([c.rng.uniform(0.5, 1.55, 4), c.angles(4)]),
                              ["down", "up", "down", "up"]):
         c.add("random", float(r * np.cos(a)), float(r * np.sin(a)), L1, L2, elbow=elbow)
@@ -267,6 +300,9 @@ R_E, D_E = EPUCK.wheel_radius, EPUCK.axle_length
 def _body_velocity(c):
     c.add(PUBLIC, 1.0, 1.0, 0.02, 0.05, note="both wheels alike: straight ahead")
     c.add(PUBLIC, 0.0, 1.0, 0.02, 0.05, note="right wheel only: turning left")
+    c.add(PUBLIC, np.array([1.0, 0.0]), np.array([1.0, 1.0]), 0.02, 0.05,
+          note="arrays of N wheel speeds give N rows [x_dot, y_dot, theta_dot]")
+    c.add(PUBLIC, 1.0, 1.0, 0.02, -0.05, note="the axle length must be positive: raise ValueError")
     for wl, wr in c.rng.uniform(-6.28, 6.28, (3, 2)):
         c.add("random", float(wl), float(wr), R_E, D_E)
     c.add("edge", 3.0, 3.0, R_E, D_E, note="straight driving: theta_dot = 0")
@@ -278,6 +314,8 @@ def _body_velocity(c):
 def _body_to_inertial(c):
     c.add(PUBLIC, [1.0, 0.0, 0.5], np.pi / 2)
     c.add(PUBLIC, [0.1, 0.0, -0.2], 0.3)
+    c.add(PUBLIC, np.array([[1.0, 0.0, 0.5], [0.1, 0.0, -0.2]]), np.array([np.pi / 2, 0.3]),
+          note="a batch: N velocities (N, 3) and N headings give N rows")
     for th in c.angles(3):
         c.add("random", [float(c.rng.uniform(-0.2, 0.2)), 0.0, float(c.rng.normal())], float(th))
     c.add("edge", [0.1, 0.0, 0.0], 0.0, note="heading 0: the frames agree")
@@ -294,6 +332,10 @@ def _odometry_step(c):
           note="exact: the chord of the arc, heading theta + dtheta/2")
     c.add(PUBLIC, pose, 0.5, 0.5, R_E, D_E, method="exact",
           note="exact, driving straight (dtheta = 0): no division by zero")
+    c.add(PUBLIC, np.array([[0.0, 0.0, 0.0], pose]), np.array([1.0, 0.5]), np.array([1.0, 0.9]),
+          R_E, D_E, method="exact", note="a batch: N poses (N, 3) and N increments give N poses")
+    c.add(PUBLIC, pose, 0.1, 0.1, R_E, D_E, method="runge-kutta",
+          note="method must be 'euler' or 'exact': raise ValueError for anything else")
     for _ in range(2):
         p = [*c.rng.normal(size=2), float(c.angles())]
         c.add("euler", p, *c.rng.uniform(-0.4, 0.4, 2), R_E, D_E)
@@ -313,6 +355,8 @@ def _odometry_step(c):
 def _integrate_odometry(c):
     c.add(PUBLIC, [1.0, 1.0], [1.0, 1.0], 0.02, 0.05, note="N steps give N + 1 poses")
     c.add(PUBLIC, [0.2, 0.2, 0.2], [0.4, 0.4, 0.4], R_E, D_E, note="a left curve, exact arcs")
+    c.add(PUBLIC, [0.1, 0.2, 0.3], [0.1, 0.2], 0.02, 0.05,
+          note="dphi_l and dphi_r must have the same length: raise ValueError")
     n = 25
     c.add("random", *c.rng.uniform(0, 0.4, (2, n)), R_E, D_E)
     c.add("random", *c.rng.uniform(-0.4, 0.4, (2, n)), R_E, D_E, pose0=[0.5, -0.3, 2.0])

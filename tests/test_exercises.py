@@ -87,15 +87,66 @@ def test_master_layout(name):
 @pytest.mark.parametrize("name", NAMES)
 def test_master_solutions_score_full_marks_in_process(name):
     """The same check otter runs on the solutions notebook, without a kernel."""
+    from grader.assign import TRUSTED_TIP_2R
+
     namespace = {}
     exec(solution_source(name), namespace)
+    exec(TRUSTED_TIP_2R, namespace)  # what the hidden IK tests bring
     for cases in all_cases(name).values():
         for case in cases:
             verdict = judge(case, evaluate(namespace[case["function"]], case),
-                            {"fk_2r": REFERENCE["fk_2r"]})
+                            {"fk_2r": namespace["tip_2r"]} if case["hidden"] else None)
             assert verdict.passed, verdict.message
 
 
 def test_masters_are_valid_notebooks():
     for a in ASSIGNMENTS.values():
         nbformat.validate(nbformat.read(a.master, as_version=4))
+
+
+def _ndim(encoded):
+    """Dimensions of an encoded value (a tuple: the most of its items; an error: None)."""
+    if encoded["kind"] == "tuple":
+        return max(_ndim(item) for item in encoded["items"])
+    if encoded["kind"] == "error":
+        return None
+    return len(encoded.get("shape", ()))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_public_checks_show_batches_and_bad_input_before_the_hidden_tests_grade_them(name):
+    """What a hidden test grades (a batch, an error for bad input), a public case shows first."""
+    for question, cases in all_cases(name).items():
+        public = [c for c in cases if c["group"] == PUBLIC]
+        hidden = {c["group"] for c in cases if c["hidden"]}
+        dims = [_ndim(c["expect"]) for c in public if _ndim(c["expect"]) is not None]
+        if "batch" in hidden:
+            assert max(dims) > min(dims), f"{question}: no public batch case"
+        if any(c["expect"]["kind"] == "error" for c in cases if c["hidden"]):
+            assert any(c["expect"]["kind"] == "error" for c in public), \
+                f"{question}: no public case with bad input"
+
+
+def test_the_hidden_ik_tests_bring_a_tip_formula_that_is_the_reference_fk():
+    from hypothesis import given, strategies as st
+    from hypothesis.extra.numpy import arrays
+
+    from grader.assign import TRUSTED_TIP_2R
+
+    namespace = {}
+    exec(TRUSTED_TIP_2R, namespace)
+    tip = namespace["tip_2r"]
+    angles = arrays(float, 5, elements=st.floats(-10, 10))
+    lengths = st.floats(0.01, 10)
+
+    @given(angles, angles, lengths, lengths)
+    def agrees(q1, q2, l1, l2):
+        want = REFERENCE["fk_2r"](q1, q2, l1, l2)[..., :2]
+        np.testing.assert_allclose(tip(q1, q2, l1, l2), want, rtol=0, atol=1e-12 * (l1 + l2))
+        np.testing.assert_allclose(tip(q1[0], q2[0], l1, l2), want[0], rtol=0,
+                                   atol=1e-12 * (l1 + l2))
+
+    agrees()
+    cells = render_tests("arm2r")["ik_2r"]
+    assert all("solutions" not in cell for cell in cells)
+    assert sum("reference={\"fk_2r\": tip_2r}" in cell for cell in cells) == 3

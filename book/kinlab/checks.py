@@ -250,7 +250,9 @@ def _structure_problem(got, want):
 
 
 def _ik_residual_ok(case, got, reference):
-    """IK graded by the FK residual of the returned joint angles (needs the trusted reference)."""
+    """IK graded by the FK residual of the returned joint angles: ``reference["fk_2r"]`` is a
+    trusted FK whose first two columns are the tip (the hidden tests bring their own, the batch
+    grader passes the reference implementation); ``kinlab`` itself holds no FK."""
     c = case["compare"]
     q = [decode(v) for v in got["items"]]
     pose = reference["fk_2r"](q[0], q[1], c["l1"], c["l2"])

@@ -45,8 +45,9 @@ def _set(cell, text):
     cell["source"] = text
     cell["outputs"], cell["execution_count"] = [], None
     tags = [t for t in cell.get("metadata", {}).get("tags", [])
-            if t != "otter_assign_solution_cell"]
-    cell.setdefault("metadata", {})["tags"] = tags + ["otter_answer_cell"]
+            if t not in ("otter_assign_solution_cell", "otter_answer_cell")]
+    cell.setdefault("metadata", {})["tags"] = tags + ["otter_answer_cell"]  # once: nbformat
+    # refuses a notebook whose cell carries the same tag twice
 
 
 def make(name, build):
