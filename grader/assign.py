@@ -10,7 +10,8 @@ For each assignment (see :data:`grader.exercises.ASSIGNMENTS`) this
 3. writes ``DIR/student/<assignment>/`` (the student notebook, stripped of widget state and
    outputs, plus ``kinlab``, the public cases, otter's public tests and a ``requirements.txt``
    with only the student requirements) and ``DIR/student/<assignment>.zip`` of it, and
-   ``DIR/autograder/<assignment>-autograder.zip`` (Gradescope-ready) next to otter's full
+   ``DIR/autograder/<assignment>-autograder.zip`` (Gradescope-ready: otter's zip with our
+   ``run_otter.py``, see :mod:`grader.gradescope_run`) next to otter's full
    autograder folder ``DIR/autograder/<assignment>/`` (solutions notebook included: private).
 
 The master's test cells are generated, never typed: ``python -m grader assign --sync`` rewrites
@@ -265,9 +266,22 @@ SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDE
 """Text that must never reach a student notebook (otter left a solution or hidden test in)."""
 
 
+QUIET_EXPORT = ("from kinlab.submit import hide_kernel_tcp_warning\n"
+                "hide_kernel_tcp_warning()  # a harmless kernel message; real problems still show\n")
+"""Put before ``grader.export(...)`` in the export cell (see :mod:`kinlab.submit`)."""
+
+
+def _quiet_export(cell):
+    lines = cell.source.splitlines(keepends=True)
+    at = next((i for i, line in enumerate(lines) if line.startswith("grader.export(")), None)
+    if at is not None and QUIET_EXPORT not in cell.source:
+        cell.source = "".join(lines[:at]) + QUIET_EXPORT + "".join(lines[at:])
+
+
 def clean_student_notebook(path):
-    """Strip widget state, outputs and execution counts from a student notebook, in place;
-    refuse (``RuntimeError``) a notebook that still holds a solution or hidden-test marker."""
+    """Strip widget state, outputs and execution counts from a student notebook, in place, and
+    quiet its export cell; refuse (``RuntimeError``) a notebook that still holds a solution or
+    hidden-test marker."""
     nb = nbformat.read(path, as_version=4)
     text = nbformat.writes(nb)
     leaked = [m for m in SOLUTION_MARKERS if m in text]
@@ -280,8 +294,45 @@ def clean_student_notebook(path):
         cell.metadata.pop("widgets", None)
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
+            _quiet_export(cell)
+    nbformat.validate(nb)
     nbformat.write(nb, path)
     return nb
+
+
+def written_questions(nb):
+    """``[{"name", "points"}]`` of a master's written questions (``manual: true``), in order.
+
+    >>> written_questions(read_master("arm2r"))
+    [{'name': 'dof', 'points': 2}]
+    """
+    out = []
+    for cell in nb.cells:
+        marker, body = _config(cell) if cell.cell_type == "raw" else ("", "")
+        config = yaml.safe_load(body) if marker == "# BEGIN QUESTION" else None
+        if config and config.get("manual"):
+            out.append({"name": config["name"], "points": config.get("points", 0)})
+    return out
+
+
+RUN_PROGRAM = Path(__file__).with_name("gradescope_run.py")
+"""Shipped as the zip's ``run_otter.py`` (what Gradescope's ``run_autograder`` calls)."""
+
+
+def gradescope_zip(otter_zip, target, written):
+    """Copy otter's autograder zip to ``target`` with our ``run_otter.py`` (:mod:`grader.
+    gradescope_run`: scores visible at once, written answers shown) and ``written.json``."""
+    from .gradescope_run import WRITTEN
+
+    target.unlink(missing_ok=True)
+    with zipfile.ZipFile(otter_zip) as src, \
+            zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            if item.filename not in ("run_otter.py", WRITTEN):
+                dst.writestr(item, src.read(item))
+        dst.write(RUN_PROGRAM, "run_otter.py")
+        dst.writestr(WRITTEN, json.dumps(written, indent=1) + "\n")
+    return target
 
 
 def _zip_dir(folder, target, prefix):
@@ -307,7 +358,8 @@ def assign_one(name, out):
         shutil.rmtree(student, ignore_errors=True)
         shutil.copytree(dist / "student", student, ignore=_IGNORE)
         autograder.mkdir(parents=True, exist_ok=True)
-        shutil.copy(zips[0], autograder / f"{name}-autograder.zip")
+        gradescope_zip(zips[0], autograder / f"{name}-autograder.zip",
+                       written_questions(nbformat.read(notebook, as_version=4)))
         shutil.rmtree(autograder / name, ignore_errors=True)
         shutil.copytree(dist / "autograder", autograder / name, ignore=_IGNORE)
         (autograder / name / zips[0].name).unlink()
@@ -332,7 +384,7 @@ def source_hash(names=None):
     files = [assignment(n).master for n in (names or ASSIGNMENTS)]
     files += sorted(KINLAB.rglob("*.py")) + sorted(SOLUTIONS.rglob("*.py"))
     files += [ROOT / "grader" / f"{m}.py" for m in ("exercises", "cases", "mistakes", "assign",
-                                                      "site_exercises")]
+                                                      "gradescope_run", "site_exercises")]
     for f in files:
         h.update(str(f.relative_to(ROOT)).encode())
         h.update(f.read_bytes())

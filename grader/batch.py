@@ -46,7 +46,7 @@ from pathlib import Path
 
 from kinlab.checks import MAX_ITEMS, _call_text, judge
 
-from . import sandbox
+from . import sandbox, written
 from .cases import REFERENCE
 from .exercises import ROOT, all_cases, assignment
 
@@ -737,6 +737,7 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         journal.close()
     entries = current()
     write_gradebook(out / "gradebook.csv", questions, entries)
+    written.collect(name, {names[f]: f for f in files}, out)  # for hand grading
     run = Run(out, entries, graded_now, len(files) - len(todo), time.monotonic() - start)
     run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
     if summary and entries:

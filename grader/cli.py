@@ -69,6 +69,12 @@ def parser():
     from .batch import add_parser as add_grade_parser
 
     add_grade_parser(sub)
+    from .gradescope import add_parser as add_try_zip_parser
+
+    add_try_zip_parser(sub)
+    from .written import add_parser as add_hand_scores_parser
+
+    add_hand_scores_parser(sub)
     return p
 
 

@@ -1,0 +1,159 @@
+"""Try an autograder zip on this machine the way Gradescope runs it (``python -m grader try-zip``).
+
+Gradescope builds an image with the zip's ``setup.sh`` (Miniforge from a release host, then the
+conda environment of ``environment.yml``, then ``playwright install chromium``) and, for every
+submission, runs ``run_autograder`` in ``/autograder`` laid out as ``source/`` (the zip),
+``submission/`` (what the student uploaded, a zip unpacked) and ``results/results.json``. Here:
+
+- the environment is a venv made with pip alone from the pip part of ``environment.yml`` and its
+  PyPI-installable conda packages (:func:`requirements`), with this machine's Python (the zip asks
+  for 3.13; nothing in the checks depends on it), cached under ``_build/`` by a hash of the
+  requirements: no Miniforge, no browser download, nothing but PyPI;
+- the grading is the zip's own ``run_otter.py`` (:mod:`grader.gradescope_run`, which calls
+  otter's ``run_autograder``) on a temporary folder laid out like ``/autograder``
+  (:func:`run_like_gradescope`); it returns the ``results.json`` Gradescope would show.
+
+>>> requirements({"dependencies": ["python=3.13", "pip", "jupyter_server",
+...                                {"pip": ["otter-grader[grading,plugins]==7.0.0"]}]})
+['jupyter_server', 'otter-grader[grading,plugins]==7.0.0']
+"""
+
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+import yaml
+
+from .exercises import ROOT
+
+NOT_FROM_PYPI = ("python", "pip")
+"""Conda dependencies of otter's ``environment.yml`` that a venv already has."""
+
+TIMEOUT = 900
+"""Seconds allowed for one grading (otter starts a kernel per submission: ~10 s)."""
+
+
+def requirements(environment):
+    """The pip requirements of a conda ``environment`` (the parsed ``environment.yml``)."""
+    out, pip = [], []
+    for dep in environment.get("dependencies", ()):
+        if isinstance(dep, dict):
+            pip += dep.get("pip", [])
+        elif str(dep).split("=")[0].split("<")[0].split(">")[0].strip() not in NOT_FROM_PYPI:
+            out.append(str(dep))
+    return out + pip
+
+
+def zip_requirements(zip_path):
+    """:func:`requirements` of the ``environment.yml`` inside an autograder zip."""
+    with zipfile.ZipFile(zip_path) as zf:
+        return requirements(yaml.safe_load(zf.read("environment.yml")))
+
+
+def grading_venv(reqs, cache=ROOT / "_build", timeout=1800):
+    """A venv with ``reqs`` installed by pip, cached as ``cache/.gradescope-venv-<hash>``;
+    returns its python. Built once (a few minutes), then reused."""
+    text = "\n".join(reqs) + "\n"
+    venv = Path(cache) / f".gradescope-venv-{hashlib.sha256(text.encode()).hexdigest()[:12]}"
+    python = venv / "bin" / "python"
+    if not (venv / ".complete").is_file():
+        venv.parent.mkdir(parents=True, exist_ok=True)
+        subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
+        (venv / "requirements.txt").write_text(text)
+        proc = subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-r",
+                               str(venv / "requirements.txt")], capture_output=True, text=True,
+                              timeout=timeout)
+        if proc.returncode != 0:
+            raise RuntimeError(f"pip could not build the grading environment {venv}:\n"
+                               f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+        (venv / ".complete").write_text("ok\n")
+    return python
+
+
+def _submission(submission, folder):
+    """Put the upload into ``folder`` as Gradescope does: a zip unpacked, a file copied."""
+    folder.mkdir(parents=True)
+    submission = Path(submission)
+    if zipfile.is_zipfile(submission):
+        with zipfile.ZipFile(submission) as zf:
+            zf.extractall(folder)
+    else:
+        shutil.copy(submission, folder / submission.name)
+
+
+def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TIMEOUT):
+    """Grade ``submission`` (a notebook or an otter export zip) with the autograder ``zip_path``
+    as Gradescope would; returns the parsed ``results.json``.
+
+    ``python`` is the grading environment's interpreter (default: :func:`grading_venv` of the
+    zip's requirements); ``keep`` a folder to grade in and leave behind (default: a temporary
+    one). Raises ``RuntimeError`` with the run's output if no results.json came out.
+    """
+    python = Path(python or grading_venv(zip_requirements(zip_path)))
+    with tempfile.TemporaryDirectory(prefix="gradescope-") as tmp:
+        root = Path(keep or tmp)
+        if keep and Path(keep).exists() and any(Path(keep).iterdir()):
+            raise RuntimeError(f"{keep} is not empty: give a new folder to grade in")
+        with zipfile.ZipFile(zip_path) as zf:
+            zf.extractall(root / "source")
+        _submission(submission, root / "submission")
+        (root / "results").mkdir()
+        (root / "submission_metadata.json").write_text("{}\n")
+        env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+        env["PATH"] = f"{python.parent}{os.pathsep}{env.get('PATH', '')}"  # its kernel, its jupyter
+        try:
+            proc = subprocess.run([str(python), str(root / "source" / "run_otter.py"), str(root)],
+                                  cwd=root, env=env, capture_output=True, text=True,
+                                  timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise RuntimeError(f"grading {submission} did not finish in {timeout} s") from None
+        results = root / "results" / "results.json"
+        if not results.is_file():
+            raise RuntimeError(f"no results.json from {zip_path} on {submission} (exit "
+                               f"{proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+        return json.loads(results.read_text(encoding="utf-8"))
+
+
+def describe(results):
+    """Lines that show results.json as a student sees it right after submitting."""
+    lines = []
+    for test in results.get("tests", ()):
+        score = (f" {test['score']:g}/{test['max_score']:g}" if "max_score" in test else "")
+        lines.append(f"[{test.get('visibility', 'visible')}] {test.get('name')}{score}")
+    total = sum(t.get("score", 0) for t in results.get("tests", ()))
+    possible = sum(t.get("max_score", 0) for t in results.get("tests", ()))
+    lines.append(f"total {total:g} / {possible:g}")
+    return lines
+
+
+def cmd_try_zip(args):
+    """The ``try-zip`` subcommand."""
+    try:
+        results = run_like_gradescope(args.zip, args.submission, keep=args.keep)
+    except (RuntimeError, OSError, zipfile.BadZipFile, KeyError) as err:
+        print(f"error: {err}")
+        return 1
+    print("\n".join(describe(results)))
+    if args.keep:
+        print(f"results: {Path(args.keep) / 'results' / 'results.json'}")
+    return 0
+
+
+def add_parser(sub):
+    """Register ``try-zip`` on the CLI's subparsers."""
+    p = sub.add_parser("try-zip", help="grade one submission with an autograder zip the way "
+                       "Gradescope runs it (a pip-only venv, otter's run_autograder on a folder "
+                       "laid out like /autograder)")
+    p.add_argument("zip", type=Path, help="the autograder zip, e.g. _build/autograder/"
+                   "rotations-autograder.zip")
+    p.add_argument("submission", type=Path, help="a notebook or an otter export zip")
+    p.add_argument("--keep", type=Path, default=None, metavar="DIR",
+                   help="grade in DIR and leave it (source/, submission/, results/results.json)")
+    p.set_defaults(func=cmd_try_zip)
+    return p
