@@ -8,6 +8,7 @@ for a notebook made of the corpus's wrong implementations.
 import hashlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -56,11 +57,20 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     assert set(nb.metadata) <= {"kernelspec", "language_info", "otter"}
     assert nb.metadata["otter"] == {"assignment_name": name}
     assert all(not c.get("outputs") for c in nb.cells)
+    nbformat.validate(nb)
+    nbformat.validate(nbformat.read(built / "autograder" / name / f"{name}.ipynb", as_version=4))
+    export = [c.source for c in nb.cells if "grader.export(" in c.source]
+    assert len(export) == 1 and assign.QUIET_EXPORT in export[0]
     with zipfile.ZipFile(built / "autograder" / f"{name}-autograder.zip") as zf:
         members = set(zf.namelist())
-    assert f"files/hidden/{name}.json" in members and f"files/cases/{name}.json" in members
-    assert {f"tests/{q}.py" for q in GRADED[name][1]} <= members
-    assert ("files/solutions/arm2r.py" in members) == (name == "arm2r")
+        text = {m: zf.read(m).decode() for m in members}
+    kinlab = {f"files/kinlab/{p.name}" for p in assign.KINLAB.glob("*.py")}
+    assert members == {"run_autograder", "run_otter.py", "setup.sh", "environment.yml",
+                       "otter_config.json", "written.json", f"files/cases/{name}.json",
+                       f"files/hidden/{name}.json", *kinlab,
+                       *(f"tests/{q}.py" for q in GRADED[name][1])}
+    assert not [m for m, t in text.items() if re.search(r"(import|from) solutions\b", t)]
+    assert text["run_otter.py"] == assign.RUN_PROGRAM.read_text()
     with zipfile.ZipFile(built / "student" / f"{name}.zip") as zf:
         assert f"{name}/{name}.ipynb" in zf.namelist()
     exercise, download = view_paths(name)
@@ -134,7 +144,7 @@ def student_venv():
 
 
 RUNNER = r"""
-import sys, nbformat, nbclient
+import json, sys, nbformat, nbclient
 path, solutions = sys.argv[1], sys.argv[2]
 nb = nbformat.read(path, as_version=4)
 probe = '''
@@ -157,6 +167,8 @@ for cell in nb.cells:
     for out in cell.get("outputs", []):
         if out.get("name") == "stdout":
             sys.stdout.write(out["text"])
+export = [c for c in nb.cells if "grader.export(" in c.source]
+print("EXPORT", json.dumps([o.get("name") or o["output_type"] for c in export for o in c.outputs]))
 """
 
 
@@ -175,8 +187,10 @@ def test_student_notebook_runs_in_a_fresh_venv_with_only_its_requirements(built,
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     lines = {l.split(" ", 1)[0]: json.loads(l.split(" ", 1)[1])
              for l in proc.stdout.splitlines() if l.split(" ", 1)[0] in ("BLANK", "FEEDBACK",
-                                                                          "SOLVED")}
+                                                                          "SOLVED", "EXPORT")}
     assert set(lines["BLANK"]) == set(GRADED[name][1])
     assert all(not any(r) for r in lines["BLANK"].values()), lines["BLANK"]
     assert all("returned None" in text for text in lines["FEEDBACK"].values())
     assert lines["SOLVED"] == {q: True for q in GRADED[name][1]}
+    assert "display_data" in lines["EXPORT"], lines["EXPORT"]  # the download link: exported
+    assert "stderr" not in lines["EXPORT"], lines["EXPORT"]  # and no red warning under it

@@ -21,6 +21,8 @@ import json
 import re
 from pathlib import Path
 
+import nbformat
+
 FOLDER = Path(__file__).resolve().parent
 KINDS = ("correct", "blank", "partial", "float32")
 _MARKER = re.compile(r"^\s*# (BEGIN|END) SOLUTION\s*$|\s*# SOLUTION\s*$")
@@ -90,6 +92,7 @@ def write(name, build, folder=None):
     folder = Path(folder) if folder else FOLDER / name
     folder.mkdir(parents=True, exist_ok=True)
     for kind, nb in make(name, build).items():
+        nbformat.validate(nbformat.from_dict(nb))  # refuse to write an invalid notebook
         path = folder / f"{kind}.ipynb"
         text = json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
         if not path.exists() or path.read_text() != text:
