@@ -402,7 +402,7 @@ def groups(cases):
     """The groups of a question's cases in order of appearance, with their total points.
 
     >>> groups(all_cases("frames")["to_coords"])
-    [('public', 3.0, False), ('random', 4.0, True), ('edge', 1.0, True), ('batch', 4.0, True), ('errors', 2.0, True)]
+    [('public', 5.0, False), ('random', 4.0, True), ('edge', 1.0, True), ('batch', 4.0, True), ('errors', 2.0, True)]
     """
     out = {}
     for case in cases:

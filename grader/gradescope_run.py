@@ -69,8 +69,10 @@ def written_answers(nb, questions):
 def _written_entries(submission, written):
     names = [w["name"] for w in written]
     try:
-        [path] = sorted(Path(submission).glob("*.ipynb"))
-        answers = written_answers(json.loads(path.read_text(encoding="utf-8")), names)
+        notebooks = sorted(Path(submission).glob("*.ipynb"))
+        if len(notebooks) != 1:
+            raise ValueError(f"the submission holds {len(notebooks)} notebooks, not 1")
+        answers = written_answers(json.loads(notebooks[0].read_text(encoding="utf-8")), names)
         problem = None
     except Exception as err:  # a broken submission still gets its grade, and says why
         answers, problem = {}, f"The written answers could not be read: {err}"
