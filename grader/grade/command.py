@@ -10,13 +10,14 @@ a bad command line.
 
 import hashlib
 import json
+import logging
 import os
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import sandbox
+from .. import sandbox, written
 from ..exercises import ROOT, all_cases, assignment
 from .protocol import RUNNER, calls_of, parse_report, task_for
 from .reports import (Graded, Journal, Progress, feedback_text, one_line, summary_figure,
@@ -24,6 +25,8 @@ from .reports import (Graded, Journal, Progress, feedback_text, one_line, summar
 from .scoring import STATUSES, score, status_of
 from .submissions import (Invalid, feedback_name, file_hash, find_submissions, printable,
                           read_submission, row_names)
+
+log = logging.getLogger(__name__)
 
 
 def _zero(questions):
@@ -138,6 +141,7 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         journal.close()
     entries = current()
     write_gradebook(out / "gradebook.csv", questions, entries)
+    _collect_written(name, {names[f]: f for f in files if _regular(f)}, out)
     run = Run(out, entries, len(todo), len(files) - len(todo), time.monotonic() - start)
     run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
     if summary and entries:
@@ -145,6 +149,20 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         (out / "summary.txt").write_text(run.summary, encoding="utf-8")
         summary_figure(out / "summary.png", name, questions, entries)
     return run
+
+
+def _regular(path):
+    """A regular file that is not a link (links are never followed, not even for written answers)."""
+    return not os.path.islink(path) and os.path.isfile(path)
+
+
+def _collect_written(name, files, out):
+    """The written answers of ``files`` for hand grading (:mod:`grader.written`); a failure there
+    is reported and never costs the gradebook."""
+    try:
+        written.collect(name, files, out)
+    except Exception as err:  # noqa: BLE001 - hand-grading pages are extra: the grades stand
+        log.error("written answers of %s not collected: %s", name, _grader_error("collecting", err))
 
 
 def cmd_grade(args):

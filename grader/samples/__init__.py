@@ -21,6 +21,8 @@ import json
 import re
 from pathlib import Path
 
+import nbformat
+
 FOLDER = Path(__file__).resolve().parent
 KINDS = ("correct", "blank", "partial", "float32")
 _MARKER = re.compile(r"^\s*# (BEGIN|END) SOLUTION\s*$|\s*# SOLUTION\s*$")
@@ -45,8 +47,9 @@ def _set(cell, text):
     cell["source"] = text
     cell["outputs"], cell["execution_count"] = [], None
     tags = [t for t in cell.get("metadata", {}).get("tags", [])
-            if t != "otter_assign_solution_cell"]
-    cell.setdefault("metadata", {})["tags"] = tags + ["otter_answer_cell"]
+            if t not in ("otter_assign_solution_cell", "otter_answer_cell")]
+    cell.setdefault("metadata", {})["tags"] = tags + ["otter_answer_cell"]  # once: nbformat
+    # refuses a notebook whose cell carries the same tag twice
 
 
 def make(name, build):
@@ -89,6 +92,7 @@ def write(name, build, folder=None):
     folder = Path(folder) if folder else FOLDER / name
     folder.mkdir(parents=True, exist_ok=True)
     for kind, nb in make(name, build).items():
+        nbformat.validate(nbformat.from_dict(nb))  # refuse to write an invalid notebook
         path = folder / f"{kind}.ipynb"
         text = json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
         if not path.exists() or path.read_text() != text:
