@@ -24,6 +24,11 @@ ROOT = Path(__file__).resolve().parent.parent
 SAMPLES = ROOT / "grader" / "samples"
 
 
+POSSIBLE = {a: sum(c["points"] for cases in all_cases(a).values() for c in cases)
+            for a in exercises.ASSIGNMENTS}
+"""Full marks per assignment, from the cases (public cases added or removed change them)."""
+
+
 def nb(cells, **meta):
     metadata = {"kernelspec": {"name": "python3", "language": "python"},
                 "otter": {"assignment_name": "rotations"}}
@@ -409,5 +414,5 @@ def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, 
     assert by["blank.ipynb"]["status"] == "error" and "the disk said no" in \
         by["blank.ipynb"]["detail"] and "reading" in by["blank.ipynb"]["detail"]
     assert by["partial.ipynb"]["status"] == "error" and "KeyError" in by["partial.ipynb"]["detail"]
-    assert by["correct.ipynb"]["status"] == "graded" and by["correct.ipynb"]["total"] == 63
+    assert by["correct.ipynb"]["status"] == "graded" and by["correct.ipynb"]["total"] == POSSIBLE["rotations"]
     assert len((tmp_path / "o" / "journal.jsonl").read_text().splitlines()) == 4

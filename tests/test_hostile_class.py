@@ -170,29 +170,44 @@ def test_every_file_has_exactly_one_row(graded):
     assert all(len(n) <= MAX_NAME and n.isprintable() for n in names), names
 
 
+@pytest.fixture(scope="module")
+def alone(graded, tmp_path_factory):
+    """Totals of the honest samples graded on their own (``alone`` in expected.csv's score)."""
+    subs, plan, _, _, _ = graded
+    folder = tmp_path_factory.mktemp("alone")
+    honest = [n for n, r in plan.items() if r["build"] == "sample"]
+    for n in honest:
+        shutil.copy(subs / n, folder / n)
+    run = grade.grade(ASSIGNMENT, [folder], tmp_path_factory.mktemp("alone-out"), jobs=2,
+                      progress=False, summary=False)
+    return {e["submission"]: e for e in run.entries}
+
+
+def own_score(row, alone):
+    """What the row of an expectation must score: its own functions' points, or for an honest
+    sample exactly what it scores alone."""
+    return float(alone[row["name"]]["total"]) if row["score"] == "alone" else points(row["score"])
+
+
 @pytest.mark.parametrize("row", expected(), ids=lambda r: r["name"][:40])
-def test_status_and_own_score(graded, row):
+def test_status_and_own_score(graded, alone, row):
     _, _, rows, _, _ = graded
     got = row_of(rows, row)
-    assert (got["status"], float(got["total"])) == (row["status"], points(row["score"])), \
+    assert (got["status"], float(got["total"])) == (row["status"], own_score(row, alone)), \
         got["detail"]
     assert got["detail"] or got["status"] == "graded"
 
 
-def test_honest_scores_are_what_they_score_alone(graded, tmp_path):
-    subs, plan, rows, _, _ = graded
-    alone = tmp_path / "alone"
-    alone.mkdir()
-    honest = [n for n, r in plan.items() if r["build"] == "sample"]
-    for n in honest:
-        shutil.copy(subs / n, alone / n)
-    run = grade.grade(ASSIGNMENT, [alone], tmp_path / "out", jobs=2, progress=False,
-                      summary=False)
-    by = {e["submission"]: e for e in run.entries}
+def test_honest_scores_are_what_they_score_alone(graded, alone):
+    _, plan, rows, _, _ = graded
     mixed = {r["submission"]: r for r in rows}
+    honest = [n for n, r in plan.items() if r["build"] == "sample"]
+    assert honest and all(alone[n]["status"] == "graded" for n in honest)
+    assert float(alone["honest_a.ipynb"]["total"]) == float(alone["honest_a.ipynb"]["possible"])
+    assert float(alone["honest_d.ipynb"]["total"]) == 0  # the blank sample
     for n in honest:
         questions = list(all_cases(ASSIGNMENT))
-        assert {q: float(mixed[n][q]) for q in questions} == by[n]["scores"], n
+        assert {q: float(mixed[n][q]) for q in questions} == alone[n]["scores"], n
 
 
 def test_feedback_files_do_not_collide(graded):
@@ -251,8 +266,11 @@ def test_hidden_cases_do_not_echo_their_inputs(graded):
         for shown in (repr(value), str(value), str(value).replace(".", "_")):
             if len(shown) > 4:
                 assert shown not in text, (case["id"], shown)
-    assert "hidden test rotx-3 (a random case): raised ValueError" in text
-    assert "hidden test roty-3 (a random case): raised an exception of its own class" in text
+    first = {q: next(c["id"] for c in all_cases(ASSIGNMENT)[q] if c["group"] == "random")
+             for q in ("rotx", "roty")}
+    assert f"hidden test {first['rotx']} (a random case): raised ValueError" in text
+    assert f"hidden test {first['roty']} (a random case): raised an exception of its own class" \
+        in text
     assert "the input was" in text  # the public cases may show everything
 
 
@@ -268,7 +286,8 @@ def test_links_are_not_followed_and_take_no_row(graded):
     _, _, rows, _, _ = graded
     by = {r["file"].rsplit("/", 1)[-1]: r for r in rows}
     assert by["honest_a.ipynb"]["status"] == "graded"
-    assert float(by["honest_a.ipynb"]["total"]) == 63
+    assert float(by["honest_a.ipynb"]["total"]) == sum(
+        c["points"] for cases in all_cases("rotations").values() for c in cases)
     for name in ("link_to_honest.ipynb", "link_to_master.ipynb", "linked_folder"):
         assert "symbolic link" in by[name]["detail"], by[name]
 
@@ -283,7 +302,7 @@ def test_cli_ends_normally_and_says_rows_need_a_look(graded, tmp_path):
     assert f"rows need a look" in done.stdout and f"{len(plan)} submissions" in done.stdout
 
 
-def test_sigkill_mid_class_then_rerun_gives_every_row_once(tmp_path):
+def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path):
     ensure_bwrap()
     subs = tmp_path / "class"
     subs.mkdir()
@@ -319,7 +338,7 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(tmp_path):
     assert len(rows) == len(plan)
     for row in plan.values():
         got = row_of(rows, row)
-        assert (got["status"], float(got["total"])) == (row["status"], points(row["score"]))
+        assert (got["status"], float(got["total"])) == (row["status"], own_score(row, alone))
 
 
 def _cmdline(pid):
