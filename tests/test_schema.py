@@ -18,8 +18,10 @@ values = st.recursive(scalars, lambda inner: st.lists(inner, max_size=70) |
                       st.tuples(inner, inner) | st.dictionaries(st.text(), inner), max_leaves=80)
 arrays = st.builds(lambda shape, dtype, seed: np.random.default_rng(seed).normal(
                        size=shape).astype(dtype),
-                   st.lists(st.integers(0, 4), max_size=3), st.sampled_from(
-                       ["float64", "float32", "int64", "uint8", "bool"]), st.integers(0, 9))
+                   st.lists(st.integers(0, 4), max_size=3) | st.lists(st.integers(1, 2),
+                                                                      max_size=12),
+                   st.sampled_from(["float64", "float32", ">f8", "<i2", "int64", "uint8",
+                                    "float16", "longdouble", "bool"]), st.integers(0, 9))
 
 
 def _through_the_pipe(data):

@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_TEXT, error, text
+from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_NDIM, MAX_TEXT, error, text
 
 __all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
            "hidden_feedback", "load_cases", "Verdict", "MAX_ITEMS"]
@@ -71,14 +71,15 @@ def encode(value, _depth=0):
     if type(value) is str:
         return {"kind": "str", "value": text(value, MAX_TEXT)}
     if type(value) is np.ndarray and value.dtype.kind in "biuf":
-        if value.size > MAX_ITEMS:
-            return {"kind": "other", "type": "ndarray", "repr": f"array of shape {value.shape}"}
+        if value.size > MAX_ITEMS or value.ndim > MAX_NDIM:
+            return {"kind": "other", "type": "ndarray",
+                    "repr": text(f"array of shape {value.shape}", MAX_TEXT)}
         if value.dtype.kind == "b":
             flat = value.ravel().tolist()
         else:
             flat = [_number(x) for x in value.astype(float).ravel().tolist()]
         nested = np.array(flat, dtype=object).reshape(value.shape).tolist() if value.ndim else flat[0]
-        return {"kind": "array", "dtype": str(value.dtype), "shape": list(value.shape),
+        return {"kind": "array", "dtype": value.dtype.name, "shape": list(value.shape),
                 "value": nested}
     if type(value) in (list, tuple) and _depth < MAX_DEPTH and len(value) <= MAX_LIST:
         return {"kind": type(value).__name__, "items": [encode(v, _depth + 1) for v in value]}

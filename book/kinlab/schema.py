@@ -10,7 +10,8 @@ bool    ``{"kind": "bool", "value": true}``
 number  ``{"kind": "number", "value": 1.5}``: a finite float, or ``"nan"``, ``"inf"``, ``"-inf"``
 str     ``{"kind": "str", "value": "..."}``: at most :data:`MAX_TEXT` characters
 array   ``{"kind": "array", "dtype": "float64", "shape": [2], "value": [1.0, 2.0]}``: at most
-        :data:`MAX_ITEMS` elements, floats (or the three names) or, for ``bool``, booleans
+        :data:`MAX_ITEMS` elements and :data:`MAX_NDIM` dimensions, floats (or the three
+        names) or, for ``bool``, booleans (bigger arrays are ``other``)
 list    ``{"kind": "list", "items": [...]}`` (also ``tuple``): at most :data:`MAX_LIST` items,
         nested at most :data:`MAX_DEPTH` deep; longer or deeper ones are
         ``{"kind": "list", "items": null, "length": n}``
@@ -37,6 +38,8 @@ import re
 
 MAX_ITEMS = 1_000_000
 """Largest array that is recorded element by element."""
+MAX_NDIM = 8
+"""Most dimensions of an array recorded element by element."""
 MAX_LIST = 64
 """Largest list or tuple whose items are recorded."""
 MAX_DEPTH = 4
@@ -50,7 +53,7 @@ MAX_LENGTH = 1 << 48
 SPECIAL = ("nan", "inf", "-inf")
 """Non-finite floats, as JSON has no NaN or infinity."""
 
-_DTYPE = re.compile(r"^(bool|u?int(8|16|32|64)|float(16|32|64|128))$")
+_DTYPE = re.compile(r"^(bool|u?int(8|16|32|64)|float(16|32|64|96|128))$")
 
 
 class Malformed(ValueError):
@@ -148,7 +151,7 @@ def validate(data, depth=0):
         shape = data["shape"]
         if type(data["dtype"]) is not str or not _DTYPE.match(data["dtype"]):
             raise Malformed("an array of an unknown dtype")
-        if type(shape) is not list or len(shape) > 8 or \
+        if type(shape) is not list or len(shape) > MAX_NDIM or \
                 not all(type(n) is int and 0 <= n <= MAX_ITEMS for n in shape) or \
                 math.prod(shape) > MAX_ITEMS:
             raise Malformed("an array with a bad shape")
