@@ -13,7 +13,7 @@ Outputs in ``DIR`` (default ``_build/grades/<assignment>/``): ``gradebook.csv`` 
 file given: ``submission, <question>..., total, possible, status, detail, file``),
 ``feedback/<name>.md``, ``summary.txt`` and ``summary.png``, and ``journal.jsonl``, one fsync'd
 line per finished submission keyed by its path, its content hash and a hash of the cases and the
-runner: a rerun skips what is done, so a run killed at any moment (SIGKILL included) and run again
+grading code (:func:`.command.grader_version`): a rerun skips what is done, so a run killed at any moment (SIGKILL included) and run again
 grades every submission exactly once.
 
 Status: ``graded``; ``timeout`` (a cell or call ran out of time); ``crashed`` (the submission

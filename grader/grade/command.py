@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .. import sandbox
 from ..exercises import ROOT, all_cases, assignment
-from .protocol import RUNNER, calls_of, parse_report, task_for
+from .protocol import KINLAB, RUNNER, calls_of, parse_report, task_for
 from .reports import (Graded, Journal, Progress, feedback_text, one_line, summary_figure,
                       summary_table, write_gradebook)
 from .scoring import STATUSES, score, status_of
@@ -56,6 +56,16 @@ def _grader_error(stage, err):
             f"{printable(str(err))[:160]}); a bug in the grader: please report it")
 
 
+def grader_version(questions):
+    """A hash of the cases and of the code that grades (the runner, this package, kinlab's checks
+    and schema): part of every journal key, so new hidden tests or a fixed grader regrade."""
+    h = hashlib.sha256(json.dumps(questions, sort_keys=True).encode())
+    for path in sorted([RUNNER, KINLAB / "checks.py", KINLAB / "schema.py",
+                        *Path(__file__).parent.glob("*.py")]):
+        h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
 @dataclass
 class Run:
     """What :func:`grade` did: the output folder, the entries in submission order, counts."""
@@ -85,9 +95,7 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     names = row_names(files)
     journal = Journal(out / "journal.jsonl")
     start = time.monotonic()
-    # the key also names the cases and the runner: new hidden tests or a fixed grader regrade
-    version = hashlib.sha256(json.dumps(questions, sort_keys=True).encode()
-                             + RUNNER.read_bytes()).hexdigest()[:16]
+    version = grader_version(questions)
     keys = {}
     for f in files:
         sha = file_hash(f)
