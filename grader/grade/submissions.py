@@ -302,7 +302,7 @@ def read_submission(path, name):
     except OSError:
         raise Invalid("no such file") from None
     if stat.S_ISLNK(st.st_mode):
-        raise Invalid("a symbolic link: links are not followed (submit the file itself)")
+        raise Invalid("a symbolic link: links are never followed (hand in the file itself)")
     if stat.S_ISDIR(st.st_mode):
         raise Invalid("a hidden folder: not searched (move a submission out of it)")
     if not stat.S_ISREG(st.st_mode):
