@@ -5,7 +5,7 @@ it from :mod:`solutions` and :mod:`grader.mistakes`, so no expected value is eve
 
 >>> case = make_case("rotz", 0.5)
 >>> case["expect"]["shape"], [m["name"] for m in case["mistakes"]]
-([3, 3], ['transpose', 'degrees'])
+([3, 3], ['transpose', 'degrees', 'sin and cos swapped'])
 """
 
 import json
@@ -39,6 +39,14 @@ COMPARE = {
     "is_rotation": {"how": "exact"},
 }
 
+ITEM_NDIM = {"from_coords": 1, "to_coords": 1, "rot2d": 2, "rotx": 2, "roty": 2, "rotz": 2,
+             "rotation_from_axes": 2, "is_rotation": 0, "homogeneous": 2, "transform_point": 1,
+             "invert_transform": 2, "fk_2r": 1, "joint_positions_2r": 2, "ik_2r": 1,
+             "body_velocity": 1, "body_to_inertial": 1, "odometry_step": 1,
+             "integrate_odometry": 1}
+"""Axes of one result (the rest are batch axes): a rotation is 2-D, a pose 1-D, (q1, q2) 1-D.
+The diagnosis (:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
+
 
 def _outcome(func, args, kwargs):
     """Encoded result of a trusted call, or the exception type it raised."""
@@ -54,10 +62,10 @@ def make_case(function, *args, points=1, hidden=False, note=None, **kwargs):
         raise ValueError(f"function must be one of the graded functions {sorted(REFERENCE)}; "
                          f"got {function!r}")
     expect = _outcome(REFERENCE[function], args, kwargs)
-    compare = COMPARE.get(function, TOLERANCE)
+    compare = dict(COMPARE.get(function, TOLERANCE), item_ndim=ITEM_NDIM[function])
     if function == "ik_2r" and expect["kind"] != "error":
         px, py, l1, l2 = (float(a) if not hasattr(a, "tolist") else a.tolist() for a in args[:4])
-        compare = dict(TOLERANCE, how="ik_2r", angles=True, target=_stack_xy(px, py), l1=l1, l2=l2,
+        compare = dict(compare, how="ik_2r", angles=True, target=_stack_xy(px, py), l1=l1, l2=l2,
                        elbow=kwargs.get("elbow", args[4] if len(args) > 4 else "down"))
     mistakes = []
     for m in MISTAKES.get(function, ()) if expect["kind"] != "error" else ():  # bad input: none

@@ -6,7 +6,7 @@ say "likely mistake: ..." by matching a student's answer against these values; t
 shows reference code.
 
 >>> [m.name for m in MISTAKES["rotz"]]
-['transpose', 'degrees']
+['transpose', 'degrees', 'sin and cos swapped']
 """
 
 from dataclasses import dataclass
@@ -38,16 +38,38 @@ def _angle_in_degrees(ref):
     return lambda theta, *a, **k: ref(np.radians(theta), *a, **k)
 
 
-TRANSPOSE_HINT = ("your matrix is the transpose of the expected one: the passive rotation instead "
-                  "of the active one, or the angle with the opposite sign (the minus sign belongs "
-                  "on the sine above the diagonal, row 0 column 1 for rot2d/rotz)")
+# Where the minus sign of each elementary rotation sits (row, column): on the sine above the
+# diagonal for rot2d, rotx and rotz, below it for roty.
+_MINUS_AT = {"rot2d": (0, 1), "rotz": (0, 1), "rotx": (1, 2), "roty": (2, 0)}
+
+
+def transpose_hint(function):
+    """The hint for a transposed elementary rotation, with where *its* minus sign belongs.
+
+    >>> transpose_hint("roty").endswith("row 2, column 0")
+    True
+    """
+    row, col = _MINUS_AT[function]
+    return ("your matrix is the transpose of the expected one: the passive rotation instead of the "
+            "active one, or the angle with the opposite sign (for " + function + " the minus sign "
+            f"belongs on the sine at row {row}, column {col}")
+
+
 DEGREES_HINT = ("the angle was treated as degrees; all angles in code are radians (do not call "
                 "np.radians/np.deg2rad on them)")
+SIN_COS_HINT = ("sin and cos are swapped: the result is the value at pi/2 - theta; the cosine "
+                "goes on the diagonal (x uses cos, y uses sin)")
+
+
+def _at_angle(ref, change):
+    """``ref`` with its first argument (an angle) replaced by ``change(angle)``."""
+    return lambda theta, *a, **k: ref(change(np.asarray(theta, float)), *a, **k)
 
 
 def _rotation_mistakes(ref):
-    return [Mistake("transpose", TRANSPOSE_HINT, _transposed(ref)),
-            Mistake("degrees", DEGREES_HINT, _angle_in_degrees(ref))]
+    return [Mistake("transpose", transpose_hint(ref.__name__), _transposed(ref)),
+            Mistake("degrees", DEGREES_HINT, _angle_in_degrees(ref)),
+            Mistake("sin and cos swapped", SIN_COS_HINT, _at_angle(ref, lambda t: np.pi / 2 - t))]
 
 
 def _fk_q2_for_sum(q1, q2, l1, l2):
@@ -103,26 +125,66 @@ def _not_rotated(xi_R, theta):
                            np.broadcast_shapes(np.shape(xi_R), np.shape(theta) + (3,))).copy()
 
 
-def _step_rotated(sign):
-    """odometry_step whose displacement is rotated by sign * heading (0: not rotated at all)."""
+def _increments(dphi_l, dphi_r, r, d, ds_factor=1.0, r_in_turn=True):
+    """(ds, dtheta) of each step, with the factor 1/2 or the r of the turn possibly wrong."""
+    ds, dtheta = diffdrive._increments(dphi_l, dphi_r, r, d)
+    return ds * ds_factor, dtheta if r_in_turn else dtheta / np.asarray(r, float)
+
+
+def _moved(ds, dtheta, theta, method, heading="start", swap_xy=False):
+    """(dx, dy) of each step; ``heading``: "start" (right), "end" (the end of the step used for
+    the step), "negated" (rotated by -theta), "none" (not rotated)."""
+    if heading == "end":
+        dx, dy = diffdrive._displacement(ds, dtheta, theta + dtheta, "euler")
+    else:
+        sign = {"start": 1, "negated": -1, "none": 0}[heading]
+        dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * theta, method)
+    return (dy, dx) if swap_xy else (dx, dy)
+
+
+def _step_variant(ds_factor=1.0, r_in_turn=True, **moved):
+    """odometry_step with one of the usual mistakes (see :func:`_increments`, :func:`_moved`)."""
     def wrong(pose, dphi_l, dphi_r, r, d, method="euler"):
         pose = np.asarray(pose, float)
-        ds, dtheta = diffdrive._increments(dphi_l, dphi_r, r, d)
-        dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * pose[..., 2], method)
+        ds, dtheta = _increments(dphi_l, dphi_r, r, d, ds_factor, r_in_turn)
+        dx, dy = _moved(ds, dtheta, pose[..., 2], method, **moved)
         return pose + np.stack(np.broadcast_arrays(dx, dy, dtheta), axis=-1)
     return wrong
 
 
-def _integrate_rotated(sign):
-    """integrate_odometry whose displacements are rotated by sign * heading (0: not rotated)."""
+def _integrate_variant(ds_factor=1.0, r_in_turn=True, **moved):
+    """integrate_odometry with one of the usual mistakes (same changes as :func:`_step_variant`)."""
     def wrong(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exact"):
-        poses = diffdrive.integrate_odometry(dphi_l, dphi_r, r, d, pose0, method)
-        ds, dtheta = diffdrive._increments(dphi_l, dphi_r, r, d)
-        dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * poses[:-1, 2], method)
-        poses[1:, 0] = poses[0, 0] + np.cumsum(dx)
-        poses[1:, 1] = poses[0, 1] + np.cumsum(dy)
+        ds, dtheta = _increments(np.asarray(dphi_l, float), np.asarray(dphi_r, float), r, d,
+                                 ds_factor, r_in_turn)
+        pose0 = np.asarray(pose0, float)
+        poses = np.empty((ds.size + 1, 3))
+        poses[:, 2] = pose0[2] + np.concatenate([[0.0], np.cumsum(dtheta)])
+        dx, dy = _moved(ds, dtheta, poses[:-1, 2], method, **moved)
+        poses[:, 0] = pose0[0] + np.concatenate([[0.0], np.cumsum(dx)])
+        poses[:, 1] = pose0[1] + np.concatenate([[0.0], np.cumsum(dy)])
         return poses
     return wrong
+
+
+def _odometry_mistakes(variant, each):
+    """The mistakes shared by odometry_step and integrate_odometry (``each``: "the" or "each")."""
+    return [
+        Mistake("not rotated", f"{each} step's displacement must be rotated into the inertial "
+                "frame by the heading theta", variant(heading="none")),
+        Mistake("rotated by -theta", f"{each} step's displacement is rotated by the heading "
+                "theta, not by -theta (rotz(theta), not its transpose)",
+                variant(heading="negated")),
+        Mistake("heading at the end of the step", f"{each} step moved along the heading it ends "
+                "with; Euler uses the heading at the START of the step (theta before adding "
+                "dtheta)", variant(heading="end")),
+        Mistake("sin and cos swapped", "dx and dy are swapped: dx = ds cos(heading), "
+                "dy = ds sin(heading)", variant(swap_xy=True)),
+        Mistake("missing 1/2", "the distance of a step is ds = r (dphi_l + dphi_r) / 2: the "
+                "factor 1/2 is missing", variant(ds_factor=2.0)),
+        Mistake("r left out of the turn", "the heading change is dtheta = r (dphi_r - dphi_l) / d: "
+                "the wheel radius r is missing", variant(r_in_turn=False)),
+    ]
 
 
 def _euler_for_exact(ref):
@@ -166,10 +228,45 @@ def _axle_mistakes(ref):
                 "wheels, do not halve it", lambda *a, **k: _call_axle(ref, 0.5, list(a), k)),
         Mistake("double axle", "theta_dot is half the expected value: divide by d, the full axle "
                 "length, not by 2 d", lambda *a, **k: _call_axle(ref, 2.0, list(a), k)),
-        Mistake("wheels swapped", "the left and right wheels are swapped: theta_dot = "
-                "r (phi_dot_r - phi_dot_l) / d turns left when the right wheel is faster",
-                _swap_wheels(ref)),
+        Mistake("turn sign", "the turn has the wrong sign: theta_dot = r (phi_dot_r - phi_dot_l) "
+                "/ d, right wheel minus left, so a faster right wheel turns left (the wheels "
+                "swapped, or the difference taken the other way round)", _swap_wheels(ref)),
     ]
+
+
+def _body_velocity_scaled(x_factor, turn_factor):
+    """body_velocity with x_dot times ``x_factor`` and theta_dot times ``turn_factor`` (None:
+    divided by r, i.e. r left out)."""
+    def wrong(phi_dot_l, phi_dot_r, r, d):
+        out = diffdrive.body_velocity(phi_dot_l, phi_dot_r, r, d).copy()
+        out[..., 0] *= x_factor
+        out[..., 2] *= turn_factor if turn_factor is not None else 1 / np.asarray(r, float)
+        return out
+    return wrong
+
+
+def _swap_xy(out):
+    return out[..., [1, 0, 2]] if out.shape[-1] == 3 else out[..., ::-1]
+
+
+def _partial_degrees(ref):
+    """One joint angle treated as degrees, the other not (a conversion applied to one only)."""
+    return [Mistake(f"degrees ({q} only)", f"{q} was converted with np.radians/np.deg2rad (the "
+                    "other angle was not): all angles in code are radians already",
+                    lambda q1, q2, l1, l2, i=i: ref(*(np.radians(q) if j == i else q
+                                                     for j, q in enumerate((q1, q2))), l1, l2))
+            for i, q in enumerate(("q1", "q2"))]
+
+
+def _ik_q1(direction):
+    """ik_2r whose q1 uses ``direction(py, px)`` for the direction of the target, not atan2."""
+    def wrong(px, py, l1, l2, elbow="down", unreachable="raise"):
+        q1, q2 = arm2r.ik_2r(px, py, l1, l2, elbow, unreachable)
+        px, py = np.asarray(px, float), np.asarray(py, float)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q1 = q1 - np.arctan2(py, px) + direction(py, px)
+        return q1, q2
+    return wrong
 
 
 MISTAKES = {
@@ -215,6 +312,9 @@ MISTAKES = {
                 lambda q1, q2, l1, l2: arm2r.fk_2r(q1, q2, l2, l1)),
         Mistake("degrees", DEGREES_HINT,
                 lambda q1, q2, l1, l2: arm2r.fk_2r(np.radians(q1), np.radians(q2), l1, l2)),
+        *_partial_degrees(arm2r.fk_2r),
+        Mistake("sin and cos swapped", "px and py are swapped: px uses the cosines, py the sines",
+                lambda *a: _swap_xy(arm2r.fk_2r(*a))),
     ],
     "joint_positions_2r": [
         Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2, not q2",
@@ -226,34 +326,44 @@ MISTAKES = {
                 lambda q1, q2, l1, l2: arm2r.joint_positions_2r(q1, q2, 1.0, 1.0)),
         Mistake("degrees", DEGREES_HINT, lambda q1, q2, l1, l2: arm2r.joint_positions_2r(
             np.radians(q1), np.radians(q2), l1, l2)),
+        *_partial_degrees(arm2r.joint_positions_2r),
+        Mistake("sin and cos swapped", "x and y are swapped: x uses the cosines, y the sines",
+                lambda *a: _swap_xy(arm2r.joint_positions_2r(*a))),
     ],
     "ik_2r": [Mistake("other elbow", "you returned the other elbow branch: elbow='down' has "
                       "q2 >= 0, elbow='up' has q2 <= 0", _ik_other_branch),
               Mistake("degrees", "the joint angles came back in degrees; return radians (do not "
                       "call np.degrees/np.rad2deg)", lambda *a, **k: tuple(
-                          np.degrees(q) for q in arm2r.ik_2r(*a, **k)))],
-    "body_velocity": _axle_mistakes(diffdrive.body_velocity),
+                          np.degrees(q) for q in arm2r.ik_2r(*a, **k))),
+              Mistake("atan for atan2", "np.arctan(py / px) loses the quadrant (it is off by pi "
+                      "when px < 0): use np.arctan2(py, px)", _ik_q1(lambda py, px: np.arctan(
+                          py / px))),
+              Mistake("atan2 arguments swapped", "np.arctan2 takes (y, x): the direction of the "
+                      "target is np.arctan2(py, px), not np.arctan2(px, py)",
+                      _ik_q1(lambda py, px: np.arctan2(px, py)))],
+    "body_velocity": _axle_mistakes(diffdrive.body_velocity) + [
+        Mistake("missing 1/2", "x_dot = r (phi_dot_l + phi_dot_r) / 2, the mean of the two wheel "
+                "speeds: the factor 1/2 is missing", _body_velocity_scaled(2.0, 1.0)),
+        Mistake("r left out of the turn", "theta_dot = r (phi_dot_r - phi_dot_l) / d: the wheel "
+                "radius r is missing", _body_velocity_scaled(1.0, None)),
+    ],
     "body_to_inertial": [
         Mistake("not rotated", "the body velocity must be rotated into the inertial frame: "
                 "rotz(theta) @ xi_R", _not_rotated),
         Mistake("rotated by -theta", "you rotated by -theta (the transpose of rotz(theta)); "
                 "the inertial velocity is rotz(theta) @ xi_R",
                 lambda xi_R, theta: diffdrive.body_to_inertial(xi_R, -np.asarray(theta, float))),
+        Mistake("sin and cos swapped", SIN_COS_HINT, lambda xi_R, theta: diffdrive.body_to_inertial(
+            xi_R, np.pi / 2 - np.asarray(theta, float))),
     ],
-    "odometry_step": _axle_mistakes(diffdrive.odometry_step) + [
-        Mistake("not rotated", "the displacement must be rotated into the inertial frame by the "
-                "heading theta", _step_rotated(0)),
-        Mistake("rotated by -theta", "the displacement is rotated by the heading theta, not by "
-                "-theta (rotz(theta), not its transpose)", _step_rotated(-1)),
+    "odometry_step": _axle_mistakes(diffdrive.odometry_step)
+    + _odometry_mistakes(_step_variant, "the") + [
         Mistake("euler for exact", "this is the Euler update; method='exact' follows the arc: "
                 "heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
                 _euler_for_exact(diffdrive.odometry_step)),
     ],
-    "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry) + [
-        Mistake("not rotated", "each step's displacement must be rotated into the inertial frame "
-                "by the heading at that step", _integrate_rotated(0)),
-        Mistake("rotated by -theta", "each step's displacement is rotated by the heading theta, "
-                "not by -theta", _integrate_rotated(-1)),
+    "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry)
+    + _odometry_mistakes(_integrate_variant, "each") + [
         Mistake("euler for exact", "these are Euler steps; method='exact' (the default) follows "
                 "the arc: heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
                 _euler_for_exact(diffdrive.integrate_odometry)),

@@ -31,7 +31,7 @@ ISSUE_MISTAKES = {
     "the rotation applied with -theta": "likely mistake (rotated by -theta)",
     "half the axle length": "likely mistake (half axle)",
     "double the axle length": "likely mistake (double axle)",
-    "left and right wheels swapped": "likely mistake (wheels swapped)",
+    "left and right wheels swapped": "likely mistake (turn sign)",
     "returning a list": "returned a list",
     "the wrong shape": "returned shape",
     "NaN": "the result contains NaN",

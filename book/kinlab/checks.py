@@ -29,10 +29,14 @@ double(2.0): expected 4.0, got 5.0
 """
 
 import json
+import linecache
 import math
+import os
 from dataclasses import dataclass
 
 import numpy as np
+
+from .diagnose import as_array, diagnose, difference, within
 
 __all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
            "load_cases", "Verdict", "MAX_ITEMS"]
@@ -135,14 +139,60 @@ def _describe(data):
 
 # --------------------------------------------------------------------------- running
 
+NOT_WRITTEN = "NotWritten"
+"""Error type that :func:`evaluate` records for a function whose body is still a stub."""
+
+_LIBRARY = tuple(os.path.dirname(m.__file__) + os.sep for m in (np, os, json)) + (__file__,)
+
+
+def _is_stub(func):
+    """True for a function whose body is only a docstring, ``...``, ``pass`` or ``return None``."""
+    code = getattr(func, "__code__", None)
+    if code is None:
+        return False
+    consts = [c for c in code.co_consts if not isinstance(c, str)]
+    return not code.co_names and all(c is None or c is Ellipsis for c in consts)
+
+
+def _student_line(err):
+    """``at line N of your f: <source>``: the innermost line of the submission that raised."""
+    tb, where = err.__traceback__, None
+    while tb is not None:
+        code = tb.tb_frame.f_code
+        if not code.co_filename.startswith(_LIBRARY):
+            where = (code, tb.tb_lineno)
+        tb = tb.tb_next
+    if where is None:
+        return ""
+    code, lineno = where
+    text = linecache.getline(code.co_filename, lineno).strip()
+    n = lineno - code.co_firstlineno + 1
+    name = "code" if code.co_name.startswith("<") else code.co_name
+    return f"\n  at line {n} of your {name}" + (f": {text[:160]}" if text else "")
+
+
 def evaluate(func, case):
-    """Call ``func`` on the case's inputs and return the encoded result (or the exception raised)."""
+    """Call ``func`` on the case's inputs and return the encoded result (or the exception raised,
+    with the line of the submission it came from; a stub gives the error type ``NotWritten``).
+
+    >>> def rotz(theta):
+    ...     "3x3 rotation about z."
+    ...     ...
+    >>> evaluate(rotz, {"args": [encode(0.5)]})["type"]
+    'NotWritten'
+    """
     try:
         args = [decode(a) for a in case["args"]]
         kwargs = {k: decode(v) for k, v in case.get("kwargs", {}).items()}
-        return encode(func(*args, **kwargs))
+        value = func(*args, **kwargs)
     except Exception as err:  # the student's exception is feedback, not a crash
-        return {"kind": "error", "type": type(err).__name__, "message": str(err)[:300]}
+        if isinstance(err, NotImplementedError) or type(err).__name__ == NOT_WRITTEN:
+            return {"kind": "error", "type": NOT_WRITTEN, "message": "not written yet"}
+        return {"kind": "error", "type": type(err).__name__,
+                "message": str(err)[:300] + _student_line(err)}
+    if value is None and _is_stub(func):
+        return {"kind": "error", "type": NOT_WRITTEN, "message": "not written yet"}
+    return encode(value)
 
 
 @dataclass(frozen=True)
@@ -152,6 +202,9 @@ class Verdict:
     passed: bool
     points: float
     message: str
+    cause: str | None = None
+    """The named cause of a failure (a catalogued mistake or a relation that explains every
+    failing case of the function), without the case's inputs; None if there is none."""
 
 
 def _call_text(case):
@@ -176,17 +229,8 @@ def _close(got, want, compare):
     """Compare two numeric arrays of equal shape as the case says; returns (ok, worst error)."""
     if want.dtype == bool or compare.get("how") == "exact":
         return bool(np.array_equal(got, want)), None
-    rtol = compare.get("rtol", _DEFAULT_TOL)
-    atol = compare.get("atol", _DEFAULT_TOL)
-    got = got.astype(float)
-    want = want.astype(float)
-    diff = got - want
-    if compare.get("angles"):  # every entry is an angle: compare the wrapped difference
-        diff = (diff + np.pi) % (2 * np.pi) - np.pi
-    for i in compare.get("angle_index", ()):  # headings in a column: wrapped difference
-        diff[..., i] = (diff[..., i] + np.pi) % (2 * np.pi) - np.pi
-    with np.errstate(invalid="ignore"):
-        ok = np.abs(diff) <= atol + rtol * np.abs(want)
+    diff = difference(got, want, compare)  # angles: the wrapped difference
+    ok = within(got, want, compare)
     worst = float(np.nanmax(np.abs(diff))) if diff.size and np.isfinite(diff).any() else math.inf
     return bool(ok.all()), worst
 
@@ -208,11 +252,13 @@ def _matches(got, want, compare):
 def _structure_problem(got, want):
     """Say what is wrong with the type or shape of the result, or None if it is comparable."""
     kind = got.get("kind")
-    if want.get("kind") == "error" and kind == "error":
+    if want.get("kind") == "error" and kind == "error" and got.get("type") != NOT_WRITTEN:
         if got.get("type") == want.get("type"):
             return None  # the expected exception: _matches accepts it
         return (f"raised {got['type']}: {got['message']}; expected {want['type']} for this "
                 f"input")
+    if kind == "error" and got.get("type") == NOT_WRITTEN:
+        return "not written yet: replace the `...` in the function's body with your code"
     if kind == "error":
         return f"raised {got['type']}: {got['message']}"
     if kind == "none":
@@ -263,11 +309,66 @@ def _ik_residual_ok(case, got, reference):
     return ok and branch_ok, residual, branch_ok
 
 
-def judge(case, got, reference=None):
+def _outcome(case, got, reference):
+    """``(passed, problem)`` of one encoded result: problem is the type/shape/IK text or None."""
+    want = case["expect"]
+    compare = case.get("compare", {"how": "allclose"})
+    problem = _structure_problem(got, want)
+    if problem is None and compare.get("how") == "ik_2r" and reference is not None:
+        try:
+            ok, residual, branch_ok = _ik_residual_ok(case, got, reference)
+        except (ValueError, TypeError, KeyError) as err:  # joint angles the FK refuses
+            return False, f"fk_2r of your joint angles could not be evaluated ({err})"
+        if ok:
+            return True, None
+        return False, ("the joint angles put the tip in the right place but on the other elbow "
+                       "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
+                       f"fk_2r of your joint angles misses the target by {residual:.3g} m")
+    if problem is None and _matches(got, want, compare):
+        return True, None
+    return False, problem
+
+
+def _with_arrays(case):
+    """The case with each mistake's value also as a float array (for :mod:`kinlab.diagnose`)."""
+    mistakes = [dict(m, array=as_array(decode(m["value"]))) for m in case.get("mistakes", ())
+                if m["value"].get("kind") != "error"]
+    return dict(case, mistakes=mistakes)
+
+
+def _diagnosis(context, reference):
+    """The :class:`kinlab.diagnose.Diagnosis` of the failing value cases in ``context``."""
+    failing = []
+    for case, got in context:
+        if not isinstance(got, dict) or "kind" not in got or case["expect"].get("kind") == "error":
+            continue
+        passed, problem = _outcome(case, got, reference)
+        g, w = as_array(_decoded(got)), as_array(_decoded(case["expect"]))
+        if passed or g is None or w is None or g.shape != w.shape:
+            continue
+        if problem and not problem.startswith("fk_2r of your joint angles misses"):
+            continue  # a type, shape or NaN problem has its own message
+        failing.append((_with_arrays(case), g, w))
+    return diagnose(failing)
+
+
+def _decoded(data):
+    try:
+        return decode(data)
+    except (ValueError, TypeError, KeyError):
+        return None
+
+
+_CACHE = {"context": None, "reference": None, "diagnosis": None}
+
+
+def judge(case, got, reference=None, context=None):
     """Compare an encoded result with the case; trusted code, never runs the submission.
 
     ``reference`` (trusted runners only) maps function names to reference callables, for
-    comparisons that need them (IK graded by the FK residual).
+    comparisons that need them (IK graded by the FK residual). ``context`` lists ``(case, got)``
+    for every case of the same function that was run (this one included; default: this one
+    alone): a cause is named only if it explains every failing case of the context.
     """
     points = float(case.get("points", 1))
     call = _call_text(case)
@@ -275,24 +376,18 @@ def judge(case, got, reference=None):
     if not isinstance(got, dict) or "kind" not in got:
         return Verdict(False, 0.0, f"{call}: the result could not be read")
     compare = case.get("compare", {"how": "allclose"})
-    problem = _structure_problem(got, want)
-    if problem is None and compare.get("how") == "ik_2r" and reference is not None:
-        try:
-            ok, residual, branch_ok = _ik_residual_ok(case, got, reference)
-        except (ValueError, TypeError, KeyError) as err:  # joint angles the FK refuses
-            ok, residual, branch_ok = False, math.inf, True
-            problem = f"fk_2r of your joint angles could not be evaluated ({err})"
-        if ok:
-            return Verdict(True, points, f"{call}: ok")
-        elif problem is None:
-            problem = ("the joint angles put the tip in the right place but on the other elbow "
-                       "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
-                       f"fk_2r of your joint angles misses the target by {residual:.3g} m")
-    elif problem is None and _matches(got, want, compare):
+    passed, problem = _outcome(case, got, reference)
+    if passed:
         return Verdict(True, points, f"{call}: ok")
-    named = [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
+    context = [(case, got)] if context is None else context
+    if _CACHE["context"] is context and _CACHE["reference"] is reference:
+        found = _CACHE["diagnosis"]
+    else:
+        found = _diagnosis(context, reference)
+        _CACHE.update(context=context, reference=reference, diagnosis=found)
     lines = [f"{call}: {problem}" if problem else
              f"{call}: expected {_describe(want)}, got {_describe(got)}"]
+    comparable = problem is None or problem.startswith("fk_2r of your joint angles misses")
     if problem is None:
         g, w = _as_numeric(got), _as_numeric(want)
         if g is not None and w is not None and g.dtype != bool:
@@ -300,11 +395,17 @@ def judge(case, got, reference=None):
             if worst is not None and worst < 1e-3:
                 lines.append(f"  largest difference {worst:.3g}: close, but outside the tolerance "
                              f"(float32 arithmetic or a rounded constant?)")
-    for m in named:
-        lines.append(f"  likely mistake ({m['name']}): {m['hint']}")
-    if case.get("note") and not named:
+    cause = found.cause if comparable and found.cause else None
+    if cause and found.kind == "mistake":
+        lines.append(f"  likely mistake ({found.name}): {cause}")
+    elif cause:
+        lines.append(f"  what went wrong, in every failing case: {cause}")
+    if comparable and found.where and (not cause or found.kind == "mistake"):
+        lines.append(f"  {found.where}")
+    if case.get("note") and not cause:
         lines.append(f"  note: {case['note']}")
-    return Verdict(False, 0.0, "\n".join(lines))
+    return Verdict(False, 0.0, "\n".join(lines), cause and (f"{found.name}: {cause}"
+                                                           if found.kind == "mistake" else cause))
 
 
 def check(func, case, reference=None):
@@ -320,18 +421,29 @@ def load_cases(path):
         return json.load(fh)
 
 
-def check_cases(namespace, cases, reference=None):
+def check_cases(namespace, cases, reference=None, context_cases=()):
     """Run several cases against functions looked up by name in ``namespace`` (e.g. ``globals()``).
 
     All cases run; the ``AssertionError`` lists every failure, so one test reports them together.
+    ``context_cases`` (more cases of the same functions, not scored here) take part in deciding
+    which cause explains every failing case of a function.
     """
-    failures = []
-    for case in cases:
+    failures, results = [], {}
+    ids = {id(c) for c in cases}
+    for case in [*cases, *(c for c in context_cases if id(c) not in ids)]:
         func = namespace.get(case["function"])
-        if not callable(func):
+        if callable(func):
+            results[id(case)] = evaluate(func, case)
+    contexts = {}
+    for case in [*cases, *context_cases]:
+        if id(case) in results:
+            contexts.setdefault(case["function"], {})[id(case)] = (case, results[id(case)])
+    contexts = {f: list(v.values()) for f, v in contexts.items()}
+    for case in cases:
+        if id(case) not in results:
             failures.append(f"{case['function']} is not defined: run the cell that defines it")
             continue
-        verdict = judge(case, evaluate(func, case), reference)
+        verdict = judge(case, results[id(case)], reference, contexts[case["function"]])
         if not verdict.passed:
             failures.append(verdict.message)
     assert not failures, "\n".join(failures)
@@ -341,10 +453,11 @@ def check_group(namespace, path, question, group, reference=None):
     """Run the cases of one ``question`` and ``group`` from a case file (one otter test cell).
 
     ``namespace`` maps function names to the student's functions (e.g. ``{"rotz": rotz}``); the
-    ``AssertionError`` lists every failing case of the group.
+    ``AssertionError`` lists every failing case of the group. The question's other cases in the
+    file are run too, so that a named cause explains all of them.
     """
-    cases = [c for c in load_cases(path)["questions"].get(question, ())
-             if c.get("group") == group]
+    every = load_cases(path)["questions"].get(question, ())
+    cases = [c for c in every if c.get("group") == group]
     if not cases:
         raise LookupError(f"no cases for question {question!r}, group {group!r} in {path}")
-    check_cases(namespace, cases, reference)
+    check_cases(namespace, cases, reference, context_cases=every)

@@ -1,6 +1,6 @@
 # body_velocity with the left and right wheels swapped: it turns the wrong way.
-# expect: likely mistake (wheels swapped)
-# expect: the left and right wheels are swapped
+# expect: likely mistake (turn sign)
+# expect: the wheels swapped, or the difference taken the other way round
 import numpy as np
 
 

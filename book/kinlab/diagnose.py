@@ -1,0 +1,376 @@
+"""Why a wrong answer is wrong: the relation between what came back and what was expected.
+
+Trusted feedback code (it compares, never computes kinematics). A *cause* is a transformation of
+the expected value (and of values precomputed instructor-side into the case, such as the value a
+named mistake gives or the value at another argument) that reproduces the student's result. A
+cause is named only if it reproduces *every* failing case of the function that returned a value
+of the right type and shape: a coincidence at one special input (theta = pi/2, an angle of 0)
+cannot name it, because a second case contradicts it.
+
+The causes tried, most specific first: the named mistakes of the case (catalogue and "value at
+another argument"), then whole-result relations (negated, scaled by 2, 1/2, pi/180, ..., the
+transpose, rows/columns/components permuted, a batch element repeated), then entry by entry
+(an entry with the wrong sign, an entry holding the value of another entry, a zero where a value
+belongs, a scaled entry). If none explains every failing case, :func:`diagnose` says only which
+entries are wrong and which are right, which is true of every case by construction.
+
+>>> import numpy as np
+>>> case = {"function": "rot2d", "compare": {"item_ndim": 2}, "mistakes": []}
+>>> want = np.array([[0.8, -0.6], [0.6, 0.8]])
+>>> got = np.array([[0.8, 0.6], [0.6, 0.8]])
+>>> d = diagnose([(case, got, want)])
+>>> print(d.cause)
+entry [0, 1] has the wrong sign (the other entries are right)
+"""
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Diagnosis", "diagnose", "as_array", "component_names", "within", "difference"]
+
+_DEFAULT_TOL = 1e-9
+
+_COMPONENTS = {
+    "fk_2r": ("px", "py", "theta"),
+    "ik_2r": ("q1", "q2"),
+    "body_velocity": ("x_dot", "y_dot", "theta_dot"),
+    "body_to_inertial": ("x_dot", "y_dot", "theta_dot"),
+    "odometry_step": ("x", "y", "theta"),
+    "integrate_odometry": ("x", "y", "theta"),
+    "joint_positions_2r": ("x", "y"),
+}
+_ROWS = {"joint_positions_2r": ("base", "elbow", "tip")}
+
+_SCALES = [(2.0, "twice the expected value (an extra factor 2, or a missing 1/2)"),
+           (0.5, "half the expected value (a missing factor 2, or an extra 1/2)"),
+           (math.pi / 180, "the expected value times pi/180 (a degree/radian conversion where "
+                           "none belongs)"),
+           (180 / math.pi, "the expected value times 180/pi (converted to degrees)"),
+           (-2.0, "minus twice the expected value"), (-0.5, "minus half the expected value")]
+
+_MAX_COMBOS = 16
+
+
+def component_names(function, n):
+    """Names of the ``n`` components of a result of ``function`` (``px, py, theta`` for fk_2r).
+
+    >>> component_names("fk_2r", 3), component_names("rotz", 2)
+    (('px', 'py', 'theta'), ('entry 0', 'entry 1'))
+    """
+    names = _COMPONENTS.get(function, ())
+    return tuple(names[:n]) if len(names) >= n else tuple(f"entry {i}" for i in range(n))
+
+
+def within(got, want, compare):
+    """Elementwise: is ``got`` within the case's tolerance of ``want`` (same shape, floats)?
+
+    Angles (``compare["angles"]``, or the last-axis columns in ``compare["angle_index"]``) are
+    compared by their wrapped difference.
+
+    >>> within(np.array([1.0, np.pi]), np.array([1.0 + 1e-12, -np.pi]), {"angles": True})
+    array([ True,  True])
+    """
+    rtol = compare.get("rtol", _DEFAULT_TOL)
+    atol = compare.get("atol", _DEFAULT_TOL)
+    with np.errstate(invalid="ignore"):
+        return (np.abs(difference(got, want, compare))
+                <= atol + rtol * np.abs(np.asarray(want, dtype=float)))
+
+
+def difference(got, want, compare):
+    """``got - want``, with the angles among them (see :func:`within`) wrapped to [-pi, pi)."""
+    diff = np.asarray(got, dtype=float) - np.asarray(want, dtype=float)
+    if compare.get("angles"):
+        diff = (diff + np.pi) % (2 * np.pi) - np.pi
+    for i in compare.get("angle_index", ()):
+        if diff.ndim:
+            diff[..., i] = (diff[..., i] + np.pi) % (2 * np.pi) - np.pi
+    return diff
+
+
+def _close(got, want, case):
+    return bool(np.all(within(got, want, case.get("compare", {}))))
+
+
+def as_array(value):
+    """A float array from a decoded result: numbers, arrays, or a tuple of equal-shaped ones
+    (stacked along a last axis, so ``(q1, q2)`` of shape (N,) becomes (N, 2)); else None.
+
+    >>> as_array((np.zeros(3), np.ones(3))).shape
+    (3, 2)
+    """
+    try:
+        if isinstance(value, (tuple, list)):
+            parts = [np.asarray(v, dtype=float) for v in value]
+            if not parts or any(p.shape != parts[0].shape for p in parts):
+                return None
+            return np.stack(parts, axis=-1)
+        arr = np.asarray(value)
+        return arr.astype(float) if arr.dtype.kind in "biuf" else None
+    except (TypeError, ValueError):
+        return None
+
+
+@dataclass(frozen=True)
+class Diagnosis:
+    """What the failing cases of one function have in common.
+
+    ``cause``: a named cause that explains every failing case (None if there is none);
+    ``kind``: ``"mistake"`` (a catalogued mistake, text is its hint), ``"relation"`` (a relation
+    between result and expected value) or None; ``where``: which entries are wrong and which are
+    right (always true, None if every entry is wrong)."""
+
+    cause: str | None = None
+    kind: str | None = None
+    name: str | None = None
+    where: str | None = None
+
+
+@dataclass(frozen=True)
+class _Cause:
+    key: tuple
+    kind: str
+    name: str
+    text: str
+    apply: object  # (want, case) -> array or None
+
+
+class _Shape:
+    """Item shape and entry names of one result (batch axes first, item axes last)."""
+
+    def __init__(self, case, want):
+        k = case.get("compare", {}).get("item_ndim")
+        if k is None:
+            k = min(want.ndim, 2 if want.ndim >= 2 and want.shape[-1] == want.shape[-2] else 1)
+        k = min(k, want.ndim)
+        self.item = want.shape[want.ndim - k:] if k else ()
+        self.function = case.get("function", "")
+
+    def entry(self, index):
+        if len(self.item) == 1:
+            return component_names(self.function, self.item[0])[index[0]]
+        rows = _ROWS.get(self.function)
+        if rows and len(self.item) == 2 and len(rows) == self.item[0]:
+            comp = component_names(self.function, self.item[1])
+            return f"the {rows[index[0]]}'s {comp[index[1]]}"
+        return f"entry {list(index)}"
+
+    def entries(self, indexes):
+        return ", ".join(self.entry(i) for i in indexes)
+
+
+def _mistake_value(case, name):
+    for m in case.get("mistakes", ()):
+        if m["name"] == name:
+            return m.get("array")
+    return None
+
+
+def _flat_items(a, item):
+    """View of ``a`` as (batch, item entries)."""
+    n = int(np.prod(item)) if item else 1
+    return a.reshape(-1, n)
+
+
+def _whole_causes(case, shape, want):
+    out = []
+    for m in case.get("mistakes", ()):
+        name = m["name"]
+        out.append(_Cause(("mistake", name), "mistake", name, m["hint"],
+                          lambda w, c, name=name: _mistake_value(c, name)))
+    if case.get("compare", {}).get("how") == "exact":  # True/False: only named mistakes
+        return out
+    if np.any(np.abs(want) > 1e-12):
+        out.append(_Cause(("scale", -1.0), "relation", "negated",
+                          "the result is the negative of the expected value (a sign flipped "
+                          "where the whole expression is built)", lambda w, c: -w))
+        for k, text in _SCALES:
+            out.append(_Cause(("scale", k), "relation", f"scaled by {k:.6g}",
+                              f"the result is {text}", lambda w, c, k=k: k * w))
+    item = shape.item
+    if len(item) == 2 and item[0] == item[1]:
+        out.append(_Cause(("transpose",), "relation", "transpose",
+                          "the result is the transpose of the expected matrix (rows and columns "
+                          "swapped)", lambda w, c: np.swapaxes(w, -1, -2)))
+    for axis in range(len(item)):
+        n = item[axis]
+        if n > 4:
+            continue
+        for perm in itertools.permutations(range(n)):
+            if perm == tuple(range(n)):
+                continue
+            moved = [i for i in range(n) if perm[i] != i]
+            if len(item) == 1:
+                what = component_names(shape.function, n)
+                label = " and ".join(what[i] for i in moved) if len(moved) == 2 else \
+                    ", ".join(what[i] for i in moved)
+                text = f"{label} are swapped (they hold each other's values)" if len(moved) == 2 \
+                    else f"the components {label} are in the wrong order"
+            else:
+                part = "rows" if axis == 0 else "columns"
+                rows = _ROWS.get(shape.function) if axis == 0 else None
+                label = " and ".join(rows[i] if rows else str(i) for i in moved) \
+                    if len(moved) == 2 else ", ".join(str(i) for i in moved)
+                text = (f"{part} {label} are swapped" if len(moved) == 2 else
+                        f"{part} {label} are in the wrong order")
+            out.append(_Cause(("perm", axis, perm), "relation", text, text,
+                              lambda w, c, axis=axis, perm=perm:
+                              np.take(w, perm, axis=w.ndim - len(item) + axis)))
+    batch = want.ndim - len(item)
+    if batch >= 1 and want.shape[0] > 1:
+        out.append(_Cause(("batch-first",), "relation", "batch repeats the first element",
+                          "every element of the batch got the result of the first one (an "
+                          "index [0] where the whole batch belongs?)",
+                          lambda w, c: np.broadcast_to(w[:1], w.shape)))
+        out.append(_Cause(("batch-reversed",), "relation", "batch reversed",
+                          "the batch comes back in reverse order", lambda w, c: w[::-1]))
+    return out
+
+
+def _entry_options(case, shape, want, got):
+    """The wrong item entries, and per wrong entry the relations that reproduce it in every
+    batch element (None if some wrong entry has none)."""
+    item = shape.item
+    compare = case.get("compare", {})
+    W = _flat_items(want, item)
+    ok = _flat_items(within(got, want, compare), item).all(axis=0)
+    wrong = [e for e in range(W.shape[1]) if not ok[e]]
+    if not wrong:
+        return wrong, None
+    mistakes = [(m["name"], _flat_items(m["array"], item)) for m in case.get("mistakes", ())
+                if m.get("array") is not None and m["array"].shape == want.shape]
+
+    def reproduces(e, column):
+        trial = W.copy()
+        trial[:, e] = column
+        return bool(_flat_items(within(got, trial.reshape(want.shape), compare), item)[:, e].all())
+
+    options = {}
+    for e in wrong:
+        opts = []
+        if reproduces(e, -W[:, e]):
+            opts.append(("neg", None))
+        for f in range(W.shape[1]):
+            if f != e and reproduces(e, W[:, f]):
+                opts.append(("copy", f))
+            elif f != e and reproduces(e, -W[:, f]):
+                opts.append(("negcopy", f))
+        if reproduces(e, 0.0):
+            opts.append(("zero", None))
+        for k, _ in _SCALES[:4]:
+            if reproduces(e, k * W[:, e]):
+                opts.append(("scale", k))
+        for name, arr in mistakes:
+            if reproduces(e, arr[:, e]):
+                opts.append(("mistake", name))
+        if not opts:
+            return wrong, None
+        options[e] = opts[:2]
+    return wrong, options
+
+
+def _entry_cause(shape, combo, n_entries):
+    """A cause that changes the entries of ``combo`` ({entry: (relation, arg)}) only."""
+    idx = list(np.ndindex(*shape.item)) if shape.item else [()]
+    parts = []
+    for e, (rel, arg) in combo.items():
+        name = shape.entry(idx[e])
+        if rel == "neg":
+            parts.append(f"{name} has the wrong sign")
+        elif rel == "copy":
+            parts.append(f"{name} holds the value that belongs in {shape.entry(idx[arg])}")
+        elif rel == "negcopy":
+            parts.append(f"{name} holds minus the value that belongs in {shape.entry(idx[arg])}")
+        elif rel == "zero":
+            parts.append(f"{name} is 0 (a term left out?)")
+        elif rel == "scale":
+            parts.append(f"{name} is {arg:.6g} times its expected value")
+        else:
+            parts.append(f"{name} is what the mistake '{arg}' gives")
+    rest = " (the other entries are right)" if len(combo) < n_entries else ""
+    text = "; ".join(parts) + rest
+
+    def apply(w, case):
+        item = shape.item
+        out = _flat_items(np.array(w, dtype=float), item).copy()
+        src = _flat_items(np.asarray(w, dtype=float), item)
+        for e, (rel, arg) in combo.items():
+            if rel == "neg":
+                out[:, e] = -src[:, e]
+            elif rel == "copy":
+                out[:, e] = src[:, arg]
+            elif rel == "negcopy":
+                out[:, e] = -src[:, arg]
+            elif rel == "zero":
+                out[:, e] = 0.0
+            elif rel == "scale":
+                out[:, e] = arg * src[:, e]
+            else:
+                m = _mistake_value(case, arg)
+                if m is None or m.shape != np.shape(w):
+                    return None
+                out[:, e] = _flat_items(m, item)[:, e]
+        return out.reshape(np.shape(w))
+    return _Cause(("entries", tuple(sorted(combo.items()))), "relation", text, text, apply)
+
+
+def _explains(cause, case, got, want):
+    try:
+        value = cause.apply(want, case)
+    except (ValueError, IndexError):
+        return False
+    return value is not None and np.shape(value) == got.shape and _close(got, value, case)
+
+
+def diagnose(failing):
+    """The :class:`Diagnosis` of one function's failing cases.
+
+    ``failing`` lists ``(case, got, want)`` for every failing case whose result has the expected
+    type and shape (``got``, ``want`` float arrays as :func:`as_array` gives; each of the case's
+    mistakes carries its value as such an array under ``"array"``). Only causes that explain
+    every one of them are named.
+    """
+    if not failing:
+        return Diagnosis()
+    candidates, seen, located = [], set(), set()
+    for case, got, want in failing:
+        shape = _Shape(case, want)
+        for cause in _whole_causes(case, shape, want):
+            if cause.key not in seen:
+                seen.add(cause.key)
+                candidates.append(cause)
+        wrong, options = _entry_options(case, shape, want, got)
+        if case.get("compare", {}).get("how") == "exact":
+            options = None
+        located.update(wrong)
+        n = int(np.prod(shape.item)) if shape.item else 1
+        if options:
+            keys = list(options)
+            for combo in itertools.islice(itertools.product(*(options[k] for k in keys)),
+                                          _MAX_COMBOS):
+                cause = _entry_cause(shape, dict(zip(keys, combo)), n)
+                if cause.key not in seen:
+                    seen.add(cause.key)
+                    candidates.append(cause)
+    good = [c for c in candidates if all(_explains(c, case, got, want)
+                                         for case, got, want in failing)]
+    shape = _Shape(failing[0][0], failing[0][2])
+    n = int(np.prod(shape.item)) if shape.item else 1
+    where = None
+    if 0 < len(located) < n:
+        idx = list(np.ndindex(*shape.item))
+        right = [idx[e] for e in range(n) if e not in located]
+        where = (f"wrong: {shape.entries([idx[e] for e in sorted(located)])}; right: "
+                 f"{shape.entries(right)} (in every failing case)")
+    if not good:
+        return Diagnosis(where=where)
+    best = good[0]
+    same = [c for c in good if c.kind == best.kind == "mistake"]
+    if len(same) > 1:  # several catalogued mistakes explain everything: name them all
+        names = " or ".join(c.name for c in same)
+        text = " Or: ".join(c.text for c in same)
+        return Diagnosis(text, "mistake", names, where)
+    return Diagnosis(best.text, best.kind, best.name, where)
