@@ -17,8 +17,8 @@ The master's test cells are generated, never typed: ``python -m grader assign --
 them in the committed masters, and ``tests/test_exercises.py`` fails if a master is out of sync.
 
 >>> cells = render_tests("rotations")["rotz"]
->>> [c.splitlines()[0] for c in cells][:2]
-['def test_rotz_public(rotz):', '# HIDDEN']
+>>> [c.splitlines()[0] for c in cells][1], [c.splitlines()[3] for c in cells][0]
+('# HIDDEN', 'def test_rotz_public(rotz):')
 """
 
 import hashlib
@@ -34,7 +34,7 @@ import nbformat
 import yaml
 
 from .cases import write_cases
-from .exercises import ASSIGNMENTS, ROOT, all_cases, assignment, groups
+from .exercises import ASSIGNMENTS, ROOT, all_cases, assignment, groups, pass_note
 
 KINLAB = ROOT / "book" / "kinlab"
 SOLUTIONS = ROOT / "solutions"
@@ -63,7 +63,9 @@ def render_tests(name):
         for group, _points, hidden in groups(cases):
             needs_reference = hidden and any(c["compare"].get("how") == "ik_2r" for c in cases
                                              if c["group"] == group)
-            lines = ["# HIDDEN"] if hidden else []
+            lines = ["# HIDDEN"] if hidden else [
+                '""" # BEGIN TEST CONFIG', f"success_message: {pass_note(cases)}",
+                '""" # END TEST CONFIG']
             lines += [f"def test_{question}_{group}({question}):",
                       "    from kinlab.checks import check_group"]
             call = (f'    check_group({{"{question}": {question}}}, "{_case_file(name, hidden)}", '

@@ -104,6 +104,8 @@ def _from_coords(c):
     c.add("batch", B3, c.rng.normal(size=(4, 3)), points=2,
           note="one basis, N coordinate rows: the result has shape (N, 3)")
     c.add("errors", np.eye(3), [1.0, 2.0], note="c must have as many entries as B has columns")
+    c.add("errors", np.eye(3), [1.0], note="c must have as many entries as B has columns (one "
+          "entry would broadcast silently: check the size)")
 
 
 def _to_coords(c):
@@ -121,6 +123,8 @@ def _to_coords(c):
     c.add("errors", np.array([[1.0, 0.0], [0.0, 2.0]]), [1.0, 1.0],
           note="c = B^T p holds only for an orthonormal basis: refuse any other B with ValueError")
     c.add("errors", np.eye(3), [1.0, 2.0], note="p must have as many entries as B has columns")
+    c.add("errors", np.eye(3), [1.0], note="p must have as many entries as B has columns (one "
+          "entry would broadcast silently: check the size)")
 
 
 # ----------------------------------------------------------------------------- rotations
@@ -178,6 +182,10 @@ def _homogeneous(c):
           points=2)
     c.add("errors", np.diag([1.0, 1.0, -1.0]), [0.0, 0.0, 0.0],
           note="R must be a rotation matrix: refuse others with ValueError")
+    c.add("batch", np.stack([c.rotation() for _ in range(5)]), c.rng.normal(size=(5, 3)),
+          points=2, note="a batch of N = 5 (no matrix size): R (N, 3, 3) and p (N, 3)")
+    c.add("batch", np.stack([R_.rot2d(a) for a in c.angles(2)]), c.rng.normal(size=(2, 2)),
+          points=2, note="a planar batch of N = 2: R (N, 2, 2) and p (N, 2) give (N, 3, 3)")
 
 
 def _transform_point(c):
@@ -195,6 +203,13 @@ def _transform_point(c):
           note="N points as rows, shape (N, 3): transform every row")
     c.add("errors", np.zeros((4, 4)), [1.0, 0.0, 0.0],
           note="T must have last row [0, 0, 0, 1]: refuse others with ValueError")
+    Ts = np.tile(np.eye(4), (5, 1, 1))
+    Ts[:, :3, :3] = np.stack([c.rotation() for _ in range(5)])
+    Ts[:, :3, 3] = c.rng.normal(size=(5, 3))
+    c.add("batch", Ts, c.rng.normal(size=(5, 3)), points=2,
+          note="a batch of N transforms (N, 4, 4) and N points (N, 3): point k by transform k")
+    c.add("batch", Ts[0], c.rng.normal(size=(2, 3)), points=2,
+          note="one transform, N = 2 points as rows (N, 3)")
 
 
 def _invert_transform(c):
@@ -215,6 +230,15 @@ def _invert_transform(c):
     bad = np.eye(4)
     bad[:3, :3] = np.diag([2.0, 1.0, 1.0])
     c.add("errors", bad, note="the rotation block must be a rotation: refuse others (ValueError)")
+    Ts = np.tile(np.eye(4), (5, 1, 1))
+    Ts[:, :3, :3] = np.stack([c.rotation() for _ in range(5)])
+    Ts[:, :3, 3] = c.rng.normal(size=(5, 3))
+    c.add("batch", Ts, points=2, note="a batch of N = 5 transforms (N differs from every matrix "
+          "size): shape (N, 4, 4)")
+    planar = np.tile(np.eye(3), (5, 1, 1))
+    planar[:, :2, :2] = np.stack([R_.rot2d(a) for a in c.angles(5)])
+    planar[:, :2, 2] = c.rng.normal(size=(5, 2))
+    c.add("batch", planar, points=2, note="a batch of N = 5 planar transforms, shape (N, 3, 3)")
 
 
 # ----------------------------------------------------------------------------- arm2r
@@ -257,6 +281,10 @@ def _ik_2r(c):
           note="arrays px, py of N targets give arrays q1, q2 of N angles")
     c.add("errors", 0.1, 0.1, L1, L2, note="closer than |l1 - l2| is out of reach too")
     c.add("errors", 2.0, 0.0, L1, L2, note="farther than l1 + l2 is out of reach")
+    c.add("edge", L1 + L2, 0.0, L1, L2, note="a target exactly on the outer boundary (rounding "
+          "makes cos q2 a hair above 1: clip it to [-1, 1])")
+    c.add("edge", abs(0.7 - 1.3), 0.0, 0.7, 1.3, note="a target exactly on the inner boundary "
+          "(rounding makes cos q2 a hair below -1: clip it to [-1, 1])")
 
 
 # ----------------------------------------------------------------------------- odometry
@@ -323,6 +351,8 @@ def _integrate_odometry(c):
           note="more than a full circle, starting at a heading beyond -2 pi")
     c.add("errors", [0.1, 0.2], [0.1], R_E, D_E,
           note="dphi_l and dphi_r must have the same length: raise ValueError")
+    c.add("errors", [0.1, 0.2], [0.1, 0.3], R_E, D_E, method="rk4",
+          note="method must be 'euler', 'midpoint' or 'exact': raise ValueError for anything else")
 
 
 _BUILDERS = {
@@ -358,7 +388,7 @@ def groups(cases):
     """The groups of a question's cases in order of appearance, with their total points.
 
     >>> groups(all_cases("frames")["to_coords"])
-    [('public', 3.0, False), ('random', 4.0, True), ('edge', 1.0, True), ('batch', 4.0, True), ('errors', 2.0, True)]
+    [('public', 3.0, False), ('random', 4.0, True), ('edge', 1.0, True), ('batch', 4.0, True), ('errors', 3.0, True)]
     """
     out = {}
     for case in cases:
@@ -382,3 +412,22 @@ def group_scores(cases, passed):
         ok = all(passed.get(c["id"], False) for c in cases if c["group"] == group)
         out[group] = (points if ok else 0.0, points)
     return out
+
+
+_KINDS = {"random": "random inputs", "edge": "edge cases", "batch": "batches",
+          "errors": "bad input (ValueError)", "euler": "method='euler'", "exact": "method='exact'"}
+
+
+def pass_note(cases):
+    """What a passed public test did and did not check (otter shows it as the success message).
+
+    >>> pass_note(all_cases("frames")["to_coords"])
+    'passed the 3 public cases; the hidden tests also check random inputs, edge cases, batches and bad input (ValueError)'
+    """
+    public = sum(not c["hidden"] for c in cases)
+    kinds = [_KINDS.get(g, g) for g, _, hidden in groups(cases) if hidden]
+    text = f"passed the {public} public case{'s' * (public != 1)}"
+    if not kinds:
+        return text
+    listed = ", ".join(kinds[:-1]) + " and " + kinds[-1] if len(kinds) > 1 else kinds[0]
+    return f"{text}; the hidden tests also check {listed}"

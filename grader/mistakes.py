@@ -46,13 +46,13 @@ _MINUS_AT = {"rot2d": (0, 1), "rotz": (0, 1), "rotx": (1, 2), "roty": (2, 0)}
 def transpose_hint(function):
     """The hint for a transposed elementary rotation, with where *its* minus sign belongs.
 
-    >>> transpose_hint("roty").endswith("row 2, column 0")
+    >>> transpose_hint("roty").endswith("row 2, column 0)")
     True
     """
     row, col = _MINUS_AT[function]
     return ("your matrix is the transpose of the expected one: the passive rotation instead of the "
             "active one, or the angle with the opposite sign (for " + function + " the minus sign "
-            f"belongs on the sine at row {row}, column {col}")
+            f"belongs on the sine at row {row}, column {col})")
 
 
 DEGREES_HINT = ("the angle was treated as degrees; all angles in code are radians (do not call "

@@ -388,14 +388,14 @@ def judge(case, got, reference=None, context=None):
     lines = [f"{call}: {problem}" if problem else
              f"{call}: expected {_describe(want)}, got {_describe(got)}"]
     comparable = problem is None or problem.startswith("fk_2r of your joint angles misses")
-    if problem is None:
+    cause = found.cause if comparable and found.cause else None
+    if problem is None and not cause:
         g, w = _as_numeric(got), _as_numeric(want)
         if g is not None and w is not None and g.dtype != bool:
             worst = _close(g, w, compare)[1]
             if worst is not None and worst < 1e-3:
                 lines.append(f"  largest difference {worst:.3g}: close, but outside the tolerance "
                              f"(float32 arithmetic or a rounded constant?)")
-    cause = found.cause if comparable and found.cause else None
     if cause and found.kind == "mistake":
         lines.append(f"  likely mistake ({found.name}): {cause}")
     elif cause:
@@ -439,14 +439,42 @@ def check_cases(namespace, cases, reference=None, context_cases=()):
         if id(case) in results:
             contexts.setdefault(case["function"], {})[id(case)] = (case, results[id(case)])
     contexts = {f: list(v.values()) for f, v in contexts.items()}
+    failed, total = {}, {}
     for case in cases:
+        function = case["function"]
+        total[function] = total.get(function, 0) + 1
         if id(case) not in results:
-            failures.append(f"{case['function']} is not defined: run the cell that defines it")
+            failures.append(f"{function} is not defined: run the cell that defines it")
             continue
-        verdict = judge(case, results[id(case)], reference, contexts[case["function"]])
+        verdict = judge(case, results[id(case)], reference, contexts[function])
         if not verdict.passed:
             failures.append(verdict.message)
-    assert not failures, "\n".join(failures)
+            failed[function] = failed.get(function, 0) + 1
+    stubs = {f for f in failed if all(
+        results.get(id(c), {}).get("type") == NOT_WRITTEN for c in cases if c["function"] == f)}
+    failures = [m for m in failures if not any(m.startswith(f"{f}(") for f in stubs)]
+    failures += [f"your {f} is not written yet: replace the `...` in its body with your code"
+                 for f in stubs]
+    if failures:
+        head = "; ".join(f"your {f} fails {k} of {total[f]} case{'s' * (total[f] != 1)}"
+                         for f, k in failed.items() if f not in stubs)
+        # otter prints the test line that raised just above this text: say what that was
+        raise AssertionError((head + " (the line above is the test that ran):\n" if head else "")
+                             + _once(failures))
+
+
+def _once(messages):
+    """The failure messages, with a diagnosis line that repeats an earlier one left out."""
+    seen, out = set(), []
+    for message in messages:
+        first, *rest = message.splitlines()
+        out.append(first)
+        for line in rest:
+            if not line.startswith("  note:") and line in seen:
+                continue
+            seen.add(line)
+            out.append(line)
+    return "\n".join(out)
 
 
 def check_group(namespace, path, question, group, reference=None):

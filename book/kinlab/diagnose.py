@@ -363,8 +363,9 @@ def diagnose(failing):
     if 0 < len(located) < n:
         idx = list(np.ndindex(*shape.item))
         right = [idx[e] for e in range(n) if e not in located]
-        where = (f"wrong: {shape.entries([idx[e] for e in sorted(located)])}; right: "
-                 f"{shape.entries(right)} (in every failing case)")
+        wrong = shape.entries([idx[e] for e in sorted(located)])
+        where = (f"wrong: {wrong}; right: {shape.entries(right)}" if len(right) <= 3 else
+                 f"wrong: {wrong}; the other entries are right") + " (in every failing case)"
     if not good:
         return Diagnosis(where=where)
     best = good[0]
