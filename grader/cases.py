@@ -47,6 +47,10 @@ ITEM_NDIM = {"from_coords": 1, "to_coords": 1, "rot2d": 2, "rotx": 2, "roty": 2,
 """Axes of one result (the rest are batch axes): a rotation is 2-D, a pose 1-D, (q1, q2) 1-D.
 The diagnosis (:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
 
+STEPS = {"odometry_step": "pose + step", "integrate_odometry": "cumulative"}
+"""Results made of steps (the new pose is the input pose plus a step; a path is the start pose
+plus the sum of its steps): the diagnosis also looks for what is wrong with the steps."""
+
 
 def _outcome(func, args, kwargs):
     """Encoded result of a trusted call, or the exception type it raised."""
@@ -63,6 +67,8 @@ def make_case(function, *args, points=1, hidden=False, note=None, **kwargs):
                          f"got {function!r}")
     expect = _outcome(REFERENCE[function], args, kwargs)
     compare = dict(COMPARE.get(function, TOLERANCE), item_ndim=ITEM_NDIM[function])
+    if function in STEPS:
+        compare["steps"] = STEPS[function]
     if function == "ik_2r" and expect["kind"] != "error":
         px, py, l1, l2 = (float(a) if not hasattr(a, "tolist") else a.tolist() for a in args[:4])
         compare = dict(compare, how="ik_2r", angles=True, target=_stack_xy(px, py), l1=l1, l2=l2,

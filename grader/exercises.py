@@ -352,7 +352,7 @@ def _integrate_odometry(c):
     c.add("errors", [0.1, 0.2], [0.1], R_E, D_E,
           note="dphi_l and dphi_r must have the same length: raise ValueError")
     c.add("errors", [0.1, 0.2], [0.1, 0.3], R_E, D_E, method="rk4",
-          note="method must be 'euler', 'midpoint' or 'exact': raise ValueError for anything else")
+          note="method must be 'euler' or 'exact': raise ValueError for anything else")
 
 
 _BUILDERS = {

@@ -136,6 +136,11 @@ def _moved(ds, dtheta, theta, method, heading="start", swap_xy=False):
     the step), "negated" (rotated by -theta), "none" (not rotated)."""
     if heading == "end":
         dx, dy = diffdrive._displacement(ds, dtheta, theta + dtheta, "euler")
+    elif heading in ("chord at start", "chord at end", "sinc unnormalised"):
+        chord = ds * (np.sinc(dtheta / (2 * np.pi)) if heading != "sinc unnormalised"
+                      else np.sinc(dtheta / 2))
+        turn = {"chord at start": 0.0, "chord at end": 1.0, "sinc unnormalised": 0.5}[heading]
+        dx, dy = chord * np.cos(theta + turn * dtheta), chord * np.sin(theta + turn * dtheta)
     else:
         sign = {"start": 1, "negated": -1, "none": 0}[heading]
         dx, dy = diffdrive._displacement(ds, sign * dtheta, sign * theta, method)
@@ -184,6 +189,15 @@ def _odometry_mistakes(variant, each):
                 "factor 1/2 is missing", variant(ds_factor=2.0)),
         Mistake("r left out of the turn", "the heading change is dtheta = r (dphi_r - dphi_l) / d: "
                 "the wheel radius r is missing", variant(r_in_turn=False)),
+        Mistake("exact, heading at the start", "method='exact' moves along the chord at the "
+                "heading halfway through the turn, theta + dtheta/2, not theta",
+                variant(heading="chord at start")),
+        Mistake("exact, heading at the end", "method='exact' moves along the chord at the "
+                "heading halfway through the turn, theta + dtheta/2, not theta + dtheta",
+                variant(heading="chord at end")),
+        Mistake("np.sinc is normalised", "np.sinc(x) is sin(pi x) / (pi x): the chord factor "
+                "sin(u) / u for u = dtheta/2 is np.sinc(dtheta / (2 pi))",
+                variant(heading="sinc unnormalised")),
     ]
 
 
@@ -269,6 +283,14 @@ def _ik_q1(direction):
     return wrong
 
 
+def _ik_q2(change):
+    """ik_2r whose q2 is ``change(q2)`` (q1 computed from the right s2, c2)."""
+    def wrong(*a, **k):
+        q1, q2 = arm2r.ik_2r(*a, **k)
+        return q1, change(q2)
+    return wrong
+
+
 MISTAKES = {
     "from_coords": [Mistake("rows as basis", "you combined the rows of B; the basis vectors are "
                             "its columns (p = B @ c)", lambda B, c: frames.from_coords(_swap_last(
@@ -313,6 +335,9 @@ MISTAKES = {
         Mistake("degrees", DEGREES_HINT,
                 lambda q1, q2, l1, l2: arm2r.fk_2r(np.radians(q1), np.radians(q2), l1, l2)),
         *_partial_degrees(arm2r.fk_2r),
+        Mistake("q2 left out", "the second link points along q1 + q2 and theta = q1 + q2: q2 "
+                "is missing", lambda q1, q2, l1, l2: arm2r.fk_2r(q1, 0 * np.asarray(q2, float),
+                                                                l1, l2)),
         Mistake("sin and cos swapped", "px and py are swapped: px uses the cosines, py the sines",
                 lambda *a: _swap_xy(arm2r.fk_2r(*a))),
     ],
@@ -340,7 +365,12 @@ MISTAKES = {
                           py / px))),
               Mistake("atan2 arguments swapped", "np.arctan2 takes (y, x): the direction of the "
                       "target is np.arctan2(py, px), not np.arctan2(px, py)",
-                      _ik_q1(lambda py, px: np.arctan2(px, py)))],
+                      _ik_q1(lambda py, px: np.arctan2(px, py))),
+              Mistake("atan for atan2 (q2)", "np.arctan(s2 / c2) loses the quadrant of q2 (off "
+                      "by pi when cos q2 < 0): use np.arctan2(s2, c2)",
+                      _ik_q2(lambda q2: np.arctan(np.tan(q2)))),
+              Mistake("atan2 arguments swapped (q2)", "q2 = np.arctan2(s2, c2), sine first",
+                      _ik_q2(lambda q2: np.arctan2(np.cos(q2), np.sin(q2))))],
     "body_velocity": _axle_mistakes(diffdrive.body_velocity) + [
         Mistake("missing 1/2", "x_dot = r (phi_dot_l + phi_dot_r) / 2, the mean of the two wheel "
                 "speeds: the factor 1/2 is missing", _body_velocity_scaled(2.0, 1.0)),
@@ -364,6 +394,10 @@ MISTAKES = {
     ],
     "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry)
     + _odometry_mistakes(_integrate_variant, "each") + [
+        Mistake("start position left out", "the path starts at pose0: add x0 and y0 to the "
+                "summed displacements", lambda dl, dr, r, d, pose0=(0.0, 0.0, 0.0), method="exact":
+                diffdrive.integrate_odometry(dl, dr, r, d, [0.0, 0.0, np.asarray(pose0, float)[2]],
+                                             method)),
         Mistake("euler for exact", "these are Euler steps; method='exact' (the default) follows "
                 "the arc: heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
                 _euler_for_exact(diffdrive.integrate_odometry)),

@@ -28,6 +28,7 @@ True
 double(2.0): expected 4.0, got 5.0
 """
 
+import dis
 import json
 import linecache
 import math
@@ -154,21 +155,49 @@ def _is_stub(func):
     return not code.co_names and all(c is None or c is Ellipsis for c in consts)
 
 
+OWN_CHECK = "raised by your own check"
+"""Marks an exception that a ``raise`` statement of the submission raised (see :func:`evaluate`)."""
+
+
 def _student_line(err):
-    """``at line N of your f: <source>``: the innermost line of the submission that raised."""
-    tb, where = err.__traceback__, None
+    """``at line N of your f: <source>``: the innermost line of the submission that raised
+    (said to be "your own check" when it is a ``raise`` statement of the submission)."""
+    tb, where, last = err.__traceback__, None, None
     while tb is not None:
         code = tb.tb_frame.f_code
         if not code.co_filename.startswith(_LIBRARY):
             where = (code, tb.tb_lineno)
+        last = tb
         tb = tb.tb_next
     if where is None:
         return ""
     code, lineno = where
+    own = last.tb_frame.f_code is code and \
+        code.co_code[last.tb_lasti:last.tb_lasti + 1] == bytes([dis.opmap["RAISE_VARARGS"]])
     text = linecache.getline(code.co_filename, lineno).strip()
     n = lineno - code.co_firstlineno + 1
     name = "code" if code.co_name.startswith("<") else code.co_name
-    return f"\n  at line {n} of your {name}" + (f": {text[:160]}" if text else "")
+    return (f"\n  {OWN_CHECK + ', ' if own else ''}at line {n} of your {name}"
+            + (f": {text[:160]}" if text else ""))
+
+
+_EXCEPTION_HINTS = (
+    ("out of bounds for array of dimension", "count axes from the end (axis=-1, -2) so that one "
+     "input and a batch both work"),
+    ("could not be broadcast together", "the shapes do not fit together: check what you index "
+     "or stack ([..., k] takes component k of every row of a batch)"),
+    ("matmul: Input operand", "`@` needs the inner sizes to agree, (n, n) @ (n,)"),
+    ("too many indices", "an index with more axes than the array has: index from the end "
+     "([..., k]) so that one input and a batch both work"),
+    ("einstein sum subscripts", "the einsum subscripts do not fit the shapes of the arguments"),
+)
+
+
+def _exception_hint(message):
+    for text, hint in _EXCEPTION_HINTS:
+        if text in message:
+            return f"\n  ({hint})"
+    return ""
 
 
 def evaluate(func, case):
@@ -259,8 +288,11 @@ def _structure_problem(got, want):
                 f"input")
     if kind == "error" and got.get("type") == NOT_WRITTEN:
         return "not written yet: replace the `...` in the function's body with your code"
+    if kind == "error" and OWN_CHECK in got.get("message", ""):
+        return (f"your own check refused an input it should accept (check its condition and "
+                f"the values it tests): {got['type']}: {got['message']}")
     if kind == "error":
-        return f"raised {got['type']}: {got['message']}"
+        return f"raised {got['type']}: {got['message']}{_exception_hint(got['message'])}"
     if kind == "none":
         return "returned None: did you forget the `return` statement?"
     if want.get("kind") == "error":
@@ -287,6 +319,9 @@ def _structure_problem(got, want):
         hint = ""
         if w.ndim and g.shape == w.shape[1:]:
             hint = " (the batch axis is missing: does your function broadcast over arrays?)"
+        elif g.ndim and g.shape[1:] == w.shape:
+            hint = (" (an extra leading axis: one input gives one result; check how you build "
+                    "the batch shape)")
         elif g.shape == w.shape[::-1]:
             hint = " (rows and columns swapped?)"
         return f"returned shape {tuple(g.shape)}, expected shape {tuple(w.shape)}{hint}"
@@ -333,7 +368,7 @@ def _with_arrays(case):
     """The case with each mistake's value also as a float array (for :mod:`kinlab.diagnose`)."""
     mistakes = [dict(m, array=as_array(decode(m["value"]))) for m in case.get("mistakes", ())
                 if m["value"].get("kind") != "error"]
-    return dict(case, mistakes=mistakes)
+    return dict(case, mistakes=mistakes, arg_arrays=[as_array(_decoded(a)) for a in case["args"]])
 
 
 def _diagnosis(context, reference):

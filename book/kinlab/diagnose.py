@@ -219,6 +219,13 @@ def _whole_causes(case, shape, want):
             out.append(_Cause(("perm", axis, perm), "relation", text, text,
                               lambda w, c, axis=axis, perm=perm:
                               np.take(w, perm, axis=w.ndim - len(item) + axis)))
+    for k, arg in enumerate(case.get("arg_arrays", ())):
+        if arg is not None and arg.shape == want.shape:
+            out.append(_Cause(("input", k), "relation", "an input returned",
+                              f"the result is input number {k + 1} unchanged (the computation "
+                              f"that changes it is missing, or its result is not returned)",
+                              lambda w, c, k=k: c.get("arg_arrays", ())[k]
+                              if len(c.get("arg_arrays", ())) > k else None))
     batch = want.ndim - len(item)
     if batch >= 1 and want.shape[0] > 1:
         out.append(_Cause(("batch-first",), "relation", "batch repeats the first element",
@@ -243,6 +250,11 @@ def _entry_options(case, shape, want, got):
     mistakes = [(m["name"], _flat_items(m["array"], item)) for m in case.get("mistakes", ())
                 if m.get("array") is not None and m["array"].shape == want.shape]
 
+    inputs = [(k, np.broadcast_to(a, want.shape[:-1] + a.shape[-1:]).reshape(-1, a.shape[-1]))
+              for k, a in enumerate(case.get("arg_arrays", ()))
+              if a is not None and len(item) == 1 and a.ndim >= 1 and a.shape[-1] <= 4
+              and _broadcasts(a.shape[:-1], want.shape[:-1])]
+
     def reproduces(e, column):
         trial = W.copy()
         trial[:, e] = column
@@ -266,10 +278,21 @@ def _entry_options(case, shape, want, got):
         for name, arr in mistakes:
             if reproduces(e, arr[:, e]):
                 opts.append(("mistake", name))
+        for k, arg in inputs:
+            for f in range(arg.shape[1]):
+                if reproduces(e, arg[:, f]):
+                    opts.append(("input", (k, f)))
         if not opts:
             return wrong, None
         options[e] = opts[:2]
     return wrong, options
+
+
+def _broadcasts(a, b):
+    try:
+        return np.broadcast_shapes(a, b) == tuple(b)
+    except ValueError:
+        return False
 
 
 def _entry_cause(shape, combo, n_entries):
@@ -288,6 +311,9 @@ def _entry_cause(shape, combo, n_entries):
             parts.append(f"{name} is 0 (a term left out?)")
         elif rel == "scale":
             parts.append(f"{name} is {arg:.6g} times its expected value")
+        elif rel == "input":
+            parts.append(f"{name} holds entry {arg[1]} of input number {arg[0] + 1} (an index "
+                         f"slip?)")
         else:
             parts.append(f"{name} is what the mistake '{arg}' gives")
     rest = " (the other entries are right)" if len(combo) < n_entries else ""
@@ -308,6 +334,15 @@ def _entry_cause(shape, combo, n_entries):
                 out[:, e] = 0.0
             elif rel == "scale":
                 out[:, e] = arg * src[:, e]
+            elif rel == "input":
+                args = case.get("arg_arrays", ())
+                a = args[arg[0]] if len(args) > arg[0] else None
+                if a is None or not _broadcasts(a.shape[:-1], np.shape(w)[:-1]):
+                    return None
+                full = np.broadcast_to(a, np.shape(w)[:-1] + a.shape[-1:])
+                if full.shape[-1] <= arg[1]:
+                    return None
+                out[:, e] = full.reshape(-1, full.shape[-1])[:, arg[1]]
             else:
                 m = _mistake_value(case, arg)
                 if m is None or m.shape != np.shape(w):
@@ -315,6 +350,60 @@ def _entry_cause(shape, combo, n_entries):
                 out[:, e] = _flat_items(m, item)[:, e]
         return out.reshape(np.shape(w))
     return _Cause(("entries", tuple(sorted(combo.items()))), "relation", text, text, apply)
+
+
+def _candidates(case, shape, want, got):
+    """(wrong entries, causes) that one failing case suggests, most specific first."""
+    found = _whole_causes(case, shape, want)
+    wrong, options = _entry_options(case, shape, want, got)
+    if case.get("compare", {}).get("how") == "exact":
+        options = None
+    n = int(np.prod(shape.item)) if shape.item else 1
+    if options:
+        keys = list(options)
+        for combo in itertools.islice(itertools.product(*(options[k] for k in keys)),
+                                      _MAX_COMBOS):
+            found.append(_entry_cause(shape, dict(zip(keys, combo)), n))
+    return wrong, found
+
+
+def _steps(a, case, mode):
+    """The changes that make up a result: result - first input ("pose + step"), or the
+    differences of consecutive rows ("cumulative")."""
+    if mode == "pose + step":
+        return np.asarray(a, dtype=float) - case["arg_arrays"][0]
+    return np.diff(np.asarray(a, dtype=float), axis=0)
+
+
+def _step_view(case, got, want):
+    """(got, want) as steps if the case says how its result is built from steps, else None."""
+    mode = case.get("compare", {}).get("steps")
+    args = case.get("arg_arrays") or [None]
+    if mode == "pose + step" and args[0] is not None and args[0].shape[-1:] == want.shape[-1:]:
+        try:
+            return _steps(got, case, mode), _steps(want, case, mode)
+        except ValueError:
+            return None
+    if mode == "cumulative" and want.ndim == 2 and want.shape[0] > 1 and \
+            _close(got[:1], want[:1], case):
+        return _steps(got, case, mode), _steps(want, case, mode)
+    return None
+
+
+def _on_steps(cause, mode):
+    """A cause found on the steps, as a cause on the result."""
+    what = "the step (the change of the pose)" if mode == "pose + step" else "each step"
+
+    def apply(w, case):
+        bare = dict(case, mistakes=[], arg_arrays=[])
+        d = cause.apply(_steps(w, case, mode), bare)
+        if d is None:
+            return None
+        if mode == "pose + step":
+            return case["arg_arrays"][0] + d
+        return np.concatenate([w[:1], w[:1] + np.cumsum(d, axis=0)])
+    return _Cause(("steps", cause.key), "relation", f"{what}: {cause.name}",
+                  f"{what}: {cause.text}", apply)
 
 
 def _explains(cause, case, got, want):
@@ -335,37 +424,35 @@ def diagnose(failing):
     """
     if not failing:
         return Diagnosis()
-    candidates, seen, located = [], set(), set()
+    candidates, seen, located, always = [], set(), set(), None
     for case, got, want in failing:
         shape = _Shape(case, want)
-        for cause in _whole_causes(case, shape, want):
+        wrong, found = _candidates(case, shape, want, got)
+        located.update(wrong)
+        always = set(wrong) if always is None else always & set(wrong)
+        steps = _step_view(case, got, want)
+        if steps is not None:
+            bare = dict(case, mistakes=[], arg_arrays=[])
+            found += [_on_steps(c, case.get("compare", {}).get("steps"))
+                      for c in _candidates(bare, shape, steps[1], steps[0])[1]]
+        for cause in found:
             if cause.key not in seen:
                 seen.add(cause.key)
                 candidates.append(cause)
-        wrong, options = _entry_options(case, shape, want, got)
-        if case.get("compare", {}).get("how") == "exact":
-            options = None
-        located.update(wrong)
-        n = int(np.prod(shape.item)) if shape.item else 1
-        if options:
-            keys = list(options)
-            for combo in itertools.islice(itertools.product(*(options[k] for k in keys)),
-                                          _MAX_COMBOS):
-                cause = _entry_cause(shape, dict(zip(keys, combo)), n)
-                if cause.key not in seen:
-                    seen.add(cause.key)
-                    candidates.append(cause)
     good = [c for c in candidates if all(_explains(c, case, got, want)
                                          for case, got, want in failing)]
     shape = _Shape(failing[0][0], failing[0][2])
     n = int(np.prod(shape.item)) if shape.item else 1
     where = None
+    idx = list(np.ndindex(*shape.item)) if shape.item else [()]
     if 0 < len(located) < n:
-        idx = list(np.ndindex(*shape.item))
         right = [idx[e] for e in range(n) if e not in located]
         wrong = shape.entries([idx[e] for e in sorted(located)])
         where = (f"wrong: {wrong}; right: {shape.entries(right)}" if len(right) <= 3 else
                  f"wrong: {wrong}; the other entries are right") + " (in every failing case)"
+    elif always and len(always) < n and len(failing) > 1:
+        where = (f"wrong in every failing case: {shape.entries([idx[e] for e in sorted(always)])}"
+                 f" (the others in some cases only)")
     if not good:
         return Diagnosis(where=where)
     best = good[0]

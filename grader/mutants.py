@@ -1,0 +1,299 @@
+"""Mutation testing of the graded checks: single-change mutants of the correct solutions.
+
+Each mutant is the master's solution of one graded function with ONE classic change, generated
+from its syntax tree (never picked by hand): a flipped sign, sin for cos, a swapped index or
+argument, a transpose dropped, degrees for radians, a dropped term, 2 for 1, ``*`` for ``@``,
+atan for atan2, a removed check. :func:`judge_mutant` grades one the way the batch grader does
+(the same cases, the same :func:`kinlab.checks.judge`), in this process; :func:`classify` says
+whether it was killed and what the feedback named.
+
+>>> ms = mutants("rotations")
+>>> len(ms) > 50, {"cos for sin", "degrees for radians", "swapped index"} <= {m.operator for m in ms}
+(True, True)
+"""
+
+import ast
+import copy
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinlab.checks import NOT_WRITTEN, evaluate, judge
+
+from .assign import solution_cells, read_master
+from .cases import GRADED, REFERENCE
+
+_TRIG = {"sin": "cos", "cos": "sin", "arcsin": "arccos", "arccos": "arcsin"}
+_INDEX_SWAP = {0: 1, 1: 0, 2: 1, -1: -2, -2: -1}
+
+
+@dataclass(frozen=True)
+class Mutant:
+    """One mutant: the function it changes, the operator, where, and the module source."""
+
+    assignment: str
+    function: str
+    operator: str
+    line: int
+    source: str
+
+    def load(self):
+        """The mutated function (executed in a fresh namespace)."""
+        namespace = {}
+        exec(compile(self.source, f"<mutant {self.function}>", "exec"), namespace)
+        return namespace[self.function]
+
+
+def _solutions(assignment):
+    """{graded function: its module source (``import numpy as np`` + the solution cell)}."""
+    out = {}
+    for cell in solution_cells(read_master(assignment)):
+        tree = ast.parse(cell)
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef) and node.name in GRADED[assignment][1]:
+                out[node.name] = "import numpy as np\n\n" + cell
+    return out
+
+
+def _is_np(node, names):
+    return (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
+            and node.value.id == "np" and node.attr in names)
+
+
+def _np(attr):
+    return ast.Attribute(ast.Name("np", ast.Load()), attr, ast.Load())
+
+
+def _edits(node):
+    """(operator, replacement-maker) pairs for one node; each maker returns the new node."""
+    out = []
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        out.append(("flipped sign", lambda n: n.operand))
+    if isinstance(node, ast.BinOp):
+        if isinstance(node.op, (ast.Add, ast.Sub)):
+            other = ast.Sub() if isinstance(node.op, ast.Add) else ast.Add()
+            out.append(("flipped sign", lambda n, o=other: ast.BinOp(n.left, o, n.right)))
+            out.append(("dropped term", lambda n: n.left))
+            out.append(("dropped term", lambda n: n.right))
+        if isinstance(node.op, (ast.Mult, ast.Div)):
+            out.append(("dropped term", lambda n: n.left))
+        if isinstance(node.op, ast.MatMult):
+            out.append(("* for @", lambda n: ast.BinOp(n.left, ast.Mult(), n.right)))
+    if isinstance(node, ast.Call):
+        f = node.func
+        if _is_np(f, _TRIG):
+            out.append((f"{_TRIG[f.attr].replace('arc', 'a')} for {f.attr.replace('arc', 'a')}",
+                        lambda n: ast.Call(_np(_TRIG[n.func.attr]), n.args, n.keywords)))
+            out.append(("degrees for radians", lambda n: ast.Call(n.func, [ast.Call(
+                _np("radians"), [n.args[0]], [])], n.keywords)))
+        if _is_np(f, {"arctan2"}) and len(node.args) == 2:
+            out.append(("atan for atan2", lambda n: ast.Call(_np("arctan"), [ast.BinOp(
+                n.args[0], ast.Div(), n.args[1])], [])))
+            out.append(("swapped argument", lambda n: ast.Call(n.func, n.args[::-1], n.keywords)))
+        if _is_np(f, {"swapaxes"}) and node.args:
+            out.append(("transpose dropped", lambda n: n.args[0]))
+        if _is_np(f, {"einsum"}) and node.args and isinstance(node.args[0], ast.Constant):
+            spec = node.args[0].value
+            if "ij" in spec:
+                out.append(("transpose", lambda n: ast.Call(n.func, [ast.Constant(
+                    n.args[0].value.replace("ij", "ji", 1))] + n.args[1:], n.keywords)))
+        for i in range(len(node.args) - 1):  # swap neighbouring arguments (not a format string)
+            if any(isinstance(a, ast.Constant) and isinstance(a.value, str)
+                   for a in node.args[i:i + 2]):
+                continue
+            out.append(("swapped argument", lambda n, i=i: ast.Call(n.func, [
+                *n.args[:i], n.args[i + 1], n.args[i], *n.args[i + 2:]], n.keywords)))
+    if isinstance(node, (ast.List, ast.Tuple)) and isinstance(node.ctx, ast.Load) \
+            and len(node.elts) >= 2:
+        for i in range(len(node.elts) - 1):
+            out.append(("swapped argument", lambda n, i=i: type(n)([
+                *n.elts[:i], n.elts[i + 1], n.elts[i], *n.elts[i + 2:]], ast.Load())))
+    if isinstance(node, ast.Subscript):
+        out += _index_edits(node)
+    if isinstance(node, ast.Constant) and type(node.value) in (int, float) \
+            and not isinstance(node.value, bool):
+        v = node.value
+        if v in (1, 1.0):
+            out.append(("2 for 1", lambda n: ast.Constant(type(n.value)(2))))
+        elif v in (2, 2.0):
+            out.append(("2 for 1", lambda n: ast.Constant(type(n.value)(1))))
+    if isinstance(node, ast.If) and any(isinstance(s, ast.Raise) for s in node.body):
+        out.append(("removed check", lambda n: ast.Pass()))
+    return out
+
+
+def _index_edits(node):
+    """Swapped index: one integer in a subscript replaced by its neighbour (0<->1, -1<->-2)."""
+    out = []
+    idx = node.slice
+    parts = idx.elts if isinstance(idx, ast.Tuple) else [idx]
+    for k, part in enumerate(parts):
+        v = part.value if isinstance(part, ast.Constant) else None
+        if isinstance(part, ast.UnaryOp) and isinstance(part.op, ast.USub) and \
+                isinstance(part.operand, ast.Constant):
+            v = -part.operand.value
+        if type(v) is int and v in _INDEX_SWAP:
+            def make(n, k=k, w=_INDEX_SWAP[v]):
+                new = copy.deepcopy(n)
+                const = ast.Constant(w) if w >= 0 else ast.UnaryOp(ast.USub(), ast.Constant(-w))
+                if isinstance(new.slice, ast.Tuple):
+                    new.slice.elts[k] = const
+                else:
+                    new.slice = const
+                return new
+            out.append(("swapped index", make))
+    return out
+
+
+def _nodes(body):
+    """The nodes of a function body that mutations may change (not the text of error messages)."""
+    out = []
+
+    def walk(node):
+        out.append(node)
+        for child in ast.iter_child_nodes(node):
+            if isinstance(node, ast.Raise) or isinstance(child, ast.JoinedStr):
+                continue
+            walk(child)
+    for stmt in body:
+        walk(stmt)
+    return out
+
+
+class _Replace(ast.NodeTransformer):
+    def __init__(self, target, make):
+        self.target, self.make, self.done = target, make, False
+
+    def generic_visit(self, node):
+        if not self.done and node is self.target:
+            self.done = True
+            return ast.copy_location(self.make(node), node)
+        return super().generic_visit(node)
+
+
+def mutants(assignment):
+    """Every single-change mutant of the graded functions of ``assignment``, in source order.
+
+    Mutants whose source comes out the same as the original (or as an earlier mutant) are left
+    out; each mutant keeps the other functions of its cell unchanged.
+    """
+    out = []
+    for function, source in _solutions(assignment).items():
+        seen = {ast.unparse(ast.parse(source))}
+        tree = ast.parse(source)
+        func = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == function)
+        body = func.body[1:] if isinstance(func.body[0], ast.Expr) else func.body  # no docstring
+        nodes = _nodes(body)
+        for k, node in enumerate(nodes):
+            for operator, make in _edits(node):
+                fresh = ast.parse(source)
+                fn = next(n for n in fresh.body
+                          if isinstance(n, ast.FunctionDef) and n.name == function)
+                target = _nodes(fn.body[1:] if isinstance(fn.body[0], ast.Expr) else fn.body)[k]
+                new = _Replace(target, make).visit(fresh)
+                ast.fix_missing_locations(new)
+                text = ast.unparse(new)
+                if text in seen:
+                    continue
+                seen.add(text)
+                out.append(Mutant(assignment, function, operator, getattr(node, "lineno", 0),
+                                  text))
+    return out
+
+
+def judge_mutant(mutant, questions):
+    """``[(case, encoded result, Verdict)]`` of a mutant on every case of its function, judged as
+    the batch grader judges (the reference only for hidden cases, all cases as the context)."""
+    try:
+        func = mutant.load()
+    except Exception as err:  # a mutant that does not even define its function
+        func = _raiser(err)
+    cases = questions[mutant.function]
+    results = [(c, evaluate(func, c)) for c in cases]
+    return [(c, got, judge(c, got, REFERENCE if c["hidden"] else None, results))
+            for c, got in results]
+
+
+def _raiser(err):
+    def f(*a, **k):
+        raise err
+    return f
+
+
+KINDS = ("mistake", "relation", "located", "check", "shape", "exception", "numbers")
+"""What the feedback of a killed mutant said, most specific first: a catalogued mistake, a
+relation, which entries are wrong and which right, a missing or wrong check (``should raise``), a type/shape problem with a hint, an
+exception with the line that raised it, or only numbers."""
+
+
+def classify(judged):
+    """``(killed, kind)`` of a judged mutant; kind is the most specific of :data:`KINDS` that
+    any failing case's feedback gives (None if not killed)."""
+    failed = [(c, got, v) for c, got, v in judged if not v.passed]
+    if not failed:
+        return False, None
+    found = set()
+    for case, got, verdict in failed:
+        first = verdict.message.splitlines()[0]
+        if verdict.cause and "likely mistake" in verdict.message:
+            found.add("mistake")
+        elif verdict.cause:
+            found.add("relation")
+        elif "\n  wrong" in verdict.message:
+            found.add("located")
+        elif "should raise" in first or "expected ValueError" in first \
+                or "expected TypeError" in first or "your own check refused" in first:
+            found.add("check")
+        elif "(the batch axis is missing" in first or "rows and columns swapped" in first \
+                or "(an extra leading axis" in first \
+                or "`*`" in first:
+            found.add("shape")
+        elif got.get("kind") == "error" and got.get("type") != NOT_WRITTEN:
+            found.add("exception")
+        else:
+            found.add("numbers")
+    return True, next(k for k in KINDS if k in found)
+
+
+def contradictions(judged):
+    """Named causes contradicted by another failing case of the same function: a catalogued
+    mistake must reproduce every failing value case exactly, and one cause must be named for
+    all of them. Returns a list of texts (empty: none)."""
+    from kinlab.checks import _matches
+    out = []
+    value_failures = [(c, got, v) for c, got, v in judged if not v.passed and v.cause]
+    causes = {v.cause for _, _, v in value_failures}
+    if len(causes) > 1:
+        out.append(f"different causes named for one function: {sorted(causes)}")
+    for case, got, verdict in value_failures:
+        name = verdict.cause.split(":", 1)[0]
+        if "likely mistake" not in verdict.message:
+            continue
+        for other, g, v in judged:
+            if v.passed or other["expect"].get("kind") == "error" or not _comparable(v):
+                continue
+            values = [m["value"] for m in other["mistakes"] if m["name"] in name.split(" or ")]
+            if not any(_matches(g, val, other["compare"]) for val in values):
+                out.append(f"{name!r} named, but case {other['id']} is not that mistake")
+    return out
+
+
+def _comparable(verdict):
+    first = verdict.message.splitlines()[0]
+    return ": expected " in first or "misses the target" in first
+
+
+def survivors_equivalent(mutant, seeds=(1, 2, 3)):
+    """True if the mutant gives the reference's outcome on the cases built with other seeds
+    (fresh random inputs; a mutant that survives the graded cases and this is likely equivalent)."""
+    from .exercises import _BUILDERS, _Cases
+    func = mutant.load()
+    for seed in seeds:
+        builder = _Cases(mutant.function)
+        builder.rng = np.random.default_rng(seed)
+        _BUILDERS[mutant.function](builder)
+        for case in builder.cases:
+            case["id"] = "extra"
+            if not judge(case, evaluate(func, case), REFERENCE).passed:
+                return False
+    return True
