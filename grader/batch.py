@@ -369,6 +369,9 @@ def score(questions, results):
     scores, possible, lines = {}, {}, []
     for q, cases in questions.items():
         earned, total, qlines = 0.0, 0.0, []
+        # every case of the question, so that a named cause explains all its failing cases
+        context = [(c, results.get(c["id"], {"kind": "error", "type": "NotEvaluated",
+                                             "message": "no result came back"})) for c in cases]
         for group, members in _groups(cases).items():
             points = sum(float(c["points"]) for c in members)
             total += points
@@ -377,7 +380,7 @@ def score(questions, results):
                 got = results.get(case["id"], {"kind": "error", "type": "NotEvaluated",
                                                "message": "no result came back"})
                 # as in the otter tests: the reference is there only where hidden tests use it
-                verdict = judge(case, got, REFERENCE if case["hidden"] else None)
+                verdict = judge(case, got, REFERENCE if case["hidden"] else None, context)
                 if not verdict.passed:
                     failed.append((case, verdict))
             hidden = " hidden," if members[0]["hidden"] else ""
@@ -401,7 +404,8 @@ def _feedback_lines(case, verdict):
     if not case["hidden"]:
         return ["  ```", *(f"  {line}" for line in msg), "  ```"]
     hints = [line.strip() for line in msg[1:] if "likely mistake" in line
-             or "outside the tolerance" in line]
+             or "outside the tolerance" in line  # the diagnosis names no input:
+             or line.startswith(("  what went wrong", "  wrong", "  at line", "  raised by"))]
     call = _call_text(case) + ": "
     first = msg[0][len(call):] if msg and msg[0].startswith(call) else ""
     shown = first and not first.startswith(("expected", "returned", "item", "should")) and \

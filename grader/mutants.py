@@ -297,3 +297,50 @@ def survivors_equivalent(mutant, seeds=(1, 2, 3)):
             if not judge(case, evaluate(func, case), REFERENCE).passed:
                 return False
     return True
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A judged mutant: killed or not, the kind of feedback, points, and what contradicts."""
+
+    mutant: Mutant
+    killed: bool
+    kind: str | None
+    earned: float
+    possible: float
+    contradictions: tuple
+    equivalent: bool | None  # for mutants that survive: same outcome as the reference on more cases
+
+
+def run(assignments=None):
+    """:class:`Outcome` of every mutant of ``assignments`` (default: all five), in order."""
+    from .exercises import ASSIGNMENTS, all_cases
+    out = []
+    for name in assignments or ASSIGNMENTS:
+        questions = all_cases(name)
+        for mutant in mutants(name):
+            judged = judge_mutant(mutant, questions)
+            killed, kind = classify(judged)
+            out.append(Outcome(mutant, killed, kind, sum(v.points for _, _, v in judged),
+                               sum(float(c["points"]) for c, _, _ in judged),
+                               tuple(contradictions(judged)),
+                               None if killed else survivors_equivalent(mutant)))
+    return out
+
+
+NAMED = ("mistake", "relation", "located", "check", "shape")
+"""Kinds of feedback that say more than the numbers or the raw exception."""
+
+
+def summary(outcomes):
+    """Counts and shares of a run, as a dict (see benchmarks/README.md for what they mean)."""
+    killed = [o for o in outcomes if o.killed]
+    kinds = {k: sum(o.kind == k for o in killed) for k in KINDS}
+    return {"mutants": len(outcomes), "killed": len(killed),
+            "equivalent": sum(bool(o.equivalent) for o in outcomes),
+            "survivors": [o.mutant for o in outcomes if not o.killed and not o.equivalent],
+            "kinds": kinds,
+            "named": sum(kinds[k] for k in NAMED) / max(len(killed), 1),
+            "cause": sum(kinds[k] for k in ("mistake", "relation", "check", "shape"))
+            / max(len(killed), 1),
+            "contradicted": [o for o in outcomes if o.contradictions]}

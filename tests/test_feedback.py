@@ -129,3 +129,138 @@ def test_ik_residual_grading_accepts_equivalent_angles_and_survives_bad_ones():
     assert judge(case, evaluate(lambda *a, **k: (q1 + 2 * np.pi, q2), case), REFERENCE).passed
     huge = judge(case, evaluate(lambda *a, **k: (1e308, np.inf), case), REFERENCE)
     assert not huge.passed
+
+
+# --------------------------------------------------------------------------- diagnosis
+
+def _all_feedback(assignment, namespace, hidden=True):
+    """(messages of every failing case, verdicts) of ``namespace``'s functions on the cases of
+    ``assignment``, judged with the whole question as context (as the batch grader does)."""
+    messages, verdicts = [], []
+    for name, cases in all_cases(assignment).items():
+        if name not in namespace:
+            continue
+        chosen = [c for c in cases if hidden or not c["hidden"]]
+        results = [(c, evaluate(namespace[name], c)) for c in chosen]
+        for case, got in results:
+            v = judge(case, got, REFERENCE if case["hidden"] else None, results)
+            verdicts.append((case, got, v))
+            if not v.passed:
+                messages.append(v.message)
+    return "\n".join(messages), verdicts
+
+
+def test_px_py_swapped_is_not_called_l1_l2_swapped():
+    def fk_2r(q1, q2, l1, l2):
+        return REFERENCE["fk_2r"](q1, q2, l1, l2)[..., [1, 0, 2]]
+    for hidden in (False, True):
+        text, _ = _all_feedback("arm2r", {"fk_2r": fk_2r}, hidden)
+        assert "l1 and l2 swapped" not in text
+        assert "px and py are swapped" in text
+
+
+def test_sin_cos_swapped_in_body_to_inertial_is_not_called_not_rotated():
+    def body_to_inertial(xi_R, theta):
+        xi_R = np.asarray(xi_R, float)
+        c, s = np.sin(theta), np.cos(theta)  # swapped
+        vx, vy = xi_R[..., 0], xi_R[..., 1]
+        return np.stack([c * vx - s * vy, s * vx + c * vy, xi_R[..., 2] + 0 * c], axis=-1)
+    for hidden in (False, True):
+        text, _ = _all_feedback("odometry", {"body_to_inertial": body_to_inertial}, hidden)
+        assert "not rotated" not in text  # right at theta = pi/2 only: a coincidence
+        assert "likely mistake (sin and cos swapped)" in text
+
+
+def test_a_negated_turn_is_not_blamed_on_the_wheels_alone():
+    def body_velocity(phi_dot_l, phi_dot_r, r, d):
+        out = REFERENCE["body_velocity"](phi_dot_l, phi_dot_r, r, d)
+        return out * [1, 1, -1]  # the sign of theta_dot flipped, wheels in the right order
+    text, _ = _all_feedback("odometry", {"body_velocity": body_velocity})
+    assert "wheels swapped" not in text.replace("the wheels swapped, or", "")
+    assert "likely mistake (turn sign)" in text and "the difference taken the other way" in text
+
+    def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):
+        new = REFERENCE["odometry_step"](pose, dphi_l, dphi_r, r, d, method)
+        pose = np.asarray(pose, float)
+        new[..., 2] = 2 * pose[..., 2] - new[..., 2]  # the heading turned the other way only
+        return new
+    text, verdicts = _all_feedback("odometry", {"odometry_step": odometry_step})
+    assert "likely mistake (turn sign)" not in text  # the exact steps' x, y contradict it
+    assert "theta is what the mistake 'turn sign' gives (the other entries are right)" in text
+
+
+def test_a_flipped_roty_is_told_where_its_minus_sign_goes():
+    def roty(theta):
+        c, s = np.cos(theta), np.sin(theta)
+        return np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])
+    text, _ = _all_feedback("rotations", {"roty": roty})
+    assert "likely mistake (transpose)" in text and "row 2, column 0" in text
+    assert "row 0 column 1" not in text and "row 0, column 1" not in text
+
+
+def _named(verdicts):
+    return {v.cause.split(": ", 1)[0] for _, _, v in verdicts if not v.passed and v.cause}
+
+
+@pytest.mark.parametrize("assignment", list(GRADED))
+def test_every_catalogued_mistake_is_named_on_every_case_it_fails(assignment):
+    """Each catalogue entry, handed in as a student's function, is named in every failing case
+    whose result is comparable, with no other single cause."""
+    from grader.mistakes import MISTAKES
+    for function in GRADED[assignment][1]:
+        for mistake in MISTAKES.get(function, ()):
+            _, verdicts = _all_feedback(assignment, {function: mistake.wrong})
+            failing = [(c, g, v) for c, g, v in verdicts if not v.passed and (
+                ": expected " in v.message.splitlines()[0] or "misses the target" in v.message)]
+            assert failing, f"{function}: {mistake.name} loses no points"
+            for case, _, v in failing:
+                assert v.cause and mistake.name in v.cause.split(": ", 1)[0].split(" or "), \
+                    f"{function}: {mistake.name} not named in {case['id']}:\n{v.message}"
+
+
+def test_a_coincidence_at_one_input_names_nothing():
+    """'not rotated' matches sin/cos swapped at theta = pi/2 only: one case alone names it, the
+    two public cases together do not."""
+    cases = [c for c in all_cases("odometry")["body_to_inertial"] if not c["hidden"]]
+
+    def swapped(xi_R, theta):
+        return REFERENCE["body_to_inertial"](xi_R, np.pi / 2 - np.asarray(theta, float))
+    first = judge(cases[0], evaluate(swapped, cases[0]))
+    assert "not rotated" in first.message  # alone, the coincidence fits
+    results = [(c, evaluate(swapped, c)) for c in cases]
+    together = judge(cases[0], results[0][1], None, results)
+    assert "not rotated" not in together.message
+
+
+def test_relations_without_a_catalogue_entry():
+    def rot2d(theta):  # a scaled copy
+        return 2 * REFERENCE["rot2d"](theta)
+
+    def transform_point(T, q):  # x and y of the result swapped
+        return REFERENCE["transform_point"](T, q)[..., [1, 0, *range(2, np.shape(q)[-1])]]
+
+    def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):  # the step's dx negated
+        pose = np.asarray(pose, float)
+        new = REFERENCE["odometry_step"](pose, dphi_l, dphi_r, r, d, method)
+        new[..., 0] = 2 * pose[..., 0] - new[..., 0]
+        return new
+    text, _ = _all_feedback("rotations", {"rot2d": rot2d})
+    assert "twice the expected value" in text
+    text, _ = _all_feedback("transforms", {"transform_point": transform_point})
+    assert "entry 0 and entry 1 are swapped" in text
+    text, _ = _all_feedback("odometry", {"odometry_step": odometry_step})
+    assert "the step (the change of the pose): x has the wrong sign" in text
+
+
+def test_a_stub_is_not_written_yet_and_an_exception_shows_the_students_line(tmp_path):
+    cell = tmp_path / "cell.py"  # a file, as the cells of a Jupyter kernel are (linecache)
+    cell.write_text("import numpy as np\n\ndef rotz(theta):\n    'Rotation about z.'\n    ...\n"
+                    "\ndef rotx(theta):\n    c = np.cos(theta)\n    return np.array([[1, 0], "
+                    "[0, c]]) @ np.ones(3)\n")
+    namespace = {}
+    exec(compile(cell.read_text(), str(cell), "exec"), namespace)
+    text = _feedback(namespace, [c for c in all_cases("rotations")["rotz"] if not c["hidden"]])
+    assert "your rotz is not written yet" in text and "return" not in text
+    text = _feedback(namespace, [c for c in all_cases("rotations")["rotx"] if not c["hidden"]])
+    assert "at line 3 of your rotx" in text and "@ np.ones(3)" in text
+    assert "`@` needs the inner sizes to agree" in text

@@ -200,25 +200,10 @@ def _whole_causes(case, shape, want):
         if n > 4:
             continue
         for perm in itertools.permutations(range(n)):
-            if perm == tuple(range(n)):
+            moved = tuple((i, perm[i]) for i in range(n) if perm[i] != i)
+            if not moved:
                 continue
-            moved = [i for i in range(n) if perm[i] != i]
-            if len(item) == 1:
-                what = component_names(shape.function, n)
-                label = " and ".join(what[i] for i in moved) if len(moved) == 2 else \
-                    ", ".join(what[i] for i in moved)
-                text = f"{label} are swapped (they hold each other's values)" if len(moved) == 2 \
-                    else f"the components {label} are in the wrong order"
-            else:
-                part = "rows" if axis == 0 else "columns"
-                rows = _ROWS.get(shape.function) if axis == 0 else None
-                label = " and ".join(rows[i] if rows else str(i) for i in moved) \
-                    if len(moved) == 2 else ", ".join(str(i) for i in moved)
-                text = (f"{part} {label} are swapped" if len(moved) == 2 else
-                        f"{part} {label} are in the wrong order")
-            out.append(_Cause(("perm", axis, perm), "relation", text, text,
-                              lambda w, c, axis=axis, perm=perm:
-                              np.take(w, perm, axis=w.ndim - len(item) + axis)))
+            out.append(_permutation(shape, axis, moved))
     for k, arg in enumerate(case.get("arg_arrays", ())):
         if arg is not None and arg.shape == want.shape:
             out.append(_Cause(("input", k), "relation", "an input returned",
@@ -235,6 +220,33 @@ def _whole_causes(case, shape, want):
         out.append(_Cause(("batch-reversed",), "relation", "batch reversed",
                           "the batch comes back in reverse order", lambda w, c: w[::-1]))
     return out
+
+
+def _permutation(shape, axis, moved):
+    """A cause: along item axis ``axis``, entry i holds what belongs in j for (i, j) in moved.
+    The same cause for items of any size (2-vectors and 3-vectors alike)."""
+    item = shape.item
+    pos = [i for i, _ in moved]
+    if len(item) == 1:
+        what = component_names(shape.function, item[0])
+        label = ", ".join(what[i] for i in pos)
+    else:
+        rows = _ROWS.get(shape.function) if axis == 0 else None
+        label = ", ".join(rows[i] if rows else str(i) for i in pos)
+    part = "" if len(item) == 1 else ("rows " if axis == 0 else "columns ")
+    text = (f"{part}{label.replace(', ', ' and ')} are swapped (they hold each other's values)"
+            if len(moved) == 2 and moved[0] == moved[1][::-1] else
+            f"{part}{label} are in the wrong order")
+
+    def apply(w, case):
+        ax = np.ndim(w) - len(item) + axis
+        order = list(range(np.shape(w)[ax]))
+        if max(max(i, j) for i, j in moved) >= len(order):
+            return None
+        for i, j in moved:
+            order[i] = j
+        return np.take(w, order, axis=ax)
+    return _Cause(("perm", axis, moved), "relation", text, text, apply)
 
 
 def _entry_options(case, shape, want, got):
