@@ -154,6 +154,8 @@ def _rotation_from_axes(c):
           note="a batch: axes_A of shape (N, 3, 3) gives N matrices")
     c.add("errors", np.eye(3), np.diag([1.0, 2.0, 1.0]),
           note="axes must be orthonormal unit vectors: refuse others with ValueError")
+    c.add("batch", np.eye(3), np.stack([c.rotation() for _ in range(5)]), points=2,
+          note="a batch of N frames B: axes_B of shape (N, 3, 3) gives N matrices")
 
 
 def _is_rotation(c):
@@ -186,6 +188,8 @@ def _homogeneous(c):
           points=2, note="a batch of N = 5 (no matrix size): R (N, 3, 3) and p (N, 3)")
     c.add("batch", np.stack([R_.rot2d(a) for a in c.angles(2)]), c.rng.normal(size=(2, 2)),
           points=2, note="a planar batch of N = 2: R (N, 2, 2) and p (N, 2) give (N, 3, 3)")
+    c.add("batch", c.rotation(), c.rng.normal(size=(5, 3)), points=2,
+          note="one rotation and N = 5 translations: N transforms, shape (N, 4, 4)")
 
 
 def _transform_point(c):

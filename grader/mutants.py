@@ -301,7 +301,8 @@ def survivors_equivalent(mutant, seeds=(1, 2, 3)):
 
 @dataclass(frozen=True)
 class Outcome:
-    """A judged mutant: killed or not, the kind of feedback, points, and what contradicts."""
+    """A judged mutant: killed or not, the kind of feedback, the points of its function (scored
+    by groups, as otter and the batch grader score), and what contradicts a named cause."""
 
     mutant: Mutant
     killed: bool
@@ -309,22 +310,26 @@ class Outcome:
     earned: float
     possible: float
     contradictions: tuple
-    equivalent: bool | None  # for mutants that survive: same outcome as the reference on more cases
+    equivalent: bool | None
+    causes: frozenset = frozenset()  # the causes named (Verdict.cause) in its feedback  # for mutants that survive: same outcome as the reference on more cases
 
 
 def run(assignments=None):
     """:class:`Outcome` of every mutant of ``assignments`` (default: all five), in order."""
-    from .exercises import ASSIGNMENTS, all_cases
+    from .exercises import ASSIGNMENTS, all_cases, group_scores
     out = []
     for name in assignments or ASSIGNMENTS:
         questions = all_cases(name)
         for mutant in mutants(name):
             judged = judge_mutant(mutant, questions)
             killed, kind = classify(judged)
-            out.append(Outcome(mutant, killed, kind, sum(v.points for _, _, v in judged),
-                               sum(float(c["points"]) for c, _, _ in judged),
+            groups = group_scores([c for c, _, _ in judged],
+                                  {c["id"]: v.passed for c, _, v in judged})
+            out.append(Outcome(mutant, killed, kind, sum(e for e, _ in groups.values()),
+                               sum(p for _, p in groups.values()),
                                tuple(contradictions(judged)),
-                               None if killed else survivors_equivalent(mutant)))
+                               None if killed else survivors_equivalent(mutant),
+                               frozenset(v.cause for _, _, v in judged if v.cause)))
     return out
 
 
