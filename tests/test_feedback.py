@@ -247,7 +247,7 @@ def test_relations_without_a_catalogue_entry():
     text, _ = _all_feedback("rotations", {"rot2d": rot2d})
     assert "twice the expected value" in text
     text, _ = _all_feedback("transforms", {"transform_point": transform_point})
-    assert "entry 0 and entry 1 are swapped" in text
+    assert "x and y are swapped" in text
     text, _ = _all_feedback("odometry", {"odometry_step": odometry_step})
     assert "the step (the change of the pose): x has the wrong sign" in text
 

@@ -41,6 +41,7 @@ _COMPONENTS = {
     "odometry_step": ("x", "y", "theta"),
     "integrate_odometry": ("x", "y", "theta"),
     "joint_positions_2r": ("x", "y"),
+    "transform_point": ("x", "y", "z"),
 }
 _ROWS = {"joint_positions_2r": ("base", "elbow", "tip")}
 
