@@ -394,6 +394,33 @@ def _decoded(data):
         return None
 
 
+def _ik_tip_hint(case, got, reference):
+    """Where the returned joint angles put the tip, relative to the target (trusted runners)."""
+    c = case["compare"]
+    try:
+        q1, q2 = (np.asarray(decode(v), dtype=float) for v in got["items"])
+        tip = np.asarray(reference["fk_2r"](q1, q2, c["l1"], c["l2"]))[..., :2]
+    except (ValueError, TypeError, KeyError):
+        return None
+    target = np.asarray(c["target"], dtype=float)
+    tol = 1e-6 * (1 + c["l1"] + c["l2"])
+    reach = np.hypot(tip[..., 0], tip[..., 1]) - np.hypot(target[..., 0], target[..., 1])
+    turn = np.arctan2(tip[..., 1], tip[..., 0]) - np.arctan2(target[..., 1], target[..., 0])
+    turn = (turn + np.pi) % (2 * np.pi) - np.pi
+    if np.all(np.abs(tip - target * [1, -1]) <= tol):
+        return ("the tip lands on the target mirrored in the x axis (py negated): check the sign "
+                "of q1 and of the atan2 terms")
+    if np.all(np.abs(tip - target[..., ::-1]) <= tol):
+        return "the tip lands at (py, px): x and y swapped (the order of the atan2 arguments?)"
+    if np.all(np.abs(reach) <= tol):
+        return (f"the tip is at the right distance from the base but turned around it (by up to "
+                f"{np.max(np.abs(turn)):.3g} rad): q2 fits, q1 is off")
+    if np.all(np.abs(turn) <= 1e-6):
+        return (f"the tip is in the right direction from the base but {np.max(np.abs(reach)):.3g}"
+                f" m off in reach: check q2 (the law of cosines gives cos q2)")
+    return None
+
+
 _CACHE = {"context": None, "reference": None, "diagnosis": None}
 
 
@@ -431,6 +458,8 @@ def judge(case, got, reference=None, context=None):
             if worst is not None and worst < 1e-3:
                 lines.append(f"  largest difference {worst:.3g}: close, but outside the tolerance "
                              f"(float32 arithmetic or a rounded constant?)")
+    if problem and problem.startswith("fk_2r of your joint angles misses"):
+        lines += [f"  {h}" for h in [_ik_tip_hint(case, got, reference)] if h]
     if cause and found.kind == "mistake":
         lines.append(f"  likely mistake ({found.name}): {cause}")
     elif cause:
