@@ -319,6 +319,9 @@ def _structure_problem(got, want):
         hint = ""
         if w.ndim and g.shape == w.shape[1:]:
             hint = " (the batch axis is missing: does your function broadcast over arrays?)"
+        elif w.ndim and g.ndim == w.ndim + 1 and g.shape[-2:] == (w.shape[-1],) * 2:
+            hint = (" (a matrix where a vector belongs: `*` multiplies entry by entry, a matrix "
+                    "times a vector is `@`)")
         elif g.ndim and g.shape[1:] == w.shape:
             hint = (" (an extra leading axis: one input gives one result; check how you build "
                     "the batch shape)")
