@@ -39,6 +39,7 @@ def f(x):
 
 import ast
 import json
+import linecache
 import os
 import re
 import select
@@ -246,8 +247,10 @@ def _worker(job, fd, skip_cells, todo, evaluate):
             if code is None:
                 continue
             error = None
+            name = f"<cell {index}>"  # its lines, for the feedback on an exception (as Jupyter)
+            linecache.cache[name] = (len(code), None, code.splitlines(True), name)
             try:
-                exec(compile(code, f"<cell {index}>", "exec"), namespace)
+                exec(compile(code, name, "exec"), namespace)
             except BaseException as err:  # noqa: BLE001 - the kernel goes on after any error
                 error = err
             watch.check()  # first: the report below needs the real builtins and json
@@ -268,6 +271,7 @@ def _worker(job, fd, skip_cells, todo, evaluate):
                         return _func(*args, **kwargs)
                     finally:  # undo any patching before evaluate encodes the value
                         watch.check()
+                checked.__wrapped__ = func  # evaluate tells a stub ("...") by its code
                 try:
                     value = evaluate(checked, call)
                 except BaseException as err:  # noqa: BLE001 - sys.exit() in a function, too

@@ -148,7 +148,7 @@ _LIBRARY = tuple(os.path.dirname(m.__file__) + os.sep for m in (np, os, json)) +
 
 def _is_stub(func):
     """True for a function whose body is only a docstring, ``...``, ``pass`` or ``return None``."""
-    code = getattr(func, "__code__", None)
+    code = getattr(getattr(func, "__wrapped__", func), "__code__", None)
     if code is None:
         return False
     consts = [c for c in code.co_consts if not isinstance(c, str)]
