@@ -68,7 +68,13 @@ def graded_sample(outcomes, per_assignment, seed=0):
 
 def table(s, sample):
     killed = s["killed"]
-    lines = [f"{s['mutants']} mutants (generated from the masters' solutions by "
+    lines = ["`python benchmarks/mutation.py --sample 6 --write` (about a minute). The same "
+             "counts are asserted by `tests/test_mutants.py` in the test pass. \"Equivalent\" is "
+             "judged by an oracle: the cases of the same builders with three other seeds; it "
+             "can only see the kinds of input the builders make (reading the 30 it first called "
+             "equivalent found two that were not, a batched `axes_B` and one `R` with N "
+             "translations, now hidden cases).", "",
+             f"{s['mutants']} mutants (generated from the masters' solutions by "
              f"`grader.mutants`): **{killed} killed**, {s['equivalent']} equivalent (the same "
              f"outcome as the reference on the graded cases and on the cases of three more "
              f"seeds), **{len(s['survivors'])} survivors**.", "",
@@ -92,8 +98,9 @@ def table(s, sample):
         shown = sum(all(c.split(": ", 1)[-1] in text for c in o.causes) for o, text in named)
         lines += ["", f"Through `python -m grader grade` (sandboxed, {len(sample)} killed mutants, "
                   f"chosen at random): the same points as in-process for **{agree} of "
-                  f"{len(sample)}**; the cause named in-process is in the batch feedback for "
-                  f"**{shown} of {len(named)}** (the others name none)."]
+                  f"{len(sample)}**; of the {len(named)} with a named cause, its text is in the "
+                  f"batch feedback for **{shown}** (that feedback shows the first failing case "
+                  f"of each group only, and a cause named for a later case is not shown)."]
     return "\n".join(lines)
 
 

@@ -8,7 +8,8 @@ atan for atan2, a removed check. :func:`judge_mutant` grades one the way the bat
 whether it was killed and what the feedback named.
 
 >>> ms = mutants("rotations")
->>> len(ms) > 50, {"cos for sin", "degrees for radians", "swapped index"} <= {m.operator for m in ms}
+>>> operators = {m.operator for m in ms}
+>>> len(ms) > 50, {"cos for sin", "degrees for radians", "swapped index"} <= operators
 (True, True)
 """
 
@@ -24,7 +25,7 @@ from .assign import solution_cells, read_master
 from .cases import GRADED, REFERENCE
 
 _TRIG = {"sin": "cos", "cos": "sin", "arcsin": "arccos", "arccos": "arcsin"}
-_INDEX_SWAP = {0: 1, 1: 0, 2: 1, -1: -2, -2: -1}
+_INDEX_SWAP = {0: (1,), 1: (0,), 2: (1,), -1: (-2, 0), -2: (-1,)}  # -1 -> 0: first for last
 
 
 @dataclass(frozen=True)
@@ -123,7 +124,8 @@ def _edits(node):
 
 
 def _index_edits(node):
-    """Swapped index: one integer in a subscript replaced by its neighbour (0<->1, -1<->-2)."""
+    """Swapped index: one integer in a subscript replaced by its neighbour (0<->1, -1<->-2), or
+    the last by the first (-1 -> 0)."""
     out = []
     idx = node.slice
     parts = idx.elts if isinstance(idx, ast.Tuple) else [idx]
@@ -132,8 +134,8 @@ def _index_edits(node):
         if isinstance(part, ast.UnaryOp) and isinstance(part.op, ast.USub) and \
                 isinstance(part.operand, ast.Constant):
             v = -part.operand.value
-        if type(v) is int and v in _INDEX_SWAP:
-            def make(n, k=k, w=_INDEX_SWAP[v]):
+        for w in _INDEX_SWAP.get(v, ()) if type(v) is int else ():
+            def make(n, k=k, w=w):
                 new = copy.deepcopy(n)
                 const = ast.Constant(w) if w >= 0 else ast.UnaryOp(ast.USub(), ast.Constant(-w))
                 if isinstance(new.slice, ast.Tuple):
@@ -222,8 +224,8 @@ def _raiser(err):
 
 KINDS = ("mistake", "relation", "located", "check", "shape", "exception", "numbers")
 """What the feedback of a killed mutant said, most specific first: a catalogued mistake, a
-relation, which entries are wrong and which right, a missing or wrong check (``should raise``), a type/shape problem with a hint, an
-exception with the line that raised it, or only numbers."""
+relation, which entries are wrong and which right, a missing or wrong check (``should raise``),
+a type/shape problem with a hint, an exception with the line that raised it, or only numbers."""
 
 
 def classify(judged):
@@ -310,8 +312,8 @@ class Outcome:
     earned: float
     possible: float
     contradictions: tuple
-    equivalent: bool | None
-    causes: frozenset = frozenset()  # the causes named (Verdict.cause) in its feedback  # for mutants that survive: same outcome as the reference on more cases
+    equivalent: bool | None  # survivors only: the reference's outcome on more cases too?
+    causes: frozenset = frozenset()  # the causes named (Verdict.cause) in its feedback
 
 
 def run(assignments=None):
