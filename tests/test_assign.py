@@ -178,5 +178,5 @@ def test_student_notebook_runs_in_a_fresh_venv_with_only_its_requirements(built,
                                                                           "SOLVED")}
     assert set(lines["BLANK"]) == set(GRADED[name][1])
     assert all(not any(r) for r in lines["BLANK"].values()), lines["BLANK"]
-    assert all("returned None" in text for text in lines["FEEDBACK"].values())
+    assert all("is not written yet" in text for text in lines["FEEDBACK"].values())
     assert lines["SOLVED"] == {q: True for q in GRADED[name][1]}
