@@ -84,12 +84,14 @@ def table(s, sample):
              "located": "which entries are wrong and which are right",
              "check": "a missing check, or the student's own check refusing a valid input",
              "shape": "a shape problem with its likely cause",
+             "exception explained": "an exception, with the student's line and a hint at its "
+                                    "likely cause",
              "exception": "an exception, with the student's line that raised it",
              "numbers": "only expected and returned values"}
     for k in KINDS:
         lines.append(f"| {words[k]} | {s['kinds'][k]} | {s['kinds'][k] / killed:.0%} |")
-    lines += ["", f"Explained (the first five rows): **{s['named']:.0%}**; a cause named "
-              f"(catalogue, relation, check, shape): {s['cause']:.0%}. Named causes "
+    lines += ["", f"Explained (the first six rows): **{s['named']:.0%}**; a cause named "
+              f"(all but the third row of those): {s['cause']:.0%}. Named causes "
               f"contradicted by another failing case of the same function: "
               f"**{len(s['contradicted'])}**."]
     if sample:

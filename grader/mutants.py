@@ -222,10 +222,12 @@ def _raiser(err):
     return f
 
 
-KINDS = ("mistake", "relation", "located", "check", "shape", "exception", "numbers")
+KINDS = ("mistake", "relation", "located", "check", "shape", "exception explained", "exception",
+         "numbers")
 """What the feedback of a killed mutant said, most specific first: a catalogued mistake, a
 relation, which entries are wrong and which right, a missing or wrong check (``should raise``),
-a type/shape problem with a hint, an exception with the line that raised it, or only numbers."""
+a type/shape problem with a hint, an exception with a hint at its likely cause, an exception with
+only the line that raised it, or only numbers."""
 
 
 def classify(judged):
@@ -251,7 +253,8 @@ def classify(judged):
                 or "`*`" in first:
             found.add("shape")
         elif got.get("kind") == "error" and got.get("type") != NOT_WRITTEN:
-            found.add("exception")
+            hinted = any(line.startswith("  (") for line in verdict.message.splitlines()[1:])
+            found.add("exception explained" if hinted else "exception")
         else:
             found.add("numbers")
     return True, next(k for k in KINDS if k in found)
@@ -335,7 +338,7 @@ def run(assignments=None):
     return out
 
 
-NAMED = ("mistake", "relation", "located", "check", "shape")
+NAMED = ("mistake", "relation", "located", "check", "shape", "exception explained")
 """Kinds of feedback that say more than the numbers or the raw exception."""
 
 
@@ -348,6 +351,7 @@ def summary(outcomes):
             "survivors": [o.mutant for o in outcomes if not o.killed and not o.equivalent],
             "kinds": kinds,
             "named": sum(kinds[k] for k in NAMED) / max(len(killed), 1),
-            "cause": sum(kinds[k] for k in ("mistake", "relation", "check", "shape"))
+            "cause": sum(kinds[k] for k in ("mistake", "relation", "check", "shape",
+                                            "exception explained"))
             / max(len(killed), 1),
             "contradicted": [o for o in outcomes if o.contradictions]}

@@ -190,6 +190,15 @@ _EXCEPTION_HINTS = (
     ("too many indices", "an index with more axes than the array has: index from the end "
      "([..., k]) so that one input and a batch both work"),
     ("einstein sum subscripts", "the einsum subscripts do not fit the shapes of the arguments"),
+    ("is out of bounds for axis", "an index past the end of an axis: a single input and a batch "
+     "have different axes, index from the end ([..., k])"),
+    ("all input arrays must have the same shape", "np.stack needs pieces of one shape: "
+     "broadcast them first (np.broadcast_arrays)"),
+    ("could not broadcast input array from shape", "the block you assign does not fit the slice "
+     "you assign it to: check the slice's rows and columns"),
+    ("as a data type", "a value where numpy expects a dtype: np.asarray(x, float) takes the "
+     "value first"),
+    ("only integer scalar arrays can be converted", "an array where an index or a size belongs"),
 )
 
 
