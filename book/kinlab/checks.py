@@ -28,13 +28,17 @@ True
 double(2.0): expected 4.0, got 5.0
 """
 
+import dis
 import json
+import linecache
 import math
+import os
 from dataclasses import dataclass
 
 import numpy as np
 
-from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_NDIM, MAX_TEXT, error, text
+from .diagnose import as_array, diagnose, difference, within
+from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_MESSAGE, MAX_NDIM, MAX_TEXT, error, text
 
 __all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
            "hidden_feedback", "load_cases", "Verdict", "MAX_ITEMS"]
@@ -135,14 +139,97 @@ def _describe(data):
 
 # --------------------------------------------------------------------------- running
 
+NOT_WRITTEN = "NotWritten"
+"""Error type that :func:`evaluate` records for a function whose body is still a stub."""
+
+_LIBRARY = tuple(os.path.dirname(m.__file__) + os.sep for m in (np, os, json)) + (__file__,)
+
+
+def _is_stub(func):
+    """True for a function whose body is only a docstring, ``...``, ``pass`` or ``return None``."""
+    code = getattr(getattr(func, "__wrapped__", func), "__code__", None)
+    if code is None:
+        return False
+    consts = [c for c in code.co_consts if not isinstance(c, str)]
+    return not code.co_names and all(c is None or c is Ellipsis for c in consts)
+
+
+OWN_CHECK = "raised by your own check"
+"""Marks an exception that a ``raise`` statement of the submission raised (see :func:`evaluate`)."""
+
+
+def _student_line(err):
+    """``at line N of your f: <source>``: the innermost line of the submission that raised
+    (said to be "your own check" when it is a ``raise`` statement of the submission)."""
+    tb, where, last = err.__traceback__, None, None
+    while tb is not None:
+        code = tb.tb_frame.f_code
+        if not code.co_filename.startswith(_LIBRARY):
+            where = (code, tb.tb_lineno)
+        last = tb
+        tb = tb.tb_next
+    if where is None:
+        return ""
+    code, lineno = where
+    own = last.tb_frame.f_code is code and \
+        code.co_code[last.tb_lasti:last.tb_lasti + 1] == bytes([dis.opmap["RAISE_VARARGS"]])
+    text = linecache.getline(code.co_filename, lineno).strip()
+    n = lineno - code.co_firstlineno + 1
+    name = "code" if code.co_name.startswith("<") else code.co_name
+    return (f"\n  {OWN_CHECK + ', ' if own else ''}at line {n} of your {name}"
+            + (f": {text[:160]}" if text else ""))
+
+
+_EXCEPTION_HINTS = (
+    ("out of bounds for array of dimension", "count axes from the end (axis=-1, -2) so that one "
+     "input and a batch both work"),
+    ("could not be broadcast together", "the shapes do not fit together: check what you index "
+     "or stack ([..., k] takes component k of every row of a batch)"),
+    ("matmul: Input operand", "`@` needs the inner sizes to agree, (n, n) @ (n,)"),
+    ("too many indices", "an index with more axes than the array has: index from the end "
+     "([..., k]) so that one input and a batch both work"),
+    ("einstein sum subscripts", "the einsum subscripts do not fit the shapes of the arguments"),
+    ("is out of bounds for axis", "an index past the end of an axis: a single input and a batch "
+     "have different axes, index from the end ([..., k])"),
+    ("all input arrays must have the same shape", "np.stack needs pieces of one shape: "
+     "broadcast them first (np.broadcast_arrays)"),
+    ("could not broadcast input array from shape", "the block you assign does not fit the slice "
+     "you assign it to: check the slice's rows and columns"),
+    ("as a data type", "a value where numpy expects a dtype: np.asarray(x, float) takes the "
+     "value first"),
+    ("only integer scalar arrays can be converted", "an array where an index or a size belongs"),
+)
+
+
+def _exception_hint(message):
+    for text, hint in _EXCEPTION_HINTS:
+        if text in message:
+            return f"\n  ({hint})"
+    return ""
+
+
 def evaluate(func, case):
-    """Call ``func`` on the case's inputs and return the encoded result (or the exception raised)."""
+    """Call ``func`` on the case's inputs and return the encoded result (or the exception raised,
+    with the line of the submission it came from; a stub gives the error type ``NotWritten``).
+
+    >>> def rotz(theta):
+    ...     "3x3 rotation about z."
+    ...     ...
+    >>> evaluate(rotz, {"args": [encode(0.5)]})["type"]
+    'NotWritten'
+    """
     try:
         args = [decode(a) for a in case["args"]]
         kwargs = {k: decode(v) for k, v in case.get("kwargs", {}).items()}
-        return encode(func(*args, **kwargs))
+        value = func(*args, **kwargs)
     except Exception as err:  # the student's exception is feedback, not a crash
-        return error(err)
+        if isinstance(err, NotImplementedError) or type(err).__name__ == NOT_WRITTEN:
+            return {"kind": "error", "type": NOT_WRITTEN, "message": "not written yet"}
+        line = text(_student_line(err), MAX_MESSAGE // 2)
+        return dict(error(err), message=text(err, MAX_MESSAGE - len(line)) + line)
+    if value is None and _is_stub(func):
+        return {"kind": "error", "type": NOT_WRITTEN, "message": "not written yet"}
+    return encode(value)
 
 
 @dataclass(frozen=True)
@@ -152,6 +239,9 @@ class Verdict:
     passed: bool
     points: float
     message: str
+    cause: str | None = None
+    """The named cause of a failure (a catalogued mistake or a relation that explains every
+    failing case of the function), without the case's inputs; None if there is none."""
 
 
 def _call_text(case):
@@ -176,17 +266,8 @@ def _close(got, want, compare):
     """Compare two numeric arrays of equal shape as the case says; returns (ok, worst error)."""
     if want.dtype == bool or compare.get("how") == "exact":
         return bool(np.array_equal(got, want)), None
-    rtol = compare.get("rtol", _DEFAULT_TOL)
-    atol = compare.get("atol", _DEFAULT_TOL)
-    got = got.astype(float)
-    want = want.astype(float)
-    diff = got - want
-    if compare.get("angles"):  # every entry is an angle: compare the wrapped difference
-        diff = (diff + np.pi) % (2 * np.pi) - np.pi
-    for i in compare.get("angle_index", ()):  # headings in a column: wrapped difference
-        diff[..., i] = (diff[..., i] + np.pi) % (2 * np.pi) - np.pi
-    with np.errstate(invalid="ignore"):
-        ok = np.abs(diff) <= atol + rtol * np.abs(want)
+    diff = difference(got, want, compare)  # angles: the wrapped difference
+    ok = within(got, want, compare)
     worst = float(np.nanmax(np.abs(diff))) if diff.size and np.isfinite(diff).any() else math.inf
     return bool(ok.all()), worst
 
@@ -208,13 +289,18 @@ def _matches(got, want, compare):
 def _structure_problem(got, want):
     """Say what is wrong with the type or shape of the result, or None if it is comparable."""
     kind = got.get("kind")
-    if want.get("kind") == "error" and kind == "error":
+    if want.get("kind") == "error" and kind == "error" and got.get("type") != NOT_WRITTEN:
         if got.get("type") == want.get("type"):
             return None  # the expected exception: _matches accepts it
         return (f"raised {got['type']}: {got['message']}; expected {want['type']} for this "
                 f"input")
+    if kind == "error" and got.get("type") == NOT_WRITTEN:
+        return "not written yet: replace the `...` in the function's body with your code"
+    if kind == "error" and OWN_CHECK in got.get("message", ""):
+        return (f"your own check refused an input it should accept (check its condition and "
+                f"the values it tests): {got['type']}: {got['message']}")
     if kind == "error":
-        return f"raised {got['type']}: {got['message']}"
+        return f"raised {got['type']}: {got['message']}{_exception_hint(got['message'])}"
     if kind == "none":
         return "returned None: did you forget the `return` statement?"
     if want.get("kind") == "error":
@@ -241,6 +327,12 @@ def _structure_problem(got, want):
         hint = ""
         if w.ndim and g.shape == w.shape[1:]:
             hint = " (the batch axis is missing: does your function broadcast over arrays?)"
+        elif w.ndim and g.ndim == w.ndim + 1 and g.shape[-2:] == (w.shape[-1],) * 2:
+            hint = (" (a matrix where a vector belongs: `*` multiplies entry by entry, a matrix "
+                    "times a vector is `@`)")
+        elif g.ndim and g.shape[1:] == w.shape:
+            hint = (" (an extra leading axis: one input gives one result; check how you build "
+                    "the batch shape)")
         elif g.shape == w.shape[::-1]:
             hint = " (rows and columns swapped?)"
         return f"returned shape {tuple(g.shape)}, expected shape {tuple(w.shape)}{hint}"
@@ -265,11 +357,93 @@ def _ik_residual_ok(case, got, reference):
     return ok and branch_ok, residual, branch_ok
 
 
-def judge(case, got, reference=None):
+def _outcome(case, got, reference):
+    """``(passed, problem)`` of one encoded result: problem is the type/shape/IK text or None."""
+    want = case["expect"]
+    compare = case.get("compare", {"how": "allclose"})
+    problem = _structure_problem(got, want)
+    if problem is None and compare.get("how") == "ik_2r" and reference is not None:
+        try:
+            ok, residual, branch_ok = _ik_residual_ok(case, got, reference)
+        except (ValueError, TypeError, KeyError) as err:  # joint angles the FK refuses
+            return False, f"fk_2r of your joint angles could not be evaluated ({err})"
+        if ok:
+            return True, None
+        return False, ("the joint angles put the tip in the right place but on the other elbow "
+                       "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
+                       f"fk_2r of your joint angles misses the target by {residual:.3g} m")
+    if problem is None and _matches(got, want, compare):
+        return True, None
+    return False, problem
+
+
+def _with_arrays(case):
+    """The case with each mistake's value also as a float array (for :mod:`kinlab.diagnose`)."""
+    mistakes = [dict(m, array=as_array(decode(m["value"]))) for m in case.get("mistakes", ())
+                if m["value"].get("kind") != "error"]
+    return dict(case, mistakes=mistakes, arg_arrays=[as_array(_decoded(a)) for a in case["args"]])
+
+
+def _diagnosis(context, reference):
+    """The :class:`kinlab.diagnose.Diagnosis` of the failing value cases in ``context``."""
+    failing = []
+    for case, got in context:
+        if not isinstance(got, dict) or "kind" not in got or case["expect"].get("kind") == "error":
+            continue
+        passed, problem = _outcome(case, got, reference)
+        g, w = as_array(_decoded(got)), as_array(_decoded(case["expect"]))
+        if passed or g is None or w is None or g.shape != w.shape:
+            continue
+        if problem and not problem.startswith("fk_2r of your joint angles misses"):
+            continue  # a type, shape or NaN problem has its own message
+        failing.append((_with_arrays(case), g, w))
+    return diagnose(failing)
+
+
+def _decoded(data):
+    try:
+        return decode(data)
+    except (ValueError, TypeError, KeyError):
+        return None
+
+
+def _ik_tip_hint(case, got, reference):
+    """Where the returned joint angles put the tip, relative to the target (trusted runners)."""
+    c = case["compare"]
+    try:
+        q1, q2 = (np.asarray(decode(v), dtype=float) for v in got["items"])
+        tip = np.asarray(reference["fk_2r"](q1, q2, c["l1"], c["l2"]))[..., :2]
+    except (ValueError, TypeError, KeyError):
+        return None
+    target = np.asarray(c["target"], dtype=float)
+    tol = 1e-6 * (1 + c["l1"] + c["l2"])
+    reach = np.hypot(tip[..., 0], tip[..., 1]) - np.hypot(target[..., 0], target[..., 1])
+    turn = np.arctan2(tip[..., 1], tip[..., 0]) - np.arctan2(target[..., 1], target[..., 0])
+    turn = (turn + np.pi) % (2 * np.pi) - np.pi
+    if np.all(np.abs(tip - target * [1, -1]) <= tol):
+        return ("the tip lands on the target mirrored in the x axis (py negated): check the sign "
+                "of q1 and of the atan2 terms")
+    if np.all(np.abs(tip - target[..., ::-1]) <= tol):
+        return "the tip lands at (py, px): x and y swapped (the order of the atan2 arguments?)"
+    if np.all(np.abs(reach) <= tol):
+        return (f"the tip is at the right distance from the base but turned around it (by up to "
+                f"{np.max(np.abs(turn)):.3g} rad): q2 fits, q1 is off")
+    if np.all(np.abs(turn) <= 1e-6):
+        return (f"the tip is in the right direction from the base but {np.max(np.abs(reach)):.3g}"
+                f" m off in reach: check q2 (the law of cosines gives cos q2)")
+    return None
+
+
+_CACHE = {"context": None, "reference": None, "diagnosis": None}
+
+
+def judge(case, got, reference=None, context=None):
     """Compare an encoded result with the case; trusted code, never runs the submission.
 
     ``reference`` (trusted runners only) maps function names to reference callables, for
-    comparisons that need them (IK graded by the FK residual).
+    comparisons that need them (IK graded by the FK residual). ``context`` lists ``(case, got)``
+    for every case of the same function that was run (this one included; default: this one
+    alone): a cause is named only if it explains every failing case of the context.
     """
     points = float(case.get("points", 1))
     call = _call_text(case)
@@ -277,36 +451,38 @@ def judge(case, got, reference=None):
     if not isinstance(got, dict) or "kind" not in got:
         return Verdict(False, 0.0, f"{call}: the result could not be read")
     compare = case.get("compare", {"how": "allclose"})
-    problem = _structure_problem(got, want)
-    if problem is None and compare.get("how") == "ik_2r" and reference is not None:
-        try:
-            ok, residual, branch_ok = _ik_residual_ok(case, got, reference)
-        except (ValueError, TypeError, KeyError) as err:  # joint angles the FK refuses
-            ok, residual, branch_ok = False, math.inf, True
-            problem = f"fk_2r of your joint angles could not be evaluated ({err})"
-        if ok:
-            return Verdict(True, points, f"{call}: ok")
-        elif problem is None:
-            problem = ("the joint angles put the tip in the right place but on the other elbow "
-                       "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
-                       f"fk_2r of your joint angles misses the target by {residual:.3g} m")
-    elif problem is None and _matches(got, want, compare):
+    passed, problem = _outcome(case, got, reference)
+    if passed:
         return Verdict(True, points, f"{call}: ok")
-    named = [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
+    context = [(case, got)] if context is None else context
+    if _CACHE["context"] is context and _CACHE["reference"] is reference:
+        found = _CACHE["diagnosis"]
+    else:
+        found = _diagnosis(context, reference)
+        _CACHE.update(context=context, reference=reference, diagnosis=found)
     lines = [f"{call}: {problem}" if problem else
              f"{call}: expected {_describe(want)}, got {_describe(got)}"]
-    if problem is None:
+    comparable = problem is None or problem.startswith("fk_2r of your joint angles misses")
+    cause = found.cause if comparable and found.cause else None
+    if problem is None and not cause:
         g, w = _as_numeric(got), _as_numeric(want)
         if g is not None and w is not None and g.dtype != bool:
             worst = _close(g, w, compare)[1]
             if worst is not None and worst < 1e-3:
                 lines.append(f"  largest difference {worst:.3g}: close, but outside the tolerance "
                              f"(float32 arithmetic or a rounded constant?)")
-    for m in named:
-        lines.append(f"  likely mistake ({m['name']}): {m['hint']}")
-    if case.get("note") and not named:
+    if problem and problem.startswith("fk_2r of your joint angles misses"):
+        lines += [f"  {h}" for h in [_ik_tip_hint(case, got, reference)] if h]
+    if cause and found.kind == "mistake":
+        lines.append(f"  likely mistake ({found.name}): {cause}")
+    elif cause:
+        lines.append(f"  what went wrong, in every failing case: {cause}")
+    if comparable and found.where and (not cause or found.kind == "mistake"):
+        lines.append(f"  {found.where}")
+    if case.get("note") and not cause:
         lines.append(f"  note: {case['note']}")
-    return Verdict(False, 0.0, "\n".join(lines))
+    return Verdict(False, 0.0, "\n".join(lines), cause and (f"{found.name}: {cause}"
+                                                           if found.kind == "mistake" else cause))
 
 
 def check(func, case, reference=None):
@@ -368,6 +544,8 @@ def hidden_feedback(case, got, verdict):
     want = case["expect"]
     if not isinstance(got, dict) or "kind" not in got:
         how = "the result could not be read"
+    elif got["kind"] == "error" and got.get("type") == NOT_WRITTEN:
+        how = "not written yet"
     elif got["kind"] == "error":
         how = f"raised {_error_type(got)}"
         if want.get("kind") == "error":
@@ -389,40 +567,83 @@ def hidden_feedback(case, got, verdict):
                 how += ": close, but outside the tolerance (float32 arithmetic or a rounded constant?)"
     lines = [f"{head}: {how}"]
     compare = case.get("compare", {"how": "allclose"})
-    if isinstance(got, dict) and "kind" in got:
-        lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in case.get("mistakes", ())
-                  if _matches(got, m["value"], compare)]
+    named = [m for m in case.get("mistakes", ()) if isinstance(got, dict) and "kind" in got
+             and _matches(got, m["value"], compare)]
+    lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
+    if verdict.cause and not named:  # the diagnosis names no input (kinlab.diagnose)
+        lines.append(f"  what went wrong, in every failing case: {verdict.cause}")
     return "\n".join(lines)
 
 
-def check_cases(namespace, cases, reference=None):
+def check_cases(namespace, cases, reference=None, context_cases=()):
     """Run several cases against functions looked up by name in ``namespace`` (e.g. ``globals()``).
 
     All cases run; the ``AssertionError`` lists every failure, so one test reports them together.
-    A hidden case (``"hidden": true``) reports only :func:`hidden_feedback`.
+    ``context_cases`` (more cases of the same functions, not scored here) take part in deciding
+    which cause explains every failing case of a function. A hidden case (``"hidden": true``)
+    reports only :func:`hidden_feedback`.
     """
-    failures = []
-    for case in cases:
+    failures, results = [], {}
+    ids = {id(c) for c in cases}
+    for case in [*cases, *(c for c in context_cases if id(c) not in ids)]:
         func = namespace.get(case["function"])
-        if not callable(func):
-            failures.append(f"{case['function']} is not defined: run the cell that defines it")
+        if callable(func):
+            results[id(case)] = evaluate(func, case)
+    contexts = {}
+    for case in [*cases, *context_cases]:
+        if id(case) in results:
+            contexts.setdefault(case["function"], {})[id(case)] = (case, results[id(case)])
+    contexts = {f: list(v.values()) for f, v in contexts.items()}
+    failed, total = {}, {}
+    for case in cases:
+        function = case["function"]
+        total[function] = total.get(function, 0) + 1
+        if id(case) not in results:
+            failures.append(f"{function} is not defined: run the cell that defines it")
             continue
-        got = evaluate(func, case)
-        verdict = judge(case, got, reference)
+        got = results[id(case)]
+        verdict = judge(case, got, reference, contexts[function])
         if not verdict.passed:
             failures.append(hidden_feedback(case, got, verdict) if case.get("hidden")
                             else verdict.message)
-    assert not failures, "\n".join(failures)
+            failed[function] = failed.get(function, 0) + 1
+    stubs = {f for f in failed if all(
+        results.get(id(c), {}).get("type") == NOT_WRITTEN for c in cases if c["function"] == f)}
+    failures = [m for m in failures if not any(m.startswith((f"{f}(", f"hidden test {f}-"))
+                                               for f in stubs)]
+    failures += [f"your {f} is not written yet: replace the `...` in its body with your code"
+                 for f in stubs]
+    if failures:
+        head = "; ".join(f"your {f} fails {k} of {total[f]} case{'s' * (total[f] != 1)}"
+                         for f, k in failed.items() if f not in stubs)
+        # otter prints the test line that raised just above this text: say what that was
+        raise AssertionError((head + " (the line above is the test that ran):\n" if head else "")
+                             + _once(failures))
+
+
+def _once(messages):
+    """The failure messages, with a diagnosis line that repeats an earlier one left out."""
+    seen, out = set(), []
+    for message in messages:
+        first, *rest = message.splitlines()
+        out.append(first)
+        for line in rest:
+            if not line.startswith("  note:") and line in seen:
+                continue
+            seen.add(line)
+            out.append(line)
+    return "\n".join(out)
 
 
 def check_group(namespace, path, question, group, reference=None):
     """Run the cases of one ``question`` and ``group`` from a case file (one otter test cell).
 
     ``namespace`` maps function names to the student's functions (e.g. ``{"rotz": rotz}``); the
-    ``AssertionError`` lists every failing case of the group.
+    ``AssertionError`` lists every failing case of the group. The question's other cases in the
+    file are run too, so that a named cause explains all of them.
     """
-    cases = [c for c in load_cases(path)["questions"].get(question, ())
-             if c.get("group") == group]
+    every = load_cases(path)["questions"].get(question, ())
+    cases = [c for c in every if c.get("group") == group]
     if not cases:
         raise LookupError(f"no cases for question {question!r}, group {group!r} in {path}")
-    check_cases(namespace, cases, reference)
+    check_cases(namespace, cases, reference, context_cases=every)
