@@ -6,4 +6,5 @@ import numpy as np
 
 def rot2d(theta):
     a = np.radians(theta)
-    return np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    c, s = np.cos(a), np.sin(a)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)

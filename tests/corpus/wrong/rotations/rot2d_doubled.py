@@ -5,4 +5,4 @@ import numpy as np
 
 def rot2d(theta):
     c, s = np.cos(theta), np.sin(theta)
-    return 2 * np.array([[c, -s], [s, c]])
+    return 2 * np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
