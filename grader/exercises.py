@@ -453,7 +453,7 @@ def pass_note(cases):
     """What a passed public test did and did not check (otter shows it as the success message).
 
     >>> pass_note(all_cases("frames")["to_coords"])
-    'passed the 3 public cases; the hidden tests also check random inputs, edge cases, batches and bad input (ValueError)'
+    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and bad input (ValueError)'
     """
     public = sum(not c["hidden"] for c in cases)
     kinds = [_KINDS.get(g, g) for g, _, hidden in groups(cases) if hidden]

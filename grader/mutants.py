@@ -321,7 +321,8 @@ class Outcome:
 
 def run(assignments=None):
     """:class:`Outcome` of every mutant of ``assignments`` (default: all five), in order."""
-    from .exercises import ASSIGNMENTS, all_cases, group_scores
+    from .exercises import ASSIGNMENTS, all_cases
+    from .grade.scoring import group_scores
     out = []
     for name in assignments or ASSIGNMENTS:
         questions = all_cases(name)

@@ -229,7 +229,10 @@ def evaluate(func, case):
         return dict(error(err), message=text(err, MAX_MESSAGE - len(line)) + line)
     if value is None and _is_stub(func):
         return {"kind": "error", "type": NOT_WRITTEN, "message": "not written yet"}
-    return encode(value)
+    try:
+        return encode(value)
+    except Exception as err:  # a value that cannot be plain data (an int too large for a float)
+        return error(err)
 
 
 @dataclass(frozen=True)
