@@ -369,7 +369,8 @@ MISTAKES = {
               Mistake("atan for atan2 (q2)", "np.arctan(s2 / c2) loses the quadrant of q2 (off "
                       "by pi when cos q2 < 0): use np.arctan2(s2, c2)",
                       _ik_q2(lambda q2: np.arctan(np.tan(q2)))),
-              Mistake("atan2 arguments swapped (q2)", "q2 = np.arctan2(s2, c2), sine first",
+              Mistake("atan2 arguments swapped (q2)", "np.arctan2 takes the sine first: the "
+                      "angle of (c2, s2) is np.arctan2(s2, c2)",
                       _ik_q2(lambda q2: np.arctan2(np.cos(q2), np.sin(q2))))],
     "body_velocity": _axle_mistakes(diffdrive.body_velocity) + [
         Mistake("missing 1/2", "x_dot = r (phi_dot_l + phi_dot_r) / 2, the mean of the two wheel "
