@@ -12,7 +12,8 @@ from ._validate import (broadcast, choice, finite_result, positive_array, positi
 from .rotations import rotz
 from .transforms import compose_transforms, homogeneous
 
-__all__ = ["fk_2r", "joint_positions_2r", "fk_2r_chain", "ik_2r", "jacobian_2r", "is_singular_2r"]
+__all__ = ["fk_2r", "joint_positions_2r", "fk_2r_chain", "ik_2r", "jacobian_2r", "is_singular_2r",
+           "manipulability_2r", "velocity_ellipse_2r", "joint_rates_2r"]
 
 
 def _arm_args(q1, q2, l1, l2):
@@ -143,3 +144,59 @@ def is_singular_2r(q1, q2, l1, l2, tol=1e-9):
     _, _, l1, l2 = _arm_args(q1, q2, l1, l2)
     singular = np.abs(det) <= tol * l1 * l2
     return bool(singular) if singular.ndim == 0 else singular
+
+
+def manipulability_2r(q1, q2, l1, l2):
+    """Yoshikawa's manipulability ``sqrt(det(J J^T))``; for the square 2R Jacobian ``|det J|``,
+    which is ``l1 l2 |sin q2|``: the area of the velocity ellipse over pi.
+
+    >>> round(float(manipulability_2r(0.3, np.pi / 2, 1.0, 0.5)), 12)
+    0.5
+    """
+    return finite_result("manipulability_2r", np.abs(np.linalg.det(jacobian_2r(q1, q2, l1, l2))))
+
+
+def velocity_ellipse_2r(q1, q2, l1, l2, samples=72):
+    """Tip velocities ``J(q) @ (cos t, sin t)`` for ``samples`` angles t: the velocity ellipse.
+
+    Every joint-rate vector of unit length, pushed through the Jacobian; shape ``(samples, 2)``
+    (a batch of configurations gives ``(N, samples, 2)``). Its semi-axes are the singular values of
+    J. At a singular configuration it flattens into a line segment.
+
+    >>> velocity_ellipse_2r(0.0, np.pi / 2, 1.0, 1.0, samples=4).round(12)
+    array([[-1.,  1.],
+           [-1.,  0.],
+           [ 1., -1.],
+           [ 1., -0.]])
+    """
+    samples = positive_scalar("samples", samples)
+    if samples != int(samples) or samples < 3:
+        raise ValueError(f"samples must be a whole number >= 3; got {samples}")
+    J = jacobian_2r(q1, q2, l1, l2)
+    t = np.linspace(0.0, 2 * np.pi, int(samples), endpoint=False)
+    unit = np.stack([np.cos(t), np.sin(t)], axis=0)  # (2, samples): unit joint rates as columns
+    return finite_result("velocity_ellipse_2r", np.swapaxes(J @ unit, -1, -2))
+
+
+def joint_rates_2r(q1, q2, l1, l2, p_dot):
+    """Joint rates ``q_dot`` that move the tip at velocity ``p_dot``: solves ``J(q) q_dot = p_dot``.
+
+    Refuses a singular configuration (``det J = 0``), where no joint rate gives some velocities.
+
+    >>> joint_rates_2r(0.0, np.pi / 2, 1.0, 1.0, [0.0, 1.0]).round(12)
+    array([ 1., -1.])
+    """
+    J = jacobian_2r(q1, q2, l1, l2)
+    v = real_array("p_dot", p_dot, tail=(2,))
+    singular = is_singular_2r(q1, q2, l1, l2)
+    if np.any(singular):
+        raise ValueError("the arm is singular there (q2 = 0 or pi: det J = l1 l2 sin q2 = 0); "
+                         "no joint rates give every tip velocity")
+    try:
+        shape = np.broadcast_shapes(J.shape[:-2], v.shape[:-1])
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: configurations {J.shape[:-2]}, "
+                         f"p_dot {v.shape}") from None
+    J = np.broadcast_to(J, shape + (2, 2))
+    v = np.broadcast_to(v, shape + (2,))
+    return finite_result("joint_rates_2r", np.linalg.solve(J, v[..., None])[..., 0])

@@ -16,7 +16,8 @@ from ._validate import (broadcast, choice, finite_result, positive_array, positi
 from .rotations import rotz
 
 __all__ = ["DiffDrive", "EPUCK", "wheel_distance", "body_velocity", "body_to_inertial",
-           "ticks_to_radians", "odometry_step", "integrate_odometry", "METHODS"]
+           "ticks_to_radians", "odometry_step", "integrate_odometry", "METHODS", "turning_radius",
+           "icc", "wheel_speeds", "wheel_speeds_for_circle", "simulate_drives"]
 
 METHODS = ("euler", "midpoint", "exact")
 
@@ -145,6 +146,23 @@ def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):
     return finite_result("odometry_step", pose + np.stack([dx, dy, dtheta + 0 * theta], axis=-1))
 
 
+def _step_sequences(dphi_l, dphi_r):
+    """The wheel increments of a drive: two 1-D arrays of the same length, one entry per step."""
+    dl = real_array("dphi_l", dphi_l)
+    dr = real_array("dphi_r", dphi_r)
+    if dl.ndim != 1 or dr.shape != dl.shape:
+        raise ValueError(f"dphi_l and dphi_r must be 1-D arrays of the same length (one increment "
+                         f"per step); got shapes {dl.shape} and {dr.shape}")
+    return dl, dr
+
+
+def _start_pose(pose0):
+    pose0 = real_array("pose0", pose0)
+    if pose0.shape != (3,):
+        raise ValueError(f"pose0 must have shape (3,) = [x, y, theta]; got shape {pose0.shape}")
+    return pose0
+
+
 def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exact"):
     """Poses ``(N + 1, 3)`` from N wheel increments, starting at ``pose0``; vectorised, no loop.
 
@@ -156,14 +174,8 @@ def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exac
            [0.04, 0.  , 0.  ]])
     """
     choice("method", method, METHODS)
-    dl = real_array("dphi_l", dphi_l)
-    dr = real_array("dphi_r", dphi_r)
-    if dl.ndim != 1 or dr.shape != dl.shape:
-        raise ValueError(f"dphi_l and dphi_r must be 1-D arrays of the same length (one increment "
-                         f"per step); got shapes {dl.shape} and {dr.shape}")
-    pose0 = real_array("pose0", pose0)
-    if pose0.shape != (3,):
-        raise ValueError(f"pose0 must have shape (3,) = [x, y, theta]; got shape {pose0.shape}")
+    dl, dr = _step_sequences(dphi_l, dphi_r)
+    pose0 = _start_pose(pose0)
     r = positive_array("r", r)
     d = positive_array("d", d)
     if r.ndim or d.ndim:
@@ -205,3 +217,140 @@ def _integrate_block(poses, dl, dr, half_r, r_over_d, method, scratch):
     # x and y summed as one complex x + iy: the same additions, in half the time of two cumsums
     xy = poses[:, :2].view(np.complex128)[:, 0]
     np.add.accumulate(xy, out=xy)
+
+
+def turning_radius(phi_dot_l, phi_dot_r, r, d):
+    """Signed radius ``R = v / omega = (d / 2) (phi_dot_r + phi_dot_l) / (phi_dot_r - phi_dot_l)``.
+
+    The distance from the robot's centre to the instantaneous centre of rotation (ICC), positive
+    when the ICC lies to the left (on +y_R). Equal wheel speeds give +-inf (straight ahead or back),
+    opposite ones 0 (a spin on the spot), both wheels still NaN (no motion, no centre).
+
+    >>> float(turning_radius(0.0, 1.0, 0.02, 0.05))  # right wheel only: pivot on the left wheel
+    0.025
+    >>> float(turning_radius(1.0, 1.0, 0.02, 0.05))
+    inf
+    """
+    return _turning_radius("turning_radius", phi_dot_l, phi_dot_r, r, d)
+
+
+def _turning_radius(caller, phi_dot_l, phi_dot_r, r, d):
+    wl, wr, r, d = broadcast(phi_dot_l=real_array("phi_dot_l", phi_dot_l),
+                             phi_dot_r=real_array("phi_dot_r", phi_dot_r),
+                             r=positive_array("r", r), d=positive_array("d", d))
+    v, omega = _step_increments(wl, wr, r, d)  # per second instead of per step: v and omega
+    finite_result(caller, np.stack([v, omega]))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        R = v / omega
+    finite_result(caller, R[omega != 0])  # a turn too slow for float64 overflows
+    return R
+
+
+def icc(pose, phi_dot_l, phi_dot_r, r, d):
+    """The instantaneous centre of rotation ``(x, y)`` of a robot at ``pose = [x, y, theta]``.
+
+    It lies on the axle line, ``R`` to the left of the centre: ``(x - R sin theta, y + R cos theta)``
+    with ``R`` from :func:`turning_radius`. Where the robot drives straight or stands still there is
+    no finite centre: NaN.
+
+    >>> icc([0.0, 0.0, 0.0], 0.0, 1.0, 0.02, 0.05).round(12)
+    array([0.   , 0.025])
+    """
+    pose = real_array("pose", pose, tail=(3,))
+    R = _turning_radius("icc", phi_dot_l, phi_dot_r, r, d)
+    try:
+        np.broadcast_shapes(pose.shape[:-1], R.shape)
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: pose {pose.shape}, wheel speeds "
+                         f"{R.shape}") from None
+    R = np.where(np.isfinite(R), R, np.nan)
+    x, y, theta = np.moveaxis(pose, -1, 0)
+    centre = np.stack([x - R * np.sin(theta), y + R * np.cos(theta)], axis=-1)
+    finite_result("icc", centre[np.broadcast_to(~np.isnan(R), centre.shape[:-1])])
+    return centre
+
+
+def wheel_speeds(v, omega, r, d):
+    """Inverse kinematics of the drive: wheel speeds ``(phi_dot_l, phi_dot_r)`` (rad/s) for a
+    forward speed ``v`` (m/s) and turn rate ``omega`` (rad/s): ``(v -+ omega d / 2) / r``.
+
+    >>> [round(float(w), 12) for w in wheel_speeds(0.02, 0.4, 0.02, 0.05)]
+    [0.5, 1.5]
+    """
+    return _wheel_speeds("wheel_speeds", v, omega, r, d)
+
+
+def _wheel_speeds(caller, v, omega, r, d):
+    v, omega, r, d = broadcast(v=real_array("v", v), omega=real_array("omega", omega),
+                               r=positive_array("r", r), d=positive_array("d", d))
+    half_turn = omega * d / 2
+    return finite_result(caller, (v - half_turn) / r), finite_result(caller, (v + half_turn) / r)
+
+
+def wheel_speeds_for_circle(radius, v, r, d):
+    """Wheel speeds that drive a circle of signed ``radius`` (m, > 0 turning left) at speed ``v``.
+
+    ``omega = v / radius``, then :func:`wheel_speeds`. A zero radius is refused (a spin on the
+    spot has v = 0: ask :func:`wheel_speeds` for it).
+
+    >>> [round(float(w), 12) for w in wheel_speeds_for_circle(0.025, 0.01, 0.02, 0.05)]
+    [0.0, 1.0]
+    """
+    radius = real_array("radius", radius)
+    if (radius == 0).any():
+        raise ValueError("radius must be non-zero (m, positive turning left); got 0. A spin on the "
+                         "spot has v = 0: use wheel_speeds(0, omega, r, d)")
+    v = real_array("v", v)
+    radius, v = broadcast(radius=radius, v=v)
+    with np.errstate(over="ignore"):
+        omega = finite_result("wheel_speeds_for_circle", v / radius)
+    return _wheel_speeds("wheel_speeds_for_circle", v, omega, r, d)
+
+
+def simulate_drives(dphi_l, dphi_r, r, d, runs=100, noise=0.0, slip=0.0, seed=0,
+                    pose0=(0.0, 0.0, 0.0), method="exact"):
+    """Where the robot really goes, ``runs`` times, when its motors turn by ``dphi_l, dphi_r``.
+
+    The step counts (what odometry integrates) are the commanded increments; the ground does not
+    follow them exactly. Per step and wheel, the distance rolled is the increment times
+    ``(1 + noise * N(0, 1)) * (1 - slip * U(0, 1))``: a random error of relative size ``noise``
+    (uneven floor, squashing tyres, lost motor steps) and a random slip losing up to the fraction
+    ``slip``. Random numbers from ``numpy.random.default_rng(seed)``: the same seed gives the same
+    runs. Returns the poses, shape ``(runs, N + 1, 3)``; with no noise and no slip every run equals
+    ``integrate_odometry`` of the increments.
+
+    >>> ends = simulate_drives(np.full(100, 0.1), np.full(100, 0.1), 0.02, 0.05, runs=3)[:, -1]
+    >>> ends.round(12).tolist()
+    [[0.2, 0.0, 0.0], [0.2, 0.0, 0.0], [0.2, 0.0, 0.0]]
+    """
+    choice("method", method, METHODS)
+    dl, dr = _step_sequences(dphi_l, dphi_r)
+    runs = positive_scalar("runs", runs)
+    if runs != int(runs):
+        raise ValueError(f"runs must be a whole number; got {runs}")
+    noise, slip = real_array("noise", noise), real_array("slip", slip)
+    if noise.ndim or slip.ndim:
+        raise ValueError(f"noise and slip must be single numbers; got shapes {noise.shape} and "
+                         f"{slip.shape}")
+    if noise < 0:
+        raise ValueError(f"noise must be >= 0 (a relative standard deviation); got {noise}")
+    if not 0 <= slip <= 1:
+        raise ValueError(f"slip must be in [0, 1] (the largest fraction of a step lost); got {slip}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"seed must be an integer; got {type(seed).__name__} {seed!r:.40}")
+    pose0 = _start_pose(pose0)
+    r = float(positive_scalar("r", r))
+    d = float(positive_scalar("d", d))
+    rng = np.random.default_rng(seed)
+    shape = (int(runs), 2, dl.size)
+    factor = (1 + noise * rng.standard_normal(shape)) * (1 - slip * rng.random(shape))
+    ground_l, ground_r = dl * factor[:, 0], dr * factor[:, 1]
+    ds, dtheta = _step_increments(ground_l, ground_r, r, d)
+    poses = np.empty((int(runs), dl.size + 1, 3))
+    poses[:, 0] = pose0
+    np.cumsum(dtheta, axis=-1, out=poses[:, 1:, 2])
+    poses[:, 1:, 2] += pose0[2]
+    dx, dy = _displacement(ds, dtheta, poses[:, :-1, 2], method)
+    poses[:, 1:, 0] = pose0[0] + np.cumsum(dx, axis=-1)
+    poses[:, 1:, 1] = pose0[1] + np.cumsum(dy, axis=-1)
+    return finite_result("simulate_drives", poses)

@@ -10,7 +10,7 @@ from ._blocks import blockwise
 from ._validate import broadcast, finite_result, positive_scalar, real_array, square_matrices
 
 __all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rotation_from_axes", "is_rotation",
-           "require_rotation", "compose", "invert_rotation"]
+           "require_rotation", "compose", "invert_rotation", "skew", "rodrigues", "axis_angle"]
 
 
 def rot2d(theta):
@@ -220,3 +220,83 @@ def invert_rotation(R):
     True
     """
     return np.swapaxes(require_rotation("R", R), -1, -2).copy()
+
+
+def skew(w):
+    """The matrix ``[w]`` with ``[w] @ v = w x v`` (cross product as a matrix); broadcasts.
+
+    >>> skew([1.0, 2.0, 3.0])
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    """
+    w = real_array("w", w, tail=(3,))
+    K = np.zeros(w.shape + (3,))
+    K[..., 0, 1], K[..., 0, 2] = -w[..., 2], w[..., 1]
+    K[..., 1, 0], K[..., 1, 2] = w[..., 2], -w[..., 0]
+    K[..., 2, 0], K[..., 2, 1] = -w[..., 1], w[..., 0]
+    return K
+
+
+def _unit_axis(axis):
+    axis = real_array("axis", axis, tail=(3,))
+    norm = np.linalg.norm(axis, axis=-1, keepdims=True)
+    if (norm == 0).any():
+        raise ValueError("axis must be a non-zero 3-vector (the direction to turn about); "
+                         "got (0, 0, 0)")
+    return finite_result("axis / |axis|", axis / norm)
+
+
+def rodrigues(axis, angle):
+    """Rotation by ``angle`` about ``axis`` (Rodrigues): ``I + sin(a) [n] + (1 - cos(a)) [n]^2``.
+
+    ``axis`` (..., 3) need not be a unit vector (it is normalised; zero is refused); ``angle`` in
+    radians broadcasts with the axes' batch shape.
+
+    >>> rodrigues([0, 0, 2], np.pi / 2).round(12)
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    n = _unit_axis(axis)
+    angle = real_array("angle", angle)
+    try:
+        shape = np.broadcast_shapes(n.shape[:-1], angle.shape)
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: axis {n.shape}, angle {angle.shape}") \
+            from None
+    K = skew(np.broadcast_to(n, shape + (3,)))
+    s = np.sin(angle)[..., None, None]
+    c = np.cos(angle)[..., None, None]
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+def axis_angle(R):
+    """The axis (unit, (..., 3)) and angle (radians, in [0, pi]) of a rotation: its inverse of
+    :func:`rodrigues`. Refuses a matrix that is not a rotation.
+
+    For the identity (angle 0) any axis is right; (0, 0, 1) is returned. At an angle of pi the axis
+    and its negative describe the same rotation; either may come back.
+
+    >>> n, a = axis_angle(rotx(0.5))
+    >>> n.round(12).tolist(), round(float(a), 12)
+    ([1.0, 0.0, 0.0], 0.5)
+    """
+    R = require_rotation("R", R)
+    if R.shape[-1] != 3:
+        raise ValueError(f"R must have shape (..., 3, 3); got shape {R.shape}")
+    w = 0.5 * np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
+                        R[..., 1, 0] - R[..., 0, 1]], axis=-1)  # sin(angle) * n
+    s = np.linalg.norm(w, axis=-1)
+    c = np.clip(0.5 * (np.trace(R, axis1=-2, axis2=-1) - 1), -1.0, 1.0)
+    angle = np.arctan2(s, c)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n_small = np.where(s[..., None] > 0, w / s[..., None], [0.0, 0.0, 1.0])
+        # beyond a quarter turn sin is small near pi: read n from the symmetric part, (1 - c) n n^T
+        B = 0.5 * (R + np.swapaxes(R, -1, -2)) - c[..., None, None] * np.eye(3)
+        k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
+        col = np.take_along_axis(B, k[..., None, None], axis=-1)[..., 0]
+        n_large = col / np.linalg.norm(col, axis=-1, keepdims=True)
+    n_large = np.where(np.sum(n_large * w, axis=-1, keepdims=True) < 0, -n_large, n_large)
+    n = np.where((c < 0)[..., None], n_large, n_small)
+    return n, angle

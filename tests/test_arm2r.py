@@ -300,3 +300,62 @@ def test_chain_overflow_and_empty_batch():
 def test_singularity_tolerance_is_a_single_number():
     with pytest.raises(ValueError, match=r"^tol must be a single number; got shape \(1,\)"):
         is_singular_2r(0.0, 0.0, 1.0, 1.0, tol=[1e-9])
+
+
+# ------------------------------------------- manipulability, velocity ellipse, joint rates
+
+from solutions.arm2r import joint_rates_2r, manipulability_2r, velocity_ellipse_2r  # noqa: E402
+
+
+@settings(max_examples=60)
+@given(q1=angles, q2=angles, l1=lengths, l2=lengths)
+def test_manipulability_is_l1_l2_abs_sin_q2(q1, q2, l1, l2):
+    np.testing.assert_allclose(manipulability_2r(q1, q2, l1, l2), l1 * l2 * abs(np.sin(q2)),
+                               rtol=1e-9, atol=1e-12 * l1 * l2)
+
+
+@settings(max_examples=60)
+@given(q1=angles, q2=angles, l1=lengths, l2=lengths)
+def test_velocity_ellipse_semi_axes_are_the_singular_values(q1, q2, l1, l2):
+    pts = velocity_ellipse_2r(q1, q2, l1, l2, samples=720)
+    sigma = np.linalg.svd(jacobian_2r(q1, q2, l1, l2), compute_uv=False)
+    radii = np.linalg.norm(pts, axis=1)
+    np.testing.assert_allclose(radii.max(), sigma[0], rtol=1e-4)
+    # 720 samples come within half a degree of the short axis: off by up to sigma0 * pi / 720
+    np.testing.assert_allclose(radii.min(), sigma[1], rtol=1e-4, atol=np.pi / 720 * sigma[0])
+
+
+def test_velocity_ellipse_is_a_segment_at_the_stretched_arm():
+    pts = velocity_ellipse_2r(0.4, 0.0, 1.0, 0.7)
+    radial = np.array([np.cos(0.4), np.sin(0.4)])
+    np.testing.assert_allclose(pts @ radial, 0.0, atol=1e-15)   # no velocity along the arm
+    assert velocity_ellipse_2r(np.zeros(5), 1.0, 1.0, 0.7, samples=8).shape == (5, 8, 2)
+
+
+@settings(max_examples=60)
+@given(q1=angles, q2=angles, l1=lengths, l2=lengths, vx=st.floats(-1, 1), vy=st.floats(-1, 1))
+def test_joint_rates_give_the_tip_velocity_back(q1, q2, l1, l2, vx, vy):
+    if abs(np.sin(q2)) < 1e-3:
+        return
+    qdot = joint_rates_2r(q1, q2, l1, l2, [vx, vy])
+    np.testing.assert_allclose(jacobian_2r(q1, q2, l1, l2) @ qdot, [vx, vy], atol=1e-9)
+
+
+def test_joint_rates_grow_without_bound_towards_the_stretched_arm():
+    q2 = np.radians([30, 10, 3, 1])
+    rates = np.linalg.norm(joint_rates_2r(0.0, q2, 1.0, 0.7, [1.0, 0.0]), axis=-1)
+    assert np.all(np.diff(rates) > 0)
+    np.testing.assert_allclose(rates * np.sin(q2), rates[0] * np.sin(q2[0]), rtol=0.1)
+
+
+def test_new_2r_functions_refuse_bad_input():
+    with pytest.raises(ValueError, match="singular"):
+        joint_rates_2r(0.3, 0.0, 1.0, 0.7, [1.0, 0.0])
+    with pytest.raises(ValueError, match=r"p_dot must have shape \(\.\.\., 2\)"):
+        joint_rates_2r(0.3, 1.0, 1.0, 0.7, [1.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="samples must be a whole number >= 3"):
+        velocity_ellipse_2r(0.3, 1.0, 1.0, 0.7, samples=2.5)
+    with pytest.raises(ValueError, match="l2 must be positive"):
+        manipulability_2r(0.3, 1.0, 1.0, -0.7)
+    with pytest.raises(TypeError, match="q2 must be a real number"):
+        manipulability_2r(0.3, "1", 1.0, 0.7)

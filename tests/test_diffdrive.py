@@ -355,3 +355,100 @@ def test_overflow_is_an_error_not_inf():
         ticks_to_radians(1e308)
     with pytest.raises(ValueError, match=r"^body_to_inertial overflowed"):
         body_to_inertial([1.7e308, 1.7e308, 0.0], np.pi / 4)
+
+
+# ----------------------------------------------- ICC, inverse kinematics, noisy drives
+
+from solutions.diffdrive import (icc, simulate_drives, turning_radius,  # noqa: E402
+                                 wheel_speeds, wheel_speeds_for_circle)
+
+
+def test_turning_radius_special_cases():
+    assert turning_radius(1.0, 1.0, R, D) == np.inf
+    assert turning_radius(-1.0, -1.0, R, D) == -np.inf
+    assert turning_radius(-1.0, 1.0, R, D) == 0.0
+    assert np.isnan(turning_radius(0.0, 0.0, R, D))
+    np.testing.assert_allclose(turning_radius(0.0, 2.0, R, D), D / 2)     # pivot on the left wheel
+    np.testing.assert_allclose(turning_radius(2.0, 0.0, R, D), -D / 2)    # on the right wheel
+
+
+@settings(max_examples=60)
+@given(w_l=speeds, w_r=speeds, pose=poses)
+def test_exact_arc_stays_on_the_icc_circle(w_l, w_r, pose):
+    if abs(w_r - w_l) < 1e-2:
+        return
+    centre = icc(pose, w_l, w_r, R, D)
+    radius = abs(turning_radius(w_l, w_r, R, D))
+    path = integrate_odometry(np.full(50, w_l * 0.064), np.full(50, w_r * 0.064), R, D,
+                              pose, method="exact")
+    np.testing.assert_allclose(np.hypot(*(path[:, :2] - centre).T), radius, atol=1e-12)
+
+
+def test_icc_is_nan_when_driving_straight_and_batches():
+    assert np.isnan(icc([0.0, 0.0, 0.3], 2.0, 2.0, R, D)).all()
+    out = icc(np.zeros((4, 3)), np.array([0.0, 1.0, 2.0, 3.0]), 4.0, R, D)
+    assert out.shape == (4, 2)
+    np.testing.assert_allclose(out[:, 0], 0.0, atol=1e-15)                # on the axle line
+
+
+@settings(max_examples=60)
+@given(v=st.floats(-0.13, 0.13), omega=st.floats(-5, 5))
+def test_wheel_speeds_invert_body_velocity(v, omega):
+    np.testing.assert_allclose(body_velocity(*wheel_speeds(v, omega, R, D), R, D), [v, 0, omega],
+                               atol=1e-12)
+
+
+@settings(max_examples=60)
+@given(radius=st.floats(0.01, 2.0), sign=st.sampled_from([-1, 1]), v=st.floats(0.01, 0.1))
+def test_wheel_speeds_for_a_circle_drive_that_circle(radius, sign, v):
+    w_l, w_r = wheel_speeds_for_circle(sign * radius, v, R, D)
+    np.testing.assert_allclose(turning_radius(w_l, w_r, R, D), sign * radius, rtol=1e-9)
+    np.testing.assert_allclose(body_velocity(w_l, w_r, R, D)[0], v, rtol=1e-12)
+
+
+def test_new_drive_functions_refuse_bad_input():
+    with pytest.raises(ValueError, match="radius must be non-zero"):
+        wheel_speeds_for_circle(0.0, 0.1, R, D)
+    with pytest.raises(ValueError, match="d must be positive"):
+        wheel_speeds(0.1, 0.0, R, -D)
+    with pytest.raises(ValueError, match="omega must be finite"):
+        wheel_speeds(0.1, np.inf, R, D)
+    with pytest.raises(ValueError, match="pose must have shape"):
+        icc([0.0, 0.0], 1.0, 2.0, R, D)
+    steps = np.full(10, 0.1)
+    with pytest.raises(ValueError, match="noise must be >= 0"):
+        simulate_drives(steps, steps, R, D, noise=-0.1)
+    with pytest.raises(ValueError, match=r"slip must be in \[0, 1\]"):
+        simulate_drives(steps, steps, R, D, slip=1.5)
+    with pytest.raises(TypeError, match="seed must be an integer"):
+        simulate_drives(steps, steps, R, D, seed=1.5)
+    with pytest.raises(ValueError, match="runs must be a whole number"):
+        simulate_drives(steps, steps, R, D, runs=2.5)
+    with pytest.raises(ValueError, match="same length"):
+        simulate_drives(steps, steps[:5], R, D)
+
+
+def test_drives_without_noise_are_the_odometry():
+    rng = np.random.default_rng(1)
+    dl, dr = rng.uniform(-0.4, 0.4, (2, 200))
+    runs = simulate_drives(dl, dr, R, D, runs=3, pose0=(0.1, -0.2, 0.5))
+    for method in METHODS:
+        np.testing.assert_allclose(simulate_drives(dl, dr, R, D, runs=1, method=method,
+                                                   pose0=(0.1, -0.2, 0.5))[0],
+                                   integrate_odometry(dl, dr, R, D, (0.1, -0.2, 0.5), method),
+                                   atol=1e-12)
+    assert runs.shape == (3, 201, 3) and np.array_equal(runs[0], runs[2])
+
+
+def test_drives_are_seeded_and_spread_grows_with_distance():
+    steps = np.full(300, 0.3)
+    a = simulate_drives(steps, steps, R, D, runs=200, noise=0.05, seed=7)
+    b = simulate_drives(steps, steps, R, D, runs=200, noise=0.05, seed=7)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, simulate_drives(steps, steps, R, D, runs=200, noise=0.05, seed=8))
+    spread = a[:, [50, 100, 200, 300], :2].std(axis=0).max(axis=-1)
+    assert np.all(np.diff(spread) > 0)
+    # the mean end stays near the noise-free end; a slip only ever shortens the drive
+    np.testing.assert_allclose(a[:, -1, 0].mean(), 300 * 0.3 * R, rtol=0.01)
+    slipped = simulate_drives(steps, steps, R, D, runs=50, slip=0.1, seed=1)
+    assert np.all(slipped[:, -1, 0] < 300 * 0.3 * R)

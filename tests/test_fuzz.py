@@ -83,7 +83,19 @@ VALID = {
     "elbow": lambda rng: ["down", "up"][rng.integers(2)],
     "unreachable": lambda rng: "raise",
     "rotation": lambda rng: bool(rng.integers(2)),
+    **dict.fromkeys(["axis", "w"], lambda rng: rng.uniform(-3, 3, 3) if rng.random() < 0.7
+                    else rng.uniform(-3, 3, (2, 3))),
+    **dict.fromkeys(["angle", "v", "omega", "radius"], _real),
+    "p_dot": lambda rng: rng.uniform(-2, 2, 2),
+    "samples": lambda rng: int(rng.integers(3, 40)),
+    "runs": lambda rng: int(rng.integers(1, 5)),
+    "noise": lambda rng: float(rng.uniform(0, 0.2)),
+    "slip": lambda rng: float(rng.uniform(0, 0.3)),
+    "seed": lambda rng: int(rng.integers(0, 100)),
 }
+# The radius and the centre of a turn have no finite value when the wheels turn alike (straight
+# ahead: +-inf, standing still: NaN): documented, and allowed there only.
+NO_FINITE_CENTRE = {("diffdrive", "turning_radius"), ("diffdrive", "icc")}
 
 
 # ------------------------------------------------------------------------------- malformed values
@@ -188,10 +200,20 @@ def test_malformed_input_raises_or_gives_finite_numbers(module, name, func):
             except Exception as err:  # noqa: BLE001 - anything else is a bug
                 pytest.fail(f"{_label(module, name, args, call)}: raised {type(err).__name__}: {err}")
             else:
+                if (module, name) in NO_FINITE_CENTRE:
+                    result = _where_turning(result, dict(args), name)
                 _assert_clean(result, lambda: _label(module, name, args, call))
                 outcomes["returned"] += 1
     # The mix must exercise both paths, or the fuzzer is not testing anything.
     assert outcomes["raised"] > 0 and outcomes["returned"] > 0, outcomes
+
+
+def _where_turning(result, args, name):
+    """The entries of a turning radius or centre where the two wheel speeds differ."""
+    result = np.asarray(result)
+    batch = result.shape[:-1] if name == "icc" else result.shape
+    differ = np.asarray(args["phi_dot_l"], dtype=float) != np.asarray(args["phi_dot_r"], dtype=float)
+    return result[np.broadcast_to(differ, batch)]
 
 
 def _scaled(param, value, rng):
@@ -225,6 +247,8 @@ def test_huge_values_overflow_cleanly(module, name, func):
                 result = func(*(value for _, value in args))
             except (ValueError, TypeError):
                 continue
+            if (module, name) in NO_FINITE_CENTRE:
+                result = _where_turning(result, dict(args), name)
             _assert_clean(result, lambda: _label(module, name, args, call))
 
 

@@ -238,3 +238,47 @@ def test_epuck_vs_diffsteer():
     u = np.array([r * 2.0, r * 5.0])
     np.testing.assert_allclose(body_to_inertial(body_velocity(2.0, 5.0, r, EPUCK.axle_length), 1.2),
                                model.deriv(np.array([0.0, 0.0, 1.2]), u, limits=False), **TOL)
+
+
+# ------------------------------------------------------- axis-angle, manipulability (issue 10)
+
+@settings(max_examples=60)
+@given(axis=vec3, angle=st.floats(-2 * np.pi, 2 * np.pi))
+def test_rodrigues_vs_scipy_rotvec(axis, angle):
+    from solutions.rotations import rodrigues
+    n = np.asarray(axis)
+    if np.linalg.norm(n) < 1e-3:
+        return
+    unit = n / np.linalg.norm(n)
+    np.testing.assert_allclose(rodrigues(n, angle),
+                               Rotation.from_rotvec(angle * unit).as_matrix(), **TOL)
+
+
+@settings(max_examples=60)
+@given(rotvec=vec3)
+def test_axis_angle_vs_scipy_as_rotvec(rotvec):
+    from solutions.rotations import axis_angle
+    R = Rotation.from_rotvec(rotvec).as_matrix()   # built from numbers, never from a matrix
+    n, angle = axis_angle(R)
+    oracle = Rotation.from_matrix(R).as_rotvec()   # R is exactly a rotation here
+    if np.linalg.norm(oracle) < np.pi - 1e-6:      # at pi, n and -n are the same rotation
+        np.testing.assert_allclose(angle * n, oracle, rtol=0, atol=1e-9)
+    else:
+        np.testing.assert_allclose(angle, np.pi, rtol=0, atol=1e-6)
+        assert np.isclose(abs(np.dot(n, oracle / np.linalg.norm(oracle))), 1.0, atol=1e-9)
+
+
+def test_batched_rodrigues_vs_scipy():
+    from solutions.rotations import rodrigues
+    rotvecs = np.random.default_rng(5).normal(size=(30, 3))
+    angles = np.linalg.norm(rotvecs, axis=1)
+    np.testing.assert_allclose(rodrigues(rotvecs, angles),
+                               Rotation.from_rotvec(rotvecs).as_matrix(), **TOL)
+
+
+@settings(max_examples=40)
+@given(q1=st.floats(-np.pi, np.pi), q2=st.floats(-np.pi, np.pi))
+def test_manipulability_vs_planar2(planar2, q1, q2):
+    from solutions.arm2r import manipulability_2r
+    oracle = planar2.manipulability([q1, q2], axes=[True, True, False, False, False, False])
+    np.testing.assert_allclose(manipulability_2r(q1, q2, 1.0, 1.0), oracle, rtol=0, atol=1e-9)

@@ -343,3 +343,84 @@ def test_tolerance_is_a_single_positive_number(func):
 def test_compose_overflow_is_an_error_not_inf():
     with pytest.raises(ValueError, match=r"^the product of Rs overflowed"):
         compose(np.full((3, 3), 1e308), np.full((3, 3), 1e308))
+
+
+# ------------------------------------------------------------------- axis-angle and Rodrigues
+
+from hypothesis import settings  # noqa: E402
+
+from solutions.rotations import axis_angle, rodrigues, skew  # noqa: E402
+
+
+def test_skew_is_the_cross_product():
+    w, v = np.array([0.3, -1.2, 2.0]), np.array([1.5, 0.2, -0.7])
+    np.testing.assert_allclose(skew(w) @ v, np.cross(w, v), atol=1e-15)
+    assert skew(np.ones((4, 3))).shape == (4, 3, 3)
+
+
+def test_rodrigues_about_the_coordinate_axes_is_the_elementary_rotations():
+    for axis, rot in (((1, 0, 0), rotx), ((0, 1, 0), roty), ((0, 0, 1), rotz)):
+        np.testing.assert_allclose(rodrigues(axis, 0.7), rot(0.7), atol=1e-15)
+
+
+@settings(max_examples=80)
+@given(axis=st.tuples(*[st.floats(-5, 5)] * 3), angle=st.floats(-7, 7))
+def test_rodrigues_is_a_rotation_that_keeps_its_axis(axis, angle):
+    n = np.asarray(axis)
+    if np.linalg.norm(n) < 1e-3:
+        return
+    R = rodrigues(n, angle)
+    assert is_rotation(R)
+    np.testing.assert_allclose(R @ n, n, atol=1e-12)
+    np.testing.assert_allclose(np.trace(R), 1 + 2 * np.cos(angle), atol=1e-12)
+
+
+@settings(max_examples=80)
+@given(roll=st.floats(-np.pi, np.pi), pitch=st.floats(-np.pi, np.pi), yaw=st.floats(-np.pi, np.pi))
+def test_axis_angle_then_rodrigues_gives_the_rotation_back(roll, pitch, yaw):
+    R = rpy(roll, pitch, yaw)
+    n, angle = axis_angle(R)
+    assert 0 <= angle <= np.pi
+    np.testing.assert_allclose(np.linalg.norm(n), 1.0, atol=1e-12)
+    np.testing.assert_allclose(rodrigues(n, angle), R, atol=1e-9)
+
+
+@pytest.mark.parametrize("angle", [0.0, 1e-9, 0.5, np.pi / 2, 3.0, np.pi - 1e-9, np.pi])
+def test_axis_angle_near_zero_and_half_turn(angle):
+    axis = np.array([2.0, -1.0, 0.5]) / np.linalg.norm([2.0, -1.0, 0.5])
+    R = rodrigues(axis, angle)
+    n, a = axis_angle(R)
+    np.testing.assert_allclose(a, angle, atol=1e-9)
+    np.testing.assert_allclose(rodrigues(n, a), R, atol=1e-12)
+    if angle > 1e-6:
+        assert abs(np.dot(n, axis)) == pytest.approx(1.0, abs=1e-9)
+
+
+def test_axis_angle_of_the_identity_has_angle_zero():
+    n, a = axis_angle(np.eye(3))
+    assert a == 0.0 and n.tolist() == [0.0, 0.0, 1.0]
+
+
+def test_axis_angle_batch():
+    R = rodrigues([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [0.1, 2.0, np.pi])
+    n, a = axis_angle(R)
+    assert n.shape == (3, 3) and a.shape == (3,)
+    np.testing.assert_allclose(a, [0.1, 2.0, np.pi], atol=1e-12)
+    np.testing.assert_allclose(np.abs(n), np.eye(3), atol=1e-12)
+
+
+def test_rodrigues_and_axis_angle_refuse_bad_input():
+    with pytest.raises(ValueError, match="axis must be a non-zero"):
+        rodrigues([0, 0, 0], 1.0)
+    with pytest.raises(ValueError, match=r"axis must have shape \(\.\.\., 3\)"):
+        rodrigues([1, 0], 1.0)
+    with pytest.raises(ValueError, match="angle must be finite"):
+        rodrigues([1, 0, 0], np.nan)
+    with pytest.raises(TypeError, match="angle must be a real number"):
+        rodrigues([1, 0, 0], "90")
+    with pytest.raises(ValueError, match="do not broadcast"):
+        rodrigues(np.ones((3, 3)), [1.0, 2.0])
+    with pytest.raises(ValueError, match="R is not a rotation matrix"):
+        axis_angle(np.diag([1.0, 1.0, -1.0]))
+    with pytest.raises(ValueError, match=r"R must have shape \(\.\.\., 3, 3\)"):
+        axis_angle(np.eye(2))
