@@ -202,3 +202,89 @@ def test_every_frame_has_a_text_alternative():
         assert f'alt="{alt}"' in im.value and base64.b64encode(png).decode() in im.value
     assert box.alts == ["2R arm (q₁ = 0°, q₂ = 0°: tip (+1.70, +0.00)  singular!)",
                     "2R arm (q₁ = 0°, q₂ = 90°: tip (+1.00, +0.70))"]
+
+
+# -------------------------------------------------- RPY, ICC, drift and IK widgets (issue 10)
+
+from solutions.arm2r import ik_2r, velocity_ellipse_2r  # noqa: E402
+from solutions.diffdrive import icc, simulate_drives, turning_radius  # noqa: E402
+from solutions.rotations import compose, rpy  # noqa: E402
+
+
+def test_rpy_widget_three_controls_and_both_readings_agree():
+    calls = []
+
+    def compose_watched(*Rs):
+        calls.append(Rs)
+        return compose(*Rs)
+
+    box = widgets.rpy_widget(rotx, roty, rotz, compose_watched, roll=np.radians([0, 45]),
+                             pitch=np.radians([0, 90]), yaw=np.radians([30]))
+    assert len(box.images) == 4 and len(box.controls) == 3
+    assert len(box.links) == len(box.stacks) == 1 + 2 + 4   # a stack of stacks of stacks
+    assert frames_differ(box)
+    assert all("both rows end in the same frame" in a for a in box.alts)
+    assert ["gimbal lock" in a for a in box.alts] == [False, True, False, True]
+    # the last product of each frame is the moving-axes reading: rotz @ roty, then @ rotx
+    final = compose(*calls[3])
+    np.testing.assert_allclose(final, rpy(0.0, 0.0, np.radians(30)), atol=1e-12)
+
+
+def test_rpy_widget_names_a_wrong_composition():
+    # the rows are Rz (Ry Rx) and (Rz Ry) Rx: any associative product agrees with itself, even
+    # reversed; one that transposes its second factor does not
+    box = widgets.rpy_widget(rotx, roty, rotz, lambda A, B: A @ B.T, roll=[0.5], pitch=[0.4],
+                             yaw=[0.3])
+    assert "DIFFERENT" in box.alts[0]
+
+
+def test_icc_widget_radius_and_special_cases():
+    r, d = EPUCK.wheel_radius, EPUCK.axle_length
+    box = widgets.icc_widget(turning_radius, icc, r, d, speeds=[0.0, 2.0])
+    assert len(box.images) == 4 and frames_differ(box)
+    assert_linked(box)
+    texts = [a.rsplit("rad/s: ", 1)[-1].rstrip(")") for a in box.alts]
+    assert texts == ["standing still: no ICC", f"R = +{1000 * d / 2:.0f} mm",
+                     f"R = -{1000 * d / 2:.0f} mm", "straight: R = ∞, no ICC"]
+
+
+def test_icc_widget_refuses_a_centre_without_a_radius():
+    with pytest.raises(ValueError, match=r"icc_wrong\(\.\.\.\) returned \[nan, nan\]"):
+        def icc_wrong(pose, wl, wr, r, d):
+            return np.full(2, np.nan)
+        widgets.icc_widget(turning_radius, icc_wrong, 0.02, 0.05, speeds=[1.0, 2.0])
+
+
+def test_drift_widget_spreads_with_noise_and_distance():
+    r, d = EPUCK.wheel_radius, EPUCK.axle_length
+    box = widgets.drift_widget(simulate_drives, r, d, noise_values=[0.0, 0.05],
+                               distances=[0.5, 1.0], runs=40)
+    assert len(box.images) == 4 and frames_differ(box)
+    spreads = [float(a.rsplit("across ", 1)[1].split(" mm")[0]) for a in box.alts]
+    assert spreads[0] == spreads[1] == 0.0          # no noise: every run on the line
+    assert 0 < spreads[2] < spreads[3]              # noise: the cloud widens with distance
+
+
+def test_drift_widget_refuses_the_wrong_shape():
+    with pytest.raises(ValueError, match=r"returned shape \(3,\)"):
+        widgets.drift_widget(lambda *a: np.zeros(3), 0.02, 0.05, noise_values=[0.0],
+                             distances=[0.1])
+
+
+def test_ik_widget_both_branches_and_out_of_reach():
+    box = widgets.ik_widget(ik_2r, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7,
+                            xs=[0.0, 0.8], ys=[0.0, 0.8])
+    assert len(box.images) == 4 and frames_differ(box)
+    assert_linked(box)
+    assert "out of reach" in box.alts[0]             # the base: inside |l1 - l2|
+    assert "down: q = (+7°, +99°); up: q = (+83°, -99°)" in box.alts[3]
+
+
+def test_ik_widget_draws_a_students_branches_as_they_are():
+    def swapped(px, py, l1, l2, elbow="down"):
+        return ik_2r(px, py, l1, l2, elbow={"down": "up", "up": "down"}[elbow])
+
+    ref = widgets.ik_widget(ik_2r, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7, [0.8], [0.8])
+    wrong = widgets.ik_widget(swapped, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7, [0.8],
+                              [0.8])
+    assert ref.pngs != wrong.pngs and "down: q = (+83°, -99°)" in wrong.alts[0]

@@ -440,3 +440,239 @@ def epuck_widget(integrate, r, d, speeds=None, duration=3.0, dt=0.064, limit=0.4
                 value_control("right wheel", speeds, "rad/s", initial=4.0)]
     return frame_stack(draw, controls, width=width, height=width,
                        alt="Path of the e-puck from the grey start pose")
+
+
+# ------------------------------------------------- more widgets: RPY, ICC, drift, IK (issue 10)
+
+from matplotlib.patches import Circle, Wedge  # noqa: E402
+
+__all__ += ["rpy_widget", "icc_widget", "drift_widget", "ik_widget"]
+
+
+def _pale_and_strong_3d(ax, before, now, name, turn_axis):
+    """One step of a rotation sequence: the frame before (pale), after (strong), the turn axis."""
+    D.draw_frame_3d(ax, before, alpha=0.25, scale=0.85)
+    D.draw_frame_3d(ax, now, name=name, scale=0.85)
+    a = 1.25 * np.asarray(turn_axis, dtype=float)
+    ax.plot(*zip(-a, a), color=D.OKABE_ITO["black"], linewidth=0.8, linestyle="-.")
+
+
+def rpy_widget(rotx, roty, rotz, compose, roll=None, pitch=None, yaw=None, width=400):
+    """Roll, pitch and yaw read both ways: about the fixed axes, and about the moving axes.
+
+    ``rotx``, ``roty``, ``rotz`` map an angle (rad) to a 3x3 rotation and ``compose(R1, R2)``
+    multiplies. The top row builds ``rotz(yaw) @ roty(pitch) @ rotx(roll)`` from the right (roll
+    about x, pitch about the fixed y, yaw about the fixed z), the bottom row from the left (yaw
+    about z, pitch about the new y, roll about the newest x); the dash-dotted line is the axis of
+    each turn. Both rows end in the same frame. Defaults: roll and yaw 0, 45, 90 degrees, pitch
+    -90..90 in 45-degree steps (45 frames: 3D pictures weigh about 7 KB each).
+    """
+    roll = np.radians([0, 45, 90]) if roll is None else roll
+    pitch = np.radians([-90, -45, 0, 45, 90]) if pitch is None else pitch
+    yaw = np.radians([0, 45, 90]) if yaw is None else yaw
+    names = {f: getattr(f, "__name__", n) for f, n in ((rotx, "rotx"), (roty, "roty"),
+                                                       (rotz, "rotz"), (compose, "compose"))}
+    is_3x3 = (lambda s: s == (3, 3)), "a 3x3 rotation matrix"
+
+    def call(f, *args):
+        return _call(names[f], f, args, *is_3x3)
+
+    def draw(fig, a_roll, a_pitch, a_yaw):
+        Rx, Ry, Rz = call(rotx, a_roll), call(roty, a_pitch), call(rotz, a_yaw)
+        fixed_2 = call(compose, Ry, Rx)
+        moving_2 = call(compose, Rz, Ry)
+        fixed = [(np.eye(3), Rx, (1, 0, 0), "roll about x"),
+                 (Rx, fixed_2, (0, 1, 0), "pitch about fixed y"),
+                 (fixed_2, call(compose, Rz, fixed_2), (0, 0, 1), "yaw about fixed z")]
+        moving = [(np.eye(3), Rz, (0, 0, 1), "yaw about z"),
+                  (Rz, moving_2, Rz[:, 1], "pitch about new y′"),
+                  (moving_2, call(compose, moving_2, Rx), moving_2[:, 0], "roll about newest x″")]
+        for row, (sequence, label) in enumerate(((fixed, "fixed axes"), (moving, "moving axes"))):
+            fig.text(0.01, 0.73 - 0.42 * row, label, rotation=90, fontsize=8, va="center")
+            for k, (before, now, turn, title) in enumerate(sequence):
+                ax = D.space(fig.add_axes((0.04 + 0.32 * k, 0.52 - 0.42 * row, 0.31, 0.4),
+                                          projection="3d"), 1.0, f"{k + 1}. {title}")
+                ax.title.set_fontsize(7.5)
+                ax.view_init(elev=22, azim=35)
+                _pale_and_strong_3d(ax, before, now, "B" if k == 2 else "", turn)
+        same = np.allclose(fixed[2][1], moving[2][1], atol=1e-9)
+        text = "both rows end in the same frame" if same else "the rows end in DIFFERENT frames!"
+        if np.isclose(abs(a_pitch), np.pi / 2):
+            text += "\npitch ±90°: gimbal lock, roll and yaw turn about one axis"
+        fig.text(0.5, 0.02, text, ha="center", fontsize=8)
+        return text.replace("\n", "; ")
+
+    controls = [angle_control("roll φ", roll, initial=np.radians(45)),
+                angle_control("pitch ϑ", pitch, initial=np.radians(45)),
+                angle_control("yaw ψ", yaw, initial=np.radians(45))]
+    return frame_stack(draw, controls, width=width, height=int(width * 0.75),
+                       alt="Roll, pitch and yaw applied one after the other; top row about the "
+                           "fixed axes (x, then y, then z), bottom row about the moving axes (z, "
+                           "then the new y, then the newest x); pale frame before each turn, "
+                           "strong frame after it")
+
+
+def icc_widget(turning_radius, icc, r, d, speeds=None, limit=0.12, width=280):
+    """The instantaneous centre of rotation (ICC) of a differential drive, for two wheel speeds.
+
+    ``turning_radius(phi_dot_l, phi_dot_r, r, d)`` gives the signed radius (left positive, +-inf
+    straight) and ``icc(pose, phi_dot_l, phi_dot_r, r, d)`` the centre (NaN when there is none).
+    The robot sits at the origin facing +x; the arrows are the wheel and centre velocities (scaled),
+    the dash-dotted line is the axle, and the dashed circle the one the centre drives. ``speeds``
+    default: -6..6 rad/s in steps of 2 for each wheel (49 frames).
+    """
+    r, d = float(r), float(d)
+    if not (r > 0 and d > 0):
+        raise ValueError(f"need r, d > 0; got r={r}, d={d}")
+    speeds = np.linspace(-6, 6, 7) if speeds is None else speeds
+    arrow = 0.4  # drawn length of an arrow per m/s of speed: the arrows are in seconds
+    rname = getattr(turning_radius, "__name__", "turning_radius")
+    cname = getattr(icc, "__name__", "icc")
+    pose = np.zeros(3)
+
+    def draw(fig, wl, wr):
+        R = float(np.asarray(turning_radius(wl, wr, r, d), dtype=float))
+        centre = np.asarray(icc(pose, wl, wr, r, d), dtype=float)
+        if centre.shape != (2,):
+            raise ValueError(f"{cname}(...) returned shape {centre.shape}; expected (2,)")
+        ax = D.plane(fig.add_axes((0.12, 0.2, 0.84, 0.76)), limit)
+        ax.axhline(0, color=D.OKABE_ITO["grey"], linewidth=0.6)
+        ax.axvline(0, color=D.OKABE_ITO["black"], linewidth=0.9, linestyle="-.")  # the axle line
+        D.draw_epuck(ax, pose, axle_length=d, wheel_radius=r, alpha=0.35, zorder=1)
+        for y, w, color in ((d / 2, wl, "blue"), (-d / 2, wr, "vermillion"), (0.0, None, "black")):
+            speed = r * (wl + wr) / 2 if w is None else r * w
+            if speed:
+                ax.annotate("", xy=(arrow * speed, y), xytext=(0, y),
+                            arrowprops={"arrowstyle": "-|>", "color": D.OKABE_ITO[color], "lw": 2})
+        if np.isfinite(centre).all():
+            ax.add_patch(Circle(centre, abs(R), fill=False, linestyle="--", linewidth=1.2,
+                                color=D.OKABE_ITO["bluish green"]))
+            D.draw_point(ax, centre, "ICC", color=D.OKABE_ITO["bluish green"], marker="X")
+            text = f"R = {R * 1000:+.0f} mm" if abs(R) < 10 else f"R = {R:+.0f} m"
+        elif np.isinf(R):
+            text = "straight: R = ∞, no ICC"
+        elif wl == wr == 0:
+            text = "standing still: no ICC"
+        else:
+            raise ValueError(f"{cname}(...) returned {centre.tolist()} for a turning radius "
+                             f"{rname}(...) = {R}")
+        fig.text(0.5, 0.05, f"left {wl:+.0f}, right {wr:+.0f} rad/s: {text}", ha="center",
+                 fontsize=8)
+        return text
+
+    controls = [value_control("left wheel", speeds, "rad/s", initial=2.0),
+                value_control("right wheel", speeds, "rad/s", initial=4.0)]
+    return frame_stack(draw, controls, width=width, height=width,
+                       alt="E-puck seen from above facing right, with the velocity arrows of its "
+                           "left wheel (top), right wheel (bottom) and centre, its instantaneous "
+                           "centre of rotation on the axle line and the circle the centre drives")
+
+
+def drift_widget(simulate, r, d, noise_values=None, distances=None, speed=4.0, dt=0.064, runs=150,
+                 seed=1, width=300):
+    """Odometry drift: a straight drive repeated ``runs`` times with random wheel noise.
+
+    ``simulate(dphi_l, dphi_r, r, d, runs, noise, slip, seed)`` gives the poses of every run,
+    shape ``(runs, N + 1, 3)``, as ``simulate_drives`` does. Both wheels are commanded at ``speed``
+    rad/s, so odometry always believes the robot drove straight along x (the grey line); the dots
+    are where the runs really end. Controls: the noise (relative standard deviation per step) and
+    the distance driven.
+    """
+    r, d, speed, dt = float(r), float(d), float(speed), float(dt)
+    noise_values = [0.0, 0.01, 0.02, 0.05, 0.1] if noise_values is None else noise_values
+    distances = [0.25, 0.5, 1.0, 2.0] if distances is None else distances
+    name = getattr(simulate, "__name__", "simulate")
+    longest = float(max(distances))
+    steps = int(np.ceil(longest / (r * speed * dt)))
+    commanded = np.full(steps, speed * dt)
+    cache = {}
+
+    def draw(fig, noise, distance):
+        if noise not in cache:
+            cache[noise] = _call(name, simulate, (commanded, commanded, r, d, runs, noise, 0.0,
+                                                  seed),
+                                 lambda s: s == (runs, steps + 1, 3), f"({runs}, {steps + 1}, 3)")
+        k = int(round(distance / (r * speed * dt)))
+        ends = cache[noise][:, k, :2]
+        ax = fig.add_axes((0.16, 0.24, 0.8, 0.72))
+        ax.set(xlim=(-0.05, longest * 1.08), ylim=(-0.2, 0.2))  # y stretched: the spread shows
+        ax.grid(True, color="#dddddd", linewidth=0.6)
+        ax.tick_params(labelsize=7)
+        ax.set_ylabel("y (m)", fontsize=7, labelpad=1)
+        ax.plot([0, distance], [0, 0], color=D.OKABE_ITO["grey"], linewidth=2,
+                label="what odometry believes")
+        ax.scatter(ends[:, 0], ends[:, 1], s=5, color=D.OKABE_ITO["blue"], linewidths=0,
+                   label=f"{runs} real runs")
+        ax.set_xlabel("x (m)", fontsize=7, labelpad=1)
+        ax.legend(fontsize=6.5, loc="upper left")
+        spread = ends.std(axis=0)
+        text = (f"noise {noise:.0%}, after {distance:g} m: spread along x {spread[0] * 1000:.0f} mm, "
+                f"across {spread[1] * 1000:.0f} mm")
+        fig.text(0.5, 0.04, text, ha="center", fontsize=7)
+        return text
+
+    controls = [value_control("noise", noise_values, fmt="{:.0%}", initial=0.02),
+                value_control("distance", distances, "m", initial=1.0)]
+    return frame_stack(draw, controls, width=width, height=int(width * 0.8),
+                       alt="End points of many runs of the same straight drive, spread around the "
+                           "end that odometry believes")
+
+
+def ik_widget(ik, joint_positions, velocity_ellipse, l1, l2, xs=None, ys=None, scale=0.25,
+              width=280):
+    """Inverse kinematics of the 2R arm for a target you move: both elbow branches, the region
+    out of reach (grey), and the velocity ellipse at the tip for each branch.
+
+    ``ik(px, py, l1, l2, elbow=...)`` gives ``(q1, q2)`` for ``elbow="down"`` and ``"up"``;
+    ``joint_positions(q1, q2, l1, l2)`` the base, elbow and tip; ``velocity_ellipse(q1, q2, l1,
+    l2)`` the tip velocities of unit joint rates, ``(n, 2)`` (drawn ``scale`` times their size).
+    Targets: ``xs`` and ``ys`` default to -1.6..1.6 in steps of 0.4 (81 frames).
+    """
+    l1, l2 = float(l1), float(l2)
+    if not (l1 > 0 and l2 > 0):
+        raise ValueError(f"link lengths l1, l2 must be positive; got {l1}, {l2}")
+    grid = np.round(np.arange(-1.6, 1.61, 0.4), 10) + 0.0  # + 0.0: no "-0.0" label
+    xs = grid if xs is None else xs
+    ys = grid if ys is None else ys
+    inner, outer = abs(l1 - l2), l1 + l2
+    names = [getattr(f, "__name__", n) for f, n in ((ik, "ik"), (joint_positions, "joint_positions"),
+                                                    (velocity_ellipse, "velocity_ellipse"))]
+    styles = {"down": (D.OKABE_ITO["blue"], "-"), "up": (D.OKABE_ITO["vermillion"], "--")}
+
+    def draw(fig, px, py):
+        ax = D.plane(fig.add_axes((0.1, 0.17, 0.86, 0.8)), 1.08 * outer)
+        ax.set_facecolor("#dddddd")  # out of reach, except the annulus drawn white on top
+        ax.add_patch(Wedge((0, 0), outer, 0, 360, width=outer - inner, facecolor="white",
+                           edgecolor="black", linewidth=0.8, zorder=0))
+        reach2 = px * px + py * py
+        reachable = inner ** 2 - 1e-12 <= reach2 <= outer ** 2 + 1e-12
+        ax.plot(px, py, "*", color="black", markersize=12, zorder=6)
+        if not reachable:
+            text = f"target ({px:+.1f}, {py:+.1f}) is out of reach"
+        else:
+            said = []
+            for elbow, (color, style) in styles.items():
+                q = _call(names[0], lambda *a: ik(*a, elbow=elbow), (px, py, l1, l2),
+                          lambda s: s == (2,), "the two joint angles (q1, q2)")
+                pts = _call(names[1], joint_positions, (*q, l1, l2),
+                            lambda s: len(s) == 2 and s[1] == 2, "an (n, 2) array of points")
+                ell = _call(names[2], velocity_ellipse, (*q, l1, l2),
+                            lambda s: len(s) == 2 and s[1] == 2, "(n, 2) tip velocities")
+                D.draw_arm(ax, pts, color=color, linestyle=style, alpha=0.9)
+                ring = pts[-1] + scale * ell
+                ax.fill(ring[:, 0], ring[:, 1], facecolor="none", edgecolor=color, linewidth=1.2,
+                        linestyle=style, zorder=5)
+                said.append(f"{elbow}: q = ({np.degrees(q[0]):+.0f}°, {np.degrees(q[1]):+.0f}°)")
+            text = "; ".join(said)
+        ax.set_xticklabels([])
+        ax.set_yticklabels([])
+        fig.text(0.5, 0.07, text, ha="center", fontsize=7)
+        return text
+
+    controls = [value_control("target x", xs, "m", fmt="{:+.1f}", initial=0.8),
+                value_control("target y", ys, "m", fmt="{:+.1f}", initial=0.8)]
+    return frame_stack(draw, controls, width=width, height=width,
+                       alt="2R arm reaching for a target (star): elbow-down branch solid, "
+                           "elbow-up dashed, each with its velocity ellipse at the tip; the grey "
+                           "region is out of reach")
+
