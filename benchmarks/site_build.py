@@ -7,7 +7,8 @@ one after a change in ``book/kinlab/`` (which must re-execute every page). Print
 writes it into ``benchmarks/README.md`` between its own markers, leaving the other sections alone.
 
 Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--repeat N]
-[--no-readme]``
+[--no-readme]``; ``python benchmarks/site_build.py page-weight [--root DIR] [--no-readme]`` reports
+the bytes per page of the already built site (:func:`page_weights`) in its own README section.
 
 >>> _replace_section("a\\n", "T")
 'a\\n\\n<!-- site_build:start -->\\nT\\n<!-- site_build:end -->\\n'
@@ -160,5 +161,65 @@ environments) out of the repo or in hidden folders. `npm ci` for the site assets
 temporary folder for that reason (a `node_modules` of 12,000 files cost about 9 s a build)."""
 
 
+# ------------------------------------------------------------------------------- page weight
+
+WEIGHT_START, WEIGHT_END = "<!-- page_weight:start -->", "<!-- page_weight:end -->"
+
+
+def page_weights(html_dir, docnames):
+    """Bytes a reader downloads for each page beyond the assets all pages share.
+
+    That is the page's HTML (widget frames and their state are embedded in it) plus the local
+    images it references (each once). JavaScript, CSS and fonts are the same for every page and
+    cached after the first, so they are left out. Returns ``[(docname, html bytes, image bytes)]``,
+    heaviest first.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     _ = (Path(tmp) / "a.png").write_bytes(b"x" * 10)
+    ...     _ = (Path(tmp) / "p.html").write_text('<img src="a.png"><img src="a.png">')
+    ...     page_weights(tmp, ["p"])
+    [('p', 34, 10)]
+    """
+    html_dir = Path(html_dir)
+    rows = []
+    for name in docnames:
+        page = html_dir / f"{name}.html"
+        text = page.read_text(encoding="utf-8")
+        images = {(page.parent / src).resolve() for src in re.findall(r'<img[^>]*\ssrc="([^"]+)"', text)
+                  if not src.startswith(("data:", "http:", "https:"))}
+        rows.append((name, page.stat().st_size, sum(f.stat().st_size for f in images if f.is_file())))
+    return sorted(rows, key=lambda row: -(row[1] + row[2]))
+
+
+def page_weight_main(argv=None):
+    """Report the page weights of an already built site (``python -m grader site`` first)."""
+    p = argparse.ArgumentParser(description="page weights of the built site")
+    p.add_argument("--root", type=Path, default=site.REPO, help="project whose _build/html to read")
+    p.add_argument("--no-readme", action="store_true", help="print only, do not edit README.md")
+    args = p.parse_args(argv)
+    html = args.root / "_build" / "html"
+    rows = page_weights(html, site.toc_pages(args.root))
+    name, page, images = rows[0]
+    lines = [f"Built site, {datetime.date.today()}: bytes per page beyond the shared JavaScript, "
+             "CSS and fonts (HTML with its embedded widget frames, plus its own images). "
+             f"Heaviest page: `{name}`, {(page + images) / 1e3:.0f} KB.", "",
+             "| page | HTML (KB) | images (KB) | total (KB) |", "|---|---:|---:|---:|"]
+    lines += [f"| {n} | {h / 1e3:.0f} | {i / 1e3:.0f} | {(h + i) / 1e3:.0f} |" for n, h, i in rows]
+    text = "\n".join(lines)
+    print(text)
+    if not args.no_readme:
+        old = README.read_text() if README.is_file() else "# Benchmarks\n"
+        section = (f"{WEIGHT_START}\n## Page weight (`benchmarks/site_build.py page-weight`)\n\n"
+                   f"{text}\n{WEIGHT_END}")
+        if WEIGHT_START in old and WEIGHT_END in old:
+            new = re.sub(re.escape(WEIGHT_START) + ".*?" + re.escape(WEIGHT_END),
+                         lambda _: section, old, flags=re.S)
+        else:
+            new = old.rstrip("\n") + "\n\n" + section + "\n"
+        README.write_text(new)
+    return 0
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(page_weight_main(sys.argv[2:]) if sys.argv[1:2] == ["page-weight"] else main())

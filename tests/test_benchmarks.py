@@ -24,3 +24,18 @@ def test_kernel_benchmark_smoke_run():
         ratios = r" \| [\d.]+" * 3  # x limit, x own-argument limit, x floor
         row = rf"^\| {re.escape(name)} \| [^|]+ \| [\d.,]+{ratios} \| (yes|no) \|$"
         assert re.search(row, summary, re.MULTILINE), f"no summary row for {name}:\n{summary}"
+
+
+def test_page_weight_counts_html_and_its_own_images_once():
+    import doctest
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("site_build", ROOT / "benchmarks" / "site_build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    finder = doctest.DocTestFinder()
+    tests = [t for t in finder.find(module.page_weights, globs=vars(module)) if t.examples]
+    runner = doctest.DocTestRunner()
+    for test in tests:
+        runner.run(test)
+    assert tests and runner.failures == 0 and runner.tries > 0

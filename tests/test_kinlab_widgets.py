@@ -245,7 +245,7 @@ def test_icc_widget_radius_and_special_cases():
     assert_linked(box)
     texts = [a.rsplit("rad/s: ", 1)[-1].rstrip(")") for a in box.alts]
     assert texts == ["standing still: no ICC", f"R = +{1000 * d / 2:.0f} mm",
-                     f"R = -{1000 * d / 2:.0f} mm", "straight: R = ∞, no ICC"]
+                     f"R = -{1000 * d / 2:.0f} mm", "straight, R = ∞: no ICC"]
 
 
 def test_icc_widget_refuses_a_centre_without_a_radius():
@@ -260,7 +260,7 @@ def test_drift_widget_spreads_with_noise_and_distance():
     box = widgets.drift_widget(simulate_drives, r, d, noise_values=[0.0, 0.05],
                                distances=[0.5, 1.0], runs=40)
     assert len(box.images) == 4 and frames_differ(box)
-    spreads = [float(a.rsplit("across ", 1)[1].split(" mm")[0]) for a in box.alts]
+    spreads = [float(a.rsplit(" mm across", 1)[0].rsplit(" ", 1)[1]) for a in box.alts]
     assert spreads[0] == spreads[1] == 0.0          # no noise: every run on the line
     assert 0 < spreads[2] < spreads[3]              # noise: the cloud widens with distance
 

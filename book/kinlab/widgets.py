@@ -465,10 +465,10 @@ def rpy_widget(rotx, roty, rotz, compose, roll=None, pitch=None, yaw=None, width
     about x, pitch about the fixed y, yaw about the fixed z), the bottom row from the left (yaw
     about z, pitch about the new y, roll about the newest x); the dash-dotted line is the axis of
     each turn. Both rows end in the same frame. Defaults: roll and yaw 0, 45, 90 degrees, pitch
-    -90..90 in 45-degree steps (45 frames: 3D pictures weigh about 7 KB each).
+    -90, 0, 45, 90 (36 frames: a picture of six 3D frames weighs about 8 KB).
     """
     roll = np.radians([0, 45, 90]) if roll is None else roll
-    pitch = np.radians([-90, -45, 0, 45, 90]) if pitch is None else pitch
+    pitch = np.radians([-90, 0, 45, 90]) if pitch is None else pitch
     yaw = np.radians([0, 45, 90]) if yaw is None else yaw
     names = {f: getattr(f, "__name__", n) for f, n in ((rotx, "rotx"), (roty, "roty"),
                                                        (rotz, "rotz"), (compose, "compose"))}
@@ -512,20 +512,21 @@ def rpy_widget(rotx, roty, rotz, compose, roll=None, pitch=None, yaw=None, width
                            "strong frame after it")
 
 
-def icc_widget(turning_radius, icc, r, d, speeds=None, limit=0.12, width=280):
+def icc_widget(turning_radius, icc, r, d, speeds=None, limit=0.12, width=250):
     """The instantaneous centre of rotation (ICC) of a differential drive, for two wheel speeds.
 
     ``turning_radius(phi_dot_l, phi_dot_r, r, d)`` gives the signed radius (left positive, +-inf
     straight) and ``icc(pose, phi_dot_l, phi_dot_r, r, d)`` the centre (NaN when there is none).
     The robot sits at the origin facing +x; the arrows are the wheel and centre velocities (scaled),
-    the dash-dotted line is the axle, and the dashed circle the one the centre drives. ``speeds``
+    the dash-dotted line is the axle, the dotted line runs from the ICC through the arrow tips, and
+    the dashed circle is the one the centre drives. ``speeds``
     default: -6..6 rad/s in steps of 2 for each wheel (49 frames).
     """
     r, d = float(r), float(d)
     if not (r > 0 and d > 0):
         raise ValueError(f"need r, d > 0; got r={r}, d={d}")
     speeds = np.linspace(-6, 6, 7) if speeds is None else speeds
-    arrow = 0.4  # drawn length of an arrow per m/s of speed: the arrows are in seconds
+    arrow = 0.8  # drawn length of an arrow per m/s of speed: the arrows are in seconds
     rname = getattr(turning_radius, "__name__", "turning_radius")
     cname = getattr(icc, "__name__", "icc")
     pose = np.zeros(3)
@@ -547,17 +548,21 @@ def icc_widget(turning_radius, icc, r, d, speeds=None, limit=0.12, width=280):
         if np.isfinite(centre).all():
             ax.add_patch(Circle(centre, abs(R), fill=False, linestyle="--", linewidth=1.2,
                                 color=D.OKABE_ITO["bluish green"]))
-            D.draw_point(ax, centre, "ICC", color=D.OKABE_ITO["bluish green"], marker="X")
+            tip = np.array([arrow * r * wr, -d / 2])  # the right wheel's arrow tip: on one line
+            ax.plot(*zip(centre, centre + 3 * (tip - centre)), color=D.OKABE_ITO["grey"],
+                    linestyle=":", linewidth=1)       # with the ICC and the other two tips
+            D.draw_point(ax, centre, "ICC", color=D.OKABE_ITO["bluish green"], marker="X",
+                         offset=(9, -3))
             text = f"R = {R * 1000:+.0f} mm" if abs(R) < 10 else f"R = {R:+.0f} m"
         elif np.isinf(R):
-            text = "straight: R = ∞, no ICC"
+            text = "straight, R = ∞: no ICC"
         elif wl == wr == 0:
             text = "standing still: no ICC"
         else:
             raise ValueError(f"{cname}(...) returned {centre.tolist()} for a turning radius "
                              f"{rname}(...) = {R}")
-        fig.text(0.5, 0.05, f"left {wl:+.0f}, right {wr:+.0f} rad/s: {text}", ha="center",
-                 fontsize=8)
+        fig.text(0.5, 0.05, f"wheels {wl:+.0f}, {wr:+.0f} rad/s: {text}", ha="center",
+                 fontsize=7.5)
         return text
 
     controls = [value_control("left wheel", speeds, "rad/s", initial=2.0),
@@ -569,7 +574,7 @@ def icc_widget(turning_radius, icc, r, d, speeds=None, limit=0.12, width=280):
 
 
 def drift_widget(simulate, r, d, noise_values=None, distances=None, speed=4.0, dt=0.064, runs=150,
-                 seed=1, width=300):
+                 seed=1, width=280):
     """Odometry drift: a straight drive repeated ``runs`` times with random wheel noise.
 
     ``simulate(dphi_l, dphi_r, r, d, runs, noise, slip, seed)`` gives the poses of every run,
@@ -594,7 +599,7 @@ def drift_widget(simulate, r, d, noise_values=None, distances=None, speed=4.0, d
                                  lambda s: s == (runs, steps + 1, 3), f"({runs}, {steps + 1}, 3)")
         k = int(round(distance / (r * speed * dt)))
         ends = cache[noise][:, k, :2]
-        ax = fig.add_axes((0.16, 0.24, 0.8, 0.72))
+        ax = fig.add_axes((0.2, 0.24, 0.76, 0.72))
         ax.set(xlim=(-0.05, longest * 1.08), ylim=(-0.2, 0.2))  # y stretched: the spread shows
         ax.grid(True, color="#dddddd", linewidth=0.6)
         ax.tick_params(labelsize=7)
@@ -606,8 +611,8 @@ def drift_widget(simulate, r, d, noise_values=None, distances=None, speed=4.0, d
         ax.set_xlabel("x (m)", fontsize=7, labelpad=1)
         ax.legend(fontsize=6.5, loc="upper left")
         spread = ends.std(axis=0)
-        text = (f"noise {noise:.0%}, after {distance:g} m: spread along x {spread[0] * 1000:.0f} mm, "
-                f"across {spread[1] * 1000:.0f} mm")
+        text = (f"noise {noise:.0%}, {distance:g} m: spread {spread[0] * 1000:.0f} mm along, "
+                f"{spread[1] * 1000:.0f} mm across")
         fig.text(0.5, 0.04, text, ha="center", fontsize=7)
         return text
 
@@ -619,19 +624,19 @@ def drift_widget(simulate, r, d, noise_values=None, distances=None, speed=4.0, d
 
 
 def ik_widget(ik, joint_positions, velocity_ellipse, l1, l2, xs=None, ys=None, scale=0.25,
-              width=280):
+              width=250):
     """Inverse kinematics of the 2R arm for a target you move: both elbow branches, the region
     out of reach (grey), and the velocity ellipse at the tip for each branch.
 
     ``ik(px, py, l1, l2, elbow=...)`` gives ``(q1, q2)`` for ``elbow="down"`` and ``"up"``;
     ``joint_positions(q1, q2, l1, l2)`` the base, elbow and tip; ``velocity_ellipse(q1, q2, l1,
     l2)`` the tip velocities of unit joint rates, ``(n, 2)`` (drawn ``scale`` times their size).
-    Targets: ``xs`` and ``ys`` default to -1.6..1.6 in steps of 0.4 (81 frames).
+    Targets: ``xs`` and ``ys`` default to -1.5..1.5 in steps of 0.5 (49 frames).
     """
     l1, l2 = float(l1), float(l2)
     if not (l1 > 0 and l2 > 0):
         raise ValueError(f"link lengths l1, l2 must be positive; got {l1}, {l2}")
-    grid = np.round(np.arange(-1.6, 1.61, 0.4), 10) + 0.0  # + 0.0: no "-0.0" label
+    grid = np.round(np.arange(-1.5, 1.51, 0.5), 10) + 0.0  # + 0.0: no "-0.0" label
     xs = grid if xs is None else xs
     ys = grid if ys is None else ys
     inner, outer = abs(l1 - l2), l1 + l2
@@ -669,8 +674,8 @@ def ik_widget(ik, joint_positions, velocity_ellipse, l1, l2, xs=None, ys=None, s
         fig.text(0.5, 0.07, text, ha="center", fontsize=7)
         return text
 
-    controls = [value_control("target x", xs, "m", fmt="{:+.1f}", initial=0.8),
-                value_control("target y", ys, "m", fmt="{:+.1f}", initial=0.8)]
+    controls = [value_control("target x", xs, "m", fmt="{:+.1f}", initial=1.0),
+                value_control("target y", ys, "m", fmt="{:+.1f}", initial=0.5)]
     return frame_stack(draw, controls, width=width, height=width,
                        alt="2R arm reaching for a target (star): elbow-down branch solid, "
                            "elbow-up dashed, each with its velocity ellipse at the tip; the grey "
