@@ -307,8 +307,8 @@ def wheel_speeds_for_circle(radius, v, r, d):
     return _wheel_speeds("wheel_speeds_for_circle", v, omega, r, d)
 
 
-def simulate_drives(dphi_l, dphi_r, r, d, runs=100, noise=0.0, slip=0.0, seed=0,
-                    pose0=(0.0, 0.0, 0.0), method="exact"):
+def simulate_drives(dphi_l, dphi_r, r, d, runs=100, noise=0.0, slip=0.0, seed=0, method="exact",
+                    pose0=(0.0, 0.0, 0.0)):
     """Where the robot really goes, ``runs`` times, when its motors turn by ``dphi_l, dphi_r``.
 
     The step counts (what odometry integrates) are the commanded increments; the ground does not
