@@ -34,6 +34,7 @@ pytestmark = pytest.mark.slow
 # name, page, the start of the alt text of the widget's pictures, the number of controls
 WIDGETS = [
     ("rpy", "book/03-rotations/rotations", "Roll, pitch and yaw applied one after the other", 3),
+    ("sbc", "book/03-rotations/rotations", "Frame {F} (strong) rotated inside frame {S}", 2),
     ("ik", "book/05-arm2r/arm2r", "2R arm reaching for a target", 2),
     ("icc", "book/06-odometry/odometry", "E-puck seen from above facing right", 2),
     ("drift", "book/06-odometry/odometry", "End points of many runs of the same straight drive", 2),
