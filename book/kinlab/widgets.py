@@ -464,10 +464,11 @@ def rpy_widget(rotx, roty, rotz, compose, roll=None, pitch=None, yaw=None, width
     multiplies. The top row builds ``rotz(yaw) @ roty(pitch) @ rotx(roll)`` from the right (roll
     about x, pitch about the fixed y, yaw about the fixed z), the bottom row from the left (yaw
     about z, pitch about the new y, roll about the newest x); the dash-dotted line is the axis of
-    each turn. Both rows end in the same frame. Defaults: roll and yaw 0, 45, 90 degrees, pitch
-    -90, 0, 45, 90 (36 frames: a picture of six 3D frames weighs about 8 KB).
+    each turn. Both rows end in the same frame. Defaults: roll 0 and 45 degrees, yaw 0, 45 and 90,
+    pitch -90, 0, 45 and 90 (24 frames: a picture of six 3D frames weighs about 8 KB); at pitch 90
+    roll 45 with yaw 90 and roll 0 with yaw 45 show gimbal lock.
     """
-    roll = np.radians([0, 45, 90]) if roll is None else roll
+    roll = np.radians([0, 45]) if roll is None else roll
     pitch = np.radians([-90, 0, 45, 90]) if pitch is None else pitch
     yaw = np.radians([0, 45, 90]) if yaw is None else yaw
     names = {f: getattr(f, "__name__", n) for f, n in ((rotx, "rotx"), (roty, "roty"),
