@@ -99,6 +99,11 @@ sphinx:
       # The exercises' student views (book/<chapter>/exercise.ipynb), regenerated when a master
       # or the cases change; see grader/site_exercises.py.
       - grader.site_exercises
+      # Pages for a phone on a slow network: deferred scripts, widget state out of the page,
+      # image sizes, meta descriptions, named sidebar toggles; see grader/site_html.py.
+      - grader.site_html
+    # Theme templates of ours: the search scripts deferred, the search button's name.
+    templates_path: [grader/site_assets/templates]
     language: en
     # Privacy (design.md section 3): publish no page sources.
     html_copy_source: false
@@ -119,10 +124,12 @@ sphinx:
     html_js_files:
       # ipywidgets 8 typesets with the MathJax 2 API; Sphinx loads MathJax 3. Deferred after MathJax.
       - [mathjax2-bridge.js, {defer: defer, priority: 600}]
+      # Scales display equations too wide for a phone down to their box.
+      - [math-fit.js, {defer: defer, priority: 600}]
+    html_css_files: [site.css]
     mathjax_path: vendor/mathjax/tex-chtml.js
     mathjax_options: {defer: defer}
+    # On widget pages only: a small loader that fetches the widget state and code (RequireJS,
+    # widgets-config.js, the html-manager's embed-amd.js) when a reader nears a widget.
     nb_ipywidgets_js:
-      vendor/requirejs/require.js: {}
-      # Tells RequireJS where the html-manager lives, so that it finds its font files.
-      widgets-config.js: {}
-      vendor/html-manager/embed-amd.js: {}
+      widgets-loader.js: {defer: defer}

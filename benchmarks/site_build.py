@@ -9,8 +9,7 @@ writes it into ``benchmarks/README.md`` between its own markers, leaving the oth
 Usage: ``python benchmarks/site_build.py [--root DIR] [--modes cache force] [--repeat N]
 [--no-readme]``
 
->>> _replace_section("a\\n", "T")
-'a\\n\\n<!-- site_build:start -->\\nT\\n<!-- site_build:end -->\\n'
+The README section is written by ``benchmarks/_readme.py`` (shared by the benchmark scripts).
 """
 
 import argparse
@@ -24,10 +23,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+from _readme import README, write_section
 from grader import site
 
-README = Path(__file__).with_name("README.md")
-START, END = "<!-- site_build:start -->", "<!-- site_build:end -->"
 EXERCISE_EXTENSION = ["grader.site_exercises"]
 EXTRA_CELL = "\n```{code-cell} python3\nbenchmark_edit = 1 + 1\n```\n"
 
@@ -109,14 +107,6 @@ def table(results, pages):
     return "\n".join(lines)
 
 
-def _replace_section(text, body):
-    section = f"{START}\n{body}\n{END}"
-    if START in text and END in text:
-        return re.sub(re.escape(START) + r".*?" + re.escape(END), lambda _: section, text,
-                      flags=re.S)
-    return text.rstrip("\n") + "\n\n" + section + "\n"
-
-
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--root", type=Path, default=site.REPO, help="project to copy (default: repo)")
@@ -130,9 +120,8 @@ def main(argv=None):
     text = table(results, pages)
     print("\n" + text)
     if not args.no_readme:
-        old = README.read_text() if README.is_file() else "# Benchmarks\n"
-        README.write_text(_replace_section(old, "## Site build (`benchmarks/site_build.py`)\n\n"
-                                           + text + "\n\n" + NOTES))
+        write_section("site_build", "## Site build (`benchmarks/site_build.py`)\n\n" + text
+                      + "\n\n" + NOTES, README)
         print(f"\nwrote the site build section of {README}")
     return 0
 

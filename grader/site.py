@@ -93,7 +93,7 @@ def dependency_hash(root=REPO):
     return _sha256_files(root, DEPENDENCIES)
 
 
-def _npm_ci(assets, workdir):
+def npm_ci(assets, workdir):
     """``npm ci`` the pinned packages of ``assets`` in ``workdir``; returns its node_modules.
 
     The install lives outside the repo on purpose: Jupyter Book globs every file under the
@@ -143,7 +143,7 @@ def vendor_assets(root=REPO, force=False):
             and all((vendor / dst).exists() for dst in VENDORED)):
         return False
     with tempfile.TemporaryDirectory(prefix="site-assets-npm-") as workdir:
-        modules = _npm_ci(assets, workdir)
+        modules = npm_ci(assets, workdir)
         missing = [src for src in VENDORED.values() if not (modules / src).exists()]
         if missing:
             raise SiteBuildError(f"the npm packages pinned in {lock} lack {missing}: "

@@ -1,8 +1,11 @@
 """Every page of the built site in headless Chromium, served from 127.0.0.1 with no network.
 
-Checks per page: math is typeset by MathJax (no raw TeX left), every widget renders, moving each
-widget control changes the widget's figure, no request fails or leaves 127.0.0.1, no console
-error. Saves a full-page screenshot of every page to ``_build/screenshots/``.
+Checks per page: math is typeset by MathJax (no raw TeX left), every widget renders once a
+reader scrolls to it, moving each widget control changes the widget's figure, no request fails
+or leaves 127.0.0.1, no console error. Saves a full-page screenshot of every page to
+``_build/screenshots/``. On a phone (390 x 844): no display equation or code block is wider than
+its box, and the widgets of the heaviest page work from the keyboard alone (a skip link, named
+sliders that speak their value, a visible focus ring, the picture changing).
 """
 
 import functools
@@ -14,6 +17,7 @@ import pytest
 
 from grader import site
 from grader.browser import CHROMIUM_ARGS, ensure_chromium
+from grader.site_html import WIDE_BLOCKS_JS
 
 pytestmark = pytest.mark.slow
 
@@ -22,6 +26,10 @@ TOC = site.toc_pages(ROOT)
 PAGES = TOC + ["index", "genindex", "search"]
 REDIRECTS = {"index": TOC[0]}  # sphinx-external-toc writes index.html as a redirect to the root
 SCREENSHOTS = ROOT / "_build" / "screenshots"
+PHONE = {"width": 390, "height": 844}
+VIEW = 'script[type="application/vnd.jupyter.widget-view+json"]'
+# A widget's box in the page (the view script's parent); the widget code loads when one is near.
+WIDGET_BOX = f".cell_output:has(> {VIEW})"
 
 # Text left on the page after removing code, scripts and typeset math: none of it may be TeX.
 VISIBLE_TEXT_JS = """() => {
@@ -163,8 +171,9 @@ def test_page_in_browser(served, browser, docname):
         assert math["typeset"] == math["math"], f"{math['math'] - math['typeset']} of " \
             f"{math['math']} math elements not typeset (MathJax loaded: {math['loaded']})"
 
-        views = page.locator('script[type="application/vnd.jupyter.widget-view+json"]').count()
+        views = page.locator(VIEW).count()
         if views:
+            page.locator(WIDGET_BOX).first.scroll_into_view_if_needed()  # loads the widgets
             page.wait_for_function(
                 "n => Array.from(document.querySelectorAll('.widget-subarea'))"
                 ".filter(e => e.querySelector('.jupyter-widgets')).length >= n", arg=views,
@@ -189,6 +198,7 @@ def test_page_in_browser(served, browser, docname):
         widgets = page.locator(".widget-subarea")
         assert widgets.count() == views, f"{views} widget views in the page, " \
             f"{widgets.count()} rendered"
+        assert page.locator("img.kinlab-poster").count() == 0, "a poster outlived its widget"
         for i in range(views):
             widget = widgets.nth(i)
             widget.scroll_into_view_if_needed()
@@ -228,6 +238,89 @@ def test_math_speech_works_offline(served, browser):
     try:
         page.goto(served + "book/03-rotations/rotations.html", wait_until="networkidle")
         assert page.evaluate(SPEECH_JS) == "x squared"
+        page.wait_for_load_state("networkidle")
+        watch.assert_clean()
+    finally:
+        page.close()
+
+
+def _typeset(page):
+    """Wait until MathJax has typeset the page and math-fit.js has fitted its equations."""
+    page.evaluate("async () => { if (window.MathJax && MathJax.startup && MathJax.startup.promise)"
+                  " await MathJax.startup.promise; }")
+    page.wait_for_timeout(300)
+
+
+@pytest.mark.parametrize("docname", TOC)
+def test_page_fits_a_phone(served, browser, docname):
+    """At 390 px no display equation or code/output block scrolls sideways or sticks out."""
+    page = browser.new_page(viewport=PHONE)
+    try:
+        page.goto(served + docname + ".html", wait_until="networkidle")
+        _typeset(page)
+        found = page.evaluate(WIDE_BLOCKS_JS)
+        assert found["wide_equations"] == [], f"{len(found['wide_equations'])} of " \
+            f"{found['equations']} display equations too wide: {found['wide_equations'][:3]}"
+        assert found["wide_code"] == [], f"{len(found['wide_code'])} of {found['code']} code " \
+            f"blocks too wide: {found['wide_code'][:3]}"
+    finally:
+        page.close()
+
+
+def _heaviest_widget_page():
+    """The docname whose widget state weighs most (the most frames)."""
+    html = ROOT / "_build" / "html"
+    states = sorted(html.rglob("*.widgets.js"), key=lambda p: p.stat().st_size)
+    assert states, "no page of the built site has widgets"
+    return states[-1].relative_to(html).as_posix().removesuffix(".widgets.js")
+
+
+FOCUSED_JS = """() => {
+  const e = document.activeElement, s = getComputedStyle(e);
+  return {cls: e.className || '', label: e.getAttribute('aria-label'),
+          text: e.getAttribute('aria-valuetext'), now: e.getAttribute('aria-valuenow'),
+          ring: s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2,
+          inWidget: !!e.closest('.widget-subarea')};
+}"""
+
+
+def test_heaviest_widgets_work_by_keyboard(served, browser):
+    """Tab to the skip link, Enter, then each slider by Tab and arrow keys changes the picture."""
+    docname = _heaviest_widget_page()
+    page = browser.new_page(viewport=PHONE)
+    watch = _Watch(page, served)
+    try:
+        page.goto(served + docname + ".html", wait_until="networkidle")
+        for _ in range(3):
+            page.keyboard.press("Tab")
+            if "kinlab-skip-to-figure" in page.evaluate("document.activeElement.className"):
+                break
+        else:
+            pytest.fail("the skip link to the interactive figure is not among the first 3 Tabs")
+        page.keyboard.press("Enter")
+        page.wait_for_function("() => document.activeElement.closest('.widget-subarea')",
+                               timeout=20000)
+        widget = page.locator(".widget-subarea").first
+        sliders = widget.locator(".noUi-handle").count()
+        assert sliders >= 1, f"{docname}: the first widget has no slider"
+        for j in range(sliders):
+            focused = page.evaluate(FOCUSED_JS)
+            assert "noUi-handle" in focused["cls"], f"slider {j}: focus is on {focused}"
+            assert focused["label"] and not focused["label"].isdigit(), \
+                f"slider {j} has no name: {focused}"
+            assert focused["ring"], f"slider {j} shows no focus ring"
+            before, spoken = _figure_shot(page, widget), focused["text"]
+            top = page.evaluate("document.activeElement.getAttribute('aria-valuemax')")
+            page.keyboard.press("ArrowLeft" if focused["now"] == top else "ArrowRight")
+            page.wait_for_timeout(250)
+            after = page.evaluate(FOCUSED_JS)
+            assert after["text"] != spoken and not after["text"].replace(".", "").isdigit(), \
+                f"slider {j} speaks {spoken!r} then {after['text']!r}, not its readout"
+            assert _figure_shot(page, widget) != before, f"slider {j}: the picture did not change"
+            for _ in range(3):  # past the slider's readout (editable text) to the next slider
+                page.keyboard.press("Tab")
+                if "noUi-handle" in page.evaluate("document.activeElement.className"):
+                    break
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
     finally:

@@ -18,6 +18,7 @@ import pytest
 from grader import site
 from grader.exercises import ASSIGNMENTS
 from grader.site_exercises import view_paths
+from grader.site_html import read_widget_state
 
 pytestmark = pytest.mark.slow
 
@@ -124,13 +125,18 @@ def test_offline_assets_are_served(built):
     static = built.html / "_static"
     for rel in ("vendor/mathjax/tex-chtml.js", "vendor/requirejs/require.js",
                 "vendor/html-manager/embed-amd.js", "widgets-config.js", "mathjax2-bridge.js",
+                "widgets-loader.js", "math-fit.js", "site.css",
                 "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff"):
         assert (static / rel).is_file(), rel
     assert list((static / "vendor" / "html-manager").glob("*.woff2")), "html-manager fonts missing"
 
 
 def test_widgets_are_embedded_and_kernel_free(built):
-    """Widget pages carry their state; their controls drive the figures by jslink (no kernel)."""
+    """Widget pages carry their state; their controls drive the figures by jslink (no kernel).
+
+    The state lives in ``<page>.widgets.js`` (loaded with the widget code when a reader nears a
+    widget), not in the page: each widget shows its first picture meanwhile.
+    """
     widget_pages = 0
     for page in _html_files(built.html):
         text = page.read_text(encoding="utf-8")
@@ -138,13 +144,63 @@ def test_widgets_are_embedded_and_kernel_free(built):
         if not views:
             continue
         widget_pages += 1
-        state = re.search(r'<script type="application/vnd.jupyter.widget-state\+json">'
-                          r'(.*?)</script>', text, re.S)
-        assert state, f"{page}: {views} widget views but no embedded widget state"
-        models = json.loads(state.group(1))["state"].values()
-        names = {m["model_name"] for m in models}
+        assert "application/vnd.jupyter.widget-state+json" not in text, \
+            f"{page}: the widget state is in the page"
+        state_file = page.with_name(page.stem + ".widgets.js")
+        assert f'data-state="{state_file.name}"' in text, f"{page}: the loader misses its state"
+        models = read_widget_state(state_file)["state"]
+        names = {m["model_name"] for m in models.values()}
         assert "LinkModel" in names, f"{page}: widgets without jslink cannot move without a kernel"
+        views_ids = [json.loads(v)["model_id"] for v in re.findall(
+            r'<script type="application/vnd.jupyter.widget-view\+json">(.*?)</script>', text)]
+        assert all(v in models for v in views_ids), f"{page}: a view without its model"
+        posters = re.findall(r'<img [^>]*class="jupyter-widget kinlab-poster"[^>]*>', text)
+        assert len(posters) == views, f"{page}: {views} widgets, {len(posters)} posters"
+        assert all('alt="' in p and 'height="' in p for p in posters), posters[0][-300:]
     assert widget_pages >= 1, "no page of the site has a widget"
+
+
+def _pages(html):
+    """(name, text) of every page of the site but the root redirect (index.html)."""
+    for page in _html_files(html):
+        text = page.read_text(encoding="utf-8")
+        if "_static" not in page.parts and "</head>" in text:
+            yield page.relative_to(html), text
+
+
+def _head(text):
+    return text[:text.index("</head>")]
+
+
+def test_no_script_blocks_the_first_paint(built):
+    """Every script of a page's <head> with a src is deferred (but the tiny options file)."""
+    pages = list(_pages(built.html))
+    assert len(pages) >= len(site.toc_pages())
+    for name, text in pages:
+        head = _head(text)
+        blocking = [tag for tag in re.findall(r"<script\b[^>]*\bsrc=[^>]*>", head)
+                    if not re.search(r"\b(defer|async)\b", tag)
+                    and "documentation_options.js" not in tag]
+        assert blocking == [], f"{name}: {blocking}"
+        assert "embed-amd.js" not in head and "require.js" not in head, \
+            f"{name}: the widget code loads with the page, not when a widget is near"
+
+
+def test_pages_have_descriptions_sized_images_and_named_toggles(built):
+    """A meta description; width and height on every image; no unnamed sidebar <summary>."""
+    for name, text in _pages(built.html):
+        found = re.search(r'<meta name="description" content="([^"]{30,})"', _head(text))
+        assert found, f"{name}: no meta description of 30 characters or more"
+        assert "\\(" not in found.group(1), f"{name}: TeX in the description {found.group(1)}"
+        unsized = [tag[:120] for tag in re.findall(r"<img\b[^>]*>", text)
+                   if not ("width=" in tag and "height=" in tag)]
+        assert unsized == [], f"{name}: images without a size: {unsized[:2]}"
+        unnamed = re.findall(r"<summary>(?:(?!</summary>).)*?</summary>", text, re.S)
+        unnamed = [s for s in unnamed if not re.sub(r"<[^>]+>", "", s).strip()]
+        assert unnamed == [], f"{name}: {len(unnamed)} <summary> without a name"
+        fields = re.findall(r'<button class="btn search-button-field[^>]*>', text)
+        assert fields and not any("aria-label" in b for b in fields), f"{name}: the search " \
+            "field's name (aria-label) does not match its visible text"
 
 
 def test_vendor_assets_is_idempotent(built):

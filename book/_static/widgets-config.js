@@ -4,7 +4,7 @@
  * "@jupyter-widgets/html-manager/dist/libembed-amd"; each finds its font files (Font Awesome
  * icons) in the folder of its own module URL, which RequireJS derives from its `paths`. Point both
  * into the vendored folder, relative to this script, so it works at any page depth and under any
- * base URL. Loaded after require.js and before embed-amd.js.
+ * base URL. Loaded by widgets-loader.js after require.js and before embed-amd.js.
  */
 (function () {
   "use strict";

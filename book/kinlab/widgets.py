@@ -152,7 +152,7 @@ def render_png(draw, width=260, height=260, dpi=100):
     fig.savefig(raw, format="png", dpi=dpi, facecolor="white")
     img = Image.open(raw).convert("RGB").quantize(palette=_PALETTE, dither=Image.Dither.NONE)
     out = io.BytesIO()
-    img.save(out, format="png", optimize=True)
+    img.save(out, format="png", optimize=True, bits=4)  # 16 palette entries, not 256: -30%
     return out.getvalue()
 
 
@@ -166,11 +166,15 @@ class FrameStack(W.VBox):
     """
 
 
-def _img_tag(png, alt, width):
-    """An ``<img>`` showing ``png`` inline (a data URI), with its alt text."""
+def _img_tag(png, alt, width, height):
+    """An ``<img>`` showing ``png`` inline (a data URI), with its alt text and size.
+
+    >>> _img_tag(b"", "a <b>", 20, 10).split(" style=")[0]
+    '<img src="data:image/png;base64," alt="a &lt;b&gt;" width="20" height="10"'
+    """
     data = base64.b64encode(png).decode("ascii")
     return (f'<img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" width="{width}" '
-            f'style="max-width: 100%; height: auto; display: block">')
+            f'height="{height}" style="max-width: 100%; height: auto; display: block">')
 
 
 def frame_stack(draw, controls, width=260, height=260, alt=""):
@@ -212,7 +216,7 @@ def frame_stack(draw, controls, width=260, height=260, alt=""):
             said = []
             png = render_png(lambda fig: said.append(draw(fig, *chosen, value)), width, height)
             text = describe((*labels, label), said[0])
-            image = W.HTML(value=_img_tag(png, text, width), layout=image_layout)
+            image = W.HTML(value=_img_tag(png, text, width, height), layout=image_layout)
             box.alts.append(text)
             box.pngs.append(png)
             box.images.append(image)

@@ -1,0 +1,283 @@
+"""The site on a phone: Lighthouse (mobile) and axe-core on every page, before and after a change.
+
+Serves a built site's HTML from 127.0.0.1 with gzip, as any static host does, and measures each
+page with Lighthouse 12 (its default mobile emulation: simulated slow 4G, 4x slower CPU, a
+412 px Moto G Power screen; Debian's Chromium) and, at 390 x 844 in Chromium driven by
+Playwright, with axe-core 4.14 and a count of display equations and code blocks wider than their
+box. Lighthouse also runs with its desktop preset for the layout shift. The audit tools are
+pinned in ``benchmarks/page_speed_tools/package-lock.json`` and installed with ``npm ci`` into
+``.page-speed-tools/`` (hidden: Jupyter Book globs every visible file of the repo).
+
+With ``--before DIR`` (the HTML folder of another build, e.g. of an older commit) both sites are
+measured side by side, page after page, so that the load of the shared machine hits both alike.
+Writes a table into ``benchmarks/README.md`` and the raw numbers into
+``_build/page-speed.json``.
+
+Usage: ``python benchmarks/page_speed.py [--site DIR] [--before DIR] [--pages DOC ...]
+[--no-desktop] [--no-readme]`` (``--site`` defaults to building this repo's site).
+
+>>> _arrow([26.0, 81.0], "{:.0f}")
+'26 → **81**'
+>>> _arrow([None, 3.5], "{:.1f}")
+'3.5'
+"""
+
+import argparse
+import functools
+import gzip
+import hashlib
+import http.server
+import io
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+from pathlib import Path
+
+from _readme import write_section
+from grader import site
+from grader.browser import CHROMIUM_ARGS, ensure_chromium
+from grader.site_html import WIDE_BLOCKS_JS
+
+TOOLS_SPEC = Path(__file__).with_name("page_speed_tools")  # package.json, package-lock.json
+TOOLS = site.REPO / ".page-speed-tools"
+RAW = site.REPO / "_build" / "page-speed.json"
+PHONE = {"width": 390, "height": 844}
+# Files a static host serves compressed (fonts and PNGs are compressed already).
+COMPRESSED = (".html", ".js", ".css", ".json", ".svg", ".txt", ".inv", ".map", ".xml")
+AUDITS = {"lcp": "largest-contentful-paint", "fcp": "first-contentful-paint",
+          "tbt": "total-blocking-time", "cls": "cumulative-layout-shift",
+          "bytes": "total-byte-weight"}
+
+
+def install_tools():
+    """``npm ci`` Lighthouse and axe-core into ``.page-speed-tools`` unless already there."""
+    lock = TOOLS_SPEC / "package-lock.json"
+    digest = hashlib.sha256(lock.read_bytes()).hexdigest()
+    stamp = TOOLS / ".stamp"
+    if stamp.is_file() and stamp.read_text().strip() == digest:
+        return TOOLS / "node_modules"
+    TOOLS.mkdir(exist_ok=True)
+    modules = site.npm_ci(TOOLS_SPEC, TOOLS)
+    stamp.write_text(digest + "\n")
+    return modules
+
+
+class GzipHandler(http.server.SimpleHTTPRequestHandler):
+    """Static files, text types gzip-compressed when the client accepts it (as static hosts do)."""
+
+    _cache = {}
+
+    def log_message(self, *args):
+        pass
+
+    def end_headers(self):
+        self.send_header("Cache-Control", "max-age=600")  # what GitHub Pages sends
+        super().end_headers()
+
+    def send_head(self):
+        path = self.translate_path(self.path)
+        if (not os.path.isfile(path) or not path.endswith(COMPRESSED)
+                or "gzip" not in self.headers.get("Accept-Encoding", "")):
+            return super().send_head()
+        key = (path, os.stat(path).st_mtime_ns)
+        if key not in self._cache:
+            self._cache[key] = gzip.compress(Path(path).read_bytes(), compresslevel=6)
+        body = self._cache[key]
+        self.send_response(200)
+        self.send_header("Content-Type", self.guess_type(path))
+        self.send_header("Content-Encoding", "gzip")
+        self.send_header("Content-Length", str(len(body)))
+        self.send_header("Vary", "Accept-Encoding")
+        self.end_headers()
+        return io.BytesIO(body)
+
+
+def serve(folder):
+    """Serve ``folder`` on 127.0.0.1 in a thread; returns (server, base URL)."""
+    handler = functools.partial(GzipHandler, directory=str(folder))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server, f"http://127.0.0.1:{server.server_address[1]}/"
+
+
+def lighthouse(modules, url, preset=None):
+    """One Lighthouse run of ``url``: scores (0-100), metrics and the failed accessibility audits."""
+    with tempfile.TemporaryDirectory(prefix="lighthouse-") as tmp:
+        out = Path(tmp) / "report.json"
+        cmd = ["node", str(modules / "lighthouse" / "cli" / "index.js"), url, "--quiet",
+               "--output=json", f"--output-path={out}",
+               "--only-categories=performance,accessibility,seo",
+               "--chrome-flags=" + " ".join(["--headless=new", *CHROMIUM_ARGS])]
+        if preset:
+            cmd.append(f"--preset={preset}")
+        env = dict(os.environ, CHROME_PATH=ensure_chromium())
+        done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600,
+                              cwd=tmp)
+        if done.returncode or not out.is_file():
+            raise RuntimeError(f"lighthouse {url} failed ({done.returncode}):\n"
+                               + (done.stdout + done.stderr)[-2000:])
+        report = json.loads(out.read_text())
+    audits, cats = report["audits"], report["categories"]
+    result = {name: cat["score"] * 100 for name, cat in cats.items()}
+    result.update({key: audits[aid]["numericValue"] for key, aid in AUDITS.items()})
+    result["requests"] = len(audits["network-requests"]["details"]["items"])
+    result["failed"] = sorted(
+        ref["id"] for name in ("accessibility", "seo") for ref in cats[name]["auditRefs"]
+        if ref["weight"] > 0 and audits[ref["id"]]["score"] == 0)
+    return result
+
+
+PHONE_JS = """async () => {
+  // a reader scrolling down the page: lazily loaded figures load on the way
+  for (let y = 0; y < document.body.scrollHeight; y += 400) {
+    window.scrollTo(0, y);
+    await new Promise(r => setTimeout(r, 60));
+  }
+  const views = document.querySelectorAll(
+      'script[type="application/vnd.jupyter.widget-view+json"]').length;
+  for (let i = 0; i < 200; i++) {
+    if (document.querySelectorAll('.widget-subarea .jupyter-widgets').length >= views) break;
+    await new Promise(r => setTimeout(r, 100));
+  }
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) await MathJax.startup.promise;
+  window.scrollTo(0, 0);
+}"""
+
+
+def on_phone(browser, modules, url):
+    """axe-core violations and too-wide equations/code of ``url`` at 390 x 844."""
+    page = browser.new_page(viewport=PHONE)
+    try:
+        page.goto(url, wait_until="load")
+        page.evaluate(PHONE_JS)
+        page.wait_for_timeout(500)  # math-fit.js runs after MathJax
+        result = page.evaluate(WIDE_BLOCKS_JS)
+        result["wide_equations"] = len(result["wide_equations"])
+        result["wide_code"] = len(result["wide_code"])
+        page.add_script_tag(path=str(modules / "axe-core" / "axe.min.js"))
+        violations = page.evaluate(
+            "() => axe.run(document, {resultTypes: ['violations']})"
+            ".then(r => r.violations.map(v => [v.id, v.nodes.length]))")
+    finally:
+        page.close()
+    result["axe"] = sorted(f"{rule} ({n})" for rule, n in violations)
+    return result
+
+
+def measure(sites, pages, desktop=True):
+    """{label: {page: numbers}} for every site (label -> HTML folder), page after page."""
+    from playwright.sync_api import sync_playwright
+
+    modules = install_tools()
+    servers = {label: serve(folder) for label, folder in sites.items()}
+    results = {label: {} for label in sites}
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=ensure_chromium(), args=CHROMIUM_ARGS)
+            for doc in pages:
+                for label, (_, base) in servers.items():
+                    url = f"{base}{doc}.html"
+                    print(f"page_speed: {label} {doc}", file=sys.stderr, flush=True)
+                    numbers = lighthouse(modules, url)
+                    if desktop:
+                        numbers["desktop_cls"] = lighthouse(modules, url, "desktop")["cls"]
+                    numbers.update(on_phone(browser, modules, url))
+                    results[label][doc] = numbers
+            browser.close()
+    finally:
+        for server, _ in servers.values():
+            server.shutdown()
+            server.server_close()
+    return results
+
+
+def _arrow(values, fmt):
+    """'before → **after**' (after in bold), or just the one value measured."""
+    shown = [fmt.format(v) for v in values if v is not None]
+    if len(shown) == 2:
+        return f"{shown[0]} → **{shown[1]}**"
+    return shown[0] if shown else "-"
+
+
+COLUMNS = [  # header, key, format, scale
+    ("performance", "performance", "{:.0f}", 1), ("LCP (s)", "lcp", "{:.1f}", 1e-3),
+    ("TBT (ms)", "tbt", "{:.0f}", 1), ("total KB", "bytes", "{:.0f}", 1 / 1024),
+    ("requests", "requests", "{:.0f}", 1), ("accessibility", "accessibility", "{:.0f}", 1),
+    ("SEO", "seo", "{:.0f}", 1), ("desktop CLS", "desktop_cls", "{:.3f}", 1),
+]
+
+
+def table(results, pages):
+    labels = list(results)
+    head = ["page"] + [c[0] for c in COLUMNS] + ["wide equations", "wide code", "axe"]
+    lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 2) + "---|"]
+    for doc in pages:
+        rows = [results[label][doc] for label in labels]
+        cells = [f"`{doc}`"]
+        for _, key, fmt, scale in COLUMNS:
+            vals = [r.get(key) for r in rows]
+            cells.append(_arrow([v * scale if v is not None else None for v in vals], fmt))
+        for key, total in (("wide_equations", "equations"), ("wide_code", "code")):
+            cells.append(" → ".join(f"{r[key]}/{r[total]}" for r in rows))
+        cells.append(" → ".join(", ".join(r["axe"]) or "none" for r in rows))
+        lines.append("| " + " | ".join(cells) + " |")
+    if len(labels) == 2:
+        lines.append("")
+        for key, name in (("performance", "performance"), ("accessibility", "accessibility")):
+            for label in labels:
+                vals = [results[label][doc][key] for doc in pages]
+                lines.append(f"- {name} of `{label}`: min {min(vals):.0f}, median "
+                             f"{statistics.median(vals):.0f} over {len(vals)} pages")
+    for label in labels:
+        failed = sorted({a for doc in pages for a in results[label][doc]["failed"]})
+        lines.append(f"- Lighthouse accessibility and SEO audits failed on some page of "
+                     f"`{label}`: {', '.join(failed) or 'none'}")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--site", type=Path, help="HTML folder to measure (default: build this repo)")
+    p.add_argument("--before", type=Path, help="HTML folder of another build to compare with")
+    p.add_argument("--label", default="after", help="name of --site in the table")
+    p.add_argument("--before-label", default="before", help="name of --before in the table")
+    p.add_argument("--pages", nargs="+", help="docnames (default: every page of the toc, "
+                   "genindex and search)")
+    p.add_argument("--no-desktop", action="store_true", help="skip the desktop run (layout shift)")
+    p.add_argument("--no-readme", action="store_true", help="print only, do not edit README.md")
+    args = p.parse_args(argv)
+    html = args.site or site.build_site().html
+    sites = ({args.before_label: args.before} if args.before else {}) | {args.label: html}
+    for folder in sites.values():
+        if not (Path(folder) / "genindex.html").is_file():
+            raise SystemExit(f"{folder} is not the HTML folder of a built site (no genindex.html)")
+    pages = args.pages or site.toc_pages() + ["genindex", "search"]
+    results = measure(sites, pages, desktop=not args.no_desktop)
+    RAW.parent.mkdir(exist_ok=True)
+    RAW.write_text(json.dumps(results, indent=1) + "\n")
+    text = table(results, pages)
+    print("\n" + text)
+    if not args.no_readme:
+        write_section("page_speed", "## Page speed on a phone (`benchmarks/page_speed.py`)\n\n"
+                      + NOTES + "\n\n" + text)
+        print("\nwrote the page speed section of benchmarks/README.md")
+    return 0
+
+
+NOTES = """\
+Lighthouse 12.2.3 with its default mobile settings (simulated slow 4G: 150 ms round trip,
+1.6 Mbit/s; 4x CPU slowdown; Moto G Power screen) and, for the layout shift, its desktop preset;
+Debian's Chromium, headless; the site served from 127.0.0.1 with gzip. The phone columns
+(*wide equations*, *wide code*: display equations and `pre` blocks wider than their box, out of
+all; *axe*: axe-core 4.14.1 violations with their node counts) come from Chromium at 390 x 844
+after scrolling down the page once, so that lazily loaded figures are in. One run per page
+(Lighthouse's scores vary by a few points between runs, more on a loaded machine); the two sites
+are measured in turn, page by page."""
+
+
+if __name__ == "__main__":
+    sys.exit(main())
