@@ -34,9 +34,10 @@ KEEP_BLOCKING = ("documentation_options.js",)  # inline scripts of the page writ
 DESCRIPTION_LENGTH = 160
 FIXED_DESCRIPTIONS = {"genindex": "Index of the terms of the {title} course-book.",
                       "search": "Search the pages of the {title} course-book."}
-CONTROL_MODELS = ("SelectionSliderModel", "ToggleButtonsModel", "IntSliderModel",
-                  "FloatSliderModel", "DropdownModel", "CheckboxModel")
-CONTROL_HEIGHT = 36  # px a control row takes above the picture (ipywidgets 8 defaults)
+# px a control takes above the picture (ipywidgets 8, measured at 390 and 1280 px: a slider
+# 29-30; toggle buttons 67 on a desktop, 96 on a phone, where they wrap)
+CONTROL_HEIGHTS = {"SelectionSliderModel": 30, "IntSliderModel": 30, "FloatSliderModel": 30,
+                   "DropdownModel": 32, "CheckboxModel": 32, "ToggleButtonsModel": 80}
 
 
 STATE_PREFIX = "window.kinlabWidgetState = "  # <page>.widgets.js: this, the JSON, ";\n"
@@ -134,7 +135,7 @@ def sized_images(body, size_of):
 
 
 def _poster(models, model_id):
-    """(first picture's ``<img>`` tag, number of controls above it) of a widget, or None."""
+    """(first picture's ``<img>`` tag, px of the controls above it) of a widget, or None."""
     model = models.get(model_id)
     if model is None:
         return None
@@ -151,7 +152,7 @@ def _poster(models, model_id):
         found = _poster(models, child)
         if found is not None:
             return found[0], controls + found[1]
-        controls += models.get(child, {}).get("model_name") in CONTROL_MODELS
+        controls += CONTROL_HEIGHTS.get(models.get(child, {}).get("model_name"), 0)
     return None
 
 
@@ -159,14 +160,14 @@ def widget_posters(body, state):
     """``body`` with each widget view preceded by its first picture, until the widget renders.
 
     ``widgets-loader.js`` removes it once the widget shows a picture. The poster sits below a
-    margin the size of the widget's controls, so the text after it does not move.
+    padding the size of the widget's controls, so the text after it does not move.
 
     >>> st = {"state": {"v": {"model_name": "VBoxModel", "state": {"children": ["IPY_MODEL_s",
     ...       "IPY_MODEL_h"]}}, "s": {"model_name": "SelectionSliderModel", "state": {}},
     ...       "h": {"model_name": "HTMLModel", "state": {"value": '<img src="x.png" alt="A">'}}}}
     >>> widget_posters('<script type="application/vnd.jupyter.widget-view+json">'
-    ...                '{"model_id": "v"}</script>', st)[:94]
-    '<img src="x.png" alt="A" class="jupyter-widget kinlab-poster" style="margin-top: 36px"><script'
+    ...                '{"model_id": "v"}</script>', st)[:95]
+    '<img src="x.png" alt="A" class="jupyter-widget kinlab-poster" style="padding-top: 30px"><script'
     """
     models = state.get("state", {})
 
@@ -179,7 +180,7 @@ def widget_posters(body, state):
             return match.group(0)
         attrs = _Attrs(found[0]).attrs or {}
         attrs["class"] = "jupyter-widget kinlab-poster"
-        attrs["style"] = f"margin-top: {found[1] * CONTROL_HEIGHT}px"
+        attrs["style"] = f"padding-top: {found[1]}px"
         return _tag("img", attrs) + match.group(0)
 
     return VIEW_SCRIPT.sub(one, body)

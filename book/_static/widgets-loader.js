@@ -2,7 +2,7 @@
  *
  * The widget code (RequireJS, widgets-config.js and the html-manager's embed-amd.js, 3.6 MB) and
  * the widget state (<page>.widgets.js, written by grader/site_html.py: the frames of every
- * figure) are loaded only when a widget comes within a screen of the viewport, when a reader
+ * figure) are loaded only when a widget comes within 200 px of the viewport, when a reader
  * follows the "Skip to the interactive figure" link, or before printing. Until then each widget
  * shows its first picture (a poster, removed when the widget has rendered). Everything comes
  * from this site: no CDN, no kernel.
@@ -92,8 +92,11 @@
   function unposter() {
     document.querySelectorAll("img.kinlab-poster").forEach(function (poster) {
       var area = poster.nextElementSibling;
-      if (area && area.classList.contains("widget-subarea") && area.querySelector("img")) {
+      var picture = area && area.classList.contains("widget-subarea") && area.querySelector("img");
+      if (picture && picture.complete) {
         poster.remove();
+      } else if (picture) {
+        picture.addEventListener("load", unposter, {once: true});
       }
     });
   }
@@ -125,7 +128,7 @@
         near.disconnect();
         start();
       }
-    }, {rootMargin: "100% 0px"});
+    }, {rootMargin: "0px 0px 200px 0px"});  // 200 px before it scrolls into view
     targets.forEach(function (t) { near.observe(t); });
   } else {
     start();
