@@ -51,8 +51,9 @@ FONT_DIR = "@jupyter-widgets/html-manager/dist"
 # Inputs of the executed pages that Sphinx does not track: any file here changes figures.
 DEPENDENCIES = ("solutions", "book/kinlab", "requirements.txt")
 DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter_cache
-# The site's own static files (scripts, favicon, vendored assets): a change re-writes every page.
-STATIC = ("book/_static",)
+# The site's own static files (scripts, favicon, vendored assets) and what rewrites its pages
+# (grader/site_html.py, the theme templates): a change re-writes every page.
+STATIC = ("book/_static", "grader/site_html.py", "grader/site_assets/templates")
 STATIC_STAMP = ".site-static.sha256"
 # A kernel that could not start because its port was taken meanwhile: worth one retry.
 KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")

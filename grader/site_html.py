@@ -9,7 +9,7 @@ Runs on every page (``html-page-context``, after myst-nb and the theme):
   widget code only when a reader nears a widget; until then each widget shows its first
   picture (a *poster*, from the state), in the space the widget will take;
 - every image of the body gets its ``width`` and ``height`` (nothing shifts while loading), all
-  but the first load lazily;
+  but the first load lazily, and each figure links to itself (tap to see it full size);
 - the page gets a ``<meta name="description">``: its first paragraph of plain text;
 - the sidebar's expand buttons (``<summary>``, empty but for an icon) get a name.
 
@@ -134,6 +134,24 @@ def sized_images(body, size_of):
     return re.sub(r"<img\b[^>]*>", one, body)
 
 
+def full_size_links(body):
+    """``body`` with each picture of ``_images/`` inside a link to itself: tap to see it whole.
+
+    On a phone a figure shrinks to the screen; the link opens it at full size (and zoomable).
+
+    >>> full_size_links('<p><img alt="A" src="../_images/a.png" /></p>')
+    '<p><a class="kinlab-full-size" href="../_images/a.png"><img alt="A" src="../_images/a.png" /></a></p>'
+    >>> full_size_links('<a href="x"><img src="_images/a.png"></a>')
+    '<a href="x"><img src="_images/a.png"></a>'
+    """
+    def one(match):
+        if match.group(1):
+            return match.group(0)
+        return f'<a class="kinlab-full-size" href="{match.group(3)}">{match.group(2)}</a>'
+
+    return re.sub(r'(<a\b[^>]*>\s*)?(<img\b[^>]*\bsrc="([^"]*_images/[^"]+)"[^>]*>)', one, body)
+
+
 def _poster(models, model_id):
     """(first picture's ``<img>`` tag, px of the controls above it) of a widget, or None."""
     model = models.get(model_id)
@@ -253,7 +271,7 @@ def on_page(app, pagename, templatename, context, doctree):
                     attrs = dict(js.attributes, **{"data-state": page.name})
                     scripts[i] = type(js)(js.filename, priority=js.priority, **attrs)
     if body:
-        context["body"] = sized_images(body, _image_sizes(app))
+        context["body"] = full_size_links(sized_images(body, _image_sizes(app)))
     title = app.config.project or app.config.html_title or ""
     fixed = FIXED_DESCRIPTIONS.get(pagename, "")
     description = fixed.format(title=title) if fixed else meta_description(

@@ -195,6 +195,10 @@ def test_pages_have_descriptions_sized_images_and_named_toggles(built):
         unsized = [tag[:120] for tag in re.findall(r"<img\b[^>]*>", text)
                    if not ("width=" in tag and "height=" in tag)]
         assert unsized == [], f"{name}: images without a size: {unsized[:2]}"
+        figures = re.findall(r'(<a [^>]*href="([^"]+)">)?<img [^>]*src="([^"]*_images/[^"]+)"',
+                             text)
+        unlinked = [src for link, href, src in figures if href != src]
+        assert unlinked == [], f"{name}: figures without a full-size link: {unlinked[:2]}"
         unnamed = re.findall(r"<summary>(?:(?!</summary>).)*?</summary>", text, re.S)
         unnamed = [s for s in unnamed if not re.sub(r"<[^>]+>", "", s).strip()]
         assert unnamed == [], f"{name}: {len(unnamed)} <summary> without a name"
