@@ -99,10 +99,12 @@ sphinx:
       # The exercises' student views (book/<chapter>/exercise.ipynb), regenerated when a master
       # or the cases change; see grader/site_exercises.py.
       - grader.site_exercises
-      # Pages for a phone on a slow network: deferred scripts, widget state out of the page,
-      # image sizes, meta descriptions, named sidebar toggles; see grader/site_html.py.
+      # Pages for a phone on a slow network: deferred scripts, widget state out of the page
+      # (posters meanwhile), image sizes and full-size links, meta descriptions, named sidebar
+      # toggles; see grader/site_html.py.
       - grader.site_html
-    # Theme templates of ours: the search scripts deferred, the search button's name.
+    # Theme templates of ours: the search scripts deferred, no fontawesome.js, the search
+    # field's name matching its text.
     templates_path: [grader/site_assets/templates]
     language: en
     # Privacy (design.md section 3): publish no page sources.
@@ -124,7 +126,7 @@ sphinx:
     html_js_files:
       # ipywidgets 8 typesets with the MathJax 2 API; Sphinx loads MathJax 3. Deferred after MathJax.
       - [mathjax2-bridge.js, {defer: defer, priority: 600}]
-      # Scales display equations too wide for a phone down to their box.
+      # Breaks display equations too wide for a phone into lines, or scales them to their box.
       - [math-fit.js, {defer: defer, priority: 600}]
     html_css_files: [site.css]
     mathjax_path: vendor/mathjax/tex-chtml.js

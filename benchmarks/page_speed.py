@@ -9,12 +9,18 @@ pinned in ``benchmarks/page_speed_tools/package-lock.json`` and installed with `
 ``.page-speed-tools/`` (hidden: Jupyter Book globs every visible file of the repo).
 
 With ``--before DIR`` (the HTML folder of another build, e.g. of an older commit) both sites are
-measured side by side, page after page, so that the load of the shared machine hits both alike.
-Writes a table into ``benchmarks/README.md`` and the raw numbers into
-``_build/page-speed.json``.
+measured side by side, page after page, so that the load of the shared machine hits both alike,
+and the table goes into ``benchmarks/README.md`` (without ``--before`` it is only printed). The
+raw numbers go to ``_build/page-speed.json``.
 
 Usage: ``python benchmarks/page_speed.py [--site DIR] [--before DIR] [--pages DOC ...]
-[--no-desktop] [--no-readme]`` (``--site`` defaults to building this repo's site).
+[--no-desktop] [--no-readme] [--from-raw]`` (``--site`` defaults to building this repo's site).
+A "before" site of an older commit, built with this venv (``PYTHONPATH`` puts that tree's
+packages first, and its own ``grader.site_exercises`` then accepts it)::
+
+    git worktree add /tmp/before 9b1a151
+    (cd /tmp/before && PYTHONPATH=/tmp/before:/tmp/before/book python -m grader site)
+    python benchmarks/page_speed.py --before /tmp/before/_build/html
 
 >>> _arrow([26.0, 81.0], "{:.0f}")
 '26 → **81**'
@@ -104,8 +110,20 @@ def serve(folder):
     return server, f"http://127.0.0.1:{server.server_address[1]}/"
 
 
-def lighthouse(modules, url, preset=None):
-    """One Lighthouse run of ``url``: scores (0-100), metrics and the failed accessibility audits."""
+def lighthouse(modules, url, preset=None, tries=3):
+    """Lighthouse on ``url``: scores (0-100), metrics and the failed accessibility audits.
+
+    A run that yields no score (Lighthouse could not read its trace, which happens on a loaded
+    machine) is tried again, up to ``tries`` runs.
+    """
+    for _ in range(tries - 1):
+        result = _lighthouse_once(modules, url, preset)
+        if None not in result.values():
+            return result
+    return _lighthouse_once(modules, url, preset)
+
+
+def _lighthouse_once(modules, url, preset):
     with tempfile.TemporaryDirectory(prefix="lighthouse-") as tmp:
         out = Path(tmp) / "report.json"
         cmd = ["node", str(modules / "lighthouse" / "cli" / "index.js"), url, "--quiet",
@@ -122,8 +140,9 @@ def lighthouse(modules, url, preset=None):
                                + (done.stdout + done.stderr)[-2000:])
         report = json.loads(out.read_text())
     audits, cats = report["audits"], report["categories"]
-    result = {name: cat["score"] * 100 for name, cat in cats.items()}
-    result.update({key: audits[aid]["numericValue"] for key, aid in AUDITS.items()})
+    result = {name: None if cat["score"] is None else cat["score"] * 100
+              for name, cat in cats.items()}
+    result.update({key: audits[aid].get("numericValue") for key, aid in AUDITS.items()})
     result["requests"] = len(audits["network-requests"]["details"]["items"])
     result["failed"] = sorted(
         ref["id"] for name in ("accessibility", "seo") for ref in cats[name]["auditRefs"]
@@ -175,6 +194,7 @@ def measure(sites, pages, desktop=True):
     modules = install_tools()
     servers = {label: serve(folder) for label, folder in sites.items()}
     results = {label: {} for label in sites}
+    RAW.parent.mkdir(exist_ok=True)
     try:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=ensure_chromium(), args=CHROMIUM_ARGS)
@@ -187,6 +207,7 @@ def measure(sites, pages, desktop=True):
                         numbers["desktop_cls"] = lighthouse(modules, url, "desktop")["cls"]
                     numbers.update(on_phone(browser, modules, url))
                     results[label][doc] = numbers
+                    RAW.write_text(json.dumps(results, indent=1) + "\n")  # so far
             browser.close()
     finally:
         for server, _ in servers.values():
@@ -213,12 +234,14 @@ COLUMNS = [  # header, key, format, scale
 
 def table(results, pages):
     labels = list(results)
-    head = ["page"] + [c[0] for c in COLUMNS] + ["wide equations", "wide code", "axe"]
+    columns = [c for c in COLUMNS if any(results[label][doc].get(c[1]) is not None
+                                         for label in labels for doc in pages)]
+    head = ["page"] + [c[0] for c in columns] + ["wide equations", "wide code", "axe"]
     lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 2) + "---|"]
     for doc in pages:
         rows = [results[label][doc] for label in labels]
         cells = [f"`{doc}`"]
-        for _, key, fmt, scale in COLUMNS:
+        for _, key, fmt, scale in columns:
             vals = [r.get(key) for r in rows]
             cells.append(_arrow([v * scale if v is not None else None for v in vals], fmt))
         for key, total in (("wide_equations", "equations"), ("wide_code", "code")):
@@ -229,7 +252,8 @@ def table(results, pages):
         lines.append("")
         for key, name in (("performance", "performance"), ("accessibility", "accessibility")):
             for label in labels:
-                vals = [results[label][doc][key] for doc in pages]
+                vals = [results[label][doc][key] for doc in pages
+                        if results[label][doc][key] is not None]
                 lines.append(f"- {name} of `{label}`: min {min(vals):.0f}, median "
                              f"{statistics.median(vals):.0f} over {len(vals)} pages")
     for label in labels:
@@ -249,19 +273,24 @@ def main(argv=None):
                    "genindex and search)")
     p.add_argument("--no-desktop", action="store_true", help="skip the desktop run (layout shift)")
     p.add_argument("--no-readme", action="store_true", help="print only, do not edit README.md")
+    p.add_argument("--from-raw", action="store_true",
+                   help=f"measure nothing: make the table again from {RAW.name}")
     args = p.parse_args(argv)
-    html = args.site or site.build_site().html
-    sites = ({args.before_label: args.before} if args.before else {}) | {args.label: html}
-    for folder in sites.values():
-        if not (Path(folder) / "genindex.html").is_file():
-            raise SystemExit(f"{folder} is not the HTML folder of a built site (no genindex.html)")
-    pages = args.pages or site.toc_pages() + ["genindex", "search"]
-    results = measure(sites, pages, desktop=not args.no_desktop)
-    RAW.parent.mkdir(exist_ok=True)
-    RAW.write_text(json.dumps(results, indent=1) + "\n")
+    if args.from_raw:
+        results = json.loads(RAW.read_text())
+        pages = list(next(iter(results.values())))
+    else:
+        html = args.site or site.build_site().html
+        sites = ({args.before_label: args.before} if args.before else {}) | {args.label: html}
+        for folder in sites.values():
+            if not (Path(folder) / "genindex.html").is_file():
+                raise SystemExit(f"{folder} is not the HTML folder of a built site "
+                                 "(no genindex.html)")
+        pages = args.pages or site.toc_pages() + ["genindex", "search"]
+        results = measure(sites, pages, desktop=not args.no_desktop)
     text = table(results, pages)
     print("\n" + text)
-    if not args.no_readme:
+    if len(results) == 2 and not args.no_readme:
         write_section("page_speed", "## Page speed on a phone (`benchmarks/page_speed.py`)\n\n"
                       + NOTES + "\n\n" + text)
         print("\nwrote the page speed section of benchmarks/README.md")
@@ -270,13 +299,24 @@ def main(argv=None):
 
 NOTES = """\
 Lighthouse 12.2.3 with its default mobile settings (simulated slow 4G: 150 ms round trip,
-1.6 Mbit/s; 4x CPU slowdown; Moto G Power screen) and, for the layout shift, its desktop preset;
-Debian's Chromium, headless; the site served from 127.0.0.1 with gzip. The phone columns
-(*wide equations*, *wide code*: display equations and `pre` blocks wider than their box, out of
-all; *axe*: axe-core 4.14.1 violations with their node counts) come from Chromium at 390 x 844
-after scrolling down the page once, so that lazily loaded figures are in. One run per page
-(Lighthouse's scores vary by a few points between runs, more on a loaded machine); the two sites
-are measured in turn, page by page."""
+1.6 Mbit/s; 4x CPU slowdown; Moto G Power screen) and, unless `--no-desktop`, its desktop preset
+for the layout shift; Debian's Chromium, headless; the site served from 127.0.0.1 with gzip. The
+phone columns (*wide equations*, *wide code*: display equations and `pre` blocks wider than their
+box, out of all; *axe*: axe-core 4.14.1 violations with their node counts) come from Chromium at
+390 x 844 after scrolling down the page once, so that lazily loaded widgets are in. One run per
+page; the two sites are measured in turn, page by page. Lighthouse simulates the slow network
+and CPU from what it observes, so a loaded machine (the 2 cores here are shared by several
+builds) raises TBT and lowers the performance score of both sites alike: compare the two
+columns, not the numbers with another day's.
+
+What the "after" site does (grader/site_html.py, book/_static/widgets-loader.js, math-fit.js,
+site.css, grader/site_assets/templates): no script blocks the first paint (all deferred but
+the tiny `documentation_options.js`; the theme's 540 KB `fontawesome.js` dropped, its stylesheet
+draws the same icons); the widget state (`<page>.widgets.js`, 16-colour PNG frames) and code
+(RequireJS and the 3.6 MB html-manager) load only when a reader comes within 200 px of a widget,
+which shows its first picture meanwhile, in the space the widget takes; images carry their size;
+every page has a meta description. What remains on the math chapters is MathJax typesetting in
+the browser: most of their TBT and what layout shift is left."""
 
 
 if __name__ == "__main__":

@@ -97,8 +97,9 @@ def dependency_hash(root=REPO):
 def npm_ci(assets, workdir):
     """``npm ci`` the pinned packages of ``assets`` in ``workdir``; returns its node_modules.
 
-    The install lives outside the repo on purpose: Jupyter Book globs every file under the
-    source folder on each build, and node_modules holds about 12,000 of them (+9 s a build).
+    Keep ``workdir`` outside the repo or in a hidden folder: Jupyter Book globs every visible
+    file under the source folder on each build, and node_modules holds thousands (the site
+    assets' about 12,000: +9 s a build).
     """
     workdir = Path(workdir)
     for name in ("package.json", "package-lock.json"):
