@@ -51,8 +51,9 @@ FONT_DIR = "@jupyter-widgets/html-manager/dist"
 # Inputs of the executed pages that Sphinx does not track: any file here changes figures.
 DEPENDENCIES = ("solutions", "book/kinlab", "requirements.txt")
 DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter_cache
-# The site's own static files (scripts, favicon, vendored assets): a change re-writes every page.
-STATIC = ("book/_static",)
+# The site's own static files (scripts, favicon, vendored assets) and what rewrites its pages
+# (grader/site_html.py, the theme templates): a change re-writes every page.
+STATIC = ("book/_static", "grader/site_html.py", "grader/site_assets/templates")
 STATIC_STAMP = ".site-static.sha256"
 # A kernel that could not start because its port was taken meanwhile: worth one retry.
 KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")
@@ -93,11 +94,12 @@ def dependency_hash(root=REPO):
     return _sha256_files(root, DEPENDENCIES)
 
 
-def _npm_ci(assets, workdir):
+def npm_ci(assets, workdir):
     """``npm ci`` the pinned packages of ``assets`` in ``workdir``; returns its node_modules.
 
-    The install lives outside the repo on purpose: Jupyter Book globs every file under the
-    source folder on each build, and node_modules holds about 12,000 of them (+9 s a build).
+    Keep ``workdir`` outside the repo or in a hidden folder: Jupyter Book globs every visible
+    file under the source folder on each build, and node_modules holds thousands (the site
+    assets' about 12,000: +9 s a build).
     """
     workdir = Path(workdir)
     for name in ("package.json", "package-lock.json"):
@@ -143,7 +145,7 @@ def vendor_assets(root=REPO, force=False):
             and all((vendor / dst).exists() for dst in VENDORED)):
         return False
     with tempfile.TemporaryDirectory(prefix="site-assets-npm-") as workdir:
-        modules = _npm_ci(assets, workdir)
+        modules = npm_ci(assets, workdir)
         missing = [src for src in VENDORED.values() if not (modules / src).exists()]
         if missing:
             raise SiteBuildError(f"the npm packages pinned in {lock} lack {missing}: "
