@@ -1,6 +1,6 @@
 # Jupyter Book 1 configuration of the course-book site. Build it with `python -m grader site`
 # (vendors the offline JavaScript first, then runs `jupyter-book build . -W`); see grader/site.py.
-# The site must work with no network and must not publish sources: see design.md sections 3 and 6.
+# The site must work with no network and must not publish sources (docs/design.md, sections 4, 7).
 title: Robot Kinematics
 author: Robot Kinematics course team
 copyright: "2026"
@@ -107,7 +107,7 @@ sphinx:
     # field's name matching its text.
     templates_path: [grader/site_assets/templates]
     language: en
-    # Privacy (design.md section 3): publish no page sources.
+    # Privacy (docs/design.md section 4): publish no page sources.
     html_copy_source: false
     html_show_sourcelink: false
     # pydata-sphinx-theme logs a console error on a first visit when no default mode is set.
@@ -117,7 +117,7 @@ sphinx:
       use_fullscreen_button: true
       use_source_button: false
       search_bar_text: Search this book...
-    # Offline assets (design.md section 6), vendored by grader/site.py into book/_static/vendor/.
+    # Offline assets (docs/design.md section 7), vendored by grader/site.py into book/_static/vendor/.
     # Relative paths are relative to the site's _static/ folder.
     html_static_path: [book/_static]
     # Copied to the site root: /favicon.ico, which browsers fetch for pages without an icon link

@@ -1,7 +1,7 @@
 """Build the course-book website: vendor its JavaScript, keep outputs fresh, run Jupyter Book.
 
-The site must work with no network (design.md section 6), so MathJax 3, RequireJS and the Jupyter
-widgets HTML manager come from pinned npm packages (``grader/site_assets/package-lock.json``),
+The site must work with no network (docs/design.md section 7), so MathJax 3, RequireJS and the
+Jupyter widgets HTML manager come from pinned npm packages (``grader/site_assets/package-lock.json``),
 installed with ``npm ci`` in a temporary folder and copied into ``book/_static/vendor/``
 (gitignored); only when that copy is missing or older than the lock file.
 

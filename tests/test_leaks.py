@@ -1,4 +1,4 @@
-"""The privacy invariant (design.md section 3), tested on every public output.
+"""The privacy invariant (docs/design.md section 4), tested on every public output.
 
 No line of a master's solution block, no hidden test (its code, its case file, its random
 inputs) and no line of a ``solutions`` function body may appear in the student folders, the
