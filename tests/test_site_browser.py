@@ -8,15 +8,11 @@ its box, and the widgets of the heaviest page work from the keyboard alone (a sk
 sliders that speak their value, a visible focus ring, the picture changing).
 """
 
-import functools
-import http.server
-import threading
 from urllib.parse import urlsplit
 
 import pytest
 
 from grader import site
-from grader.browser import CHROMIUM_ARGS, ensure_chromium
 from grader.site_html import WIDE_BLOCKS_JS
 
 pytestmark = pytest.mark.slow
@@ -73,35 +69,6 @@ FIGURE_BOX_JS = """(root) => {
 }"""
 
 
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
-@pytest.fixture(scope="session")
-def served():
-    """Build the site once (-W), serve its HTML on 127.0.0.1; yields the base URL."""
-    built = site.build_site(ROOT)
-    handler = functools.partial(_QuietHandler, directory=str(built.html))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
-    server.server_close()
-
-
-@pytest.fixture(scope="session")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    executable = ensure_chromium()
-    with sync_playwright() as p:
-        chromium = p.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
-        yield chromium
-        chromium.close()
-
-
 class _Watch:
     """Records every request, failure and console error of a page."""
 
@@ -130,6 +97,19 @@ class _Watch:
         parts = urlsplit(url)
         if parts.scheme != "http" or parts.netloc != self.origin:
             self.outside.append(request.url)
+
+
+def _load_widgets(page):
+    """Bring the first widget near the view (widgets load only when a reader nears them), wait
+    until every widget view of the page has rendered; returns how many views the page has."""
+    views = page.locator(VIEW).count()
+    if views:
+        page.locator(WIDGET_BOX).first.scroll_into_view_if_needed()  # loads the widgets
+        page.wait_for_function(
+            "n => Array.from(document.querySelectorAll('.widget-subarea'))"
+            ".filter(e => e.querySelector('.jupyter-widgets')).length >= n", arg=views,
+            timeout=20000)
+    return views
 
 
 def _figure_shot(page, widget):
@@ -171,13 +151,8 @@ def test_page_in_browser(served, browser, docname):
         assert math["typeset"] == math["math"], f"{math['math'] - math['typeset']} of " \
             f"{math['math']} math elements not typeset (MathJax loaded: {math['loaded']})"
 
-        views = page.locator(VIEW).count()
+        views = _load_widgets(page)
         if views:
-            page.locator(WIDGET_BOX).first.scroll_into_view_if_needed()  # loads the widgets
-            page.wait_for_function(
-                "n => Array.from(document.querySelectorAll('.widget-subarea'))"
-                ".filter(e => e.querySelector('.jupyter-widgets')).length >= n", arg=views,
-                timeout=20000)
             # the html-manager's icon font resolves next to its vendored module
             fonts = page.evaluate("() => document.fonts.load('900 16px \"Font Awesome 5 Free\"')"
                                   ".then(f => f.length, e => String(e))")

@@ -25,9 +25,9 @@ def _shared_module(name="test_site_browser"):
 
 
 _shared = _shared_module()
-CONTROLS, SCREENSHOTS, _figure_shot, _move, _Watch = (
-    _shared.CONTROLS, _shared.SCREENSHOTS, _shared._figure_shot, _shared._move, _shared._Watch)
-browser, served = _shared.browser, _shared.served  # the same fixtures (a second session instance)
+CONTROLS, SCREENSHOTS, _figure_shot, _load_widgets, _move, _Watch = (
+    _shared.CONTROLS, _shared.SCREENSHOTS, _shared._figure_shot, _shared._load_widgets,
+    _shared._move, _shared._Watch)
 
 pytestmark = pytest.mark.slow
 
@@ -49,6 +49,7 @@ def test_widget_changes_when_driven(served, browser, name, docname, alt, n_contr
     watch = _Watch(page, served)
     try:
         page.goto(served + docname + ".html", wait_until="networkidle")
+        _load_widgets(page)
         widget = page.locator(".widget-subarea").filter(has=page.locator(f'img[alt^="{alt}"]'))
         widget.first.wait_for(timeout=20000)
         assert widget.count() == 1, f"{widget.count()} widgets with pictures '{alt}...'"
