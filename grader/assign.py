@@ -63,15 +63,17 @@ def render_tests(name):
         for group, _points, hidden in groups(cases):
             needs_reference = hidden and any(c["compare"].get("how") == "ik_2r" for c in cases
                                              if c["group"] == group)
+            names = list(dict.fromkeys(c["function"] for c in cases if c["group"] == group))
             lines = ["# HIDDEN"] if hidden else []
-            lines += [f"def test_{question}_{group}({question}):",
+            lines += [f"def test_{question}_{group}({', '.join(names)}):",
                       "    from kinlab.checks import check_group"]
-            call = (f'    check_group({{"{question}": {question}}}, "{_case_file(name, hidden)}", '
+            space = ", ".join(f'"{n}": {n}' for n in names)
+            call = (f'    check_group({{{space}}}, "{_case_file(name, hidden)}", '
                     f'"{question}", "{group}"')
             if needs_reference:  # IK is graded by the FK residual, which needs a trusted FK
                 lines.append("    from solutions.arm2r import fk_2r as reference_fk")
                 call += ', reference={"fk_2r": reference_fk}'
-            lines += [call + ")", "", f"test_{question}_{group}({question})"]
+            lines += [call + ")", "", f"test_{question}_{group}({', '.join(names)})"]
             cells.append("\n".join(lines))
         out[question] = cells
     return out

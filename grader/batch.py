@@ -480,7 +480,7 @@ def invalid(name, path, sha, questions, detail):
 
 def calls_of(questions):
     """The inputs of every case, and nothing else (no expected values, no mistakes)."""
-    return [{k: case[k] for k in ("id", "function", "args", "kwargs")}
+    return [{k: case[k] for k in ("id", "function", "args", "kwargs", "kind") if k in case}
             for cases in questions.values() for case in cases]
 
 

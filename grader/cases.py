@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kinlab.checks import _matches, encode
+from kinlab.checks import _matches, answer, encode
 from solutions import arm2r, diffdrive, frames, rotations, transforms
 
 from .mistakes import MISTAKES
@@ -91,3 +91,34 @@ def write_cases(assignment, questions, path, hidden):
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     Path(path).write_text(json.dumps({"assignment": assignment, "questions": chosen}, indent=1))
     return path
+
+
+def make_value_case(variable, expect, mistakes=(), points=1, hidden=False, note=None, form=None,
+                    compare=None):
+    """One case of a value question: the student's ``variable`` against ``expect``.
+
+    ``mistakes`` are ``(name, hint, wrong answer)`` triples (the answers usual misconceptions
+    give); one that equals the answer is dropped. With ``form`` (see
+    :func:`kinlab.checks.form_problem`) the case checks only the form of the answer and carries
+    neither the answer nor the mistakes: fit for a public case whose answer stays hidden.
+
+    >>> case = make_value_case("dof_human", 7, [("joints", "count DoF, not joints", 3)])
+    >>> case["kind"], case["expect"], [m["name"] for m in case["mistakes"]]
+    ('value', {'kind': 'number', 'value': 7.0}, ['joints'])
+    >>> make_value_case("dof_human", 7, form={"type": "count"})["expect"]
+    {'kind': 'form'}
+    """
+    case = {"function": variable, "kind": "value", "args": [], "kwargs": {}, "points": points,
+            "hidden": hidden}
+    if form is not None:
+        case.update(expect={"kind": "form"}, compare=dict(form, how="form"), mistakes=[])
+    else:
+        compare = compare or {"how": "exact"}
+        want = encode(answer(expect))
+        wrong = [{"name": name, "hint": hint, "value": encode(answer(value))}
+                 for name, hint, value in mistakes]
+        case.update(expect=want, compare=compare,
+                    mistakes=[m for m in wrong if not _matches(m["value"], want, compare)])
+    if note:
+        case["note"] = note
+    return case

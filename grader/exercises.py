@@ -7,7 +7,7 @@ Expected values and mistake values come from :func:`grader.cases.make_case`, so 
 typed by hand except the inputs. Random inputs use fixed seeds: every call returns the same cases.
 
 >>> cases = all_cases("rotations")
->>> sorted(cases) == sorted(GRADED["rotations"][1])
+>>> sorted(cases) == sorted(GRADED["rotations"][1] + VALUE_QUESTIONS["rotations"])
 True
 >>> [(c["id"], c["group"], c["hidden"]) for c in cases["rotz"][:2]]
 [('rotz-1', 'public', False), ('rotz-2', 'public', False)]
@@ -23,7 +23,7 @@ import numpy as np
 from solutions import rotations as R_
 from solutions.diffdrive import EPUCK
 
-from .cases import GRADED, make_case, number_cases
+from .cases import GRADED, make_case, make_value_case, number_cases
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -73,6 +73,19 @@ class _Cases:
     def add(self, group, *args, points=1, note=None, **kwargs):
         case = make_case(self.question, *args, points=points, hidden=group != PUBLIC, note=note,
                          **kwargs)
+        case["group"] = group
+        self.cases.append(case)
+
+    def value(self, group, variable, expect, data=None, mistakes=None, points=1, note=None,
+              form=None, compare=None):
+        """A case of a value question: ``variable`` against ``expect``; the wrong answers are
+        those of :data:`grader.mistakes.VALUE_MISTAKES` [``mistakes`` or ``variable``] on
+        ``data``. With ``form`` only the form is checked (no answer in the case)."""
+        from .mistakes import VALUE_MISTAKES
+        wrong = [(m.name, m.hint, m.wrong(data))
+                 for m in VALUE_MISTAKES.get(mistakes or variable, ())] if form is None else []
+        case = make_value_case(variable, expect, wrong, points=points, hidden=group != PUBLIC,
+                               note=note, form=form, compare=compare)
         case["group"] = group
         self.cases.append(case)
 
@@ -344,6 +357,10 @@ def _all_cases(name):
         builder = _Cases(function)
         _BUILDERS[function](builder)
         questions[function] = builder.cases
+    for question in VALUE_QUESTIONS.get(name, ()):
+        builder = _Cases(question)
+        VALUE_BUILDERS[question](builder)
+        questions[question] = builder.cases
     return number_cases(questions)
 
 
@@ -382,3 +399,166 @@ def group_scores(cases, passed):
         ok = all(passed.get(c["id"], False) for c in cases if c["group"] == group)
         out[group] = (points if ok else 0.0, points)
     return out
+
+
+# ----------------------------------------------------------------------------- value questions
+# Questions whose answer is a number, a choice or a set of choices, not a function. Each builder
+# computes its answer from the reference (or, for a definition, from the data that the prompt
+# shows) and its wrong answers from grader.mistakes.VALUE_MISTAKES. A public case either checks
+# the value (the answer is then in the student's files: practice) or only the form (the value is
+# checked by the hidden cases alone, and no student file holds it).
+
+FRAMES = {  # the axes x, y, z of a frame {B} written in {A}, as the columns of a matrix
+    "A": np.eye(3),
+    "B": np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, 1]]),
+    "C": np.array([[0.0, 1, 0], [0, 0, 1], [1, 0, 0]]),
+    "D": np.array([[0.6, -0.8, 0], [0.8, 0.6, 0], [0, 0, 1]]),
+    "E": np.array([[1.0, -1, 0], [1, 1, 0], [0, 0, 1]]),
+    "F": np.array([[1.0, 0.6, 0], [0, 0.8, 0], [0, 0, 1]]),
+    "G": np.array([[1.0, 0, 0], [0, 0, 1], [0, 1, 0]]),
+}
+"""The axis triples of the right_handed question (column j: axis j of {B} in {A})."""
+
+
+def _right_handed(c):
+    answer = {k for k, M in FRAMES.items() if R_.is_rotation(M)}
+    c.value(PUBLIC, "right_handed", answer, FRAMES, points=6)
+
+
+R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
+"""^A_B R of the question R_AB_drawn: x_B = -y_A, y_B = z_A (given), z_B = x_B × y_B = -x_A."""
+
+
+def _R_AB_drawn(c):
+    answer = R_.rotation_from_axes(np.eye(3), R_AB_DRAWN.T)  # rows: B's axes in A
+    c.value(PUBLIC, "R_AB_drawn", answer, form={"type": "matrix", "shape": [3, 3]})
+    c.value("value", "R_AB_drawn", answer, answer, points=5, compare=dict(TOLERANCE_HAND))
+
+
+TOLERANCE_HAND = {"how": "allclose", "rtol": 1e-3, "atol": 1e-6}
+"""Answers a student may compute by hand: three significant digits."""
+
+T_AB_GIVEN = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 1]])
+"""T_AB of the question origins (a quarter turn about z, then p = (2, 1, 0.5))."""
+
+
+def _origins(c):
+    from solutions import transforms
+    numbers = {"type": "numbers", "length": 3}
+    c.value(PUBLIC, "origin_B_in_A", None, form=numbers)
+    c.value(PUBLIC, "origin_A_in_B", None, form=numbers)
+    c.value("origin_B_in_A", "origin_B_in_A", transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
+            T_AB_GIVEN, points=2, compare=dict(TOLERANCE_HAND))
+    c.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
+            T_AB_GIVEN, points=3, compare=dict(TOLERANCE_HAND))
+
+
+ROBOTS = {  # (robot DoF, task DoF, task DoF counting position only)
+    "A": (2, 2, 2),  # planar 2R arm: tip at a point in the plane
+    "B": (3, 2, 2),  # planar 3R arm: tip at a point in the plane
+    "C": (3, 3, 2),  # planar 3R arm: tip position and orientation in the plane
+    "D": (6, 6, 3),  # 6R arm: gripper pose in space
+    "E": (6, 3, 3),  # 6R arm: tip at a point in space, any orientation
+    "F": (7, 6, 3),  # human arm, shoulder to wrist: hand pose in space
+}
+"""The robot-and-task pairs of the redundant question."""
+
+DOF_HUMAN_ARM = 3 + 1 + 3
+"""Shoulder (ball joint) 3, elbow 1, forearm twist and wrist 3: the chapter's count."""
+
+
+def _dof(c):
+    c.value(PUBLIC, "dof_human_arm", None, form={"type": "count", "low": 0, "high": 50})
+    c.value(PUBLIC, "redundant", None, form={"type": "choices", "options": sorted(ROBOTS)})
+    c.value("human", "dof_human_arm", DOF_HUMAN_ARM, points=2)
+    c.value("redundant", "redundant", {k for k, (n, task, _) in ROBOTS.items() if n > task},
+            ROBOTS, points=4)
+
+
+IK_EXAMPLE = (np.array([1.2, 1.6, 0.1]), np.array([0.5, 0.0, 0.2]))
+IK_TARGETS = (np.array([0.0, 0.24, -0.9, 1.5, 0.0, 0.3]), np.array([1.6, 0.32, 0.6, 1.0, -0.5, 0.1]))
+"""Targets (px, py) of the ik_solutions questions, for the arm l1 = 1, l2 = 0.6 (L1, L2)."""
+
+
+def _ik_count(px, py):
+    """How many joint configurations reach each target: the reference IK's distinct branches."""
+    from solutions import arm2r
+    out = []
+    for x, y in zip(px, py):
+        try:
+            down, up = (np.array(arm2r.ik_2r(x, y, L1, L2, elbow)) for elbow in ("down", "up"))
+        except ValueError:  # out of reach
+            out.append(0.0)
+            continue
+        same = abs(np.sin((down[1] - up[1]) / 2)) < 1e-6  # the branches coincide at |cos q2| = 1
+        out.append(1.0 if same else 2.0)
+    return np.array(out)
+
+
+def _ik_solutions(c):
+    c.value(PUBLIC, "ik_solutions_example", _ik_count(*IK_EXAMPLE), (*IK_EXAMPLE, L1, L2),
+            mistakes="ik_solutions", points=2)
+    c.value(PUBLIC, "ik_solutions", None, form={"type": "numbers", "length": len(IK_TARGETS[0])})
+    c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=5)
+
+
+CONSTRAINTS = {  # what kind of constraint each option of the holonomic question is
+    "A": "position",       # 2R arm: the tip position is a function of q1, q2
+    "B": "nonintegrable",  # e-puck: no sideways motion, y_dot_R = 0
+    "C": "integrable",     # wheel on a straight rail without slipping: x_dot = r phi_dot
+    "D": "nonintegrable",  # car: no sideways sliding
+    "E": "position",       # bead on a circular wire: x^2 + y^2 = R^2
+    "F": "integrable",     # e-puck heading: theta_dot = r (phi_dot_r - phi_dot_l) / d
+}
+"""The constraints of the holonomic question: holonomic unless their velocity form does not
+integrate to an equation on positions and angles."""
+
+
+def _holonomic(c):
+    c.value(PUBLIC, "holonomic", None, form={"type": "choices", "options": sorted(CONSTRAINTS)})
+    c.value("holonomic", "holonomic", {k for k, v in CONSTRAINTS.items() if v != "nonintegrable"},
+            CONSTRAINTS, points=5)
+
+
+def _mobile_dof(c):
+    count = {"type": "count", "low": 0, "high": 20}
+    for robot in ("epuck", "car"):
+        c.value(PUBLIC, f"dof_{robot}", None, form=count, points=0.5)
+        c.value(PUBLIC, f"controls_{robot}", None, form=count, points=0.5)
+    for robot in ("epuck", "car"):
+        c.value(robot, f"dof_{robot}", 3, mistakes="dof_pose", points=1)  # x, y, heading
+        c.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=1)
+
+
+CIRCLE_EXAMPLE = (0.2, 0.1)
+CIRCLE_HIDDEN = (-0.5, 0.05)
+"""(signed radius in m, positive turning left; speed in m/s) of the circle_wheels questions."""
+
+
+def _wheels_for(radius, v):
+    """(phi_dot_l, phi_dot_r) for a circle: the reference forward map inverted (it is linear)."""
+    from solutions import diffdrive
+    M = np.column_stack([diffdrive.body_velocity(1.0, 0.0, R_E, D_E)[[0, 2]],
+                         diffdrive.body_velocity(0.0, 1.0, R_E, D_E)[[0, 2]]])
+    return np.linalg.solve(M, [v, v / radius])
+
+
+def _circle_wheels(c):
+    for variable, (radius, v), group, points in (("circle_wheels", CIRCLE_EXAMPLE, PUBLIC, 2),
+                                                 ("circle_wheels_cw", CIRCLE_HIDDEN, "cw", 3)):
+        if group != PUBLIC:
+            c.value(PUBLIC, variable, None, form={"type": "numbers", "length": 2})
+        c.value(group, variable, _wheels_for(radius, v), (v, v / radius, R_E, D_E),
+                mistakes="circle_wheels", points=points, compare=dict(TOLERANCE_HAND))
+
+
+VALUE_BUILDERS = {"right_handed": _right_handed, "R_AB_drawn": _R_AB_drawn, "origins": _origins,
+                  "dof": _dof, "ik_solutions": _ik_solutions, "holonomic": _holonomic,
+                  "mobile_dof": _mobile_dof, "circle_wheels": _circle_wheels}
+"""Cases builders of the value questions, by question name."""
+
+VALUE_QUESTIONS = {"frames": ["right_handed"], "rotations": ["R_AB_drawn"],
+                   "transforms": ["origins"], "arm2r": ["dof", "ik_solutions"],
+                   "odometry": ["mobile_dof", "holonomic", "circle_wheels"]}
+"""The value questions of each assignment, after its function questions."""
+

@@ -260,3 +260,139 @@ MISTAKES = {
     ],
 }
 """Mistakes to look for, per graded function."""
+
+
+# ----------------------------------------------------------------------------- value questions
+# A value question's mistakes are wrong *answers*: ``wrong(data)`` gives what a student who holds
+# that misconception answers for the question's data (the same data the builder in
+# grader.exercises computes the right answer from).
+
+def _letters(options, keep):
+    """The set of option letters whose item passes ``keep``."""
+    return {letter for letter, item in options.items() if keep(item)}
+
+
+def _axes_defects(M):
+    """(columns unit, columns perpendicular, det > 0) of a matrix whose columns are axes."""
+    M = np.asarray(M, float)
+    gram = M.T @ M
+    unit = np.allclose(np.diag(gram), 1.0, atol=1e-9)
+    perpendicular = np.allclose(gram - np.diag(np.diag(gram)), 0.0, atol=1e-9)
+    return unit, perpendicular, np.linalg.det(M) > 0
+
+
+def _ik_count_rule(px, py, l1, l2, boundary=1, inner=True):
+    """Number of IK solutions by a (possibly wrong) rule: ``boundary`` solutions on a circle of
+    the workspace's edge (0, 1 or 2), the inner circle ignored when ``inner`` is False."""
+    dist = np.hypot(px, py)
+    outer, hole = l1 + l2, abs(l1 - l2) if inner else -1.0
+    on_edge = np.isclose(dist, outer, atol=1e-9) | np.isclose(dist, hole, atol=1e-9)
+    inside = (dist < outer) & (dist > hole)
+    return np.where(on_edge, boundary, np.where(inside, 2, 0)).astype(float)
+
+
+def _wheel_rule(v, omega, r, d, axle=1.0, divide_r=True):
+    """(phi_dot_l, phi_dot_r) by a (possibly wrong) rule: ``axle`` scales d, ``divide_r`` False
+    gives the wheels' rim speeds in m/s."""
+    half = omega * axle * d / 2
+    scale = r if divide_r else 1.0
+    return [(v - half) / scale, (v + half) / scale]
+
+
+VALUE_MISTAKES = {
+    "right_handed": [
+        Mistake("left-handed frames accepted", "a frame whose axes are orthonormal but with "
+                "x × y = -z is left-handed: a right-handed frame has x × y = +z (det = +1)",
+                lambda options: _letters(options, lambda M: all(_axes_defects(M)[:2]))),
+        Mistake("unit length not checked", "the axes of a frame are unit vectors: perpendicular "
+                "axes of another length do not make an orthonormal frame",
+                lambda options: _letters(options, lambda M: all(_axes_defects(M)[1:]))),
+        Mistake("perpendicularity not checked", "the axes of a frame are perpendicular to each "
+                "other (x · y = 0): unit length alone is not enough",
+                lambda options: _letters(options, lambda M: _axes_defects(M)[0]
+                                         and _axes_defects(M)[2])),
+    ],
+    "R_AB_drawn": [
+        Mistake("transpose", "you wrote B's axes as the rows: the COLUMNS of R_AB are B's axes "
+                "expressed in A (that matrix is R_BA)", lambda R: _swap_last(R)),
+        Mistake("z = y × x", "the third axis of a right-handed frame is z = x × y (right-hand "
+                "rule), not y × x", lambda R: np.asarray(R) * [1.0, 1.0, -1.0]),
+    ],
+    "origin_B_in_A": [
+        Mistake("inverse taken", "the origin of B, written in A, is the translation p of T_AB "
+                "itself: T_AB @ [0, 0, 0, 1]; no inverse is needed",
+                lambda T: transforms.invert_transform(T)[:3, 3]),
+    ],
+    "origin_A_in_B": [
+        Mistake("translation not rotated", "the origin of A in B is -R^T p: the vector -p is "
+                "written in A's axes and must be rotated into B's", lambda T: _invert_minus_p(T)[:3, 3]),
+        Mistake("translation sign", "the origin of A in B is -R^T p (note the minus)",
+                lambda T: _invert_plus(T)[:3, 3]),
+        Mistake("rotated by R instead of R^T", "-R p rotates the wrong way: from B to A you "
+                "rotate by R^T (the inverse of R)",
+                lambda T: -np.asarray(T, float)[:3, :3] @ np.asarray(T, float)[:3, 3]),
+    ],
+    "dof_human_arm": [
+        Mistake("joints counted instead of DoF", "count the independent ways the joints turn: the "
+                "shoulder is a ball joint, the elbow bends, the forearm twists, the wrist bends "
+                "two ways", lambda data: 3),
+        Mistake("task DoF for robot DoF", "6 is what a hand pose in space needs (the task); "
+                "the arm itself has more: count its joints' DoF", lambda data: 6),
+    ],
+    "redundant": [
+        Mistake("redundant only above 6", "redundancy compares the robot's DoF with the TASK's "
+                "DoF, not with 6: a planar 3R arm placing a point (2 DoF) is redundant",
+                lambda options: _letters(options, lambda rt: rt[0] > 6)),
+        Mistake("equal counts called redundant", "redundant means MORE robot DoF than the task "
+                "needs (strictly): with as many as it needs, no DoF is spare",
+                lambda options: _letters(options, lambda rt: rt[0] >= rt[1])),
+        Mistake("orientation left out", "a task that fixes the orientation too needs those "
+                "DoF: a pose in the plane is 3 (x, y, theta), a pose in space 6",
+                lambda options: _letters(options, lambda rt: rt[0] > rt[2])),
+    ],
+    "ik_solutions": [
+        Mistake("boundary counted as two", "on a circle of the workspace's edge the two elbow "
+                "branches coincide (q2 = 0 or pi): one solution, not two",
+                lambda t: _ik_count_rule(*t, boundary=2)),
+        Mistake("boundary out of reach", "a target exactly at distance l1 + l2 or |l1 - l2| "
+                "is reachable (|cos q2| = 1): one solution, not none",
+                lambda t: _ik_count_rule(*t, boundary=0)),
+        Mistake("inner circle forgotten", "the workspace is a ring: a target closer than "
+                "|l1 - l2| to the base is out of reach too",
+                lambda t: _ik_count_rule(*t, inner=False)),
+    ],
+    "holonomic": [
+        Mistake("every velocity constraint non-holonomic", "a constraint on velocities is "
+                "holonomic when it integrates to one on positions: x_dot = r phi_dot gives "
+                "x = r phi + const", lambda options: _letters(options, lambda o: o == "position")),
+        Mistake("reachable means holonomic", "reaching every pose (turn, drive, turn) does not "
+                "make a constraint holonomic: the e-puck and the car still cannot move sideways, "
+                "and where they end depends on the path",
+                lambda options: set(options)),
+    ],
+    "dof_pose": [
+        Mistake("inputs counted", "count the numbers that say where the robot is on the floor "
+                "(x, y and heading), not its motors", lambda data: 2),
+        Mistake("pose in space", "on the floor a rigid body has 3 DoF (x, y, heading), not the "
+                "6 of a body in space", lambda data: 6),
+    ],
+    "dof_control": [
+        Mistake("pose DoF for controllable DoF", "it cannot move sideways: only its inputs "
+                "(two wheel speeds; a car's speed and steering) are controllable",
+                lambda data: 3),
+    ],
+    "circle_wheels": [
+        Mistake("half axle", "the wheels are d/2 from the centre: phi_dot = (v -+ omega d/2) / r "
+                "with d the full distance between them", lambda c: _wheel_rule(*c, axle=2.0)),
+        Mistake("wheels swapped", "turning left (counter-clockwise) needs the RIGHT wheel "
+                "faster; for clockwise the left one", lambda c: _wheel_rule(*c)[::-1]),
+        Mistake("not divided by r", "these are the rims' speeds in m/s: the wheel speed is "
+                "that divided by the wheel radius r (rad/s)",
+                lambda c: _wheel_rule(*c, divide_r=False)),
+        Mistake("omega = v R", "on a circle of radius R at speed v the turn rate is omega = "
+                "v / R", lambda c: _wheel_rule(c[0], c[0] * c[0] / c[1] if c[1] else 0.0,
+                                               *c[2:])),
+    ],
+}
+"""Wrong answers to look for, per value-question variable (``wrong(data)``; see the builders)."""
+

@@ -5,6 +5,7 @@ library, numpy and :mod:`kinlab.checks`. It reads one JSON job from stdin::
 
     {"uid": 1234567, "paths": ["/opt/grader/lib", ...], "cells": ["import numpy as np", ...],
      "calls": [{"id": "rotz-1", "function": "rotz", "args": [...], "kwargs": {}}, ...],
+     (a call with "kind": "value" names a variable: its value is encoded, not called)
      "cell_timeout": 20, "call_timeout": 5, "budget": 50, "output": 1048576}
 
 (inputs only: expected values and mistakes never enter the sandbox) and writes ONE JSON line to
@@ -258,7 +259,9 @@ def _worker(job, fd, skip_cells, todo, evaluate):
         for call in todo:
             _send(fd, ["call", call["id"]])
             func = namespace.get(call["function"])
-            if not callable(func):
+            if call.get("kind") == "value" and call["function"] in namespace:
+                value = evaluate(func, call)  # a value question: encoded, never called
+            elif not callable(func):
                 value = {"kind": "error", "type": "NameError",
                          "message": f"{call['function']} is not defined (no cell defines it, or "
                                     f"the cell that does failed)"}

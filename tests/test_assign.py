@@ -19,12 +19,13 @@ import pytest
 
 from grader import assign
 from grader.assign import STUDENT_REQUIREMENTS, render_tests, solution_source
-from grader.cases import GRADED
-from grader.exercises import ASSIGNMENTS, ROOT
+from grader.exercises import ASSIGNMENTS, ROOT, all_cases
 from grader.site_exercises import refresh, view_paths
 
 pytestmark = pytest.mark.slow
 NAMES = list(ASSIGNMENTS)
+QUESTIONS = {name: list(all_cases(name)) for name in NAMES}
+"""The graded questions of each assignment (functions and values), as otter names its tests."""
 BUILD = ROOT / "_build"
 CORPUS = Path(__file__).parent / "corpus" / "wrong"
 
@@ -51,7 +52,7 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     assert (student / "cases" / f"{name}.json").is_file()
     assert not (student / "hidden").exists() and not (student / "solutions").exists()
     assert (student / "requirements.txt").read_text().split() == STUDENT_REQUIREMENTS
-    assert sorted(p.stem for p in (student / "tests").glob("*.py")) == sorted(GRADED[name][1])
+    assert sorted(p.stem for p in (student / "tests").glob("*.py")) == sorted(QUESTIONS[name])
     nb = nbformat.read(student / f"{name}.ipynb", as_version=4)
     assert set(nb.metadata) <= {"kernelspec", "language_info", "otter"}
     assert nb.metadata["otter"] == {"assignment_name": name}
@@ -59,7 +60,7 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     with zipfile.ZipFile(built / "autograder" / f"{name}-autograder.zip") as zf:
         members = set(zf.namelist())
     assert f"files/hidden/{name}.json" in members and f"files/cases/{name}.json" in members
-    assert {f"tests/{q}.py" for q in GRADED[name][1]} <= members
+    assert {f"tests/{q}.py" for q in QUESTIONS[name]} <= members
     assert ("files/solutions/arm2r.py" in members) == (name == "arm2r")
     with zipfile.ZipFile(built / "student" / f"{name}.zip") as zf:
         assert f"{name}/{name}.ipynb" in zf.namelist()
@@ -84,7 +85,7 @@ def _wrong_definitions(name):
     for path in sorted((CORPUS / name).glob("*.py")):
         src = path.read_text()
         expect = [l.split(":", 1)[1].strip() for l in src.splitlines() if l.startswith("# expect:")]
-        for function in GRADED[name][1]:
+        for function in QUESTIONS[name]:
             if f"\ndef {function}(" in src and function not in out:
                 out[function] = ("\n".join(l for l in src.splitlines() if not l.startswith("#")),
                                  expect)
@@ -96,12 +97,12 @@ def test_otter_scores_solutions_full_blank_zero_and_wrong_less(built, name, tmp_
     zip_path = built / "autograder" / f"{name}-autograder.zip"
     solved = built / "autograder" / name / f"{name}.ipynb"
     scores, _ = otter_run(zip_path, solved, tmp_path / "solved")
-    assert set(scores) == set(GRADED[name][1])
+    assert set(scores) == set(QUESTIONS[name])
     assert all(s == m and m > 0 for s, m in scores.values()), scores
 
     blank = built / "student" / name / f"{name}.ipynb"
     scores, _ = otter_run(zip_path, blank, tmp_path / "blank")
-    assert set(scores) == set(GRADED[name][1]) and all(s == 0 for s, _ in scores.values()), scores
+    assert set(scores) == set(QUESTIONS[name]) and all(s == 0 for s, _ in scores.values()), scores
 
     wrong = _wrong_definitions(name)
     assert wrong, f"no corpus file for {name}"
@@ -176,7 +177,8 @@ def test_student_notebook_runs_in_a_fresh_venv_with_only_its_requirements(built,
     lines = {l.split(" ", 1)[0]: json.loads(l.split(" ", 1)[1])
              for l in proc.stdout.splitlines() if l.split(" ", 1)[0] in ("BLANK", "FEEDBACK",
                                                                           "SOLVED")}
-    assert set(lines["BLANK"]) == set(GRADED[name][1])
+    assert set(lines["BLANK"]) == set(QUESTIONS[name])
     assert all(not any(r) for r in lines["BLANK"].values()), lines["BLANK"]
-    assert all("returned None" in text for text in lines["FEEDBACK"].values())
-    assert lines["SOLVED"] == {q: True for q in GRADED[name][1]}
+    assert all("returned None" in text or "is not set" in text
+               for text in lines["FEEDBACK"].values())
+    assert lines["SOLVED"] == {q: True for q in QUESTIONS[name]}

@@ -19,7 +19,7 @@ from grader.assign import otter_run
 from grader.cases import REFERENCE
 from grader import exercises
 from grader.exercises import all_cases
-from kinlab.checks import encode, evaluate
+from kinlab.checks import decode, encode, evaluate
 
 ROOT = Path(__file__).resolve().parent.parent
 SAMPLES = ROOT / "grader" / "samples"
@@ -132,8 +132,11 @@ def test_report_rejects_anything_else(channel, problem):
 # --------------------------------------------------------------------------- scoring
 
 def reference_results(questions, skip=()):
-    return {c["id"]: evaluate(REFERENCE[c["function"]], c) for cases in questions.values()
-            for c in cases if c["function"] not in skip}
+    answers = {c["function"]: decode(c["expect"]) for cases in questions.values() for c in cases
+               if c.get("kind") == "value" and c["compare"]["how"] != "form"}  # value questions
+    return {c["id"]: evaluate(answers[c["function"]] if c.get("kind") == "value" else
+                              REFERENCE[c["function"]], c)
+            for cases in questions.values() for c in cases if c["function"] not in skip}
 
 
 def test_score_is_per_group_all_or_nothing():

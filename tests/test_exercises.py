@@ -9,7 +9,7 @@ import pytest
 from grader.assign import (master_config, master_in_sync, read_master, render_tests,
                            solution_cells, solution_source)
 from grader.cases import GRADED, REFERENCE
-from grader.exercises import ASSIGNMENTS, PUBLIC, all_cases, groups
+from grader.exercises import ASSIGNMENTS, PUBLIC, VALUE_QUESTIONS, all_cases, groups
 from kinlab.checks import evaluate, judge
 
 NAMES = list(ASSIGNMENTS)
@@ -27,11 +27,15 @@ def test_assignments_match_the_graded_functions_and_chapters():
 def test_cases_are_deterministic_and_well_formed(name):
     first, second = all_cases(name), all_cases(name)
     assert json.dumps(first, sort_keys=True) == json.dumps(second, sort_keys=True)
-    assert list(first) == GRADED[name][1]
+    assert list(first) == GRADED[name][1] + VALUE_QUESTIONS[name]
     ids = [c["id"] for cases in first.values() for c in cases]
     assert len(ids) == len(set(ids))
     for question, cases in first.items():
         kinds = {g for g, _, _ in groups(cases)}
+        if question in VALUE_QUESTIONS[name]:  # tests/test_value_questions.py has the rest
+            assert PUBLIC in kinds and all(c["kind"] == "value" and not c["args"] for c in cases)
+            assert json.loads(json.dumps(cases)) == cases
+            continue
         assert PUBLIC in kinds and len(kinds) >= 3, (question, kinds)
         assert all(c["hidden"] == (c["group"] != PUBLIC) for c in cases)
         assert all(c["points"] > 0 and c["function"] == question for c in cases)
@@ -54,8 +58,8 @@ def test_hidden_cases_cover_the_edge_cases_of_the_issue():
 
 @pytest.mark.parametrize("name", NAMES)
 def test_reference_scores_full_marks(name):
-    for cases in all_cases(name).values():
-        for case in cases:
+    for question, cases in all_cases(name).items():
+        for case in cases if question not in VALUE_QUESTIONS[name] else ():  # values: elsewhere
             verdict = judge(case, evaluate(REFERENCE[case["function"]], case), REFERENCE)
             assert verdict.passed, verdict.message
 
@@ -81,7 +85,7 @@ def test_master_layout(name):
             assert not cell.outputs, "masters are committed without outputs"
         if "otter_ignore" in cell.metadata.get("tags", []):  # widget cells: guarded, skipped
             assert "try:" in cell.source and "except Exception" in cell.source
-    assert len(render_tests(name)) == len(GRADED[name][1])
+    assert len(render_tests(name)) == len(GRADED[name][1]) + len(VALUE_QUESTIONS[name])
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -212,7 +212,8 @@ def test_runner_gets_inputs_only():
     calls = calls_of(questions)
     job = json.loads(task_for("k", ["x = 1"], calls, 20).stdin)
     text = json.dumps(job)
-    assert all(set(c) == {"id", "function", "args", "kwargs"} for c in job["calls"])
+    assert all(set(c) - {"kind"} == {"id", "function", "args", "kwargs"} for c in job["calls"])
+    assert {c.get("kind") for c in job["calls"]} == {None, "value"}  # a value: read, not called
     assert '"expect"' not in text and '"mistakes"' not in text and "hint" not in text
 
 

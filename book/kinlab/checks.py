@@ -7,6 +7,13 @@ worth how many points, and the values that the usual mistakes would produce::
      "expect": <encoded>, "compare": {"how": "allclose", "rtol": 1e-9, "atol": 1e-9},
      "mistakes": [{"name": "transpose", "hint": "...", "value": <encoded>}], "note": "..."}
 
+A case with ``"kind": "value"`` asks for a *value* instead of a function: ``function`` then names a
+variable the student assigns (``dof_epuck = 3``), ``args`` and ``kwargs`` are empty, and
+:func:`evaluate` encodes the variable's value (see :func:`answer`) instead of calling it. Its
+``compare`` may be ``{"how": "form", ...}`` (see :func:`form_problem`): the case then checks only
+the form of the answer and carries no expected value, so that a public case does not give away a
+hidden answer.
+
 Running a case is split in two halves that can live in different processes:
 
 - :func:`evaluate` calls the submitted function and turns whatever comes back (or the exception it
@@ -34,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
+__all__ = ["encode", "decode", "answer", "form_problem", "evaluate", "judge", "check", "check_cases", "check_group",
            "load_cases", "Verdict", "MAX_ITEMS"]
 
 MAX_ITEMS = 1_000_000
@@ -133,10 +140,93 @@ def _describe(data):
     return f"an object of type {data.get('type')}"
 
 
+# --------------------------------------------------------------------------- value answers
+
+def answer(value):
+    """The canonical form of an answer to a value question, before :func:`encode`.
+
+    Texts are stripped and upper-cased (options are letters or words: ``" b"`` is ``"B"``); a set,
+    list or tuple of texts becomes the sorted list of its distinct texts (order and repeats do not
+    matter in a choice of several options); a list or tuple of numbers becomes a float array.
+    Anything else is left as it is.
+
+    >>> answer({"c", "A "}), answer("b"), answer([2, 1, 0])
+    (['A', 'C'], 'B', array([2., 1., 0.]))
+    """
+    if type(value) is str:
+        return value.strip().upper()[:200]
+    if type(value) in (set, frozenset, list, tuple) and len(value) <= 64:
+        items = list(value)
+        if all(type(v) is str for v in items) and (items or type(value) in (set, frozenset)):
+            return sorted({v.strip().upper()[:200] for v in items})
+        if items and all(type(v) in (int, float) for v in items):
+            return np.array(items, dtype=float)
+    return value
+
+
+def _is_count(data):
+    return (data.get("kind") == "number" and isinstance(data.get("value"), float)
+            and data["value"].is_integer())
+
+
+def form_problem(got, form):
+    """What is wrong with the form of an encoded answer, or None; ``form`` is a case's compare.
+
+    ``form["type"]`` is ``"count"`` (a whole number from ``form["low"]`` to ``form["high"]``),
+    ``"choice"`` (one of ``form["options"]``), ``"choices"`` (a set of them), ``"numbers"`` (a
+    list of ``form["length"]`` finite numbers) or ``"matrix"`` (an array of ``form["shape"]``).
+
+    >>> form_problem(encode(answer({"A", "Q"})), {"type": "choices", "options": ["A", "B"]})
+    "'Q' is not one of the options A, B"
+    >>> form_problem(encode(2.5), {"type": "count", "low": 0, "high": 9}) is None
+    False
+    """
+    kind, what = got.get("kind"), form.get("type")
+    options = form.get("options", ())
+    if kind == "none" or got.get("type") == "ellipsis":
+        return "is not set: assign your answer in place of the ... and run the cell"
+    if what == "count":
+        low, high = form.get("low", 0), form.get("high", 10**6)
+        if not _is_count(got) or not low <= got["value"] <= high:
+            return f"should be a whole number from {low} to {high}, got {_describe(got)}"
+    elif what == "choice":
+        if kind != "str" or got["value"] not in options:
+            return f"should be one of {', '.join(map(repr, options))}, got {_describe(got)}"
+    elif what == "choices":
+        if kind != "list" or got.get("items") is None or \
+                any(item.get("kind") != "str" for item in got["items"]):
+            return (f"should be a set of options such as {{{', '.join(map(repr, options[:2]))}}}, "
+                    f"got {_describe(got)}")
+        wrong = [item["value"] for item in got["items"] if item["value"] not in options]
+        if wrong:
+            return f"{wrong[0]!r} is not one of the options {', '.join(options)}"
+    elif what in ("numbers", "matrix"):
+        shape = [form["length"]] if what == "numbers" else list(form["shape"])
+        g = _as_numeric(got)
+        if g is None or g.dtype == bool or list(g.shape) != shape:
+            wanted = (f"a list of {shape[0]} numbers" if what == "numbers" else
+                      f"a numpy array of shape {tuple(shape)}")
+            return f"should be {wanted}, got {_describe(got)}"
+        if not np.isfinite(g.astype(float)).all():
+            return f"contains NaN or infinity: {_describe(got)}"
+    else:
+        raise ValueError(f"form type must be count, choice, choices, numbers or matrix; got {what!r}")
+    return None
+
+
 # --------------------------------------------------------------------------- running
 
 def evaluate(func, case):
-    """Call ``func`` on the case's inputs and return the encoded result (or the exception raised)."""
+    """Call ``func`` on the case's inputs and return the encoded result (or the exception raised).
+
+    For a value case (``case["kind"] == "value"``) ``func`` is the student's value itself: it is
+    encoded (in its :func:`answer` form), never called.
+    """
+    if case.get("kind") == "value":
+        try:
+            return encode(answer(func))
+        except Exception as err:  # an odd object: feedback, not a crash
+            return {"kind": "error", "type": type(err).__name__, "message": str(err)[:300]}
     try:
         args = [decode(a) for a in case["args"]]
         kwargs = {k: decode(v) for k, v in case.get("kwargs", {}).items()}
@@ -155,6 +245,8 @@ class Verdict:
 
 
 def _call_text(case):
+    if case.get("kind") == "value":
+        return case["function"]
     args = ", ".join(_describe(a) for a in case["args"])
     kw = ", ".join(f"{k}={_describe(v)}" for k, v in case.get("kwargs", {}).items())
     return f"{case['function']}({', '.join(x for x in (args, kw) if x)})"
@@ -195,6 +287,8 @@ def _matches(got, want, compare):
     """True if the encoded ``got`` is the encoded ``want`` under the case's comparison."""
     if want.get("kind") == "error":
         return got.get("kind") == "error" and got.get("type") == want.get("type")
+    if want.get("kind") in ("str", "list"):  # a choice or a set of choices (see answer)
+        return got == want
     if want.get("kind") == "tuple":
         items = got.get("items") if got.get("kind") in ("tuple", "list") else None
         return (items is not None and len(items) == len(want["items"])
@@ -228,6 +322,10 @@ def _structure_problem(got, want):
             if problem:
                 return f"item {k} of the result: {problem}"
         return None
+    if want.get("kind") in ("str", "list"):
+        if kind == want["kind"]:
+            return None
+        return f"expected {'a text' if want['kind'] == 'str' else 'a set of options'}, got {_describe(got)}"
     w = _as_numeric(want)
     if kind in ("list", "tuple") and want.get("kind") == "array":
         return (f"returned a {kind}; expected a numpy array of shape {tuple(w.shape)} "
@@ -263,6 +361,34 @@ def _ik_residual_ok(case, got, reference):
     return ok and branch_ok, residual, branch_ok
 
 
+def _shows(got, wrong, want, compare):
+    """True if the answer ``got`` shows the mistake whose answer is ``wrong`` (value questions).
+
+    It does if it is that answer, or, for a set of options or a list of numbers, if it is wrong
+    in at least one place in the same way as ``wrong`` (an option that only this misconception
+    adds or leaves out, a count that only it gives): every wrong option names the misconceptions
+    that produce it, and an answer with two mistakes names both.
+
+    >>> want, wrong = encode(answer({"A", "C"})), encode(answer({"A", "B", "C", "D"}))
+    >>> _shows(encode(answer({"A", "B"})), wrong, want, {"how": "exact"})
+    True
+    >>> _shows(encode(answer({"A"})), wrong, want, {"how": "exact"})
+    False
+    """
+    if _matches(got, wrong, compare):
+        return True
+    if want.get("kind") == "list" and got.get("kind") == "list" and got.get("items") is not None:
+        g, m, w = ({item.get("value") for item in d["items"]} for d in (got, wrong, want))
+        return bool((g ^ w) & (m ^ w))
+    g, m, w = _as_numeric(got), _as_numeric(wrong), _as_numeric(want)
+    if g is None or m is None or w is None or not g.shape == m.shape == w.shape or \
+            w.dtype == bool or g.dtype == bool or w.ndim != 1:
+        return False
+    tol = {"rtol": compare.get("rtol", 0.0), "atol": compare.get("atol", 0.0)}
+    g, m, w = (x.astype(float) for x in (g, m, w))
+    return bool((~np.isclose(m, w, **tol) & np.isclose(g, m, **tol)).any())
+
+
 def judge(case, got, reference=None):
     """Compare an encoded result with the case; trusted code, never runs the submission.
 
@@ -275,6 +401,16 @@ def judge(case, got, reference=None):
     if not isinstance(got, dict) or "kind" not in got:
         return Verdict(False, 0.0, f"{call}: the result could not be read")
     compare = case.get("compare", {"how": "allclose"})
+    if compare.get("how") == "form":  # a value case that checks only the form of the answer
+        problem = form_problem(got, compare)
+        if problem is None:
+            return Verdict(True, points, f"{call}: the form is right (the value is checked by "
+                                         f"the autograder)")
+        return Verdict(False, 0.0, f"{call}: {problem}")
+    if case.get("kind") == "value" and (got.get("kind") == "none"
+                                        or got.get("type") == "ellipsis"):
+        return Verdict(False, 0.0, f"{call}: is not set: assign your answer in place of the ... "
+                                   f"and run the cell")
     problem = _structure_problem(got, want)
     if problem is None and compare.get("how") == "ik_2r" and reference is not None:
         try:
@@ -290,7 +426,12 @@ def judge(case, got, reference=None):
                        f"fk_2r of your joint angles misses the target by {residual:.3g} m")
     elif problem is None and _matches(got, want, compare):
         return Verdict(True, points, f"{call}: ok")
-    named = [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
+    if case.get("kind") == "value":
+        named = [m for m in case.get("mistakes", ()) if _shows(got, m["value"], want, compare)]
+    else:
+        named = [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
+    if problem is None and case.get("kind") == "value":  # do not print the answer
+        problem = f"{_describe(got)} is not the answer"
     lines = [f"{call}: {problem}" if problem else
              f"{call}: expected {_describe(want)}, got {_describe(got)}"]
     if problem is None:
@@ -328,7 +469,9 @@ def check_cases(namespace, cases, reference=None):
     failures = []
     for case in cases:
         func = namespace.get(case["function"])
-        if not callable(func):
+        if case.get("kind") == "value" and case["function"] in namespace:
+            pass  # a value: evaluate encodes it (None, "not set", is feedback there)
+        elif not callable(func):
             failures.append(f"{case['function']} is not defined: run the cell that defines it")
             continue
         verdict = judge(case, evaluate(func, case), reference)

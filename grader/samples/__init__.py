@@ -27,13 +27,14 @@ _MARKER = re.compile(r"^\s*# (BEGIN|END) SOLUTION\s*$|\s*# SOLUTION\s*$")
 
 
 def _answer_cells(nb):
-    """Indexes of the answer cells and the graded function each one defines, in order."""
+    """Indexes of the answer cells and the graded function (``def f(``) or the first variable of
+    a value question (``name = ...``) each one sets, in order."""
     out = []
     for i, cell in enumerate(nb["cells"]):
         src = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
-        m = re.match(r"def (\w+)\(", src)
+        m = re.match(r"def (\w+)\(|(\w+) = ", src)
         if cell["cell_type"] == "code" and m:
-            out.append((i, m.group(1)))
+            out.append((i, m.group(1) or m.group(2)))
     return out
 
 
@@ -56,7 +57,8 @@ def make(name, build):
     blank = json.loads((build / "student" / name / f"{name}.ipynb").read_text())
     for cell in solved["cells"]:
         if cell["cell_type"] == "code":
-            lines = [ln for ln in _source(cell).splitlines() if not _MARKER.match(ln)]
+            lines = [re.sub(r"\s*# SOLUTION\s*$", "", ln) for ln in _source(cell).splitlines()
+                     if not _MARKER.match(ln)]
             _set(cell, "\n".join(lines))
     answers = dict((f, i) for i, f in _answer_cells(solved))
     blanks = dict((f, i) for i, f in _answer_cells(blank))
@@ -71,7 +73,7 @@ def make(name, build):
     for f in list(answers)[(len(answers) + 1) // 2:]:
         partial["cells"][blanks[f]] = json.loads(json.dumps(blank["cells"][blanks[f]]))
     wrong = json.loads(json.dumps(correct))
-    first = next(iter(answers))
+    first = next(f for f in answers if _source(wrong["cells"][blanks[f]]).startswith("def "))
     cell = wrong["cells"][blanks[first]]
     _set(cell, _source(cell) + f"\n\n\n_{first}_float64 = {first}\n\n\n"
                f"def {first}(*args, **kwargs):\n"
