@@ -163,6 +163,8 @@ def _rotation_from_axes(c):
           note="a batch: axes_A of shape (N, 3, 3) gives N matrices")
     c.add("errors", np.eye(3), np.diag([1.0, 2.0, 1.0]),
           note="axes must be orthonormal unit vectors: refuse others with ValueError")
+    c.add("errors", np.eye(3), np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+          note="left-handed axes (x × y = -z) are not a frame: refuse them with ValueError")
 
 
 def _is_rotation(c):
@@ -228,6 +230,9 @@ def _invert_transform(c):
     bad = np.eye(4)
     bad[:3, :3] = np.diag([2.0, 1.0, 1.0])
     c.add("errors", bad, note="the rotation block must be a rotation: refuse others (ValueError)")
+    reflection = np.eye(4)
+    reflection[:3, :3], reflection[:3, 3] = np.diag([1.0, 1.0, -1.0]), [0.5, 0.0, 1.0]
+    c.add("errors", reflection, note="a reflection (det = -1) is not a rotation: refuse it too")
 
 
 # ----------------------------------------------------------------------------- arm2r
@@ -320,7 +325,11 @@ def _odometry_step(c):
     c.add("batch", np.column_stack([c.rng.normal(size=(5, 2)), c.angles(5)]),
           *c.rng.uniform(-0.4, 0.4, (2, 5)), R_E, D_E, method="exact", points=2)
     c.add("errors", pose, 0.1, 0.1, R_E, D_E, method="rk4",
-          note="method must be 'euler' or 'exact': raise ValueError for anything else")
+          note="method must be 'euler', 'midpoint' or 'exact': raise ValueError for anything else")
+    for _ in range(2):
+        p = [*c.rng.normal(size=2), float(c.angles())]
+        c.add("midpoint", p, *c.rng.uniform(-0.4, 0.4, 2), R_E, D_E, method="midpoint",
+              note="midpoint: a straight step of length ds along the heading theta + dtheta/2")
 
 
 def _integrate_odometry(c):
@@ -336,6 +345,8 @@ def _integrate_odometry(c):
           note="more than a full circle, starting at a heading beyond -2 pi")
     c.add("errors", [0.1, 0.2], [0.1], R_E, D_E,
           note="dphi_l and dphi_r must have the same length: raise ValueError")
+    c.add("midpoint", *c.rng.uniform(-0.4, 0.4, (2, n)), R_E, D_E, method="midpoint",
+          pose0=[0.2, 0.1, 1.0], note="midpoint steps: heading theta + dtheta/2, length ds")
 
 
 _BUILDERS = {

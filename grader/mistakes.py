@@ -9,6 +9,7 @@ shows reference code.
 ['transpose', 'degrees']
 """
 
+import inspect
 from dataclasses import dataclass
 from typing import Callable
 
@@ -126,8 +127,10 @@ def _integrate_rotated(sign):
 
 
 def _euler_for_exact(ref):
-    """The Euler update whatever method was asked for (the method argument ignored)."""
+    """The Euler update where method='exact' was asked for (the method argument ignored)."""
     def wrong(*a, **k):
+        if _method(ref, a, k) != "exact":  # another method: a different mistake (or none)
+            raise ValueError("not this mistake")
         k = dict(k, method="euler")
         return ref(*a[:5], **k)  # method is the sixth argument of both odometry functions
     return wrong
@@ -260,6 +263,42 @@ MISTAKES = {
     ],
 }
 """Mistakes to look for, per graded function."""
+
+
+# ----------------------------------------------------------------------------- midpoint odometry
+
+def _call(ref, a, k):
+    """The arguments of a call of the odometry function ``ref``, defaults filled in."""
+    bound = inspect.signature(ref).bind(*a, **k)
+    bound.apply_defaults()
+    return bound
+
+
+def _method(ref, a, k):
+    """The ``method`` a call of ``ref`` asks for (its default if none)."""
+    return _call(ref, a, k).arguments["method"]
+
+
+def _as_method(ref, asked, used):
+    """``ref`` computed with method ``used`` where ``asked`` was asked for (other calls: none)."""
+    def wrong(*a, **k):
+        bound = _call(ref, a, k)
+        if bound.arguments["method"] != asked:
+            raise ValueError("not this mistake")
+        bound.arguments["method"] = used
+        return ref(*bound.args, **bound.kwargs)
+    return wrong
+
+
+for _f in (diffdrive.odometry_step, diffdrive.integrate_odometry):
+    MISTAKES[_f.__name__] = MISTAKES[_f.__name__] + [
+        Mistake("euler for midpoint", "this is the Euler update; method='midpoint' moves along "
+                "the heading halfway through the step, theta + dtheta/2",
+                _as_method(_f, "midpoint", "euler")),
+        Mistake("midpoint for exact", "this is the midpoint rule; method='exact' follows the "
+                "arc: its chord is shorter than ds, by the factor sinc(dtheta/2)",
+                _as_method(_f, "exact", "midpoint")),
+    ]
 
 
 # ----------------------------------------------------------------------------- value questions

@@ -103,3 +103,26 @@ def test_master_solutions_score_full_marks_in_process(name):
 def test_masters_are_valid_notebooks():
     for a in ASSIGNMENTS.values():
         nbformat.validate(nbformat.read(a.master, as_version=4))
+
+
+def test_masters_agree_with_the_reference_on_the_drifts_of_issue_9():
+    """The prompt, the master's solution, the reference and a hidden case say the same thing:
+    invert_transform refuses a reflection, rotation_from_axes refuses left-handed axes, and the
+    odometry functions accept the midpoint rule that the chapter teaches."""
+    import re
+    for name, function, phrase in (("transforms", "invert_transform", "a reflection is refused"),
+                                   ("rotations", "rotation_from_axes", "left-handed axes"),
+                                   ("odometry", "odometry_step", 'method="midpoint"'),
+                                   ("odometry", "integrate_odometry", '"midpoint"')):
+        prompts = " ".join(c.source for c in read_master(name).cells if c.cell_type == "markdown")
+        assert phrase in re.sub(r"\s+", " ", prompts), (name, phrase)
+        namespace = {}
+        exec(solution_source(name), namespace)
+        cases = all_cases(name)[function]
+        drift = [c for c in cases if c["hidden"] and (
+            "reflection" in c.get("note", "") or "left-handed" in c.get("note", "")
+            or c["kwargs"].get("method", {}).get("value") == "midpoint")]
+        assert drift, function
+        for case in drift:
+            assert judge(case, evaluate(namespace[function], case), REFERENCE).passed, case["id"]
+            assert judge(case, evaluate(REFERENCE[function], case), REFERENCE).passed, case["id"]
