@@ -126,3 +126,25 @@ def test_masters_agree_with_the_reference_on_the_drifts_of_issue_9():
         for case in drift:
             assert judge(case, evaluate(namespace[function], case), REFERENCE).passed, case["id"]
             assert judge(case, evaluate(REFERENCE[function], case), REFERENCE).passed, case["id"]
+
+
+# The formulas that the prompts used to print (issue 9): the student derives them from the chapter.
+ANSWERS_NOT_IN_PROMPTS = {
+    "rotations": [r"\cos\theta & -\sin\theta", "minus sign sits in the bottom row"],
+    "transforms": ["-R^T p", r"R q + p"],
+    "arm2r": [r"l_1\cos q_1 + l_2\cos(q_1+q_2)", r"\arccos", r"\cos q_2 = \frac",
+              r"l_1(\cos q_1, \sin q_1)"],
+    "odometry": [r"\frac{r(\dot\varphi_l + \dot\varphi_r)}{2}", r"R_z(\theta)\,\xi_R",
+                 r"\Delta s = r(\Delta\varphi_l", r"\operatorname{sinc}(\Delta\theta/2)$ (with"],
+}
+
+
+@pytest.mark.parametrize("name", list(ANSWERS_NOT_IN_PROMPTS))
+def test_prompts_point_at_the_chapter_instead_of_printing_the_answer(name):
+    prompts = [c.source for c in read_master(name).cells if c.cell_type == "markdown"]
+    text = "\n".join(prompts)
+    for formula in ANSWERS_NOT_IN_PROMPTS[name]:
+        assert formula not in text, (name, formula)
+    graded = [p for p in prompts if p.startswith("## ") and "(written" not in p]
+    assert all("chapter" in p or "question" in p for p in graded), [
+        p.splitlines()[0] for p in graded if "chapter" not in p and "question" not in p]
