@@ -20,11 +20,13 @@ from .mistakes import MISTAKES
 
 GRADED = {
     "frames": (frames, ["from_coords", "to_coords"]),
-    "rotations": (rotations, ["rot2d", "rotx", "roty", "rotz", "rotation_from_axes", "is_rotation"]),
-    "transforms": (transforms, ["homogeneous", "transform_point", "invert_transform"]),
+    "rotations": (rotations, ["rot2d", "rotx", "roty", "rotz", "rotation_from_axes", "is_rotation",
+                              "compose", "invert_rotation"]),
+    "transforms": (transforms, ["homogeneous", "transform_point", "invert_transform",
+                                "camera_to_world", "world_to_camera"]),
     "arm2r": (arm2r, ["fk_2r", "joint_positions_2r", "ik_2r"]),
     "odometry": (diffdrive, ["body_velocity", "body_to_inertial", "odometry_step",
-                             "integrate_odometry"]),
+                             "integrate_odometry", "odometry_from_ticks", "calibrate_drive"]),
 }
 """Graded functions per assignment, and the reference module that defines them."""
 
@@ -36,6 +38,7 @@ COMPARE = {
     "fk_2r": dict(TOLERANCE, angle_index=[2]),
     "odometry_step": dict(TOLERANCE, angle_index=[2]),
     "integrate_odometry": dict(TOLERANCE, angle_index=[2]),
+    "odometry_from_ticks": dict(TOLERANCE, angle_index=[2]),
     "is_rotation": {"how": "exact"},
 }
 

@@ -433,7 +433,7 @@ FRAMES = {  # the axes x, y, z of a frame {B} written in {A}, as the columns of 
 
 def _right_handed(c):
     answer = {k for k, M in FRAMES.items() if R_.is_rotation(M)}
-    c.value(PUBLIC, "right_handed", answer, FRAMES, points=6)
+    c.value(PUBLIC, "right_handed", answer, FRAMES, points=7)
 
 
 R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
@@ -443,7 +443,7 @@ R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
 def _R_AB_drawn(c):
     answer = R_.rotation_from_axes(np.eye(3), R_AB_DRAWN.T)  # rows: B's axes in A
     c.value(PUBLIC, "R_AB_drawn", answer, form={"type": "matrix", "shape": [3, 3]})
-    c.value("value", "R_AB_drawn", answer, answer, points=5, compare=dict(TOLERANCE_HAND))
+    c.value("value", "R_AB_drawn", answer, answer, points=6, compare=dict(TOLERANCE_HAND))
 
 
 TOLERANCE_HAND = {"how": "allclose", "rtol": 1e-3, "atol": 1e-6}
@@ -459,9 +459,9 @@ def _origins(c):
     c.value(PUBLIC, "origin_B_in_A", None, form=numbers)
     c.value(PUBLIC, "origin_A_in_B", None, form=numbers)
     c.value("origin_B_in_A", "origin_B_in_A", transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
-            T_AB_GIVEN, points=2, compare=dict(TOLERANCE_HAND))
-    c.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
             T_AB_GIVEN, points=3, compare=dict(TOLERANCE_HAND))
+    c.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
+            T_AB_GIVEN, points=4, compare=dict(TOLERANCE_HAND))
 
 
 ROBOTS = {  # (robot DoF, task DoF, task DoF counting position only)
@@ -483,7 +483,7 @@ def _dof(c):
     c.value(PUBLIC, "redundant", None, form={"type": "choices", "options": sorted(ROBOTS)})
     c.value("human", "dof_human_arm", DOF_HUMAN_ARM, points=2)
     c.value("redundant", "redundant", {k for k, (n, task, _) in ROBOTS.items() if n > task},
-            ROBOTS, points=4)
+            ROBOTS, points=6)
 
 
 IK_EXAMPLE = (np.array([1.2, 1.6, 0.1]), np.array([0.5, 0.0, 0.2]))
@@ -510,7 +510,7 @@ def _ik_solutions(c):
     c.value(PUBLIC, "ik_solutions_example", _ik_count(*IK_EXAMPLE), (*IK_EXAMPLE, L1, L2),
             mistakes="ik_solutions", points=2)
     c.value(PUBLIC, "ik_solutions", None, form={"type": "numbers", "length": len(IK_TARGETS[0])})
-    c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=5)
+    c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=6)
 
 
 CONSTRAINTS = {  # what kind of constraint each option of the holonomic question is
@@ -528,7 +528,7 @@ integrate to an equation on positions and angles."""
 def _holonomic(c):
     c.value(PUBLIC, "holonomic", None, form={"type": "choices", "options": sorted(CONSTRAINTS)})
     c.value("holonomic", "holonomic", {k for k, v in CONSTRAINTS.items() if v != "nonintegrable"},
-            CONSTRAINTS, points=5)
+            CONSTRAINTS, points=8)
 
 
 def _mobile_dof(c):
@@ -537,8 +537,8 @@ def _mobile_dof(c):
         c.value(PUBLIC, f"dof_{robot}", None, form=count, points=0.5)
         c.value(PUBLIC, f"controls_{robot}", None, form=count, points=0.5)
     for robot in ("epuck", "car"):
-        c.value(robot, f"dof_{robot}", 3, mistakes="dof_pose", points=1)  # x, y, heading
-        c.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=1)
+        c.value(robot, f"dof_{robot}", 3, mistakes="dof_pose", points=1.5)  # x, y, heading
+        c.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=1.5)
 
 
 CIRCLE_EXAMPLE = (0.2, 0.1)
@@ -556,7 +556,7 @@ def _wheels_for(radius, v):
 
 def _circle_wheels(c):
     for variable, (radius, v), group, points in (("circle_wheels", CIRCLE_EXAMPLE, PUBLIC, 2),
-                                                 ("circle_wheels_cw", CIRCLE_HIDDEN, "cw", 3)):
+                                                 ("circle_wheels_cw", CIRCLE_HIDDEN, "cw", 4)):
         if group != PUBLIC:
             c.value(PUBLIC, variable, None, form={"type": "numbers", "length": 2})
         c.value(group, variable, _wheels_for(radius, v), (v, v / radius, R_E, D_E),
@@ -573,3 +573,132 @@ VALUE_QUESTIONS = {"frames": ["right_handed"], "rotations": ["R_AB_drawn"],
                    "odometry": ["mobile_dof", "holonomic", "circle_wheels"]}
 """The value questions of each assignment, after its function questions."""
 
+
+# ----------------------------------------------------------------------------- lecture examples
+# Function questions on the lecture's worked examples: compose and invert its rotations, chain
+# world -> robot -> camera and back, odometry from encoder readings, calibrating r and d.
+
+R_SB = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+R_BC = np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])
+"""The lecture's ^S_B R and ^B_C R (its ^S_C R = ^S_B R ^B_C R example)."""
+
+
+def _compose(c):
+    c.add(PUBLIC, R_SB, R_BC, note="the lecture's example: R_SC = R_SB @ R_BC")
+    c.add(PUBLIC, R_.rotz(0.3), R_.rotx(0.5))
+    for _ in range(3):
+        c.add("random", c.rotation(), c.rotation())
+    c.add("random", R_.rot2d(c.angles()), R_.rot2d(c.angles()), note="planar rotations too")
+    c.add("edge", np.eye(3), R_BC, note="composing with the identity changes nothing")
+    c.add("batch", np.stack([c.rotation() for _ in range(4)]),
+          np.stack([c.rotation() for _ in range(4)]), points=2,
+          note="batches (N, 3, 3) compose pairwise: shape (N, 3, 3)")
+    c.add("batch", R_SB, np.stack([c.rotation() for _ in range(3)]), points=2,
+          note="one R_AB with N matrices R_BC gives N matrices")
+    c.add("errors", np.eye(2), np.eye(3), note="a 2x2 and a 3x3 rotation do not compose")
+
+
+def _invert_rotation(c):
+    c.add(PUBLIC, R_SB, note="the lecture's R_SB: its inverse is R_BS")
+    c.add(PUBLIC, R_.rot2d(0.5))
+    for _ in range(3):
+        c.add("random", c.rotation())
+    c.add("edge", R_SB @ R_BC, note="the inverse of R_SC is R_CS = R_BC^T R_SB^T")
+    c.add("batch", np.stack([c.rotation() for _ in range(4)]), points=2)
+    c.add("errors", 2 * np.eye(3), note="not a rotation: refuse it with ValueError")
+    c.add("errors", np.diag([1.0, -1.0, 1.0]), note="a reflection is not a rotation either")
+
+
+def _pose(R, p):
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, p
+    return T
+
+
+T_WR_EX = _pose(R_.rotz(np.pi / 2), [1.0, 2.0, 0.0])
+T_RC_EX = _pose(np.eye(3), [0.03, 0.0, 0.02])
+"""Public example: the robot at (1, 2) facing +y; its camera 3 cm ahead, 2 cm up."""
+
+
+def _chain_cases(c, point_of):
+    """Cases of camera_to_world / world_to_camera; ``point_of(T_WR, T_RC, p_C)`` is the point
+    each is given (the camera point itself, or its world coordinates)."""
+    c.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [0.1, 0.0, 0.0]),
+          note="a point 10 cm in front of the camera")
+    camera_down = _pose(R_.roty(np.pi / 2), [0.03, 0.0, 0.05])
+    c.add(PUBLIC, T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, [0.0, 0.0, 0.2]),
+          note="a camera looking down: its z axis is the robot's -x turned by roty(pi/2)")
+    for _ in range(3):
+        T_WR = _pose(R_.rotz(c.angles()), [*c.rng.normal(size=2), 0.0])
+        T_RC = _pose(c.rotation(), c.rng.normal(0, 0.05, 3))
+        c.add("random", T_WR, T_RC, point_of(T_WR, T_RC, c.rng.normal(size=3)))
+    c.add("edge", np.eye(4), T_RC_EX, point_of(np.eye(4), T_RC_EX, [0.0, 0.0, 0.0]),
+          note="the robot at the origin, the camera's own origin")
+    points = c.rng.normal(size=(5, 3))
+    c.add("batch", T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, points), points=2,
+          note="N points as rows (N, 3) give N points")
+    c.add("errors", T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],
+          note="the rotation block of T_RC must be a rotation (a reflection is refused)")
+
+
+def _camera_to_world(c):
+    _chain_cases(c, lambda T_WR, T_RC, p_C: np.asarray(p_C, float))
+
+
+def _world_to_camera(c):
+    from solutions import transforms
+    _chain_cases(c, transforms.camera_to_world)
+
+
+def _odometry_from_ticks(c):
+    c.add(PUBLIC, [0, 500, 1000], [0, 500, 1000], 0.02, 0.05, note="straight: N readings give "
+          "N poses, the first one pose0")
+    c.add(PUBLIC, [0, 100, 200, 300], [0, 300, 600, 900], R_E, D_E, note="a left curve")
+    for _ in range(2):
+        tl, tr = np.cumsum(c.rng.integers(0, 60, (2, 30)), axis=1)
+        c.add("random", tl, tr, R_E, D_E)
+    tl, tr = np.cumsum(c.rng.integers(-40, 40, (2, 30)), axis=1)
+    c.add("random", tl, tr, R_E, D_E, 1000, [0.3, -0.2, 2.5], note="from a given pose0")
+    c.add("edge", np.full(5, 1234), np.full(5, 1234), R_E, D_E,
+          note="readings that do not change: the robot stands still (the totals need not start at 0)")
+    c.add("edge", np.arange(0, 500, 50), np.arange(0, -500, -50), R_E, D_E,
+          note="turning on the spot")
+    c.add("edge", np.arange(0, 4000, 400), np.arange(0, 4000, 400), R_E, D_E, 4000,
+          note="another encoder: 4000 steps per revolution")
+    c.add("errors", [0, 10, 20], [0, 10], R_E, D_E,
+          note="ticks_l and ticks_r must have the same length: raise ValueError")
+
+
+def _drive(r, d, straight, spin):
+    """(distance, angle) that the model robot of radius r, axle d gives for these tick pairs."""
+    from solutions import diffdrive
+    phi = diffdrive.ticks_to_radians(np.asarray([straight, spin], float))
+    return r * phi[0].sum() / 2, r * (phi[1, 1] - phi[1, 0]) / d
+
+
+def _calibrate_drive(c):
+    dist, angle = _drive(R_E, D_E, (1000, 1000), (-1000, 1000))
+    c.add(PUBLIC, (1000, 1000), dist, (-1000, 1000), angle,
+          note="one revolution straight, then 1000 steps back and forth")
+    c.add(PUBLIC, (2000, 2000), 0.26, (-1500, 1500), np.radians(840.0))
+    for _ in range(3):
+        r, d = c.rng.uniform(0.019, 0.022), c.rng.uniform(0.05, 0.055)
+        straight, spin = (int(n) for n in c.rng.integers(800, 4000, 2))
+        dist, angle = _drive(r, d, (straight, straight), (-spin, spin))
+        c.add("random", (straight, straight), dist, (-spin, spin), angle)
+    dist, angle = _drive(R_E, D_E, (1990, 2010), (-1200, 1180))
+    c.add("edge", (1990, 2010), dist, (-1200, 1180), angle,
+          note="real drives: the wheels never count exactly alike")
+    dist, angle = _drive(R_E, D_E, (1000, 1000), (1000, -1000))
+    c.add("edge", (1000, 1000), dist, (1000, -1000), angle, note="a spin to the right (angle < 0)")
+    c.add("edge", (4000, 4000), 0.5, (-4000, 4000), 10.0, 4000, note="4000 steps per revolution")
+    c.add("errors", (1000, 1000), 0.13, (1000, -1000), 5.0,
+          note="spin_ticks and angle turn opposite ways: raise ValueError")
+
+
+LECTURE_BUILDERS = {"compose": _compose, "invert_rotation": _invert_rotation,
+                    "camera_to_world": _camera_to_world, "world_to_camera": _world_to_camera,
+                    "odometry_from_ticks": _odometry_from_ticks,
+                    "calibrate_drive": _calibrate_drive}
+"""Cases builders of the function questions on the lecture's worked examples."""
+_BUILDERS.update(LECTURE_BUILDERS)

@@ -435,3 +435,85 @@ VALUE_MISTAKES = {
 }
 """Wrong answers to look for, per value-question variable (``wrong(data)``; see the builders)."""
 
+
+# ----------------------------------------------------------------------------- lecture examples
+# Mistakes of the function questions on the lecture's worked examples: composing and inverting
+# rotations, the world -> robot -> camera chain, encoder odometry and calibration.
+
+def _chain_wrong(order):
+    """camera_to_world with the chain ``order`` (a function of T_WR, T_RC) in place of T_WR T_RC."""
+    def wrong(T_WR, T_RC, p_C):
+        return transforms.transform_point(order(np.asarray(T_WR, float), np.asarray(T_RC, float)),
+                                          p_C)
+    return wrong
+
+
+def _ticks_wrong(scale=2 * np.pi, method="midpoint"):
+    """odometry_from_ticks with increments of ``scale * steps / steps_per_rev`` and ``method``."""
+    def wrong(ticks_l, ticks_r, r, d, steps_per_rev=1000, pose0=(0.0, 0.0, 0.0),
+              method_asked="midpoint"):
+        inc = [scale * np.diff(np.asarray(t, float)) / steps_per_rev for t in (ticks_l, ticks_r)]
+        return diffdrive.integrate_odometry(*inc, r, d, pose0, method)
+    return wrong
+
+
+def _calibrate_wrong(rolled_factor=0.5, axle_factor=1.0, angle_scale=2 * np.pi):
+    """calibrate_drive with the wheel angle sum times ``rolled_factor`` (not 1/2), the axle
+    scaled by ``axle_factor``, and ``angle_scale`` radians per revolution."""
+    def wrong(straight_ticks, distance, spin_ticks, angle, steps_per_rev=1000):
+        (sl, sr), (tl, tr) = np.asarray(straight_ticks, float), np.asarray(spin_ticks, float)
+        r = distance / (angle_scale * (sl + sr) / steps_per_rev * rolled_factor)
+        return r, axle_factor * r * angle_scale * (tr - tl) / steps_per_rev / angle
+    return wrong
+
+
+_inverse = transforms.invert_transform
+LECTURE_MISTAKES = {
+    "compose": [
+        Mistake("wrong order", "R_AC = R_AB @ R_BC: the frames chain left to right, A from B "
+                "from C (matrix products do not commute)", lambda R_AB, R_BC: rotations.compose(
+                    np.asarray(R_BC, float), np.asarray(R_AB, float))),
+        Mistake("elementwise product", "`*` multiplies entry by entry; the composition is the "
+                "matrix product `@`", lambda R_AB, R_BC: np.asarray(R_AB, float) * R_BC),
+    ],
+    "invert_rotation": [
+        Mistake("negated", "the inverse of a rotation is its transpose, not its negative",
+                lambda R: -np.asarray(R, float)),
+        Mistake("not inverted", "R_BA maps A coordinates back to B: it is R_AB's inverse, the "
+                "transpose, not R_AB itself", lambda R: np.asarray(R, float).copy()),
+    ],
+    "camera_to_world": [
+        Mistake("wrong order", "the chain is T_WC = T_WR @ T_RC (world from robot from camera), "
+                "not T_RC @ T_WR", _chain_wrong(lambda WR, RC: RC @ WR)),
+        Mistake("camera offset ignored", "the point is sensed in the camera frame: map it to the "
+                "robot with T_RC first, then to the world with T_WR", _chain_wrong(lambda WR, RC: WR)),
+        Mistake("robot pose inverted", "T_WR already maps robot coordinates to world ones; do "
+                "not invert it", _chain_wrong(lambda WR, RC: _inverse(WR) @ RC)),
+    ],
+    "world_to_camera": [
+        Mistake("not inverted", "this maps the camera to the world; the way back is the inverse, "
+                "(T_WR T_RC)^-1", _chain_wrong(lambda WR, RC: WR @ RC)),
+        Mistake("inverses in the wrong order", "(T_WR T_RC)^-1 = T_RC^-1 T_WR^-1: the inverses "
+                "come in the reverse order", _chain_wrong(lambda WR, RC: _inverse(WR) @ _inverse(RC))),
+        Mistake("camera offset ignored", "the camera is not at the robot's centre: undo T_RC too",
+                _chain_wrong(lambda WR, RC: _inverse(WR))),
+    ],
+    "odometry_from_ticks": [
+        Mistake("steps as radians", "encoder readings count steps: a wheel increment is "
+                "2 pi (ticks[k+1] - ticks[k]) / steps_per_rev radians", _ticks_wrong(scale=1000.0)),
+        Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
+                "for radians", _ticks_wrong(scale=1.0)),
+        Mistake("euler for midpoint", "this is the Euler update; the midpoint rule moves along the "
+                "heading halfway through each step, theta + dtheta/2", _ticks_wrong(method="euler")),
+    ],
+    "calibrate_drive": [
+        Mistake("sum not halved", "the centre travels the mean of the two wheels, r (phi_l + "
+                "phi_r) / 2, not their sum", _calibrate_wrong(rolled_factor=1.0)),
+        Mistake("half axle", "d is the full distance between the wheels: theta = r (phi_r - "
+                "phi_l) / d, with no 2 in front of d", _calibrate_wrong(axle_factor=0.5)),
+        Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
+                "for the wheel angle in radians", _calibrate_wrong(angle_scale=1.0)),
+    ],
+}
+"""Mistakes of the function questions on the lecture's worked examples."""
+MISTAKES.update(LECTURE_MISTAKES)

@@ -16,7 +16,8 @@ from ._validate import (broadcast, choice, finite_result, positive_array, positi
 from .rotations import rotz
 
 __all__ = ["DiffDrive", "EPUCK", "wheel_distance", "body_velocity", "body_to_inertial",
-           "ticks_to_radians", "odometry_step", "integrate_odometry", "METHODS"]
+           "ticks_to_radians", "odometry_step", "integrate_odometry", "METHODS",
+           "odometry_from_ticks", "calibrate_drive"]
 
 METHODS = ("euler", "midpoint", "exact")
 
@@ -205,3 +206,70 @@ def _integrate_block(poses, dl, dr, half_r, r_over_d, method, scratch):
     # x and y summed as one complex x + iy: the same additions, in half the time of two cumsums
     xy = poses[:, :2].view(np.complex128)[:, 0]
     np.add.accumulate(xy, out=xy)
+
+
+# ----------------------------------------------------------------------------- encoders, calibration
+# The e-puck's encoders count whole motor steps, steps_per_rev per wheel revolution, read as running
+# totals: odometry differences consecutive readings into wheel increments and integrates them. Its
+# two parameters are best measured by driving: a straight run of known length gives r, spinning on
+# the spot by a known angle then gives d (chapter: "Encoders and calibration matter more").
+
+def _readings(name, ticks):
+    ticks = real_array(name, ticks)
+    if ticks.ndim != 1 or ticks.size < 1:
+        raise ValueError(f"{name} must be a 1-D array of encoder readings (running totals, one per "
+                         f"sample); got shape {ticks.shape}")
+    return ticks
+
+
+def odometry_from_ticks(ticks_l, ticks_r, r, d, steps_per_rev=EPUCK.steps_per_rev,
+                        pose0=(0.0, 0.0, 0.0), method="midpoint"):
+    """Poses ``(N, 3)`` at the N encoder readings (running totals of steps), from ``pose0``.
+
+    Consecutive readings give the wheel increments ``2 pi (ticks[k+1] - ticks[k]) /
+    steps_per_rev``; the midpoint rule (by default) integrates them.
+
+    Two half turns of both wheels: two steps straight ahead, 2 pi r in all.
+
+    >>> odometry_from_ticks([0, 500, 1000], [0, 500, 1000], 0.02, 0.05)[-1].round(6)
+    array([0.125664, 0.      , 0.      ])
+    """
+    tl, tr = _readings("ticks_l", ticks_l), _readings("ticks_r", ticks_r)
+    if tl.shape != tr.shape:
+        raise ValueError(f"ticks_l and ticks_r must have the same length (one reading of each "
+                         f"wheel per sample); got shapes {tl.shape} and {tr.shape}")
+    steps = positive_scalar("steps_per_rev", steps_per_rev)
+    return integrate_odometry(ticks_to_radians(np.diff(tl), steps),
+                              ticks_to_radians(np.diff(tr), steps), r, d, pose0, method)
+
+
+def calibrate_drive(straight_ticks, distance, spin_ticks, angle, steps_per_rev=EPUCK.steps_per_rev):
+    """``(r, d)`` from two test drives: straight by ``distance`` (m), then on the spot by ``angle``.
+
+    ``straight_ticks`` and ``spin_ticks`` are the (left, right) steps each wheel counted in each
+    drive; ``angle`` (rad) is the measured turn, positive to the left. Straight: the centre
+    travels ``r (phi_l + phi_r) / 2 = distance``; spin: ``r (phi_r - phi_l) / d = angle``.
+
+    One revolution straight ahead rolled 128.8 mm; 1000 steps back and forth turned it 280.1°:
+
+    >>> r, d = calibrate_drive((1000, 1000), 0.1288, (-1000, 1000), np.radians(280.1))
+    >>> round(r, 5), round(d, 4)
+    (0.0205, 0.0527)
+    """
+    sl, sr = real_array("straight_ticks", straight_ticks, tail=(2,))
+    tl, tr = real_array("spin_ticks", spin_ticks, tail=(2,))
+    distance = positive_array("distance", distance)
+    angle = real_array("angle", angle)
+    steps = positive_scalar("steps_per_rev", steps_per_rev)
+    rolled = ticks_to_radians(sl + sr, steps) / 2
+    if not np.all(rolled > 0):
+        raise ValueError(f"straight_ticks must add up to a forward drive (positive steps); got "
+                         f"{float(sl)}, {float(sr)}")
+    spun = ticks_to_radians(tr - tl, steps)
+    if not np.all(spun * angle > 0):
+        raise ValueError(f"spin_ticks and angle must turn the same way (right wheel ahead for a "
+                         f"left turn, angle > 0); got wheel difference {float(tr - tl)} steps and "
+                         f"angle {float(angle)}")
+    r = distance / rolled
+    d = r * spun / angle
+    return (float(r), float(d)) if r.ndim == 0 else (r, d)

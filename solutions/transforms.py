@@ -11,6 +11,7 @@ from ._validate import finite_result, positive_scalar, real_array, square_matric
 from .rotations import _chain, require_rotation
 
 __all__ = ["homogeneous", "transform_point", "invert_transform", "compose_transforms",
+           "camera_to_world", "world_to_camera",
            "require_transform"]
 
 
@@ -108,3 +109,32 @@ def compose_transforms(*Ts):
     if not Ts:
         raise TypeError("compose_transforms needs at least one transform")
     return _chain("Ts", [require_transform(f"Ts[{k}]", T) for k, T in enumerate(Ts)])
+
+
+def camera_to_world(T_WR, T_RC, p_C):
+    """A point sensed in the camera frame {C}, in the world {W}: ``T_WR T_RC p_C``.
+
+    ``T_WR`` is the robot's pose in the world, ``T_RC`` the camera's pose on the robot; ``p_C``
+    one point or a batch of rows.
+
+    >>> T_WR = homogeneous(np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]), [1.0, 2.0, 0])
+    >>> T_RC = homogeneous(np.eye(3), [0.03, 0, 0.02])
+    >>> camera_to_world(T_WR, T_RC, [0.1, 0, 0]).round(12)
+    array([1.  , 2.13, 0.02])
+    """
+    return transform_point(compose_transforms(require_transform("T_WR", T_WR, rotation=True),
+                                              require_transform("T_RC", T_RC, rotation=True)),
+                           p_C)
+
+
+def world_to_camera(T_WR, T_RC, p_W):
+    """A world point in the camera frame: ``(T_WR T_RC)^-1 p_W = T_RC^-1 T_WR^-1 p_W``.
+
+    >>> T_WR = homogeneous(np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]), [1.0, 2.0, 0])
+    >>> T_RC = homogeneous(np.eye(3), [0.03, 0, 0.02])
+    >>> world_to_camera(T_WR, T_RC, [1.0, 2.13, 0.02]).round(12)
+    array([0.1, 0. , 0. ])
+    """
+    T_WC = compose_transforms(require_transform("T_WR", T_WR, rotation=True),
+                              require_transform("T_RC", T_RC, rotation=True))
+    return transform_point(invert_transform(T_WC), p_W)
