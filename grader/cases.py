@@ -14,33 +14,20 @@ from pathlib import Path
 import numpy as np
 
 from kinlab.checks import _matches, answer, encode
-from solutions import arm2r, diffdrive, frames, rotations, transforms
-
 from .mistakes import MISTAKES
+from .questions import ASSIGNMENTS, TOLERANCE
 
-GRADED = {
-    "frames": (frames, ["from_coords", "to_coords"]),
-    "rotations": (rotations, ["rot2d", "rotx", "roty", "rotz", "rotation_from_axes", "is_rotation",
-                              "compose", "invert_rotation"]),
-    "transforms": (transforms, ["homogeneous", "transform_point", "invert_transform",
-                                "camera_to_world", "world_to_camera"]),
-    "arm2r": (arm2r, ["fk_2r", "joint_positions_2r", "ik_2r"]),
-    "odometry": (diffdrive, ["body_velocity", "body_to_inertial", "odometry_step",
-                             "integrate_odometry", "odometry_from_ticks", "calibrate_drive"]),
-}
-"""Graded functions per assignment, and the reference module that defines them."""
+GRADED = {a.name: (a.module, a.functions) for a in ASSIGNMENTS.values()}
+"""Graded functions per assignment, and the reference module that defines them (a view of the
+registry, :mod:`grader.questions`)."""
 
 REFERENCE = {name: getattr(module, name) for module, names in GRADED.values() for name in names}
 """Reference callables by graded function name (trusted runners pass this to ``judge``)."""
 
-TOLERANCE = {"how": "allclose", "rtol": 1e-9, "atol": 1e-9}
-COMPARE = {
-    "fk_2r": dict(TOLERANCE, angle_index=[2]),
-    "odometry_step": dict(TOLERANCE, angle_index=[2]),
-    "integrate_odometry": dict(TOLERANCE, angle_index=[2]),
-    "odometry_from_ticks": dict(TOLERANCE, angle_index=[2]),
-    "is_rotation": {"how": "exact"},
-}
+COMPARE = {f: q.compare for a in ASSIGNMENTS.values() for q in a.questions if q.compare
+           for f in q.names}
+"""How the results of each graded function are compared, where not :data:`TOLERANCE` (a view
+of the registry)."""
 
 
 def _outcome(func, args, kwargs):

@@ -1,13 +1,13 @@
 """The five exercises: where their masters live, and every graded case, public and hidden.
 
-Each graded question is one graded function (named as in :data:`grader.cases.GRADED`). Its cases
-come in *groups*; one group is one otter test (public tests: group ``"public"``, hidden tests:
+The questions are those of the registry (:mod:`grader.questions`); each names its builder here.
+A question's cases come in *groups*; one group is one otter test (public tests: group ``"public"``, hidden tests:
 ``"random"``, ``"edge"``, ``"batch"``, ``"errors"``...), worth the sum of its cases' points.
 Expected values and mistake values come from :func:`grader.cases.make_case`, so nothing here is
 typed by hand except the inputs. Random inputs use fixed seeds: every call returns the same cases.
 
 >>> cases = all_cases("rotations")
->>> sorted(cases) == sorted(GRADED["rotations"][1] + VALUE_QUESTIONS["rotations"])
+>>> list(cases) == [q.name for q in ASSIGNMENTS["rotations"].questions]
 True
 >>> [(c["id"], c["group"], c["hidden"]) for c in cases["rotz"][:2]]
 [('rotz-1', 'public', False), ('rotz-2', 'public', False)]
@@ -23,33 +23,12 @@ import numpy as np
 from solutions import rotations as R_
 from solutions.diffdrive import EPUCK
 
-from .cases import GRADED, make_case, make_value_case, number_cases
+from .cases import make_case, make_value_case, number_cases
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@dataclass(frozen=True)
-class Assignment:
-    """One exercise: its name, its chapter folder under ``book/`` and its otter master."""
-
-    name: str
-    chapter: str
-
-    @property
-    def folder(self):
-        return ROOT / "book" / self.chapter
-
-    @property
-    def master(self):
-        return self.folder / f"{self.name}-master.ipynb"
-
-
-ASSIGNMENTS = {a.name: a for a in (Assignment("frames", "02-frames"),
-                                   Assignment("rotations", "03-rotations"),
-                                   Assignment("transforms", "04-transforms"),
-                                   Assignment("arm2r", "05-arm2r"),
-                                   Assignment("odometry", "06-odometry"))}
-"""The assignments by name, in chapter order."""
+from .questions import ASSIGNMENTS, Assignment  # noqa: E402,F401  (the registry; re-exported)
 
 PUBLIC = "public"
 """Group name of the cases shipped to students (every other group is hidden)."""
@@ -349,29 +328,15 @@ def _integrate_odometry(c):
           pose0=[0.2, 0.1, 1.0], note="midpoint steps: heading theta + dtheta/2, length ds")
 
 
-_BUILDERS = {
-    "from_coords": _from_coords, "to_coords": _to_coords,
-    "rot2d": _elementary, "rotx": _elementary, "roty": _elementary, "rotz": _elementary,
-    "rotation_from_axes": _rotation_from_axes, "is_rotation": _is_rotation,
-    "homogeneous": _homogeneous, "transform_point": _transform_point,
-    "invert_transform": _invert_transform,
-    "fk_2r": _fk_2r, "joint_positions_2r": _joint_positions_2r, "ik_2r": _ik_2r,
-    "body_velocity": _body_velocity, "body_to_inertial": _body_to_inertial,
-    "odometry_step": _odometry_step, "integrate_odometry": _integrate_odometry,
-}
-
-
 @lru_cache(maxsize=None)
 def _all_cases(name):
     questions = {}
-    for function in GRADED[assignment(name).name][1]:
-        builder = _Cases(function)
-        _BUILDERS[function](builder)
-        questions[function] = builder.cases
-    for question in VALUE_QUESTIONS.get(name, ()):
-        builder = _Cases(question)
-        VALUE_BUILDERS[question](builder)
-        questions[question] = builder.cases
+    for q in assignment(name).questions:  # the registry, grader.questions
+        questions[q.name] = []
+        for part in q.names if q.kind == "function" else (q.name,):
+            builder = _Cases(part)  # one random stream per function (or value question)
+            globals()[q.builder](builder)
+            questions[q.name] += builder.cases
     return number_cases(questions)
 
 
@@ -563,15 +528,7 @@ def _circle_wheels(c):
                 mistakes="circle_wheels", points=points, compare=dict(TOLERANCE_HAND))
 
 
-VALUE_BUILDERS = {"right_handed": _right_handed, "R_AB_drawn": _R_AB_drawn, "origins": _origins,
-                  "dof": _dof, "ik_solutions": _ik_solutions, "holonomic": _holonomic,
-                  "mobile_dof": _mobile_dof, "circle_wheels": _circle_wheels}
-"""Cases builders of the value questions, by question name."""
 
-VALUE_QUESTIONS = {"frames": ["right_handed"], "rotations": ["R_AB_drawn"],
-                   "transforms": ["origins"], "arm2r": ["dof", "ik_solutions"],
-                   "odometry": ["mobile_dof", "holonomic", "circle_wheels"]}
-"""The value questions of each assignment, after its function questions."""
 
 
 # ----------------------------------------------------------------------------- lecture examples
@@ -696,9 +653,12 @@ def _calibrate_drive(c):
           note="spin_ticks and angle turn opposite ways: raise ValueError")
 
 
-LECTURE_BUILDERS = {"compose": _compose, "invert_rotation": _invert_rotation,
-                    "camera_to_world": _camera_to_world, "world_to_camera": _world_to_camera,
-                    "odometry_from_ticks": _odometry_from_ticks,
-                    "calibrate_drive": _calibrate_drive}
-"""Cases builders of the function questions on the lecture's worked examples."""
-_BUILDERS.update(LECTURE_BUILDERS)
+# ----------------------------------------------------------------------------- views of the registry
+
+_BUILDERS = {f: globals()[q.builder] for a in ASSIGNMENTS.values() for q in a.questions
+             if q.kind == "function" for f in q.names}
+"""The cases builder of each graded function (a view of :mod:`grader.questions`)."""
+
+VALUE_QUESTIONS = {a.name: [q.name for q in a.questions if q.kind == "value"]
+                   for a in ASSIGNMENTS.values()}
+"""The value questions of each assignment (a view of :mod:`grader.questions`)."""

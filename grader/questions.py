@@ -1,26 +1,146 @@
-"""The graded questions, one record each: name, kind, points, what it names, what its check checks.
+"""The graded questions, one record each, and what is derived from them.
 
 A question is what ``grader.check("<name>")`` runs and what the gradebook has a column for. Its
 *kind* is ``"function"`` (the student writes a function; cases call it) or ``"value"`` (the
-student assigns one or more variables; cases read them: see :mod:`kinlab.checks`). Everything here
-is read from the cases (:func:`grader.exercises.all_cases`), so it cannot drift from what is
-graded; :func:`table` renders the instructor's overview that the README carries.
+student assigns one or more variables; cases read them: see :mod:`kinlab.checks`). A
+:class:`Question` names the functions or variables the student writes, the builder of its cases
+in :mod:`grader.exercises` and, for a function, how its results are compared; its mistakes come
+from :mod:`grader.mistakes` (keyed by function or variable) and its points from its cases.
+Adding a question is one :class:`Question` here, its builder and mistakes, and its master cell.
 
->>> q = questions("arm2r")["ik_solutions"]
->>> q.kind, q.names, q.instant
+The older per-module tables are views of :data:`ASSIGNMENTS`: ``exercises.ASSIGNMENTS`` (this
+dict), ``exercises._BUILDERS``, ``exercises.VALUE_QUESTIONS``, ``cases.GRADED`` and
+``cases.COMPARE``.
+
+>>> q = question("arm2r", "ik_solutions")
+>>> q.kind, q.names, summary("arm2r")["ik_solutions"].instant
 ('value', ('ik_solutions_example', 'ik_solutions'), 'value (example) + form')
->>> "other elbow" in questions("arm2r")["ik_2r"].misconceptions
+>>> "other elbow" in summary("arm2r")["ik_2r"].misconceptions
 True
 """
 
 from dataclasses import dataclass
+from pathlib import Path
 
-from .exercises import ASSIGNMENTS, PUBLIC, all_cases, groups
+from solutions import arm2r, diffdrive, frames, rotations, transforms
+
+ROOT = Path(__file__).resolve().parent.parent
+
+TOLERANCE = {"how": "allclose", "rtol": 1e-9, "atol": 1e-9}
+"""The comparison of every function question that names none."""
+HEADING = dict(TOLERANCE, angle_index=[2])
+"""Poses [x, y, theta]: the heading compared by its wrapped difference."""
 
 
 @dataclass(frozen=True)
 class Question:
-    """One graded question of an assignment, as its cases define it."""
+    """One graded question: its name, kind, the names the student writes, its cases builder (a
+    function of :mod:`grader.exercises`, by name) and its comparison (function questions)."""
+
+    name: str
+    kind: str
+    names: tuple
+    builder: str
+    compare: dict = None
+
+
+def function(name, builder, compare=None):
+    """A question that asks for the function ``name``."""
+    return Question(name, "function", (name,), builder, compare)
+
+
+def values(name, variables, builder):
+    """A question that asks for the values of ``variables``."""
+    return Question(name, "value", tuple(variables), builder)
+
+
+@dataclass(frozen=True)
+class Assignment:
+    """One exercise: its name, its chapter folder under ``book/``, the reference module of its
+    functions and its questions in gradebook order."""
+
+    name: str
+    chapter: str
+    module: object
+    questions: tuple
+
+    @property
+    def folder(self):
+        return ROOT / "book" / self.chapter
+
+    @property
+    def master(self):
+        return self.folder / f"{self.name}-master.ipynb"
+
+    @property
+    def functions(self):
+        """The graded functions, in order (what ``cases.GRADED`` lists)."""
+        return [f for q in self.questions if q.kind == "function" for f in q.names]
+
+
+ASSIGNMENTS = {a.name: a for a in (
+    Assignment("frames", "02-frames", frames, (
+        function("from_coords", "_from_coords"),
+        function("to_coords", "_to_coords"),
+        values("right_handed", ["right_handed"], "_right_handed"),
+    )),
+    Assignment("rotations", "03-rotations", rotations, (
+        function("rot2d", "_elementary"),
+        function("rotx", "_elementary"),
+        function("roty", "_elementary"),
+        function("rotz", "_elementary"),
+        function("rotation_from_axes", "_rotation_from_axes"),
+        function("is_rotation", "_is_rotation", {"how": "exact"}),
+        function("compose", "_compose"),
+        function("invert_rotation", "_invert_rotation"),
+        values("R_AB_drawn", ["R_AB_drawn"], "_R_AB_drawn"),
+    )),
+    Assignment("transforms", "04-transforms", transforms, (
+        function("homogeneous", "_homogeneous"),
+        function("transform_point", "_transform_point"),
+        function("invert_transform", "_invert_transform"),
+        function("camera_to_world", "_camera_to_world"),
+        function("world_to_camera", "_world_to_camera"),
+        values("origins", ["origin_B_in_A", "origin_A_in_B"], "_origins"),
+    )),
+    Assignment("arm2r", "05-arm2r", arm2r, (
+        function("fk_2r", "_fk_2r", HEADING),
+        function("joint_positions_2r", "_joint_positions_2r"),
+        function("ik_2r", "_ik_2r"),
+        values("dof", ["dof_human_arm", "redundant"], "_dof"),
+        values("ik_solutions", ["ik_solutions_example", "ik_solutions"], "_ik_solutions"),
+    )),
+    Assignment("odometry", "06-odometry", diffdrive, (
+        function("body_velocity", "_body_velocity"),
+        function("body_to_inertial", "_body_to_inertial"),
+        function("odometry_step", "_odometry_step", HEADING),
+        function("integrate_odometry", "_integrate_odometry", HEADING),
+        function("odometry_from_ticks", "_odometry_from_ticks", HEADING),
+        function("calibrate_drive", "_calibrate_drive"),
+        values("mobile_dof", ["dof_epuck", "controls_epuck", "dof_car", "controls_car"],
+               "_mobile_dof"),
+        values("holonomic", ["holonomic"], "_holonomic"),
+        values("circle_wheels", ["circle_wheels", "circle_wheels_cw"], "_circle_wheels"),
+    )),
+)}
+"""The assignments by name, in chapter order, each with its questions."""
+
+
+def question(assignment, name):
+    """The :class:`Question` ``name`` of ``assignment``; a clear error for an unknown one."""
+    found = {q.name: q for q in ASSIGNMENTS[assignment].questions}
+    if name not in found:
+        raise ValueError(f"{assignment} has no question {name!r}; its questions: "
+                         f"{', '.join(found)}")
+    return found[name]
+
+
+# ----------------------------------------------------------------------------- the overview
+
+@dataclass(frozen=True)
+class Summary:
+    """What a question's cases grade: points, the misconceptions named, what the public check
+    verifies."""
 
     name: str
     assignment: str
@@ -33,12 +153,13 @@ class Question:
     @property
     def hidden_points(self):
         """Points of the hidden cases (the autograder's, beyond what ``grader.check`` runs)."""
+        from .exercises import all_cases, groups
         return sum(p for _, p, hidden in groups(all_cases(self.assignment)[self.name]) if hidden)
 
 
 def _instant(cases):
     """What the public cases (``grader.check``) verify: the values, or only the form."""
-    public = [c for c in cases if c["group"] == PUBLIC]
+    public = [c for c in cases if not c["hidden"]]
     if public[0].get("kind") != "value":
         return "value (public inputs)"
     forms = {c["function"]: c["compare"]["how"] == "form" for c in public}
@@ -47,12 +168,13 @@ def _instant(cases):
     return "form" if all(forms.values()) else "value (example) + form"
 
 
-def questions(assignment):
-    """``{name: Question}`` of an assignment, in notebook-grading order."""
+def summary(assignment):
+    """``{name: Summary}`` of an assignment's questions, in gradebook order."""
+    from .exercises import all_cases
     out = {}
     for name, cases in all_cases(assignment).items():
         named = dict.fromkeys(m["name"] for c in cases for m in c["mistakes"])
-        out[name] = Question(name=name, assignment=assignment,
+        out[name] = Summary(name=name, assignment=assignment,
                              kind=cases[0].get("kind", "function"),
                              names=tuple(dict.fromkeys(c["function"] for c in cases)),
                              points=sum(float(c["points"]) for c in cases),
@@ -75,7 +197,7 @@ def table():
              "instant check |", "|---|---|---|---|---|---|"]
     totals = {"function": 0.0, "value": 0.0}
     for assignment in ASSIGNMENTS:
-        for q in questions(assignment).values():
+        for q in summary(assignment).values():
             totals[q.kind] += q.points
             what = f"`{q.name}`" if q.names == (q.name,) else \
                 f"`{q.name}` ({', '.join(f'`{n}`' for n in q.names)})"

@@ -256,20 +256,26 @@ def calibrate_drive(straight_ticks, distance, spin_ticks, angle, steps_per_rev=E
     >>> round(r, 5), round(d, 4)
     (0.0205, 0.0527)
     """
-    sl, sr = real_array("straight_ticks", straight_ticks, tail=(2,))
-    tl, tr = real_array("spin_ticks", spin_ticks, tail=(2,))
+    straight = real_array("straight_ticks", straight_ticks, tail=(2,))
+    spin = real_array("spin_ticks", spin_ticks, tail=(2,))
     distance = positive_array("distance", distance)
     angle = real_array("angle", angle)
     steps = positive_scalar("steps_per_rev", steps_per_rev)
-    rolled = ticks_to_radians(sl + sr, steps) / 2
+    rolled = ticks_to_radians(straight.sum(axis=-1), steps) / 2
     if not np.all(rolled > 0):
         raise ValueError(f"straight_ticks must add up to a forward drive (positive steps); got "
-                         f"{float(sl)}, {float(sr)}")
-    spun = ticks_to_radians(tr - tl, steps)
+                         f"{straight.tolist()}")
+    spun = ticks_to_radians(spin[..., 1] - spin[..., 0], steps)
     if not np.all(spun * angle > 0):
         raise ValueError(f"spin_ticks and angle must turn the same way (right wheel ahead for a "
-                         f"left turn, angle > 0); got wheel difference {float(tr - tl)} steps and "
-                         f"angle {float(angle)}")
-    r = distance / rolled
-    d = r * spun / angle
+                         f"left turn, angle > 0); got spin_ticks {spin.tolist()} and angle "
+                         f"{angle.tolist()}")
+    try:
+        r, spun, angle = np.broadcast_arrays(distance / rolled, spun, angle)
+    except ValueError:
+        raise ValueError(f"batch shapes do not broadcast: straight_ticks {straight.shape}, "
+                         f"distance {distance.shape}, spin_ticks {spin.shape}, angle "
+                         f"{angle.shape}") from None
+    r = finite_result("calibrate_drive", r)
+    d = finite_result("calibrate_drive", r * spun / angle)
     return (float(r), float(d)) if r.ndim == 0 else (r, d)

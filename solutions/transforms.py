@@ -122,9 +122,7 @@ def camera_to_world(T_WR, T_RC, p_C):
     >>> camera_to_world(T_WR, T_RC, [0.1, 0, 0]).round(12)
     array([1.  , 2.13, 0.02])
     """
-    return transform_point(compose_transforms(require_transform("T_WR", T_WR, rotation=True),
-                                              require_transform("T_RC", T_RC, rotation=True)),
-                           p_C)
+    return _point_through(_camera_pose(T_WR, T_RC), "p_C", p_C)
 
 
 def world_to_camera(T_WR, T_RC, p_W):
@@ -135,6 +133,23 @@ def world_to_camera(T_WR, T_RC, p_W):
     >>> world_to_camera(T_WR, T_RC, [1.0, 2.13, 0.02]).round(12)
     array([0.1, 0. , 0. ])
     """
-    T_WC = compose_transforms(require_transform("T_WR", T_WR, rotation=True),
-                              require_transform("T_RC", T_RC, rotation=True))
-    return transform_point(invert_transform(T_WC), p_W)
+    return _point_through(invert_transform(_camera_pose(T_WR, T_RC)), "p_W", p_W)
+
+
+def _camera_pose(T_WR, T_RC):
+    """T_WC = T_WR T_RC, its errors naming the arguments."""
+    T_WR = require_transform("T_WR", T_WR, rotation=True)
+    T_RC = require_transform("T_RC", T_RC, rotation=True)
+    try:
+        return compose_transforms(T_WR, T_RC)
+    except ValueError as err:
+        raise ValueError(f"T_WR @ T_RC: {err}") from None
+
+
+def _point_through(T, name, point):
+    """transform_point(T, point), its errors naming the argument ``name``."""
+    point = real_array(name, point, tail=(T.shape[-1] - 1,))
+    try:
+        return transform_point(T, point)
+    except ValueError as err:
+        raise ValueError(f"{name}: {err}") from None

@@ -83,6 +83,13 @@ VALID = {
     "elbow": lambda rng: ["down", "up"][rng.integers(2)],
     "unreachable": lambda rng: "raise",
     "rotation": lambda rng: bool(rng.integers(2)),
+    **dict.fromkeys(["T_WR", "T_RC"], lambda rng: homogeneous(rpy(*rng.uniform(-4, 4, 3)),
+                                                             rng.uniform(-5, 5, 3))),
+    **dict.fromkeys(["p_C", "p_W"], lambda rng: rng.uniform(-5, 5, [(3,), (4, 3)][rng.integers(2)])),
+    **dict.fromkeys(["ticks_l", "ticks_r"], lambda rng: np.cumsum(rng.integers(-50, 50, 6))),
+    "straight_ticks": lambda rng: rng.integers(1, 4000, 2),
+    "spin_ticks": lambda rng: np.array([-1, 1]) * rng.integers(1, 4000),
+    **dict.fromkeys(["distance", "angle"], lambda rng: float(rng.uniform(0.01, 20.0))),
 }
 
 
@@ -200,7 +207,7 @@ def _scaled(param, value, rng):
     if isinstance(value, (bool, str)):
         return value
     arr = np.array(value, dtype=float)
-    part = arr[..., :-1, -1] if param in ("T", "Ts") else arr
+    part = arr[..., :-1, -1] if param in ("T", "Ts", "T_WR", "T_RC") else arr
     top = np.abs(part).max(initial=0.0)
     if top:
         part *= rng.uniform(0.5, 1.0) * np.finfo(float).max / top
