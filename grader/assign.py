@@ -23,6 +23,7 @@ them in the committed masters, and ``tests/test_exercises.py`` fails if a master
 
 import hashlib
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -86,12 +87,28 @@ def _config(cell):
     return first.strip().upper(), rest
 
 
+_POINTS = re.compile(r" \(\d+(\.\d+)? points?\)$")
+
+
+def with_points(prompt, points):
+    """The prompt with its question's points at the end of its first line (the heading), so that
+    the student sees them; ``points`` is a number or otter's list of per-test points.
+
+    >>> with_points("## 1. Forward kinematics (3 points)\\n\\nWrite...", [2, 3, 4.5])
+    '## 1. Forward kinematics (9.5 points)\\n\\nWrite...'
+    """
+    total = sum(points) if isinstance(points, list) else points
+    first, newline, rest = prompt.partition("\n")
+    return f"{_POINTS.sub('', first)} ({total:g} point{'s' * (total != 1)}){newline}{rest}"
+
+
 def sync_master(nb, name):
     """Regenerate, in place, every question's test cells and point list from the cases.
 
-    Each graded question (``# BEGIN QUESTION`` whose ``name`` is a graded function) gets
+    Each graded question (``# BEGIN QUESTION`` whose ``name`` is a graded question) gets
     ``points: [...]`` (one entry per test) and the cells between its ``# BEGIN TESTS`` and
-    ``# END TESTS`` replaced. Returns ``nb``; raises ``ValueError`` if a graded question is
+    ``# END TESTS`` replaced; every question's prompt heading shows its points
+    (:func:`with_points`). Returns ``nb``; raises ``ValueError`` if a graded question is
     missing from the master or has no test block.
     """
     cells_by_q = render_tests(name)
@@ -107,6 +124,9 @@ def sync_master(nb, name):
             if question:
                 config["points"] = [int(p) if p == int(p) else p for p in points_by_q[question]]
                 cell.source = "# BEGIN QUESTION\n" + yaml.safe_dump(config, sort_keys=False)
+            prompt = cells[i + 1] if i + 1 < len(cells) else None
+            if prompt is not None and prompt.cell_type == "markdown" and "points" in config:
+                prompt.source = with_points(prompt.source, config["points"])
         elif marker == "# END QUESTION":
             question = None
         elif marker == "# BEGIN TESTS" and question:

@@ -142,8 +142,8 @@ def _camera_pose(T_WR, T_RC):
     T_RC = require_transform("T_RC", T_RC, rotation=True)
     try:
         return compose_transforms(T_WR, T_RC)
-    except ValueError as err:
-        raise ValueError(f"T_WR @ T_RC: {err}") from None
+    except ValueError as problem:
+        raise ValueError(f"T_WR @ T_RC: {problem}") from None
 
 
 def _point_through(T, name, point):
@@ -151,5 +151,5 @@ def _point_through(T, name, point):
     point = real_array(name, point, tail=(T.shape[-1] - 1,))
     try:
         return transform_point(T, point)
-    except ValueError as err:
-        raise ValueError(f"{name}: {err}") from None
+    except ValueError as problem:
+        raise ValueError(f"{name}: {problem}") from None
