@@ -13,39 +13,25 @@ from pathlib import Path
 
 import numpy as np
 
-from kinlab.checks import _matches, encode
-from solutions import arm2r, diffdrive, frames, rotations, transforms
-
+from kinlab.checks import _matches, answer, encode
 from .mistakes import MISTAKES
+from .questions import ASSIGNMENTS, TOLERANCE
 
-GRADED = {
-    "frames": (frames, ["from_coords", "to_coords"]),
-    "rotations": (rotations, ["rot2d", "rotx", "roty", "rotz", "rotation_from_axes", "is_rotation"]),
-    "transforms": (transforms, ["homogeneous", "transform_point", "invert_transform"]),
-    "arm2r": (arm2r, ["fk_2r", "joint_positions_2r", "ik_2r"]),
-    "odometry": (diffdrive, ["body_velocity", "body_to_inertial", "odometry_step",
-                             "integrate_odometry"]),
-}
-"""Graded functions per assignment, and the reference module that defines them."""
+GRADED = {a.name: (a.module, a.functions) for a in ASSIGNMENTS.values()}
+"""Graded functions per assignment, and the reference module that defines them (a view of the
+registry, :mod:`grader.questions`)."""
 
 REFERENCE = {name: getattr(module, name) for module, names in GRADED.values() for name in names}
 """Reference callables by graded function name (trusted runners pass this to ``judge``)."""
 
-TOLERANCE = {"how": "allclose", "rtol": 1e-9, "atol": 1e-9}
-COMPARE = {
-    "fk_2r": dict(TOLERANCE, angle_index=[2]),
-    "odometry_step": dict(TOLERANCE, angle_index=[2]),
-    "integrate_odometry": dict(TOLERANCE, angle_index=[2]),
-    "is_rotation": {"how": "exact"},
-}
+COMPARE = {f: q.compare for a in ASSIGNMENTS.values() for q in a.questions if q.compare
+           for f in q.names}
+"""How the results of each graded function are compared, where not :data:`TOLERANCE` (a view
+of the registry)."""
 
-ITEM_NDIM = {"from_coords": 1, "to_coords": 1, "rot2d": 2, "rotx": 2, "roty": 2, "rotz": 2,
-             "rotation_from_axes": 2, "is_rotation": 0, "homogeneous": 2, "transform_point": 1,
-             "invert_transform": 2, "fk_2r": 1, "joint_positions_2r": 2, "ik_2r": 1,
-             "body_velocity": 1, "body_to_inertial": 1, "odometry_step": 1,
-             "integrate_odometry": 1}
-"""Axes of one result (the rest are batch axes): a rotation is 2-D, a pose 1-D, (q1, q2) 1-D.
-The diagnosis (:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
+ITEM_NDIM = {f: q.item_ndim for a in ASSIGNMENTS.values() for q in a.questions
+             if q.kind == "function" for f in q.names}
+"""Axes of one result per graded function (a view of the registry's questions): the diagnosis (:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
 
 STEPS = {"odometry_step": "pose + step", "integrate_odometry": "cumulative"}
 """Results made of steps (the new pose is the input pose plus a step; a path is the start pose
@@ -105,3 +91,34 @@ def write_cases(assignment, questions, path, hidden):
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     Path(path).write_text(json.dumps({"assignment": assignment, "questions": chosen}, indent=1))
     return path
+
+
+def make_value_case(variable, expect, mistakes=(), points=1, hidden=False, note=None, form=None,
+                    compare=None):
+    """One case of a value question: the student's ``variable`` against ``expect``.
+
+    ``mistakes`` are ``(name, hint, wrong answer)`` triples (the answers usual misconceptions
+    give); one that equals the answer is dropped. With ``form`` (see
+    :func:`kinlab.checks.form_problem`) the case checks only the form of the answer and carries
+    neither the answer nor the mistakes: fit for a public case whose answer stays hidden.
+
+    >>> case = make_value_case("dof_human", 7, [("joints", "count DoF, not joints", 3)])
+    >>> case["kind"], case["expect"], [m["name"] for m in case["mistakes"]]
+    ('value', {'kind': 'number', 'value': 7.0}, ['joints'])
+    >>> make_value_case("dof_human", 7, form={"type": "count"})["expect"]
+    {'kind': 'form'}
+    """
+    case = {"function": variable, "kind": "value", "args": [], "kwargs": {}, "points": points,
+            "hidden": hidden}
+    if form is not None:
+        case.update(expect={"kind": "form"}, compare=dict(form, how="form"), mistakes=[])
+    else:
+        compare = compare or {"how": "exact"}
+        want = encode(answer(expect))
+        wrong = [{"name": name, "hint": hint, "value": encode(answer(value))}
+                 for name, hint, value in mistakes]
+        case.update(expect=want, compare=compare,
+                    mistakes=[m for m in wrong if not _matches(m["value"], want, compare)])
+    if note:
+        case["note"] = note
+    return case

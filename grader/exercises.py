@@ -1,13 +1,13 @@
 """The five exercises: where their masters live, and every graded case, public and hidden.
 
-Each graded question is one graded function (named as in :data:`grader.cases.GRADED`). Its cases
-come in *groups*; one group is one otter test (public tests: group ``"public"``, hidden tests:
+The questions are those of the registry (:mod:`grader.questions`); each names its builder here.
+A question's cases come in *groups*; one group is one otter test (public tests: group ``"public"``, hidden tests:
 ``"random"``, ``"edge"``, ``"batch"``, ``"errors"``...), worth the sum of its cases' points.
 Expected values and mistake values come from :func:`grader.cases.make_case`, so nothing here is
 typed by hand except the inputs. Random inputs use fixed seeds: every call returns the same cases.
 
 >>> cases = all_cases("rotations")
->>> sorted(cases) == sorted(GRADED["rotations"][1])
+>>> list(cases) == [q.name for q in ASSIGNMENTS["rotations"].questions]
 True
 >>> [(c["id"], c["group"], c["hidden"]) for c in cases["rotz"][:2]]
 [('rotz-1', 'public', False), ('rotz-2', 'public', False)]
@@ -23,33 +23,12 @@ import numpy as np
 from solutions import rotations as R_
 from solutions.diffdrive import EPUCK
 
-from .cases import GRADED, make_case, number_cases
+from .cases import make_case, make_value_case, number_cases
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@dataclass(frozen=True)
-class Assignment:
-    """One exercise: its name, its chapter folder under ``book/`` and its otter master."""
-
-    name: str
-    chapter: str
-
-    @property
-    def folder(self):
-        return ROOT / "book" / self.chapter
-
-    @property
-    def master(self):
-        return self.folder / f"{self.name}-master.ipynb"
-
-
-ASSIGNMENTS = {a.name: a for a in (Assignment("frames", "02-frames"),
-                                   Assignment("rotations", "03-rotations"),
-                                   Assignment("transforms", "04-transforms"),
-                                   Assignment("arm2r", "05-arm2r"),
-                                   Assignment("odometry", "06-odometry"))}
-"""The assignments by name, in chapter order."""
+from .questions import ASSIGNMENTS, Assignment  # noqa: E402,F401  (the registry; re-exported)
 
 PUBLIC = "public"
 """Group name of the cases shipped to students (every other group is hidden)."""
@@ -73,6 +52,19 @@ class _Cases:
     def add(self, group, *args, points=1, note=None, **kwargs):
         case = make_case(self.question, *args, points=points, hidden=group != PUBLIC, note=note,
                          **kwargs)
+        case["group"] = group
+        self.cases.append(case)
+
+    def value(self, group, variable, expect, data=None, mistakes=None, points=1, note=None,
+              form=None, compare=None):
+        """A case of a value question: ``variable`` against ``expect``; the wrong answers are
+        those of :data:`grader.mistakes.VALUE_MISTAKES` [``mistakes`` or ``variable``] on
+        ``data``. With ``form`` only the form is checked (no answer in the case)."""
+        from .mistakes import VALUE_MISTAKES
+        wrong = [(m.name, m.hint, m.wrong(data))
+                 for m in VALUE_MISTAKES.get(mistakes or variable, ())] if form is None else []
+        case = make_value_case(variable, expect, wrong, points=points, hidden=group != PUBLIC,
+                               note=note, form=form, compare=compare)
         case["group"] = group
         self.cases.append(case)
 
@@ -170,6 +162,8 @@ def _rotation_from_axes(c):
           note="axes must be orthonormal unit vectors: refuse others with ValueError")
     c.add("batch", np.eye(3), np.stack([c.rotation() for _ in range(5)]), points=2,
           note="a batch of N frames B: axes_B of shape (N, 3, 3) gives N matrices")
+    c.add("errors", np.eye(3), np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+          note="left-handed axes (x × y = -z) are not a frame: refuse them with ValueError")
 
 
 def _is_rotation(c):
@@ -271,6 +265,9 @@ def _invert_transform(c):
     planar[:, :2, :2] = np.stack([R_.rot2d(a) for a in c.angles(5)])
     planar[:, :2, 2] = c.rng.normal(size=(5, 2))
     c.add("batch", planar, points=2, note="a batch of N = 5 planar transforms, shape (N, 3, 3)")
+    reflection = np.eye(4)
+    reflection[:3, :3], reflection[:3, 3] = np.diag([1.0, 1.0, -1.0]), [0.5, 0.0, 1.0]
+    c.add("errors", reflection, note="a reflection (det = -1) is not a rotation: refuse it too")
 
 
 # ----------------------------------------------------------------------------- arm2r
@@ -381,7 +378,11 @@ def _odometry_step(c):
     c.add("batch", np.column_stack([c.rng.normal(size=(5, 2)), c.angles(5)]),
           *c.rng.uniform(-0.4, 0.4, (2, 5)), R_E, D_E, method="exact", points=2)
     c.add("errors", pose, 0.1, 0.1, R_E, D_E, method="rk4",
-          note="method must be 'euler' or 'exact': raise ValueError for anything else")
+          note="method must be 'euler', 'midpoint' or 'exact': raise ValueError for anything else")
+    for _ in range(2):
+        p = [*c.rng.normal(size=2), float(c.angles())]
+        c.add("midpoint", p, *c.rng.uniform(-0.4, 0.4, 2), R_E, D_E, method="midpoint",
+              note="midpoint: a straight step of length ds along the heading theta + dtheta/2")
 
 
 def _integrate_odometry(c):
@@ -400,28 +401,20 @@ def _integrate_odometry(c):
     c.add("errors", [0.1, 0.2], [0.1], R_E, D_E,
           note="dphi_l and dphi_r must have the same length: raise ValueError")
     c.add("errors", [0.1, 0.2], [0.1, 0.3], R_E, D_E, method="rk4",
-          note="method must be 'euler' or 'exact': raise ValueError for anything else")
-
-
-_BUILDERS = {
-    "from_coords": _from_coords, "to_coords": _to_coords,
-    "rot2d": _elementary, "rotx": _elementary, "roty": _elementary, "rotz": _elementary,
-    "rotation_from_axes": _rotation_from_axes, "is_rotation": _is_rotation,
-    "homogeneous": _homogeneous, "transform_point": _transform_point,
-    "invert_transform": _invert_transform,
-    "fk_2r": _fk_2r, "joint_positions_2r": _joint_positions_2r, "ik_2r": _ik_2r,
-    "body_velocity": _body_velocity, "body_to_inertial": _body_to_inertial,
-    "odometry_step": _odometry_step, "integrate_odometry": _integrate_odometry,
-}
+          note="method must be 'euler', 'midpoint' or 'exact': raise ValueError for anything else")
+    c.add("midpoint", *c.rng.uniform(-0.4, 0.4, (2, n)), R_E, D_E, method="midpoint",
+          pose0=[0.2, 0.1, 1.0], note="midpoint steps: heading theta + dtheta/2, length ds")
 
 
 @lru_cache(maxsize=None)
 def _all_cases(name):
     questions = {}
-    for function in GRADED[assignment(name).name][1]:
-        builder = _Cases(function)
-        _BUILDERS[function](builder)
-        questions[function] = builder.cases
+    for q in assignment(name).questions:  # the registry, grader.questions
+        questions[q.name] = []
+        for part in q.names if q.kind == "function" else (q.name,):
+            builder = _Cases(part)  # one random stream per function (or value question)
+            globals()[q.builder](builder)
+            questions[q.name] += builder.cases
     return number_cases(questions)
 
 
@@ -462,3 +455,290 @@ def pass_note(cases):
         return text
     listed = ", ".join(kinds[:-1]) + " and " + kinds[-1] if len(kinds) > 1 else kinds[0]
     return f"{text}; the hidden tests also check {listed}"
+
+
+# ----------------------------------------------------------------------------- value questions
+# Questions whose answer is a number, a choice or a set of choices, not a function. Each builder
+# computes its answer from the reference (or, for a definition, from the data that the prompt
+# shows) and its wrong answers from grader.mistakes.VALUE_MISTAKES. A public case either checks
+# the value (the answer is then in the student's files: practice) or only the form (the value is
+# checked by the hidden cases alone, and no student file holds it).
+
+FRAMES = {  # the axes x, y, z of a frame {B} written in {A}, as the columns of a matrix
+    "A": np.eye(3),
+    "B": np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, 1]]),
+    "C": np.array([[0.0, 1, 0], [0, 0, 1], [1, 0, 0]]),
+    "D": np.array([[0.6, -0.8, 0], [0.8, 0.6, 0], [0, 0, 1]]),
+    "E": np.array([[1.0, -1, 0], [1, 1, 0], [0, 0, 1]]),
+    "F": np.array([[1.0, 0.6, 0], [0, 0.8, 0], [0, 0, 1]]),
+    "G": np.array([[1.0, 0, 0], [0, 0, 1], [0, 1, 0]]),
+}
+"""The axis triples of the right_handed question (column j: axis j of {B} in {A})."""
+
+
+def _right_handed(c):
+    answer = {k for k, M in FRAMES.items() if R_.is_rotation(M)}
+    c.value(PUBLIC, "right_handed", answer, FRAMES, points=7)
+
+
+R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
+"""^A_B R of the question R_AB_drawn: x_B = -y_A, y_B = z_A (given), z_B = x_B × y_B = -x_A."""
+
+
+def _R_AB_drawn(c):
+    answer = R_.rotation_from_axes(np.eye(3), R_AB_DRAWN.T)  # rows: B's axes in A
+    c.value(PUBLIC, "R_AB_drawn", answer, form={"type": "matrix", "shape": [3, 3]})
+    c.value("value", "R_AB_drawn", answer, answer, points=6, compare=dict(TOLERANCE_HAND))
+
+
+TOLERANCE_HAND = {"how": "allclose", "rtol": 1e-3, "atol": 1e-6}
+"""Answers a student may compute by hand: three significant digits."""
+
+T_AB_GIVEN = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 1]])
+"""T_AB of the question origins (a quarter turn about z, then p = (2, 1, 0.5))."""
+
+
+def _origins(c):
+    from solutions import transforms
+    numbers = {"type": "numbers", "length": 3}
+    c.value(PUBLIC, "origin_B_in_A", None, form=numbers)
+    c.value(PUBLIC, "origin_A_in_B", None, form=numbers)
+    c.value("origin_B_in_A", "origin_B_in_A", transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
+            T_AB_GIVEN, points=3, compare=dict(TOLERANCE_HAND))
+    c.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
+            T_AB_GIVEN, points=4, compare=dict(TOLERANCE_HAND))
+
+
+ROBOTS = {  # (robot DoF, task DoF, task DoF counting position only)
+    "A": (2, 2, 2),  # planar 2R arm: tip at a point in the plane
+    "B": (3, 2, 2),  # planar 3R arm: tip at a point in the plane
+    "C": (3, 3, 2),  # planar 3R arm: tip position and orientation in the plane
+    "D": (6, 6, 3),  # 6R arm: gripper pose in space
+    "E": (6, 3, 3),  # 6R arm: tip at a point in space, any orientation
+    "F": (7, 6, 3),  # human arm, shoulder to wrist: hand pose in space
+}
+"""The robot-and-task pairs of the redundant question."""
+
+DOF_HUMAN_ARM = 3 + 1 + 3
+"""Shoulder (ball joint) 3, elbow 1, forearm twist and wrist 3: the chapter's count."""
+
+
+def _dof(c):
+    c.value(PUBLIC, "dof_human_arm", None, form={"type": "count", "low": 0, "high": 50})
+    c.value(PUBLIC, "redundant", None, form={"type": "choices", "options": sorted(ROBOTS)})
+    c.value("human", "dof_human_arm", DOF_HUMAN_ARM, points=2)
+    c.value("redundant", "redundant", {k for k, (n, task, _) in ROBOTS.items() if n > task},
+            ROBOTS, points=6)
+
+
+IK_EXAMPLE = (np.array([1.2, 1.6, 0.1]), np.array([0.5, 0.0, 0.2]))
+IK_TARGETS = (np.array([0.0, 0.24, -0.9, 1.5, 0.0, 0.3]), np.array([1.6, 0.32, 0.6, 1.0, -0.5, 0.1]))
+"""Targets (px, py) of the ik_solutions questions, for the arm l1 = 1, l2 = 0.6 (L1, L2)."""
+
+
+def _ik_count(px, py):
+    """How many joint configurations reach each target: the reference IK's distinct branches."""
+    from solutions import arm2r
+    out = []
+    for x, y in zip(px, py):
+        try:
+            down, up = (np.array(arm2r.ik_2r(x, y, L1, L2, elbow)) for elbow in ("down", "up"))
+        except ValueError:  # out of reach
+            out.append(0.0)
+            continue
+        same = abs(np.sin((down[1] - up[1]) / 2)) < 1e-6  # the branches coincide at |cos q2| = 1
+        out.append(1.0 if same else 2.0)
+    return np.array(out)
+
+
+def _ik_solutions(c):
+    c.value(PUBLIC, "ik_solutions_example", _ik_count(*IK_EXAMPLE), (*IK_EXAMPLE, L1, L2),
+            mistakes="ik_solutions", points=2)
+    c.value(PUBLIC, "ik_solutions", None, form={"type": "numbers", "length": len(IK_TARGETS[0])})
+    c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=6)
+
+
+CONSTRAINTS = {  # what kind of constraint each option of the holonomic question is
+    "A": "position",       # 2R arm: the tip position is a function of q1, q2
+    "B": "nonintegrable",  # e-puck: no sideways motion, y_dot_R = 0
+    "C": "integrable",     # wheel on a straight rail without slipping: x_dot = r phi_dot
+    "D": "nonintegrable",  # car: no sideways sliding
+    "E": "position",       # bead on a circular wire: x^2 + y^2 = R^2
+    "F": "integrable",     # e-puck heading: theta_dot = r (phi_dot_r - phi_dot_l) / d
+}
+"""The constraints of the holonomic question: holonomic unless their velocity form does not
+integrate to an equation on positions and angles."""
+
+
+def _holonomic(c):
+    c.value(PUBLIC, "holonomic", None, form={"type": "choices", "options": sorted(CONSTRAINTS)})
+    c.value("holonomic", "holonomic", {k for k, v in CONSTRAINTS.items() if v != "nonintegrable"},
+            CONSTRAINTS, points=8)
+
+
+def _mobile_dof(c):
+    count = {"type": "count", "low": 0, "high": 20}
+    for robot in ("epuck", "car"):
+        c.value(PUBLIC, f"dof_{robot}", None, form=count, points=0.5)
+        c.value(PUBLIC, f"controls_{robot}", None, form=count, points=0.5)
+    for robot in ("epuck", "car"):
+        c.value(robot, f"dof_{robot}", 3, mistakes="dof_pose", points=1.5)  # x, y, heading
+        c.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=1.5)
+
+
+CIRCLE_EXAMPLE = (0.2, 0.1)
+CIRCLE_HIDDEN = (-0.5, 0.05)
+"""(signed radius in m, positive turning left; speed in m/s) of the circle_wheels questions."""
+
+
+def _wheels_for(radius, v):
+    """(phi_dot_l, phi_dot_r) for a circle: the reference forward map inverted (it is linear)."""
+    from solutions import diffdrive
+    M = np.column_stack([diffdrive.body_velocity(1.0, 0.0, R_E, D_E)[[0, 2]],
+                         diffdrive.body_velocity(0.0, 1.0, R_E, D_E)[[0, 2]]])
+    return np.linalg.solve(M, [v, v / radius])
+
+
+def _circle_wheels(c):
+    for variable, (radius, v), group, points in (("circle_wheels", CIRCLE_EXAMPLE, PUBLIC, 2),
+                                                 ("circle_wheels_cw", CIRCLE_HIDDEN, "cw", 4)):
+        if group != PUBLIC:
+            c.value(PUBLIC, variable, None, form={"type": "numbers", "length": 2})
+        c.value(group, variable, _wheels_for(radius, v), (v, v / radius, R_E, D_E),
+                mistakes="circle_wheels", points=points, compare=dict(TOLERANCE_HAND))
+
+
+
+
+
+# ----------------------------------------------------------------------------- lecture examples
+# Function questions on the lecture's worked examples: compose and invert its rotations, chain
+# world -> robot -> camera and back, odometry from encoder readings, calibrating r and d.
+
+R_SB = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+R_BC = np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])
+"""The lecture's ^S_B R and ^B_C R (its ^S_C R = ^S_B R ^B_C R example)."""
+
+
+def _compose(c):
+    c.add(PUBLIC, R_SB, R_BC, note="the lecture's example: R_SC = R_SB @ R_BC")
+    c.add(PUBLIC, R_.rotz(0.3), R_.rotx(0.5))
+    for _ in range(3):
+        c.add("random", c.rotation(), c.rotation())
+    c.add("random", R_.rot2d(c.angles()), R_.rot2d(c.angles()), note="planar rotations too")
+    c.add("edge", np.eye(3), R_BC, note="composing with the identity changes nothing")
+    c.add("batch", np.stack([c.rotation() for _ in range(4)]),
+          np.stack([c.rotation() for _ in range(4)]), points=2,
+          note="batches (N, 3, 3) compose pairwise: shape (N, 3, 3)")
+    c.add("batch", R_SB, np.stack([c.rotation() for _ in range(3)]), points=2,
+          note="one R_AB with N matrices R_BC gives N matrices")
+    c.add("errors", np.eye(2), np.eye(3), note="a 2x2 and a 3x3 rotation do not compose")
+
+
+def _invert_rotation(c):
+    c.add(PUBLIC, R_SB, note="the lecture's R_SB: its inverse is R_BS")
+    c.add(PUBLIC, R_.rot2d(0.5))
+    for _ in range(3):
+        c.add("random", c.rotation())
+    c.add("edge", R_SB @ R_BC, note="the inverse of R_SC is R_CS = R_BC^T R_SB^T")
+    c.add("batch", np.stack([c.rotation() for _ in range(4)]), points=2)
+    c.add("errors", 2 * np.eye(3), note="not a rotation: refuse it with ValueError")
+    c.add("errors", np.diag([1.0, -1.0, 1.0]), note="a reflection is not a rotation either")
+
+
+def _pose(R, p):
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, p
+    return T
+
+
+T_WR_EX = _pose(R_.rotz(np.pi / 2), [1.0, 2.0, 0.0])
+T_RC_EX = _pose(np.eye(3), [0.03, 0.0, 0.02])
+"""Public example: the robot at (1, 2) facing +y; its camera 3 cm ahead, 2 cm up."""
+
+
+def _chain_cases(c, point_of):
+    """Cases of camera_to_world / world_to_camera; ``point_of(T_WR, T_RC, p_C)`` is the point
+    each is given (the camera point itself, or its world coordinates)."""
+    c.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [0.1, 0.0, 0.0]),
+          note="a point 10 cm in front of the camera")
+    camera_down = _pose(R_.roty(np.pi / 2), [0.03, 0.0, 0.05])
+    c.add(PUBLIC, T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, [0.0, 0.0, 0.2]),
+          note="a camera looking down: its z axis is the robot's -x turned by roty(pi/2)")
+    for _ in range(3):
+        T_WR = _pose(R_.rotz(c.angles()), [*c.rng.normal(size=2), 0.0])
+        T_RC = _pose(c.rotation(), c.rng.normal(0, 0.05, 3))
+        c.add("random", T_WR, T_RC, point_of(T_WR, T_RC, c.rng.normal(size=3)))
+    c.add("edge", np.eye(4), T_RC_EX, point_of(np.eye(4), T_RC_EX, [0.0, 0.0, 0.0]),
+          note="the robot at the origin, the camera's own origin")
+    points = c.rng.normal(size=(5, 3))
+    c.add("batch", T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, points), points=2,
+          note="N points as rows (N, 3) give N points")
+    c.add("errors", T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],
+          note="the rotation block of T_RC must be a rotation (a reflection is refused)")
+
+
+def _camera_to_world(c):
+    _chain_cases(c, lambda T_WR, T_RC, p_C: np.asarray(p_C, float))
+
+
+def _world_to_camera(c):
+    from solutions import transforms
+    _chain_cases(c, transforms.camera_to_world)
+
+
+def _odometry_from_ticks(c):
+    c.add(PUBLIC, [0, 500, 1000], [0, 500, 1000], 0.02, 0.05, note="straight: N readings give "
+          "N poses, the first one pose0")
+    c.add(PUBLIC, [0, 100, 200, 300], [0, 300, 600, 900], R_E, D_E, note="a left curve")
+    for _ in range(2):
+        tl, tr = np.cumsum(c.rng.integers(0, 60, (2, 30)), axis=1)
+        c.add("random", tl, tr, R_E, D_E)
+    tl, tr = np.cumsum(c.rng.integers(-40, 40, (2, 30)), axis=1)
+    c.add("random", tl, tr, R_E, D_E, 1000, [0.3, -0.2, 2.5], note="from a given pose0")
+    c.add("edge", np.full(5, 1234), np.full(5, 1234), R_E, D_E,
+          note="readings that do not change: the robot stands still (the totals need not start at 0)")
+    c.add("edge", np.arange(0, 500, 50), np.arange(0, -500, -50), R_E, D_E,
+          note="turning on the spot")
+    c.add("edge", np.arange(0, 4000, 400), np.arange(0, 4000, 400), R_E, D_E, 4000,
+          note="another encoder: 4000 steps per revolution")
+    c.add("errors", [0, 10, 20], [0, 10], R_E, D_E,
+          note="ticks_l and ticks_r must have the same length: raise ValueError")
+
+
+def _drive(r, d, straight, spin):
+    """(distance, angle) that the model robot of radius r, axle d gives for these tick pairs."""
+    from solutions import diffdrive
+    phi = diffdrive.ticks_to_radians(np.asarray([straight, spin], float))
+    return r * phi[0].sum() / 2, r * (phi[1, 1] - phi[1, 0]) / d
+
+
+def _calibrate_drive(c):
+    dist, angle = _drive(R_E, D_E, (1000, 1000), (-1000, 1000))
+    c.add(PUBLIC, (1000, 1000), dist, (-1000, 1000), angle,
+          note="one revolution straight, then 1000 steps back and forth")
+    c.add(PUBLIC, (2000, 2000), 0.26, (-1500, 1500), np.radians(840.0))
+    for _ in range(3):
+        r, d = c.rng.uniform(0.019, 0.022), c.rng.uniform(0.05, 0.055)
+        straight, spin = (int(n) for n in c.rng.integers(800, 4000, 2))
+        dist, angle = _drive(r, d, (straight, straight), (-spin, spin))
+        c.add("random", (straight, straight), dist, (-spin, spin), angle)
+    dist, angle = _drive(R_E, D_E, (1990, 2010), (-1200, 1180))
+    c.add("edge", (1990, 2010), dist, (-1200, 1180), angle,
+          note="real drives: the wheels never count exactly alike")
+    dist, angle = _drive(R_E, D_E, (1000, 1000), (1000, -1000))
+    c.add("edge", (1000, 1000), dist, (1000, -1000), angle, note="a spin to the right (angle < 0)")
+    c.add("edge", (4000, 4000), 0.5, (-4000, 4000), 10.0, 4000, note="4000 steps per revolution")
+    c.add("errors", (1000, 1000), 0.13, (1000, -1000), 5.0,
+          note="spin_ticks and angle turn opposite ways: raise ValueError")
+
+
+# ----------------------------------------------------------------------------- views of the registry
+
+_BUILDERS = {f: globals()[q.builder] for a in ASSIGNMENTS.values() for q in a.questions
+             if q.kind == "function" for f in q.names}
+"""The cases builder of each graded function (a view of :mod:`grader.questions`)."""
+
+VALUE_QUESTIONS = {a.name: [q.name for q in a.questions if q.kind == "value"]
+                   for a in ASSIGNMENTS.values()}
+"""The value questions of each assignment (a view of :mod:`grader.questions`)."""

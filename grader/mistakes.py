@@ -9,6 +9,7 @@ shows reference code.
 ['transpose', 'degrees', 'sin and cos swapped']
 """
 
+import inspect
 from dataclasses import dataclass
 from typing import Callable
 
@@ -202,8 +203,10 @@ def _odometry_mistakes(variant, each):
 
 
 def _euler_for_exact(ref):
-    """The Euler update whatever method was asked for (the method argument ignored)."""
+    """The Euler update where method='exact' was asked for (the method argument ignored)."""
     def wrong(*a, **k):
+        if _method(ref, a, k) != "exact":  # another method: a different mistake (or none)
+            raise ValueError("not this mistake")
         k = dict(k, method="euler")
         return ref(*a[:5], **k)  # method is the sixth argument of both odometry functions
     return wrong
@@ -405,3 +408,257 @@ MISTAKES = {
     ],
 }
 """Mistakes to look for, per graded function."""
+
+
+# ----------------------------------------------------------------------------- midpoint odometry
+
+def _call(ref, a, k):
+    """The arguments of a call of the odometry function ``ref``, defaults filled in."""
+    bound = inspect.signature(ref).bind(*a, **k)
+    bound.apply_defaults()
+    return bound
+
+
+def _method(ref, a, k):
+    """The ``method`` a call of ``ref`` asks for (its default if none)."""
+    return _call(ref, a, k).arguments["method"]
+
+
+def _as_method(ref, asked, used):
+    """``ref`` computed with method ``used`` where ``asked`` was asked for (other calls: none)."""
+    def wrong(*a, **k):
+        bound = _call(ref, a, k)
+        if bound.arguments["method"] != asked:
+            raise ValueError("not this mistake")
+        bound.arguments["method"] = used
+        return ref(*bound.args, **bound.kwargs)
+    return wrong
+
+
+for _f in (diffdrive.odometry_step, diffdrive.integrate_odometry):
+    MISTAKES[_f.__name__] = MISTAKES[_f.__name__] + [
+        Mistake("euler for midpoint", "this is the Euler update; method='midpoint' moves along "
+                "the heading halfway through the step, theta + dtheta/2",
+                _as_method(_f, "midpoint", "euler")),
+        Mistake("midpoint for exact", "this is the midpoint rule; method='exact' follows the "
+                "arc: its chord is shorter than ds, by the factor sinc(dtheta/2)",
+                _as_method(_f, "exact", "midpoint")),
+    ]
+
+
+# ----------------------------------------------------------------------------- value questions
+# A value question's mistakes are wrong *answers*: ``wrong(data)`` gives what a student who holds
+# that misconception answers for the question's data (the same data the builder in
+# grader.exercises computes the right answer from).
+
+def _letters(options, keep):
+    """The set of option letters whose item passes ``keep``."""
+    return {letter for letter, item in options.items() if keep(item)}
+
+
+def _axes_defects(M):
+    """(columns unit, columns perpendicular, det > 0) of a matrix whose columns are axes."""
+    M = np.asarray(M, float)
+    gram = M.T @ M
+    unit = np.allclose(np.diag(gram), 1.0, atol=1e-9)
+    perpendicular = np.allclose(gram - np.diag(np.diag(gram)), 0.0, atol=1e-9)
+    return unit, perpendicular, np.linalg.det(M) > 0
+
+
+def _ik_count_rule(px, py, l1, l2, boundary=1, inner=True):
+    """Number of IK solutions by a (possibly wrong) rule: ``boundary`` solutions on a circle of
+    the workspace's edge (0, 1 or 2), the inner circle ignored when ``inner`` is False."""
+    dist = np.hypot(px, py)
+    outer, hole = l1 + l2, abs(l1 - l2) if inner else -1.0
+    on_edge = np.isclose(dist, outer, atol=1e-9) | np.isclose(dist, hole, atol=1e-9)
+    inside = (dist < outer) & (dist > hole)
+    return np.where(on_edge, boundary, np.where(inside, 2, 0)).astype(float)
+
+
+def _wheel_rule(v, omega, r, d, axle=1.0, divide_r=True):
+    """(phi_dot_l, phi_dot_r) by a (possibly wrong) rule: ``axle`` scales d, ``divide_r`` False
+    gives the wheels' rim speeds in m/s."""
+    half = omega * axle * d / 2
+    scale = r if divide_r else 1.0
+    return [(v - half) / scale, (v + half) / scale]
+
+
+VALUE_MISTAKES = {
+    "right_handed": [
+        Mistake("left-handed frames accepted", "a frame whose axes are orthonormal but with "
+                "x × y = -z is left-handed: a right-handed frame has x × y = +z (det = +1)",
+                lambda options: _letters(options, lambda M: all(_axes_defects(M)[:2]))),
+        Mistake("unit length not checked", "the axes of a frame are unit vectors: perpendicular "
+                "axes of another length do not make an orthonormal frame",
+                lambda options: _letters(options, lambda M: all(_axes_defects(M)[1:]))),
+        Mistake("perpendicularity not checked", "the axes of a frame are perpendicular to each "
+                "other (x · y = 0): unit length alone is not enough",
+                lambda options: _letters(options, lambda M: _axes_defects(M)[0]
+                                         and _axes_defects(M)[2])),
+    ],
+    "R_AB_drawn": [
+        Mistake("transpose", "you wrote B's axes as the rows: the COLUMNS of R_AB are B's axes "
+                "expressed in A (that matrix is R_BA)", lambda R: _swap_last(R)),
+        Mistake("z = y × x", "the third axis of a right-handed frame is z = x × y (right-hand "
+                "rule), not y × x", lambda R: np.asarray(R) * [1.0, 1.0, -1.0]),
+    ],
+    "origin_B_in_A": [
+        Mistake("inverse taken", "the origin of B, written in A, is the translation p of T_AB "
+                "itself: T_AB @ [0, 0, 0, 1]; no inverse is needed",
+                lambda T: transforms.invert_transform(T)[:3, 3]),
+    ],
+    "origin_A_in_B": [
+        Mistake("translation not rotated", "the origin of A in B is -R^T p: the vector -p is "
+                "written in A's axes and must be rotated into B's", lambda T: _invert_minus_p(T)[:3, 3]),
+        Mistake("translation sign", "the origin of A in B is -R^T p (note the minus)",
+                lambda T: _invert_plus(T)[:3, 3]),
+        Mistake("rotated by R instead of R^T", "-R p rotates the wrong way: from B to A you "
+                "rotate by R^T (the inverse of R)",
+                lambda T: -np.asarray(T, float)[:3, :3] @ np.asarray(T, float)[:3, 3]),
+    ],
+    "dof_human_arm": [
+        Mistake("joints counted instead of DoF", "count the independent ways the joints turn: the "
+                "shoulder is a ball joint, the elbow bends, the forearm twists, the wrist bends "
+                "two ways", lambda data: 3),
+        Mistake("task DoF for robot DoF", "6 is what a hand pose in space needs (the task); "
+                "the arm itself has more: count its joints' DoF", lambda data: 6),
+    ],
+    "redundant": [
+        Mistake("redundant only above 6", "redundancy compares the robot's DoF with the TASK's "
+                "DoF, not with 6: a planar 3R arm placing a point (2 DoF) is redundant",
+                lambda options: _letters(options, lambda rt: rt[0] > 6)),
+        Mistake("equal counts called redundant", "redundant means MORE robot DoF than the task "
+                "needs (strictly): with as many as it needs, no DoF is spare",
+                lambda options: _letters(options, lambda rt: rt[0] >= rt[1])),
+        Mistake("orientation left out", "a task that fixes the orientation too needs those "
+                "DoF: a pose in the plane is 3 (x, y, theta), a pose in space 6",
+                lambda options: _letters(options, lambda rt: rt[0] > rt[2])),
+    ],
+    "ik_solutions": [
+        Mistake("boundary counted as two", "on a circle of the workspace's edge the two elbow "
+                "branches coincide (q2 = 0 or pi): one solution, not two",
+                lambda t: _ik_count_rule(*t, boundary=2)),
+        Mistake("boundary out of reach", "a target exactly at distance l1 + l2 or |l1 - l2| "
+                "is reachable (|cos q2| = 1): one solution, not none",
+                lambda t: _ik_count_rule(*t, boundary=0)),
+        Mistake("inner circle forgotten", "the workspace is a ring: a target closer than "
+                "|l1 - l2| to the base is out of reach too",
+                lambda t: _ik_count_rule(*t, inner=False)),
+    ],
+    "holonomic": [
+        Mistake("every velocity constraint non-holonomic", "a constraint on velocities is "
+                "holonomic when it integrates to one on positions: x_dot = r phi_dot gives "
+                "x = r phi + const", lambda options: _letters(options, lambda o: o == "position")),
+        Mistake("reachable means holonomic", "reaching every pose (turn, drive, turn) does not "
+                "make a constraint holonomic: the e-puck and the car still cannot move sideways, "
+                "and where they end depends on the path",
+                lambda options: set(options)),
+    ],
+    "dof_pose": [
+        Mistake("inputs counted", "count the numbers that say where the robot is on the floor "
+                "(x, y and heading), not its motors", lambda data: 2),
+        Mistake("pose in space", "on the floor a rigid body has 3 DoF (x, y, heading), not the "
+                "6 of a body in space", lambda data: 6),
+    ],
+    "dof_control": [
+        Mistake("pose DoF for controllable DoF", "it cannot move sideways: only its inputs "
+                "(two wheel speeds; a car's speed and steering) are controllable",
+                lambda data: 3),
+    ],
+    "circle_wheels": [
+        Mistake("half axle", "the wheels are d/2 from the centre: phi_dot = (v -+ omega d/2) / r "
+                "with d the full distance between them", lambda c: _wheel_rule(*c, axle=2.0)),
+        Mistake("wheels swapped", "turning left (counter-clockwise) needs the RIGHT wheel "
+                "faster; for clockwise the left one", lambda c: _wheel_rule(*c)[::-1]),
+        Mistake("not divided by r", "these are the rims' speeds in m/s: the wheel speed is "
+                "that divided by the wheel radius r (rad/s)",
+                lambda c: _wheel_rule(*c, divide_r=False)),
+        Mistake("omega = v R", "on a circle of radius R at speed v the turn rate is omega = "
+                "v / R", lambda c: _wheel_rule(c[0], c[0] * c[0] / c[1] if c[1] else 0.0,
+                                               *c[2:])),
+    ],
+}
+"""Wrong answers to look for, per value-question variable (``wrong(data)``; see the builders)."""
+
+
+# ----------------------------------------------------------------------------- lecture examples
+# Mistakes of the function questions on the lecture's worked examples: composing and inverting
+# rotations, the world -> robot -> camera chain, encoder odometry and calibration.
+
+def _chain_wrong(order):
+    """camera_to_world with the chain ``order`` (a function of T_WR, T_RC) in place of T_WR T_RC."""
+    def wrong(T_WR, T_RC, p_C):
+        return transforms.transform_point(order(np.asarray(T_WR, float), np.asarray(T_RC, float)),
+                                          p_C)
+    return wrong
+
+
+def _ticks_wrong(scale=2 * np.pi, method="midpoint"):
+    """odometry_from_ticks with increments of ``scale * steps / steps_per_rev`` and ``method``."""
+    def wrong(ticks_l, ticks_r, r, d, steps_per_rev=1000, pose0=(0.0, 0.0, 0.0),
+              method_asked="midpoint"):
+        inc = [scale * np.diff(np.asarray(t, float)) / steps_per_rev for t in (ticks_l, ticks_r)]
+        return diffdrive.integrate_odometry(*inc, r, d, pose0, method)
+    return wrong
+
+
+def _calibrate_wrong(rolled_factor=0.5, axle_factor=1.0, angle_scale=2 * np.pi):
+    """calibrate_drive with the wheel angle sum times ``rolled_factor`` (not 1/2), the axle
+    scaled by ``axle_factor``, and ``angle_scale`` radians per revolution."""
+    def wrong(straight_ticks, distance, spin_ticks, angle, steps_per_rev=1000):
+        (sl, sr), (tl, tr) = np.asarray(straight_ticks, float), np.asarray(spin_ticks, float)
+        r = distance / (angle_scale * (sl + sr) / steps_per_rev * rolled_factor)
+        return r, axle_factor * r * angle_scale * (tr - tl) / steps_per_rev / angle
+    return wrong
+
+
+_inverse = transforms.invert_transform
+LECTURE_MISTAKES = {
+    "compose": [
+        Mistake("wrong order", "R_AC = R_AB @ R_BC: the frames chain left to right, A from B "
+                "from C (matrix products do not commute)", lambda R_AB, R_BC: rotations.compose(
+                    np.asarray(R_BC, float), np.asarray(R_AB, float))),
+        Mistake("elementwise product", "`*` multiplies entry by entry; the composition is the "
+                "matrix product `@`", lambda R_AB, R_BC: np.asarray(R_AB, float) * R_BC),
+    ],
+    "invert_rotation": [
+        Mistake("negated", "the inverse of a rotation is its transpose, not its negative",
+                lambda R: -np.asarray(R, float)),
+        Mistake("not inverted", "R_BA maps A coordinates back to B: it is R_AB's inverse, the "
+                "transpose, not R_AB itself", lambda R: np.asarray(R, float).copy()),
+    ],
+    "camera_to_world": [
+        Mistake("wrong order", "the chain is T_WC = T_WR @ T_RC (world from robot from camera), "
+                "not T_RC @ T_WR", _chain_wrong(lambda WR, RC: RC @ WR)),
+        Mistake("camera offset ignored", "the point is sensed in the camera frame: map it to the "
+                "robot with T_RC first, then to the world with T_WR", _chain_wrong(lambda WR, RC: WR)),
+        Mistake("robot pose inverted", "T_WR already maps robot coordinates to world ones; do "
+                "not invert it", _chain_wrong(lambda WR, RC: _inverse(WR) @ RC)),
+    ],
+    "world_to_camera": [
+        Mistake("not inverted", "this maps the camera to the world; the way back is the inverse, "
+                "(T_WR T_RC)^-1", _chain_wrong(lambda WR, RC: WR @ RC)),
+        Mistake("inverses in the wrong order", "(T_WR T_RC)^-1 = T_RC^-1 T_WR^-1: the inverses "
+                "come in the reverse order", _chain_wrong(lambda WR, RC: _inverse(WR) @ _inverse(RC))),
+        Mistake("camera offset ignored", "the camera is not at the robot's centre: undo T_RC too",
+                _chain_wrong(lambda WR, RC: _inverse(WR))),
+    ],
+    "odometry_from_ticks": [
+        Mistake("steps as radians", "encoder readings count steps: a wheel increment is "
+                "2 pi (ticks[k+1] - ticks[k]) / steps_per_rev radians", _ticks_wrong(scale=1000.0)),
+        Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
+                "for radians", _ticks_wrong(scale=1.0)),
+        Mistake("euler for midpoint", "this is the Euler update; the midpoint rule moves along the "
+                "heading halfway through each step, theta + dtheta/2", _ticks_wrong(method="euler")),
+    ],
+    "calibrate_drive": [
+        Mistake("sum not halved", "the centre travels the mean of the two wheels, r (phi_l + "
+                "phi_r) / 2, not their sum", _calibrate_wrong(rolled_factor=1.0)),
+        Mistake("half axle", "d is the full distance between the wheels: theta = r (phi_r - "
+                "phi_l) / d, with no 2 in front of d", _calibrate_wrong(axle_factor=0.5)),
+        Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
+                "for the wheel angle in radians", _calibrate_wrong(angle_scale=1.0)),
+    ],
+}
+"""Mistakes of the function questions on the lecture's worked examples."""
+MISTAKES.update(LECTURE_MISTAKES)

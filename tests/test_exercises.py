@@ -9,7 +9,7 @@ import pytest
 from grader.assign import (master_config, master_in_sync, read_master, render_tests,
                            solution_cells, solution_source)
 from grader.cases import GRADED, REFERENCE
-from grader.exercises import ASSIGNMENTS, PUBLIC, all_cases, groups
+from grader.exercises import ASSIGNMENTS, PUBLIC, VALUE_QUESTIONS, all_cases, groups
 from kinlab.checks import evaluate, judge
 
 NAMES = list(ASSIGNMENTS)
@@ -27,11 +27,15 @@ def test_assignments_match_the_graded_functions_and_chapters():
 def test_cases_are_deterministic_and_well_formed(name):
     first, second = all_cases(name), all_cases(name)
     assert json.dumps(first, sort_keys=True) == json.dumps(second, sort_keys=True)
-    assert list(first) == GRADED[name][1]
+    assert list(first) == GRADED[name][1] + VALUE_QUESTIONS[name]
     ids = [c["id"] for cases in first.values() for c in cases]
     assert len(ids) == len(set(ids))
     for question, cases in first.items():
         kinds = {g for g, _, _ in groups(cases)}
+        if question in VALUE_QUESTIONS[name]:  # tests/test_value_questions.py has the rest
+            assert PUBLIC in kinds and all(c["kind"] == "value" and not c["args"] for c in cases)
+            assert json.loads(json.dumps(cases)) == cases
+            continue
         assert PUBLIC in kinds and len(kinds) >= 3, (question, kinds)
         assert all(c["hidden"] == (c["group"] != PUBLIC) for c in cases)
         assert all(c["points"] > 0 and c["function"] == question for c in cases)
@@ -54,8 +58,8 @@ def test_hidden_cases_cover_the_edge_cases_of_the_issue():
 
 @pytest.mark.parametrize("name", NAMES)
 def test_reference_scores_full_marks(name):
-    for cases in all_cases(name).values():
-        for case in cases:
+    for question, cases in all_cases(name).items():
+        for case in cases if question not in VALUE_QUESTIONS[name] else ():  # values: elsewhere
             verdict = judge(case, evaluate(REFERENCE[case["function"]], case), REFERENCE)
             assert verdict.passed, verdict.message
 
@@ -81,7 +85,7 @@ def test_master_layout(name):
             assert not cell.outputs, "masters are committed without outputs"
         if "otter_ignore" in cell.metadata.get("tags", []):  # widget cells: guarded, skipped
             assert "try:" in cell.source and "except Exception" in cell.source
-    assert len(render_tests(name)) == len(GRADED[name][1])
+    assert len(render_tests(name)) == len(GRADED[name][1]) + len(VALUE_QUESTIONS[name])
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -150,3 +154,48 @@ def test_the_hidden_ik_tests_bring_a_tip_formula_that_is_the_reference_fk():
     cells = render_tests("arm2r")["ik_2r"]
     assert all("solutions" not in cell for cell in cells)
     assert sum("reference={\"fk_2r\": tip_2r}" in cell for cell in cells) == 3
+
+
+def test_masters_agree_with_the_reference_on_the_drifts_of_issue_9():
+    """The prompt, the master's solution, the reference and a hidden case say the same thing:
+    invert_transform refuses a reflection, rotation_from_axes refuses left-handed axes, and the
+    odometry functions accept the midpoint rule that the chapter teaches."""
+    import re
+    for name, function, phrase in (("transforms", "invert_transform", "a reflection is refused"),
+                                   ("rotations", "rotation_from_axes", "left-handed axes"),
+                                   ("odometry", "odometry_step", 'method="midpoint"'),
+                                   ("odometry", "integrate_odometry", '"midpoint"')):
+        prompts = " ".join(c.source for c in read_master(name).cells if c.cell_type == "markdown")
+        assert phrase in re.sub(r"\s+", " ", prompts), (name, phrase)
+        namespace = {}
+        exec(solution_source(name), namespace)
+        cases = all_cases(name)[function]
+        drift = [c for c in cases if c["hidden"] and (
+            "reflection" in c.get("note", "") or "left-handed" in c.get("note", "")
+            or c["kwargs"].get("method", {}).get("value") == "midpoint")]
+        assert drift, function
+        for case in drift:
+            assert judge(case, evaluate(namespace[function], case), REFERENCE).passed, case["id"]
+            assert judge(case, evaluate(REFERENCE[function], case), REFERENCE).passed, case["id"]
+
+
+# The formulas that the prompts used to print (issue 9): the student derives them from the chapter.
+ANSWERS_NOT_IN_PROMPTS = {
+    "rotations": [r"\cos\theta & -\sin\theta", "minus sign sits in the bottom row"],
+    "transforms": ["-R^T p", r"R q + p"],
+    "arm2r": [r"l_1\cos q_1 + l_2\cos(q_1+q_2)", r"\arccos", r"\cos q_2 = \frac",
+              r"l_1(\cos q_1, \sin q_1)"],
+    "odometry": [r"\frac{r(\dot\varphi_l + \dot\varphi_r)}{2}", r"R_z(\theta)\,\xi_R",
+                 r"\Delta s = r(\Delta\varphi_l", r"\operatorname{sinc}(\Delta\theta/2)$ (with"],
+}
+
+
+@pytest.mark.parametrize("name", list(ANSWERS_NOT_IN_PROMPTS))
+def test_prompts_point_at_the_chapter_instead_of_printing_the_answer(name):
+    prompts = [c.source for c in read_master(name).cells if c.cell_type == "markdown"]
+    text = "\n".join(prompts)
+    for formula in ANSWERS_NOT_IN_PROMPTS[name]:
+        assert formula not in text, (name, formula)
+    graded = [p for p in prompts if p.startswith("## ") and "(written" not in p]
+    assert all("chapter" in p or "question" in p for p in graded), [
+        p.splitlines()[0] for p in graded if "chapter" not in p and "question" not in p]

@@ -7,6 +7,13 @@ worth how many points, and the values that the usual mistakes would produce::
      "expect": <encoded>, "compare": {"how": "allclose", "rtol": 1e-9, "atol": 1e-9},
      "mistakes": [{"name": "transpose", "hint": "...", "value": <encoded>}], "note": "..."}
 
+A case with ``"kind": "value"`` asks for a *value* instead of a function: ``function`` then names a
+variable the student assigns (``dof_epuck = 3``), ``args`` and ``kwargs`` are empty, and
+:func:`evaluate` encodes the variable's value (see :func:`answer`) instead of calling it. Its
+``compare`` may be ``{"how": "form", ...}`` (see :func:`form_problem`): the case then checks only
+the form of the answer and carries no expected value, so that a public case does not give away a
+hidden answer.
+
 Running a case is split in two halves that can live in different processes:
 
 - :func:`evaluate` calls the submitted function and turns whatever comes back (or the exception it
@@ -40,8 +47,8 @@ import numpy as np
 from .diagnose import as_array, diagnose, difference, within
 from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_MESSAGE, MAX_NDIM, MAX_TEXT, error, text
 
-__all__ = ["encode", "decode", "evaluate", "judge", "check", "check_cases", "check_group",
-           "hidden_feedback", "load_cases", "Verdict", "MAX_ITEMS"]
+__all__ = ["encode", "decode", "answer", "form_problem", "evaluate", "judge", "check",
+           "check_cases", "check_group", "hidden_feedback", "load_cases", "Verdict", "MAX_ITEMS"]
 
 _DEFAULT_TOL = 1e-9
 
@@ -137,6 +144,81 @@ def _describe(data):
     return f"an object of type {data.get('type')}"
 
 
+# --------------------------------------------------------------------------- value answers
+
+def answer(value):
+    """The canonical form of an answer to a value question, before :func:`encode`.
+
+    Texts are stripped and upper-cased (options are letters or words: ``" b"`` is ``"B"``); a set,
+    list or tuple of texts becomes the sorted list of its distinct texts (order and repeats do not
+    matter in a choice of several options); a list or tuple of numbers becomes a float array.
+    Anything else is left as it is.
+
+    >>> answer({"c", "A "}), answer("b"), answer([2, 1, 0])
+    (['A', 'C'], 'B', array([2., 1., 0.]))
+    """
+    if type(value) is str:
+        return value.strip().upper()[:200]
+    if type(value) in (set, frozenset, list, tuple) and len(value) <= 64:
+        items = list(value)
+        if all(type(v) is str for v in items) and (items or type(value) in (set, frozenset)):
+            return sorted({v.strip().upper()[:200] for v in items})
+        if items and all(type(v) in (int, float) for v in items):
+            return np.array(items, dtype=float)
+    return value
+
+
+def _is_count(data):
+    return (data.get("kind") == "number" and isinstance(data.get("value"), float)
+            and data["value"].is_integer())
+
+
+def form_problem(got, form):
+    """What is wrong with the form of an encoded answer, or None; ``form`` is a case's compare.
+
+    ``form["type"]`` is ``"count"`` (a whole number from ``form["low"]`` to ``form["high"]``),
+    ``"choice"`` (one of ``form["options"]``), ``"choices"`` (a set of them), ``"numbers"`` (a
+    list of ``form["length"]`` finite numbers) or ``"matrix"`` (an array of ``form["shape"]``).
+
+    >>> form_problem(encode(answer({"A", "Q"})), {"type": "choices", "options": ["A", "B"]})
+    "'Q' is not one of the options A, B"
+    >>> form_problem(encode(2.5), {"type": "count", "low": 0, "high": 9}) is None
+    False
+    """
+    kind, what = got.get("kind"), form.get("type")
+    options = form.get("options", ())
+    if kind == "none" or got.get("type") == "ellipsis":
+        return "is not set: assign your answer in place of the ... and run the cell"
+    if what == "count":
+        low, high = form.get("low", 0), form.get("high", 10**6)
+        if not _is_count(got) or not low <= got["value"] <= high:
+            return f"should be a whole number from {low} to {high}, got {_describe(got)}"
+    elif what == "choice":
+        if kind != "str" or got["value"] not in options:
+            return f"should be one of {', '.join(map(repr, options))}, got {_describe(got)}"
+    elif what == "choices":
+        if kind != "list" or got.get("items") is None or \
+                any(item.get("kind") != "str" for item in got["items"]):
+            return (f"should be a set of options such as {{{', '.join(map(repr, options[:2]))}}}, "
+                    f"got {_describe(got)}")
+        wrong = [item["value"] for item in got["items"] if item["value"] not in options]
+        if wrong:
+            return f"{wrong[0]!r} is not one of the options {', '.join(options)}"
+    elif what in ("numbers", "matrix"):
+        shape = [form["length"]] if what == "numbers" else list(form["shape"])
+        g = _as_numeric(got)
+        if g is None or g.dtype == bool or list(g.shape) != shape:
+            wanted = (f"a list of {shape[0]} numbers" if what == "numbers" else
+                      f"a numpy array of shape {tuple(shape)}")
+            return f"should be {wanted}, got {_describe(got)}"
+        if not np.isfinite(g.astype(float)).all():
+            return f"contains NaN or infinity: {_describe(got)}"
+    else:
+        raise ValueError(f"form type must be count, choice, choices, numbers or matrix; "
+                         f"got {what!r}")
+    return None
+
+
 # --------------------------------------------------------------------------- running
 
 NOT_WRITTEN = "NotWritten"
@@ -202,8 +284,8 @@ _EXCEPTION_HINTS = (
 
 
 def _exception_hint(message):
-    for text, hint in _EXCEPTION_HINTS:
-        if text in message:
+    for needle, hint in _EXCEPTION_HINTS:
+        if needle in message:
             return f"\n  ({hint})"
     return ""
 
@@ -217,7 +299,15 @@ def evaluate(func, case):
     ...     ...
     >>> evaluate(rotz, {"args": [encode(0.5)]})["type"]
     'NotWritten'
+
+    For a value case (``case["kind"] == "value"``) ``func`` is the student's value itself: it is
+    encoded (in its :func:`answer` form), never called.
     """
+    if case.get("kind") == "value":
+        try:
+            return encode(answer(func))
+        except Exception as err:  # an odd object: feedback, not a crash
+            return error(err)
     try:
         args = [decode(a) for a in case["args"]]
         kwargs = {k: decode(v) for k, v in case.get("kwargs", {}).items()}
@@ -248,6 +338,8 @@ class Verdict:
 
 
 def _call_text(case):
+    if case.get("kind") == "value":
+        return case["function"]
     args = ", ".join(_describe(a) for a in case["args"])
     kw = ", ".join(f"{k}={_describe(v)}" for k, v in case.get("kwargs", {}).items())
     return f"{case['function']}({', '.join(x for x in (args, kw) if x)})"
@@ -279,6 +371,8 @@ def _matches(got, want, compare):
     """True if the encoded ``got`` is the encoded ``want`` under the case's comparison."""
     if want.get("kind") == "error":
         return got.get("kind") == "error" and got.get("type") == want.get("type")
+    if want.get("kind") in ("str", "list"):  # a choice or a set of choices (see answer)
+        return got == want
     if want.get("kind") == "tuple":
         items = got.get("items") if got.get("kind") in ("tuple", "list") else None
         return (items is not None and len(items) == len(want["items"])
@@ -317,6 +411,11 @@ def _structure_problem(got, want):
             if problem:
                 return f"item {k} of the result: {problem}"
         return None
+    if want.get("kind") in ("str", "list"):
+        if kind == want["kind"]:
+            return None
+        return (f"expected {'a text' if want['kind'] == 'str' else 'a set of options'}, "
+                f"got {_describe(got)}")
     w = _as_numeric(want)
     if kind in ("list", "tuple") and want.get("kind") == "array":
         return (f"returned a {kind}; expected a numpy array of shape {tuple(w.shape)} "
@@ -437,6 +536,59 @@ def _ik_tip_hint(case, got, reference):
     return None
 
 
+def _shows(got, wrong, want, compare):
+    """True if the answer ``got`` shows the mistake whose answer is ``wrong`` (value questions).
+
+    It does if it is that answer, or, for a set of options or a list of numbers, if it is wrong
+    in at least one place in the same way as ``wrong`` (an option that only this misconception
+    adds or leaves out, a count that only it gives): every wrong option names the misconceptions
+    that produce it, and an answer with two mistakes names both.
+
+    >>> want, wrong = encode(answer({"A", "C"})), encode(answer({"A", "B", "C", "D"}))
+    >>> _shows(encode(answer({"A", "B"})), wrong, want, {"how": "exact"})
+    True
+    >>> _shows(encode(answer({"A"})), wrong, want, {"how": "exact"})
+    False
+    """
+    if _matches(got, wrong, compare):
+        return True
+    if want.get("kind") == "list" and got.get("kind") == "list" and got.get("items") is not None:
+        g, m, w = ({item.get("value") for item in d["items"]} for d in (got, wrong, want))
+        return bool((g ^ w) & (m ^ w))
+    g, m, w = _as_numeric(got), _as_numeric(wrong), _as_numeric(want)
+    if g is None or m is None or w is None or not g.shape == m.shape == w.shape or \
+            w.dtype == bool or g.dtype == bool or w.ndim != 1:
+        return False
+    tol = {"rtol": compare.get("rtol", 0.0), "atol": compare.get("atol", 0.0)}
+    g, m, w = (x.astype(float) for x in (g, m, w))
+    return bool((~np.isclose(m, w, **tol) & np.isclose(g, m, **tol)).any())
+
+
+def _judge_value(case, got, points, call, compare):
+    """:func:`judge` for a value case: its form, or its answer with every misconception that
+    produces one of its wrong options or counts (:func:`_shows`); the answer is never printed."""
+    if compare.get("how") == "form":  # a value case that checks only the form of the answer
+        problem = form_problem(got, compare)
+        if problem is None:
+            return Verdict(True, points, f"{call}: the form is right (the value is checked by "
+                                         f"the autograder)")
+        return Verdict(False, 0.0, f"{call}: {problem}")
+    if got.get("kind") == "none" or got.get("type") == "ellipsis":
+        return Verdict(False, 0.0, f"{call}: is not set: assign your answer in place of the ... "
+                                   f"and run the cell")
+    want = case["expect"]
+    problem = _structure_problem(got, want)
+    if problem is None and _matches(got, want, compare):
+        return Verdict(True, points, f"{call}: ok")
+    named = [m for m in case.get("mistakes", ()) if _shows(got, m["value"], want, compare)]
+    lines = [f"{call}: {problem or f'{_describe(got)} is not the answer'}"]
+    lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
+    if case.get("note") and not named:
+        lines.append(f"  note: {case['note']}")
+    cause = "; ".join(f"{m['name']}: {m['hint']}" for m in named) or None
+    return Verdict(False, 0.0, "\n".join(lines), cause)
+
+
 _CACHE = {"context": None, "reference": None, "diagnosis": None}
 
 
@@ -454,6 +606,8 @@ def judge(case, got, reference=None, context=None):
     if not isinstance(got, dict) or "kind" not in got:
         return Verdict(False, 0.0, f"{call}: the result could not be read")
     compare = case.get("compare", {"how": "allclose"})
+    if case.get("kind") == "value":
+        return _judge_value(case, got, points, call, compare)
     passed, problem = _outcome(case, got, reference)
     if passed:
         return Verdict(True, points, f"{call}: ok")
@@ -547,6 +701,9 @@ def hidden_feedback(case, got, verdict):
     want = case["expect"]
     if not isinstance(got, dict) or "kind" not in got:
         how = "the result could not be read"
+    elif case.get("kind") == "value":  # an answer: never echoed, a hidden one not even its form
+        how = ("is not set" if got["kind"] == "none" or got.get("type") == "ellipsis" else
+               "is not the answer")
     elif got["kind"] == "error" and got.get("type") == NOT_WRITTEN:
         how = "not written yet"
     elif got["kind"] == "error":
@@ -567,11 +724,13 @@ def hidden_feedback(case, got, verdict):
         if g is not None and w is not None and g.dtype != bool and w.dtype != bool:
             worst = _close(g, w, case.get("compare", {}))[1]
             if worst is not None and worst < 1e-3:
-                how += ": close, but outside the tolerance (float32 arithmetic or a rounded constant?)"
+                how += (": close, but outside the tolerance (float32 arithmetic or a rounded "
+                        "constant?)")
     lines = [f"{head}: {how}"]
     compare = case.get("compare", {"how": "allclose"})
+    shows = _shows if case.get("kind") == "value" else lambda g, m, _w, c: _matches(g, m, c)
     named = [m for m in case.get("mistakes", ()) if isinstance(got, dict) and "kind" in got
-             and _matches(got, m["value"], compare)]
+             and shows(got, m["value"], want, compare)]
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
     if verdict.cause and not named:  # the diagnosis names no input (kinlab.diagnose)
         lines.append(f"  what went wrong, in every failing case: {verdict.cause}")
@@ -590,8 +749,8 @@ def check_cases(namespace, cases, reference=None, context_cases=()):
     ids = {id(c) for c in cases}
     for case in [*cases, *(c for c in context_cases if id(c) not in ids)]:
         func = namespace.get(case["function"])
-        if callable(func):
-            results[id(case)] = evaluate(func, case)
+        if callable(func) or (case.get("kind") == "value" and case["function"] in namespace):
+            results[id(case)] = evaluate(func, case)  # a value is encoded, never called
     contexts = {}
     for case in [*cases, *context_cases]:
         if id(case) in results:

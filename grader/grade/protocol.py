@@ -34,8 +34,9 @@ _CELL = re.compile(r"[0-9]{1,6}")
 
 
 def calls_of(questions):
-    """The inputs of every case, and nothing else (no expected values, no mistakes)."""
-    return [{k: case[k] for k in ("id", "function", "args", "kwargs")}
+    """The inputs of every case, and nothing else (no expected values, no mistakes); a value
+    question's case also says ``"kind": "value"`` (its variable is encoded, not called)."""
+    return [{k: case[k] for k in ("id", "function", "args", "kwargs", "kind") if k in case}
             for cases in questions.values() for case in cases]
 
 
