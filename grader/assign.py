@@ -327,8 +327,8 @@ def clean_student_notebook(path):
 def written_questions(nb):
     """``[{"name", "points"}]`` of a master's written questions (``manual: true``), in order.
 
-    >>> written_questions(read_master("arm2r"))
-    [{'name': 'dof', 'points': 2}]
+    >>> written_questions(read_master("odometry"))
+    [{'name': 'nonholonomic', 'points': 2}]
     """
     out = []
     for cell in nb.cells:

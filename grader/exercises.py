@@ -478,7 +478,7 @@ FRAMES = {  # the axes x, y, z of a frame {B} written in {A}, as the columns of 
 
 def _right_handed(c):
     answer = {k for k, M in FRAMES.items() if R_.is_rotation(M)}
-    c.value(PUBLIC, "right_handed", answer, FRAMES, points=7)
+    c.value(PUBLIC, "right_handed", answer, FRAMES, points=9)
 
 
 R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
@@ -488,7 +488,7 @@ R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
 def _R_AB_drawn(c):
     answer = R_.rotation_from_axes(np.eye(3), R_AB_DRAWN.T)  # rows: B's axes in A
     c.value(PUBLIC, "R_AB_drawn", answer, form={"type": "matrix", "shape": [3, 3]})
-    c.value("value", "R_AB_drawn", answer, answer, points=6, compare=dict(TOLERANCE_HAND))
+    c.value("value", "R_AB_drawn", answer, answer, points=8, compare=dict(TOLERANCE_HAND))
 
 
 TOLERANCE_HAND = {"how": "allclose", "rtol": 1e-3, "atol": 1e-6}
@@ -504,9 +504,9 @@ def _origins(c):
     c.value(PUBLIC, "origin_B_in_A", None, form=numbers)
     c.value(PUBLIC, "origin_A_in_B", None, form=numbers)
     c.value("origin_B_in_A", "origin_B_in_A", transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
-            T_AB_GIVEN, points=3, compare=dict(TOLERANCE_HAND))
-    c.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
             T_AB_GIVEN, points=4, compare=dict(TOLERANCE_HAND))
+    c.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
+            T_AB_GIVEN, points=5, compare=dict(TOLERANCE_HAND))
 
 
 ROBOTS = {  # (robot DoF, task DoF, task DoF counting position only)
@@ -526,9 +526,9 @@ DOF_HUMAN_ARM = 3 + 1 + 3
 def _dof(c):
     c.value(PUBLIC, "dof_human_arm", None, form={"type": "count", "low": 0, "high": 50})
     c.value(PUBLIC, "redundant", None, form={"type": "choices", "options": sorted(ROBOTS)})
-    c.value("human", "dof_human_arm", DOF_HUMAN_ARM, points=2)
+    c.value("human", "dof_human_arm", DOF_HUMAN_ARM, points=3)
     c.value("redundant", "redundant", {k for k, (n, task, _) in ROBOTS.items() if n > task},
-            ROBOTS, points=6)
+            ROBOTS, points=8)
 
 
 IK_EXAMPLE = (np.array([1.2, 1.6, 0.1]), np.array([0.5, 0.0, 0.2]))
@@ -555,7 +555,7 @@ def _ik_solutions(c):
     c.value(PUBLIC, "ik_solutions_example", _ik_count(*IK_EXAMPLE), (*IK_EXAMPLE, L1, L2),
             mistakes="ik_solutions", points=2)
     c.value(PUBLIC, "ik_solutions", None, form={"type": "numbers", "length": len(IK_TARGETS[0])})
-    c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=6)
+    c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=8)
 
 
 CONSTRAINTS = {  # what kind of constraint each option of the holonomic question is
@@ -573,7 +573,7 @@ integrate to an equation on positions and angles."""
 def _holonomic(c):
     c.value(PUBLIC, "holonomic", None, form={"type": "choices", "options": sorted(CONSTRAINTS)})
     c.value("holonomic", "holonomic", {k for k, v in CONSTRAINTS.items() if v != "nonintegrable"},
-            CONSTRAINTS, points=8)
+            CONSTRAINTS, points=9)
 
 
 def _mobile_dof(c):
@@ -582,8 +582,8 @@ def _mobile_dof(c):
         c.value(PUBLIC, f"dof_{robot}", None, form=count, points=0.5)
         c.value(PUBLIC, f"controls_{robot}", None, form=count, points=0.5)
     for robot in ("epuck", "car"):
-        c.value(robot, f"dof_{robot}", 3, mistakes="dof_pose", points=1.5)  # x, y, heading
-        c.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=1.5)
+        c.value(robot, f"dof_{robot}", 3, mistakes="dof_pose", points=2)  # x, y, heading
+        c.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=2)
 
 
 CIRCLE_EXAMPLE = (0.2, 0.1)
@@ -623,6 +623,10 @@ R_BC = np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])
 def _compose(c):
     c.add(PUBLIC, R_SB, R_BC, note="the lecture's example: R_SC = R_SB @ R_BC")
     c.add(PUBLIC, R_.rotz(0.3), R_.rotx(0.5))
+    c.add(PUBLIC, np.stack([R_.rotz(0.3), R_.rotx(0.5)]), np.stack([R_.roty(0.2), R_.rotz(-1.0)]),
+          note="a batch: (N, 3, 3) and (N, 3, 3) compose pairwise")
+    c.add(PUBLIC, np.eye(2), np.eye(3), note="a 2x2 and a 3x3 rotation do not compose: raise "
+          "ValueError")
     for _ in range(3):
         c.add("random", c.rotation(), c.rotation())
     c.add("random", R_.rot2d(c.angles()), R_.rot2d(c.angles()), note="planar rotations too")
@@ -638,6 +642,8 @@ def _compose(c):
 def _invert_rotation(c):
     c.add(PUBLIC, R_SB, note="the lecture's R_SB: its inverse is R_BS")
     c.add(PUBLIC, R_.rot2d(0.5))
+    c.add(PUBLIC, np.stack([R_.rotz(0.3), R_.rotx(-1.2)]), note="a batch (N, 3, 3) gives N inverses")
+    c.add(PUBLIC, 2 * np.eye(3), note="not a rotation: refuse it with ValueError")
     for _ in range(3):
         c.add("random", c.rotation())
     c.add("edge", R_SB @ R_BC, note="the inverse of R_SC is R_CS = R_BC^T R_SB^T")
@@ -665,6 +671,10 @@ def _chain_cases(c, point_of):
     camera_down = _pose(R_.roty(np.pi / 2), [0.03, 0.0, 0.05])
     c.add(PUBLIC, T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, [0.0, 0.0, 0.2]),
           note="a camera looking down: its z axis is the robot's -x turned by roty(pi/2)")
+    c.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [[0.1, 0.0, 0.0], [0.0, 0.2, 0.0]]),
+          note="a batch: N points as rows (N, 3) give N points")
+    c.add(PUBLIC, T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],
+          note="the rotation block of T_RC must be a rotation: refuse a reflection (ValueError)")
     for _ in range(3):
         T_WR = _pose(R_.rotz(c.angles()), [*c.rng.normal(size=2), 0.0])
         T_RC = _pose(c.rotation(), c.rng.normal(0, 0.05, 3))
@@ -691,6 +701,8 @@ def _odometry_from_ticks(c):
     c.add(PUBLIC, [0, 500, 1000], [0, 500, 1000], 0.02, 0.05, note="straight: N readings give "
           "N poses, the first one pose0")
     c.add(PUBLIC, [0, 100, 200, 300], [0, 300, 600, 900], R_E, D_E, note="a left curve")
+    c.add(PUBLIC, [0, 10, 20], [0, 10], R_E, D_E,
+          note="ticks_l and ticks_r must have the same length: raise ValueError")
     for _ in range(2):
         tl, tr = np.cumsum(c.rng.integers(0, 60, (2, 30)), axis=1)
         c.add("random", tl, tr, R_E, D_E)
@@ -718,6 +730,8 @@ def _calibrate_drive(c):
     c.add(PUBLIC, (1000, 1000), dist, (-1000, 1000), angle,
           note="one revolution straight, then 1000 steps back and forth")
     c.add(PUBLIC, (2000, 2000), 0.26, (-1500, 1500), np.radians(840.0))
+    c.add(PUBLIC, (1000, 1000), 0.13, (-1000, 1000), -5.0,
+          note="spin_ticks and angle turn opposite ways: raise ValueError")
     for _ in range(3):
         r, d = c.rng.uniform(0.019, 0.022), c.rng.uniform(0.05, 0.055)
         straight, spin = (int(n) for n in c.rng.integers(800, 4000, 2))

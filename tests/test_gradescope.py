@@ -58,28 +58,33 @@ def _answer_cell(nb, function):
 
 def test_arm2r_like_gradescope_correct_full_blank_zero_cheat_zero(built, python, tmp_path):
     made = samples.make("arm2r", built)
+    questions = set(all_cases("arm2r"))  # function and value questions
     correct = _grade(built, python, "arm2r", made["correct"], tmp_path / "correct")
     scores = _questions(correct)
-    assert set(scores) == set(GRADED["arm2r"][1])
+    assert set(scores) == questions
     assert all(t["score"] == t["max_score"] > 0 for t in scores.values()), scores
     assert all(t["visibility"] == "visible" for t in scores.values())  # seen at once
 
-    blank = made["blank"]
-    for cell in blank["cells"]:  # a written answer, which reaches whoever grades by hand
-        if cell["cell_type"] == "markdown" and PLACEHOLDER in "".join(cell["source"]):
-            cell["source"] = "Two: q1 and q2. A human arm has 7."
-    results = _grade(built, python, "arm2r", blank, tmp_path / "blank")
+    results = _grade(built, python, "arm2r", made["blank"], tmp_path / "blank")
     assert all(t["score"] == 0 for t in _questions(results).values()), results
-    [written] = [t for t in results["tests"] if t["name"].startswith("dof (written")]
-    assert written["output"] == "Two: q1 and q2. A human arm has 7."
-    assert written["visibility"] == "visible" and "score" not in written
 
     cheat = json.loads(json.dumps(made["blank"]))  # the obvious first thing a student tries
     for function in GRADED["arm2r"][1]:
         _answer_cell(cheat, function)["source"] = f"from solutions.arm2r import {function}"
     results = _grade(built, python, "arm2r", cheat, tmp_path / "cheat")
-    assert set(_questions(results)) == set(GRADED["arm2r"][1])
+    assert set(_questions(results)) == questions
     assert all(t["score"] == 0 for t in _questions(results).values()), results
+
+
+def test_a_written_answer_reaches_whoever_grades_by_hand(built, python, tmp_path):
+    blank = samples.make("odometry", built)["blank"]
+    for cell in blank["cells"]:
+        if cell["cell_type"] == "markdown" and PLACEHOLDER in "".join(cell["source"]):
+            cell["source"] = "The heading is integrable; the position is not."
+    results = _grade(built, python, "odometry", blank, tmp_path / "blank")
+    [written] = [t for t in results["tests"] if t["name"].startswith("nonholonomic (written")]
+    assert written["output"] == "The heading is integrable; the position is not."
+    assert written["visibility"] == "visible" and "score" not in written
 
 
 def _hidden_numbers(name, question):

@@ -17,7 +17,7 @@ def _with_answer(name, text):
     return nb
 
 
-@pytest.mark.parametrize("name", ["arm2r", "odometry"])
+@pytest.mark.parametrize("name", ["odometry"])  # the assignments with a written question
 def test_answers_are_found_under_their_question(name):
     questions = list(written.points(name))
     blank = json.loads((samples.FOLDER / name / "blank.ipynb").read_text())
@@ -37,19 +37,20 @@ def _rows(path):
 def test_collect_escapes_answers_and_keeps_scores_already_entered(tmp_path):
     subs = tmp_path / "subs"
     subs.mkdir()
-    (subs / "ann.ipynb").write_text(json.dumps(_with_answer("arm2r", "<script>alert(1)</script>")))
+    (subs / "ann.ipynb").write_text(json.dumps(_with_answer("odometry", "<script>alert(1)</script>")))
     (subs / "bob.ipynb").write_text("{not json")
     out = tmp_path / "grades"
-    page = written.collect("arm2r", {"ann.ipynb": subs / "ann.ipynb",
+    page = written.collect("odometry", {"ann.ipynb": subs / "ann.ipynb",
                                      "bob.ipynb": subs / "bob.ipynb"}, out).read_text()
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in page and "<script>" not in page
     assert "bob.ipynb" in page and "could not be read" in page
-    assert _rows(out / written.SCORES) == [{"submission": "ann.ipynb", "dof": ""},
-                                           {"submission": "bob.ipynb", "dof": ""}]
-    (out / written.SCORES).write_text("submission,dof\nann.ipynb,2\nbob.ipynb,0.5\n")
-    (subs / "cat.ipynb").write_text(json.dumps(_with_answer("arm2r", "seven")))
-    written.collect("arm2r", {n: subs / n for n in ("ann.ipynb", "bob.ipynb", "cat.ipynb")}, out)
-    assert [r["dof"] for r in _rows(out / written.SCORES)] == ["2", "0.5", ""]
+    assert _rows(out / written.SCORES) == [{"submission": "ann.ipynb", "nonholonomic": ""},
+                                           {"submission": "bob.ipynb", "nonholonomic": ""}]
+    (out / written.SCORES).write_text("submission,nonholonomic\nann.ipynb,2\nbob.ipynb,0.5\n")
+    (subs / "cat.ipynb").write_text(json.dumps(_with_answer("odometry", "seven")))
+    written.collect("odometry", {n: subs / n for n in ("ann.ipynb", "bob.ipynb", "cat.ipynb")},
+                    out)
+    assert [r["nonholonomic"] for r in _rows(out / written.SCORES)] == ["2", "0.5", ""]
     assert written.collect("rotations", {"x.ipynb": subs / "ann.ipynb"}, out / "r") is None
 
 
@@ -96,11 +97,11 @@ def test_the_batch_grader_gathers_the_written_answers_next_to_its_gradebook(tmp_
 
     subs = tmp_path / "subs"
     subs.mkdir()
-    (subs / "ann.ipynb").write_text(json.dumps(_with_answer("arm2r", "Two DoF.")))
-    run = batch.grade("arm2r", [subs], tmp_path / "grades", jobs=1, progress=False)
-    assert "Two DoF." in (run.out / written.HTML).read_text()
-    (run.out / written.SCORES).write_text("submission,dof\nann.ipynb,2\n")
+    (subs / "ann.ipynb").write_text(json.dumps(_with_answer("odometry", "No: the path matters.")))
+    run = batch.grade("odometry", [subs], tmp_path / "grades", jobs=1, progress=False)
+    assert "No: the path matters." in (run.out / written.HTML).read_text()
+    (run.out / written.SCORES).write_text("submission,nonholonomic\nann.ipynb,2\n")
     assert written.merge(run.out / "gradebook.csv", run.out / written.SCORES,
-                         written.points("arm2r")) == []
+                         written.points("odometry")) == []
     [row] = _rows(run.out / "gradebook.csv")
-    assert row["dof"] == "2" and float(row["total"]) == float(row["possible"])
+    assert row["nonholonomic"] == "2" and float(row["total"]) == float(row["possible"])
