@@ -391,34 +391,3 @@ def source_hash(names=None):
         h.update(str(f.relative_to(ROOT)).encode())
         h.update(f.read_bytes())
     return h.hexdigest()
-
-
-def cmd_assign(args):
-    """The ``assign`` subcommand."""
-    names = args.assignments or list(ASSIGNMENTS)
-    unknown = [n for n in names if n not in ASSIGNMENTS]
-    if unknown:
-        print(f"error: unknown assignment(s) {', '.join(unknown)}; choose from "
-              f"{', '.join(ASSIGNMENTS)}")
-        return 2
-    if args.sync:
-        for n in names:
-            print("synced", write_master(n).relative_to(ROOT))
-        return 0
-    for n, (student, zip_path) in assign(names, args.out).items():
-        print(f"{n}: {student}/{n}.ipynb, {zip_path}")
-    return 0
-
-
-def add_parser(sub):
-    """Register ``assign`` on the CLI's subparsers."""
-    p = sub.add_parser("assign", help="run otter assign on the exercise masters: student "
-                       "notebooks and Gradescope autograders")
-    p.add_argument("assignments", nargs="*", metavar="ASSIGNMENT",
-                   help=f"assignments to build (default: all of {', '.join(ASSIGNMENTS)})")
-    p.add_argument("--out", default=str(ROOT / "_build"), type=Path,
-                   help="output folder (default: _build/)")
-    p.add_argument("--sync", action="store_true",
-                   help="only regenerate the test cells of the committed masters from the cases")
-    p.set_defaults(func=cmd_assign)
-    return p

@@ -7,9 +7,9 @@ Playwright's own browser download needs the internet; we use Debian's ``chromium
 '--no-sandbox'
 """
 
-from .debian import ensure_program
+from . import system
 
-CHROMIUM = "/usr/bin/chromium"
+CHROMIUM = system.CHROMIUM.path
 CHROMIUM_ARGS = [
     "--no-sandbox",
     "--disable-gpu",
@@ -21,10 +21,11 @@ CHROMIUM_ARGS = [
 ]
 
 
-def ensure_chromium(path=CHROMIUM):
-    """Return the path of a Chromium executable, installing Debian's ``chromium`` if missing.
+def ensure_chromium() -> str:
+    """Return the path of a Chromium executable, installing Debian's ``chromium`` (announced, as
+    root) if missing (:func:`grader.system.ensure`).
 
     >>> ensure_chromium() == CHROMIUM  # doctest: +SKIP
     True
     """
-    return ensure_program(path, "chromium")
+    return system.ensure(system.CHROMIUM)

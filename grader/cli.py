@@ -1,83 +1,258 @@
-"""``python -m grader``: subcommands for instructors."""
+"""``python -m grader``: the instructor's command line, every subcommand and option in one place.
+
+Each subcommand is a parser here and a plain function in its module (``assign.assign``,
+``grade.grade``, ...); a default is taken from that function's signature, never typed twice, and
+the assignment names come from :data:`grader.exercises.ASSIGNMENTS`. Results go to stdout, log
+lines (INFO, or DEBUG with ``-v``) and errors to stderr; a bad command line exits with status 2.
+
+>>> parser().parse_args(["grade", "rotations", "subs/"]).timeout  # grade()'s own default
+60.0
+"""
 
 import argparse
 import importlib
+import inspect
+import logging
+import sys
+import zipfile
+from pathlib import Path
+
+from . import assign, gradescope, site, system, written
+from .exercises import ASSIGNMENTS, ROOT, assignment
+
+log = logging.getLogger(__name__)
+
+PACKAGES = ("numpy", "matplotlib", "ipywidgets", "otter", "jupyter_book", "solutions", "kinlab")
+"""What ``build`` imports first, to diagnose an incomplete ``pip install``."""
+
+
+class UsageError(Exception):
+    """A bad command line found after parsing (exit status 2, the message on stderr)."""
+
+
+def default(func, name):
+    """The default of parameter ``name`` of ``func``: the one place a CLI default comes from.
+
+    >>> default(assign.assign, "out").name
+    '_build'
+    """
+    return inspect.signature(func).parameters[name].default
+
+
+def assignment_name(text):
+    """argparse ``type`` of an assignment argument: the name, or a usage error listing the names.
+
+    >>> assignment_name("arm2r")
+    'arm2r'
+    """
+    try:
+        return assignment(text).name
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
 
 
 def check_install():
-    """Import every package of the project and report what was found; returns problems."""
+    """Import every package of the project; returns the problems found (empty when all import)."""
     problems = []
-    for name in ("numpy", "matplotlib", "ipywidgets", "otter", "jupyter_book", "solutions", "kinlab"):
+    for name in PACKAGES:
         try:
             importlib.import_module(name)
-        except Exception as err:  # report, do not crash: this is the diagnosis
+        except Exception as err:  # noqa: BLE001 - report, do not crash: this is the diagnosis
             problems.append(f"cannot import {name}: {err}")
     return problems
 
 
+# --------------------------------------------------------------------------- the subcommands
+
+def cmd_setup(args):
+    """Install what PyPI cannot, announcing each step (:mod:`grader.system`)."""
+    for line in system.setup():
+        print(line)
+    return 0
+
+
 def cmd_build(args):
     problems = check_install()
-    for p in problems:
-        print("error:", p)
     if problems:
-        return 1
-    print("install ok: numpy, matplotlib, ipywidgets, otter, jupyter_book, solutions, kinlab")
+        raise RuntimeError("; ".join(problems))
+    print(f"install ok: {', '.join(PACKAGES)}")
+    cmd_setup(args)
     from .site_exercises import refresh  # student notebooks, autograders: the site shows them
 
     try:
         done = refresh()  # otter assign on every master, skipped when nothing changed
     except (RuntimeError, ValueError) as err:
-        print("error: otter assign failed:", err)
-        return 1
+        raise RuntimeError(f"otter assign failed: {err}") from err
     print(f"assign ok: {', '.join(done) + ' rebuilt' if done else 'all exercises current'}")
     if cmd_site(args):
         return 1
     from .grade import grade_samples  # last: grade the bundled sample submissions
 
-    if grade_samples():
-        return 1
-    return 0
+    return 1 if grade_samples() else 0
 
 
 def cmd_site(args):
-    """Build the static site into _build/html (offline assets, fresh outputs, -W)."""
-    from .site import SiteBuildError, build_site
-
     try:
-        done = build_site(fresh=getattr(args, "fresh", False))
-    except SiteBuildError as err:
-        print("error: site build failed:", err)
-        return 1
+        done = site.build_site(fresh=getattr(args, "fresh", False))
+    except site.SiteBuildError as err:
+        raise RuntimeError(f"site build failed: {err}") from err
     how = "every page re-executed" if done.refreshed else "incremental"
     print(f"site ok: {done.html} in {done.seconds:.1f} s ({how})")
     return 0
 
 
+def cmd_assign(args):
+    names = args.assignments or list(ASSIGNMENTS)
+    if args.sync:
+        for n in names:
+            print("synced", assign.write_master(n).relative_to(ROOT))
+        return 0
+    for n, (student, zip_path) in assign.assign(names, args.out).items():
+        print(f"{n}: {student}/{n}.ipynb, {zip_path}")
+    return 0
+
+
+def cmd_grade(args):
+    """0 if every row is graded, 1 if some row needs a look."""
+    from .grade import grade
+
+    try:
+        run = grade(args.assignment, args.submissions, args.out, args.jobs, args.timeout)
+    except ValueError as err:
+        raise UsageError(str(err)) from err
+    print(run.summary, end="")
+    print(f"gradebook: {run.out / 'gradebook.csv'} ({run.graded_now} graded now, "
+          f"{run.skipped} already in the journal, {run.seconds:.1f} s)")
+    look = {s: n for s, n in run.statuses.items() if n and s != "graded"}
+    if look:
+        print(f"{sum(look.values())} of {len(run.entries)} rows need a look ("
+              + ", ".join(f"{n} {s}" for s, n in look.items()) + "): see their detail column")
+        return 1
+    return 0
+
+
+def cmd_try_zip(args):
+    try:
+        results = gradescope.run_like_gradescope(args.zip, args.submission, keep=args.keep)
+    except (OSError, KeyError, zipfile.BadZipFile) as err:
+        raise RuntimeError(str(err)) from err
+    print("\n".join(gradescope.describe(results)))
+    if args.keep:
+        print(f"results: {Path(args.keep) / 'results' / 'results.json'}")
+    return 0
+
+
+def cmd_hand_scores(args):
+    folder = Path(args.folder)
+    try:
+        ungraded = written.merge(folder / "gradebook.csv", folder / written.SCORES,
+                                 written.points(args.assignment))
+    except (ValueError, OSError) as err:
+        raise UsageError(str(err)) from err
+    print(f"merged {folder / written.SCORES} into {folder / 'gradebook.csv'}")
+    if ungraded:
+        print(f"not graded yet (counted as 0): {len(ungraded)}: "
+              + ", ".join(f"{s} {q}" for s, q in ungraded[:10]))
+    return 0
+
+
+# --------------------------------------------------------------------------- the parser
+
 def parser():
-    p = argparse.ArgumentParser(prog="python -m grader", description=__doc__)
+    """The parser of every subcommand (``--help`` of each lists its options and defaults)."""
+    from .grade import grade
+
+    names = ", ".join(ASSIGNMENTS)
+    verbose = argparse.ArgumentParser(add_help=False)
+    verbose.add_argument("-v", "--verbose", action="store_true", default=argparse.SUPPRESS,
+                         help="log every step (DEBUG) instead of the main ones (INFO)")
+    p = argparse.ArgumentParser(prog="python -m grader", parents=[verbose],
+                                description="The course-book's instructor tooling: build the site "
+                                "and the exercises, grade submissions, merge hand scores.")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    b = sub.add_parser("build", help="the main job: build the site, student notebooks and "
-                       "autograders, and grade the bundled sample submissions")
-    b.set_defaults(func=cmd_build)
-    s = sub.add_parser("site", help="build the static site into _build/html (jupyter-book -W, "
-                       "offline assets, outputs refreshed when solutions/ or kinlab/ change)")
+
+    def command(name, func, help, **kw):
+        s = sub.add_parser(name, help=help, description=help, parents=[verbose], **kw)
+        s.set_defaults(func=func)
+        return s
+
+    command("setup", cmd_setup, "install what PyPI cannot, saying what and why first: "
+            + "; ".join(f"{prog.package} ({prog.why})" for prog in system.PROGRAMS)
+            + "; the npm packages of the site's offline JavaScript")
+    command("build", cmd_build, "the main job: set up, build the student notebooks, autograders "
+            "and site, and grade the bundled sample submissions")
+    s = command("site", cmd_site, "build the static site into _build/html (jupyter-book -W, "
+                "offline assets, outputs refreshed when solutions/ or kinlab/ change)")
     s.add_argument("--fresh", action="store_true", help="re-execute and re-render every page")
-    s.set_defaults(func=cmd_site)
-    from .assign import add_parser as add_assign_parser
 
-    add_assign_parser(sub)
-    from .grade import add_parser as add_grade_parser
+    a = command("assign", cmd_assign, "run otter assign on the exercise masters: student "
+                "notebooks and Gradescope autograders")
+    a.add_argument("assignments", nargs="*", metavar="ASSIGNMENT", type=assignment_name,
+                   help=f"assignments to build (default: all of {names})")
+    a.add_argument("--out", type=Path, default=default(assign.assign, "out"), metavar="DIR",
+                   help="output folder (default: %(default)s)")
+    a.add_argument("--sync", action="store_true",
+                   help="only regenerate the test cells of the committed masters from the cases")
 
-    add_grade_parser(sub)
-    from .gradescope import add_parser as add_try_zip_parser
+    g = command("grade", cmd_grade, "grade submissions in sandboxes: gradebook, feedback, "
+                "summary")
+    g.add_argument("assignment", metavar="ASSIGNMENT", type=assignment_name,
+                   help=f"one of {names}")
+    g.add_argument("submissions", nargs="+", metavar="SUBMISSION",
+                   help=".ipynb files, otter export zips, or folders of them")
+    g.add_argument("--out", type=Path, default=default(grade, "out"), metavar="DIR",
+                   help="output folder (default: _build/grades/ASSIGNMENT/)")
+    g.add_argument("--jobs", type=int, default=default(grade, "jobs"), metavar="N",
+                   help="sandboxes at once (default: one per core)")
+    g.add_argument("--timeout", type=float, default=default(grade, "timeout"), metavar="SECONDS",
+                   help="seconds allowed per submission (default: %(default)s)")
 
-    add_try_zip_parser(sub)
-    from .written import add_parser as add_hand_scores_parser
+    t = command("try-zip", cmd_try_zip, "grade one submission with an autograder zip the way "
+                "Gradescope runs it (a pip-only venv, otter's run_autograder on a folder laid "
+                "out like /autograder)")
+    t.add_argument("zip", type=Path, help="the autograder zip, e.g. _build/autograder/"
+                   f"{next(iter(ASSIGNMENTS))}-autograder.zip")
+    t.add_argument("submission", type=Path, help="a notebook or an otter export zip")
+    t.add_argument("--keep", type=Path, metavar="DIR",
+                   default=default(gradescope.run_like_gradescope, "keep"),
+                   help="grade in DIR and leave it (source/, submission/, results/results.json)")
 
-    add_hand_scores_parser(sub)
+    h = command("hand-scores", cmd_hand_scores, "merge the hand scores of the written "
+                f"questions ({written.SCORES}, next to {written.HTML}) into gradebook.csv")
+    h.add_argument("assignment", metavar="ASSIGNMENT", type=assignment_name,
+                   help=f"one of {names}")
+    h.add_argument("folder", type=Path, help="the grade folder, e.g. _build/grades/ASSIGNMENT")
     return p
 
 
+class _Formatter(logging.Formatter):
+    """Plain message for INFO and DEBUG, ``warning: ...``/``error: ...`` above."""
+
+    def format(self, record):
+        text = super().format(record)
+        return text if record.levelno < logging.WARNING else f"{record.levelname.lower()}: {text}"
+
+
+def configure_logging(verbose=False):
+    """Log to stderr: INFO by default, DEBUG (with the logger's name) when ``verbose``."""
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(_Formatter("%(name)s: %(message)s" if verbose else "%(message)s"))
+    root = logging.getLogger()
+    root.handlers[:] = [handler]
+    root.setLevel(logging.DEBUG if verbose else logging.INFO)
+    for noisy in ("matplotlib", "PIL", "asyncio", "urllib3", "fontTools"):
+        logging.getLogger(noisy).setLevel(logging.WARNING)
+
+
 def main(argv=None):
-    args = parser().parse_args(argv)
-    return args.func(args)
+    """Run the command line; returns the exit status (2 for a bad command line)."""
+    p = parser()
+    args = p.parse_args(argv)
+    configure_logging(getattr(args, "verbose", False))
+    try:
+        return args.func(args)
+    except UsageError as err:
+        p.exit(2, f"{p.prog} {args.command}: error: {err}\n")
+    except (RuntimeError, system.SetupError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1

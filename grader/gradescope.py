@@ -130,30 +130,3 @@ def describe(results):
     possible = sum(t.get("max_score", 0) for t in results.get("tests", ()))
     lines.append(f"total {total:g} / {possible:g}")
     return lines
-
-
-def cmd_try_zip(args):
-    """The ``try-zip`` subcommand."""
-    try:
-        results = run_like_gradescope(args.zip, args.submission, keep=args.keep)
-    except (RuntimeError, OSError, zipfile.BadZipFile, KeyError) as err:
-        print(f"error: {err}")
-        return 1
-    print("\n".join(describe(results)))
-    if args.keep:
-        print(f"results: {Path(args.keep) / 'results' / 'results.json'}")
-    return 0
-
-
-def add_parser(sub):
-    """Register ``try-zip`` on the CLI's subparsers."""
-    p = sub.add_parser("try-zip", help="grade one submission with an autograder zip the way "
-                       "Gradescope runs it (a pip-only venv, otter's run_autograder on a folder "
-                       "laid out like /autograder)")
-    p.add_argument("zip", type=Path, help="the autograder zip, e.g. _build/autograder/"
-                   "rotations-autograder.zip")
-    p.add_argument("submission", type=Path, help="a notebook or an otter export zip")
-    p.add_argument("--keep", type=Path, default=None, metavar="DIR",
-                   help="grade in DIR and leave it (source/, submission/, results/results.json)")
-    p.set_defaults(func=cmd_try_zip)
-    return p

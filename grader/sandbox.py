@@ -47,9 +47,9 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .debian import ensure_program
+from . import system
 
-BWRAP = "/usr/bin/bwrap"
+BWRAP = system.BUBBLEWRAP.path
 CHANNEL = "{channel}"
 """Placeholder in a task's argv for the number of the result channel's file descriptor: the
 sandbox writes its report there (a pipe that is neither stdout nor stderr)."""
@@ -121,13 +121,21 @@ class Task:
 
 # --------------------------------------------------------------------------- installation
 
-def ensure_bwrap(path=BWRAP):
-    """Return the bwrap executable, installing Debian's ``bubblewrap`` (as root) when it is missing.
+def ensure_bwrap() -> str:
+    """Return the bwrap executable, installing Debian's ``bubblewrap`` (announced, as root) when it
+    is missing: called at the start of every :func:`run_many`, never while building a command.
 
     >>> ensure_bwrap().endswith("bwrap")  # doctest: +SKIP
     True
     """
-    return ensure_program(path, "bubblewrap")
+    return system.ensure(system.BUBBLEWRAP)
+
+
+def _bwrap() -> str:
+    found = system.find(system.BUBBLEWRAP)
+    if found is None:
+        raise system.SetupError(f"{BWRAP} is missing: run `python -m grader setup` first")
+    return found
 
 
 def python_path():
@@ -362,7 +370,7 @@ def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
     >>> "--unshare-net" in cmd and "--die-with-parent" in cmd
     True
     """
-    cmd = [ensure_bwrap(), "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
+    cmd = [_bwrap(), "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
            "--unshare-cgroup-try", "--die-with-parent", "--new-session", "--clearenv"]
     if os.geteuid() == 0:  # privileged bwrap keeps capabilities: keep only what dropping root needs
         cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
@@ -560,6 +568,7 @@ def run_many(tasks, jobs=None):
     >>> sorted(o.stdout for _, o in run_many(tasks, jobs=2))  # doctest: +SKIP
     [b'0\\n', b'1\\n', b'2\\n']
     """
+    ensure_bwrap()
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     queue = iter(tasks)
     running = []

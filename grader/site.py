@@ -2,7 +2,7 @@
 
 The site must work with no network (design.md section 6), so MathJax 3, RequireJS and the Jupyter
 widgets HTML manager come from pinned npm packages (``grader/site_assets/package-lock.json``),
-installed with ``npm ci`` in a temporary folder and copied into ``book/_static/vendor/``
+installed with ``npm ci`` (:func:`grader.system.npm_ci`) in a temporary folder and copied into ``book/_static/vendor/``
 (gitignored); only when that copy is missing or older than the lock file.
 
 Jupyter Book's execution cache keys on a notebook's code cells only: a change in ``solutions/`` or
@@ -25,6 +25,8 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+
+from .system import npm_ci  # announced, fails with the command to run (benchmarks use it too)
 
 REPO = Path(__file__).resolve().parents[1]
 ASSETS = Path("grader/site_assets")  # package.json and package-lock.json (committed)
@@ -92,28 +94,6 @@ def dependency_hash(root=REPO):
     64
     """
     return _sha256_files(root, DEPENDENCIES)
-
-
-def npm_ci(assets, workdir):
-    """``npm ci`` the pinned packages of ``assets`` in ``workdir``; returns its node_modules.
-
-    Keep ``workdir`` outside the repo or in a hidden folder: Jupyter Book globs every visible
-    file under the source folder on each build, and node_modules holds thousands (the site
-    assets' about 12,000: +9 s a build).
-    """
-    workdir = Path(workdir)
-    for name in ("package.json", "package-lock.json"):
-        shutil.copy2(assets / name, workdir / name)
-    npm = shutil.which("npm")
-    if npm is None:
-        raise SiteBuildError("npm was not found on PATH: install Node.js and npm "
-                             "(Debian: apt-get install -y nodejs npm) to vendor the site's assets")
-    cmd = [npm, "ci", "--ignore-scripts", "--no-audit", "--no-fund"]
-    done = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
-    if done.returncode:
-        raise SiteBuildError(f"`{' '.join(cmd)}` for {assets / 'package-lock.json'} failed "
-                             f"({done.returncode}):\n" + (done.stdout + done.stderr)[-3000:])
-    return workdir / "node_modules"
 
 
 def _copy(src, dst):

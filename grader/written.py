@@ -175,28 +175,3 @@ def merge(gradebook, hand_scores, questions):
     fields = [f for f in fields[:at] if f not in questions] + list(questions) + fields[at:]
     _write(gradebook, fields, rows)
     return ungraded
-
-
-def cmd_hand_scores(args):
-    """The ``hand-scores`` subcommand."""
-    folder = Path(args.folder)
-    try:
-        ungraded = merge(folder / "gradebook.csv", folder / SCORES, points(args.assignment))
-    except (ValueError, OSError) as err:
-        print("error:", err)
-        return 2
-    print(f"merged {folder / SCORES} into {folder / 'gradebook.csv'}")
-    if ungraded:
-        print(f"not graded yet (counted as 0): {len(ungraded)}: "
-              + ", ".join(f"{s} {q}" for s, q in ungraded[:10]))
-    return 0
-
-
-def add_parser(sub):
-    """Register ``hand-scores`` on the CLI's subparsers."""
-    p = sub.add_parser("hand-scores", help="merge the hand scores of the written questions "
-                       f"({SCORES}, next to {HTML}) into gradebook.csv")
-    p.add_argument("assignment", help="assignment name")
-    p.add_argument("folder", type=Path, help="the grade folder, e.g. _build/grades/arm2r")
-    p.set_defaults(func=cmd_hand_scores)
-    return p

@@ -173,40 +173,6 @@ def _collect_written(name, files, out):
         log.error("written answers of %s not collected: %s", name, _grader_error("collecting", err))
 
 
-def cmd_grade(args):
-    """The ``grade`` subcommand: 0 if every row is graded, 1 if some row needs a look."""
-    try:
-        run = grade(args.assignment, args.submissions, args.out, args.jobs, args.timeout)
-    except ValueError as err:
-        print("error:", err, file=sys.stderr)
-        return 2
-    print(run.summary, end="")
-    print(f"gradebook: {run.out / 'gradebook.csv'} ({run.graded_now} graded now, "
-          f"{run.skipped} already in the journal, {run.seconds:.1f} s)")
-    look = {s: n for s, n in run.statuses.items() if n and s != "graded"}
-    if look:
-        print(f"{sum(look.values())} of {len(run.entries)} rows need a look ("
-              + ", ".join(f"{n} {s}" for s, n in look.items()) + "): see their detail column")
-        return 1
-    return 0
-
-
-def add_parser(sub):
-    """Register ``grade`` on the CLI's subparsers."""
-    g = sub.add_parser("grade", help="grade submissions in sandboxes: gradebook, feedback, summary")
-    g.add_argument("assignment", help="assignment name (frames, rotations, transforms, arm2r, "
-                   "odometry)")
-    g.add_argument("submissions", nargs="+", metavar="SUBMISSION",
-                   help=".ipynb files, otter export zips, or folders of them")
-    g.add_argument("--out", type=Path, default=None,
-                   help="output folder (default _build/grades/<assignment>/)")
-    g.add_argument("--jobs", type=int, default=None, help="sandboxes at once (default: cores)")
-    g.add_argument("--timeout", type=float, default=60.0,
-                   help="seconds allowed per submission (default 60)")
-    g.set_defaults(func=cmd_grade)
-    return g
-
-
 def grade_samples(names=None, build=ROOT / "_build", jobs=None):
     """Regenerate and grade the bundled samples (:mod:`grader.samples`) of every assignment into
     ``build/grades/<a>/`` (the last step of ``python -m grader build``); returns the number of
@@ -219,11 +185,11 @@ def grade_samples(names=None, build=ROOT / "_build", jobs=None):
         try:
             folder = samples.write(name, build)
         except (OSError, ValueError, KeyError) as err:
-            print(f"error: samples of {name}: {err}", file=sys.stderr)
+            log.error("samples of %s: %s", name, err)
             failures += 1
             continue
         run = grade(name, [folder], build / "grades" / name, jobs=jobs, progress=False)
         totals = ", ".join(f"{Path(e['submission']).stem} {e['total']}/{e['possible']} "
                            f"{e['status']}" for e in run.entries)
-        print(f"grade ok: {name}: {totals} -> {run.out / 'gradebook.csv'}")
+        log.info("grade ok: %s: %s -> %s", name, totals, run.out / "gradebook.csv")
     return failures
