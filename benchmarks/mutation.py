@@ -22,7 +22,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader.mutants import KINDS, NAMED, run, summary  # noqa: E402
+from grader.mutants import KINDS, run, summary  # noqa: E402
 from grader.samples import FOLDER, _answer_cells, _set  # noqa: E402
 
 README = Path(__file__).with_name("README.md")
@@ -119,7 +119,7 @@ def main(argv=None):
     sample = graded_sample([o for o in outcomes if o.killed], args.sample) if args.sample else []
     text = "## Mutation testing (`benchmarks/mutation.py`)\n\n" + table(s, sample)
     print(text)
-    for o, batch, feedback in sample:
+    for o, batch, _feedback in sample:
         if batch is None or abs(batch - o.earned) > 1e-9:
             print(f"DISAGREE {o.mutant.function} {o.mutant.operator}: in-process {o.earned}, "
                   f"batch {batch}", file=sys.stderr)

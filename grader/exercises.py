@@ -15,7 +15,7 @@ True
 
 import zlib
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -415,7 +415,7 @@ _BUILDERS = {
 }
 
 
-@lru_cache(maxsize=None)
+@cache
 def _all_cases(name):
     questions = {}
     for function in GRADED[assignment(name).name][1]:
@@ -452,8 +452,9 @@ _KINDS = {"random": "random inputs", "edge": "edge cases", "batch": "batches",
 def pass_note(cases):
     """What a passed public test did and did not check (otter shows it as the success message).
 
-    >>> pass_note(all_cases("frames")["to_coords"])
-    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and bad input (ValueError)'
+    >>> pass_note(all_cases("frames")["to_coords"])  # doctest: +NORMALIZE_WHITESPACE
+    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and
+    bad input (ValueError)'
     """
     public = sum(not c["hidden"] for c in cases)
     kinds = [_KINDS.get(g, g) for g, _, hidden in groups(cases) if hidden]

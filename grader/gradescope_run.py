@@ -74,7 +74,7 @@ def _written_entries(submission, written):
             raise ValueError(f"the submission holds {len(notebooks)} notebooks, not 1")
         answers = written_answers(json.loads(notebooks[0].read_text(encoding="utf-8")), names)
         problem = None
-    except Exception as err:  # a broken submission still gets its grade, and says why
+    except Exception as err:  # noqa: BLE001 - a broken submission still gets its grade, and says why
         answers, problem = {}, f"The written answers could not be read: {err}"
     entries = []
     for w in written:

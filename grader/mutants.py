@@ -208,7 +208,7 @@ def judge_mutant(mutant, questions):
     the batch grader judges (the reference only for hidden cases, all cases as the context)."""
     try:
         func = mutant.load()
-    except Exception as err:  # a mutant that does not even define its function
+    except Exception as err:  # noqa: BLE001 - a mutant that does not even define its function
         func = _raiser(err)
     cases = questions[mutant.function]
     results = [(c, evaluate(func, c)) for c in cases]
@@ -237,7 +237,7 @@ def classify(judged):
     if not failed:
         return False, None
     found = set()
-    for case, got, verdict in failed:
+    for _case, got, verdict in failed:
         first = verdict.message.splitlines()[0]
         if verdict.cause and "likely mistake" in verdict.message:
             found.add("mistake")
@@ -270,7 +270,7 @@ def contradictions(judged):
     causes = {v.cause for _, _, v in value_failures}
     if len(causes) > 1:
         out.append(f"different causes named for one function: {sorted(causes)}")
-    for case, got, verdict in value_failures:
+    for _case, _got, verdict in value_failures:
         name = verdict.cause.split(":", 1)[0]
         if "likely mistake" not in verdict.message:
             continue

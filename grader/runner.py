@@ -83,7 +83,7 @@ def strip_plumbing(source):
     that is not Python (``%%bash``...). Code that does not parse is returned as it is."""
     lines = source.splitlines()
     if lines and lines[0].lstrip().startswith("%%"):
-        if not lines[0].split()[0] in _CELL_MAGIC_RUN:
+        if lines[0].split()[0] not in _CELL_MAGIC_RUN:
             return None
         lines = [""] + lines[1:]
     lines = [_TIMED.sub(r"\1\2", line) if _TIMED.match(line) else "" if _MAGIC.match(line)

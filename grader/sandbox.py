@@ -38,7 +38,6 @@ import os
 import random
 import resource
 import selectors
-import shutil
 import signal
 import subprocess
 import sys
@@ -172,7 +171,7 @@ def python_paths_inside():
 _REVEALING = ("__editable__*", "*.pth", "*.egg-link", "*.dist-info/direct_url.json")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _revealing_files(root):
     """Files in a site-packages directory (or the install's own) that name paths outside it."""
     dirs = [Path(root), *Path(root).glob("lib/python3*/site-packages")]
@@ -180,7 +179,7 @@ def _revealing_files(root):
                          if f.is_file()}))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _empty_file():
     """An empty read-only file to mount over hidden files (a device node would not open there)."""
     fd, path = tempfile.mkstemp(prefix="kinlab-sandbox-empty-")

@@ -83,10 +83,10 @@ def ik_2r(px, py, l1, l2, elbow="down", unreachable="raise"):
 
     >>> [round(float(q), 12) for q in ik_2r(1.0, 0.5, 1.0, 0.5)]
     [0.0, 1.570796326795]
-    >>> ik_2r(3.0, 0.0, 1.0, 0.5)
+    >>> ik_2r(3.0, 0.0, 1.0, 0.5)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: target (px, py) = (3, 0) is out of reach: its distance 3 from the base is outside [0.5, 1.5] = [|l1 - l2|, l1 + l2]
+    ValueError: target (px, py) = (3, 0) is out of reach: its distance 3 from the base is outside ...
     """
     choice("elbow", elbow, ("down", "up"))
     choice("unreachable", unreachable, ("raise", "nan"))

@@ -149,7 +149,8 @@ def test_arguments_that_do_not_broadcast(func):
 
 
 def test_ik_unreachable_target_is_named():
-    with pytest.raises(ValueError, match=r"target \(px, py\) = \(3, 0\) is out of reach: its distance 3 from the base is outside \[0\.5, 1\.5\]"):
+    with pytest.raises(ValueError, match=r"target \(px, py\) = \(3, 0\) is out of reach: "
+                       r"its distance 3 from the base is outside \[0\.5, 1\.5\]"):
         ik_2r(3.0, 0.0, 1.0, 0.5)
     with pytest.raises(ValueError, match=r"target \(px, py\) = \(0\.1, 0\.2\) at index \(1,\) is out of reach"):
         ik_2r([1.0, 0.1], [0.0, 0.2], 1.0, 0.5)

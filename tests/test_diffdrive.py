@@ -214,7 +214,8 @@ def test_odometry_step_errors():
 
 
 def test_integrate_odometry_errors():
-    with pytest.raises(ValueError, match=r"dphi_l and dphi_r must be 1-D arrays of the same length .*got shapes \(2,\) and \(3,\)"):
+    with pytest.raises(ValueError, match=r"dphi_l and dphi_r must be 1-D arrays of the same length "
+                                         r".*got shapes \(2,\) and \(3,\)"):
         integrate_odometry([1.0, 1.0], [1.0, 1.0, 1.0], R, D)
     with pytest.raises(ValueError, match=r"dphi_l and dphi_r must be 1-D .*got shapes \(\) and \(\)"):
         integrate_odometry(1.0, 1.0, R, D)

@@ -105,7 +105,7 @@ def test_feedback_never_shows_reference_code():
         text = _feedback(namespace, [c for n in names for c in all_cases(assignment)[n]])
         for name in names:
             body = inspect.getsource(REFERENCE[name]).splitlines()[1:]
-            code = [l.strip() for l in body if len(l.strip()) > 25 and not l.strip()[0] in "#\"'>"]
+            code = [l.strip() for l in body if len(l.strip()) > 25 and l.strip()[0] not in "#\"'>"]
             assert not [l for l in code if l in text], f"{path.name}: reference code in feedback"
 
 

@@ -89,7 +89,8 @@ def test_bad_basis(B, match):
 
 @pytest.mark.parametrize("func, name", [(from_coords, "c"), (to_coords, "p")])
 def test_vector_of_the_wrong_length_is_named(func, name):
-    with pytest.raises(ValueError, match=rf"{name} must have shape \(\.\.\., 3\) to match the 3x3 basis B; got shape \(2,\)"):
+    with pytest.raises(ValueError, match=rf"{name} must have shape \(\.\.\., 3\) to match the 3x3 "
+                                             r"basis B; got shape \(2,\)"):
         func(np.eye(3), [1.0, 2.0])
     with pytest.raises(ValueError, match=rf"{name} must have shape \(\.\.\., 3\).*got shape \(\)"):
         func(np.eye(3), 1.0)

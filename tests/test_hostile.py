@@ -29,7 +29,7 @@ def expected():
 
 def notebook(cells, name=ASSIGNMENT):
     """A student notebook of ``name`` with otter's init, check and export cells around ``cells``."""
-    sources = ["# Initialize Otter\nimport otter\ngrader = otter.Notebook(\"%s.ipynb\")" % name,
+    sources = [f"# Initialize Otter\nimport otter\ngrader = otter.Notebook(\"{name}.ipynb\")",
                *cells, 'grader.check("rotz")', "grader.check_all()",
                "grader.export(pdf=False, run_tests=True)"]
     return {"cells": [{"cell_type": "code", "metadata": {}, "execution_count": None,

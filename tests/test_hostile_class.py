@@ -299,7 +299,7 @@ def test_cli_ends_normally_and_says_rows_need_a_look(graded, tmp_path):
                           capture_output=True, text=True, cwd=ROOT, timeout=600)
     assert done.returncode == 1, done.stderr[-3000:]
     assert "Traceback" not in done.stderr
-    assert f"rows need a look" in done.stdout and f"{len(plan)} submissions" in done.stdout
+    assert "rows need a look" in done.stdout and f"{len(plan)} submissions" in done.stdout
 
 
 def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path):

@@ -73,7 +73,7 @@ def hidden_markers():
     out = set()
     for name in ASSIGNMENTS:
         out.add(f"hidden/{name}.json")
-        for question, cells in render_tests(name).items():
+        for _question, cells in render_tests(name).items():
             for cell in cells:
                 if cell.startswith("# HIDDEN"):
                     out.add(cell.splitlines()[1].split("(")[0])  # def test_<q>_<group>

@@ -204,7 +204,8 @@ def test_rotation_from_axes_refuses_bad_axes(arg):
 
 
 def test_rotation_from_axes_mixed_dimensions():
-    with pytest.raises(ValueError, match=r"axes_A and axes_B must be of the same dimension; got shapes \(2, 2\) and \(3, 3\)"):
+    with pytest.raises(ValueError, match=r"axes_A and axes_B must be of the same dimension; "
+                                         r"got shapes \(2, 2\) and \(3, 3\)"):
         rotation_from_axes(np.eye(2), np.eye(3))
 
 
@@ -217,7 +218,8 @@ def test_require_rotation_says_which_property_failed():
         require_rotation("R_AB", np.stack([np.eye(3), np.eye(3), -np.eye(3)]))
     with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix \(matrix at index \(1,\)\): R\^T R"):
         require_rotation("R_AB", np.stack([np.eye(2), [[1, 1], [0, 1]]]))
-    with pytest.raises(ValueError, match=r"^R_AB must have shape \(\.\.\., 2, 2\) or \(\.\.\., 3, 3\); got shape \(4, 4\)"):
+    with pytest.raises(ValueError, match=r"^R_AB must have shape \(\.\.\., 2, 2\) or \(\.\.\., 3, 3\); "
+                                         r"got shape \(4, 4\)"):
         require_rotation("R_AB", np.eye(4))
 
 
@@ -250,7 +252,8 @@ def test_compose_errors():
         compose()
     with pytest.raises(ValueError, match=r"Rs must all have the same size; got shapes \(3, 3\), \(2, 2\)"):
         compose(np.eye(3), np.eye(2))
-    with pytest.raises(ValueError, match=r"Rs\[1\] of shape \(4, 3, 3\) does not broadcast with the product so far, of shape \(3, 3, 3\)"):
+    with pytest.raises(ValueError, match=r"Rs\[1\] of shape \(4, 3, 3\) does not broadcast with the "
+                                         r"product so far, of shape \(3, 3, 3\)"):
         compose(rotz(np.zeros(3)), rotz(np.zeros(4)))
     with pytest.raises(ValueError, match=r"Rs\[2\] must be finite"):
         compose(np.eye(3), np.eye(3), np.full((3, 3), np.inf))

@@ -154,7 +154,8 @@ def test_require_transform_last_row():
     batch[1, 3, 0] = 5.0
     with pytest.raises(ValueError, match=r"^T must have last row .*got \[5\.0, 0\.0, 0\.0, 1\.0\]"):
         require_transform("T", batch)
-    with pytest.raises(ValueError, match=r"^T must have shape \(\.\.\., 3, 3\) or \(\.\.\., 4, 4\); got shape \(2, 2\)"):
+    with pytest.raises(ValueError, match=r"^T must have shape \(\.\.\., 3, 3\) or \(\.\.\., 4, 4\); "
+                                         r"got shape \(2, 2\)"):
         require_transform("T", np.eye(2))
 
 

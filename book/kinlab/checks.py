@@ -202,8 +202,8 @@ _EXCEPTION_HINTS = (
 
 
 def _exception_hint(message):
-    for text, hint in _EXCEPTION_HINTS:
-        if text in message:
+    for needle, hint in _EXCEPTION_HINTS:
+        if needle in message:
             return f"\n  ({hint})"
     return ""
 

@@ -13,8 +13,8 @@ Outputs in ``DIR`` (default ``_build/grades/<assignment>/``): ``gradebook.csv`` 
 file given: ``submission, <question>..., total, possible, status, detail, file``),
 ``feedback/<name>.md``, ``summary.txt`` and ``summary.png``, and ``journal.jsonl``, one fsync'd
 line per finished submission keyed by its path, its content hash and a hash of the cases and the
-grading code (:func:`.command.grader_version`): a rerun skips what is done, so a run killed at any moment (SIGKILL included) and run again
-grades every submission exactly once.
+grading code (:func:`.command.grader_version`): a rerun skips what is done, so a run killed at
+any moment (SIGKILL included) and run again grades every submission exactly once.
 
 Status: ``graded``; ``timeout`` (a cell or call ran out of time); ``crashed`` (the submission
 killed its own process, or printed too much); ``invalid`` (not a notebook of this assignment, a
