@@ -1,6 +1,7 @@
 """The command line: every subcommand's help, and usage errors on stderr with exit status 2."""
 
 import logging
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -86,3 +87,11 @@ def test_verbose_turns_on_debug():
         assert root.level == logging.INFO
     finally:
         root.handlers[:], root.level = before[0], before[1]
+
+
+def test_readme_shows_the_current_help():
+    """The README quotes ``grade --help`` (at 100 columns): it must be what the parser prints."""
+    done = subprocess.run([sys.executable, "-m", "grader", "grade", "--help"], capture_output=True,
+                          text=True, cwd=ROOT, timeout=120, env={**os.environ, "COLUMNS": "100"})
+    assert done.returncode == 0
+    assert f"$ python -m grader grade --help\n{done.stdout}```" in (ROOT / "README.md").read_text()
