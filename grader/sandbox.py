@@ -43,6 +43,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -137,12 +138,12 @@ def _bwrap() -> str:
     return found
 
 
-def python_path():
+def python_path() -> str:
     """The real interpreter behind ``sys.executable`` (a venv's python is only a symlink)."""
     return os.path.realpath(sys.executable)
 
 
-def python_roots():
+def python_roots() -> list[str]:
     """Directories the sandbox needs for Python: the install prefix and sys.path's site-packages.
 
     >>> python_roots()[0] == os.path.realpath(sys.base_prefix)
@@ -157,7 +158,7 @@ def python_roots():
     return roots
 
 
-def python_paths_inside():
+def python_paths_inside() -> list[str]:
     """Where :func:`python_roots` are seen inside the sandbox: the install prefix at its own path,
     each site-packages directory as ``/opt/python/site-packages-<k>``.
 
@@ -189,7 +190,7 @@ def _empty_file():
     return path
 
 
-def sandbox_uid():
+def sandbox_uid() -> int:
     """A fresh unprivileged uid for one sandbox, so its process rlimit counts it alone."""
     return random.randrange(1_000_000, 2_000_000_000)
 
@@ -221,7 +222,7 @@ def _cgroup_dirs():
 
 
 _CONTROLLERS = ("memory", "pids", "cpu")
-_SWEPT = set()
+_SWEPT: set[Path] = set()
 
 
 def _sweep(base):
@@ -253,18 +254,18 @@ class Cgroup:
     True
     """
 
-    def __init__(self, dirs):
+    def __init__(self, dirs: dict[str, Path]) -> None:
         self.dirs = dirs
 
     @classmethod
-    def create(cls, limits):
+    def create(cls, limits: Limits) -> "Cgroup | None":
         """Make the cgroup and set its limits; ``None`` if either controller is unavailable."""
         base = _cgroup_dirs()
         if not {"memory", "pids"} <= set(base):
             return None
         _sweep(base)
         name = f"kinlab-sandbox-{os.getpid()}-{random.randrange(1 << 30)}"
-        made = {}
+        made: dict[str, Path] = {}
         try:
             for c, d in base.items():
                 path = d / name
@@ -296,13 +297,13 @@ class Cgroup:
             return None
         return cls(made)
 
-    def join_files(self):
+    def join_files(self) -> list[str]:
         """The ``cgroup.procs`` files a new process writes its pid to."""
         return sorted({str(d / "cgroup.procs") for d in self.dirs.values()})
 
-    def procs(self):
+    def procs(self) -> list[int]:
         """PIDs still in the cgroup."""
-        pids = set()
+        pids: set[int] = set()
         for d in self.dirs.values():
             try:
                 pids.update(int(x) for x in (d / "cgroup.procs").read_text().split())
@@ -310,26 +311,31 @@ class Cgroup:
                 pass
         return sorted(pids)
 
-    def throttled(self):
+    def throttled(self) -> int | None:
         """How many times the processor quota held the sandbox back, if there is a quota."""
         cpu = self.dirs.get("cpu")
+        if cpu is None:
+            return None
         try:
-            stats = dict(line.split() for line in (cpu / "cpu.stat").read_text().splitlines())
+            lines = (line.split() for line in (cpu / "cpu.stat").read_text().splitlines())
+            stats = {key: value for key, value in lines}
             return int(stats["nr_throttled"])
-        except (OSError, TypeError, ValueError, KeyError):
+        except (OSError, ValueError, KeyError):
             return None
 
-    def memory_peak(self):
+    def memory_peak(self) -> int | None:
         """Peak memory use in bytes, if the kernel tells."""
         mem = self.dirs.get("memory")
+        if mem is None:
+            return None
         for name in ("memory.max_usage_in_bytes", "memory.peak"):
             try:
                 return int((mem / name).read_text())
-            except (OSError, TypeError, ValueError):
+            except (OSError, ValueError):
                 continue
         return None
 
-    def kill_all(self):
+    def kill_all(self) -> int:
         """SIGKILL every process in the cgroup until none is left; returns how many were found."""
         found = 0
         for _ in range(200):
@@ -345,7 +351,7 @@ class Cgroup:
             time.sleep(0.005)
         return found
 
-    def remove(self):
+    def remove(self) -> None:
         for d in set(self.dirs.values()):
             for _ in range(100):
                 try:
@@ -359,7 +365,8 @@ class Cgroup:
 
 # --------------------------------------------------------------------------- the command
 
-def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
+def bwrap_command(argv: Sequence[str], *, binds: Iterable[tuple[str, str]] = (),
+                  limits: Limits = Limits(), cwd: str = "/tmp") -> list[str]:
     """The bwrap command line that runs ``argv`` in a fresh sandbox.
 
     ``binds`` are ``(host_path, sandbox_path)`` pairs mounted read-only; Python's own directories
@@ -558,7 +565,7 @@ class _Running:
                        memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
 
 
-def run_many(tasks, jobs=None):
+def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[object, Outcome]]:
     """Run tasks in sandboxes, ``jobs`` at a time; yield ``(task.key, Outcome)`` as each finishes.
 
     Single-threaded: one selector watches every sandbox's pipes, so ``preexec_fn`` is safe.
@@ -570,7 +577,7 @@ def run_many(tasks, jobs=None):
     ensure_bwrap()
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     queue = iter(tasks)
-    running = []
+    running: list[_Running] = []
     with selectors.DefaultSelector() as sel:
         exhausted = False
         while True:
@@ -595,13 +602,14 @@ def run_many(tasks, jobs=None):
                 yield r.task.key, r.finish()
 
 
-def run(argv, stdin=b"", *, binds=(), limits=Limits(), cwd="/tmp"):
+def run(argv: Sequence[str], stdin: bytes = b"", *, binds: Iterable[tuple[str, str]] = (),
+        limits: Limits = Limits(), cwd: str = "/tmp") -> Outcome:
     """Run one command in a sandbox and return its :class:`Outcome` (see the module example)."""
     [(_, outcome)] = list(run_many([Task(None, list(argv), stdin, tuple(binds), limits, cwd)], 1))
     return outcome
 
 
-def describe():
+def describe() -> str:
     """One line saying which isolation this machine gives (for reports and the benchmark)."""
     cg = Cgroup.create(Limits())
     if cg:

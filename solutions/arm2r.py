@@ -5,6 +5,7 @@ Joint space ``q = (q1, q2)``, operational space ``r = (px, py, theta)``, and ``r
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ._blocks import blockwise
 from ._validate import (broadcast, choice, finite_result, positive_array, positive_scalar,
@@ -21,7 +22,7 @@ def _arm_args(q1, q2, l1, l2):
                      l1=positive_array("l1", l1), l2=positive_array("l2", l2))
 
 
-def fk_2r(q1, q2, l1, l2):
+def fk_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike, l2: npt.ArrayLike) -> np.ndarray:
     """Forward kinematics: ``[px, py, theta]`` of the tip; a batch gives shape (N, 3).
 
     >>> fk_2r(0.0, np.pi / 2, 1.0, 0.5).round(12)
@@ -38,7 +39,8 @@ def _fill_fk_2r(out, q1, q2, l1, l2):
     np.add(l1 * np.sin(q1), l2 * np.sin(theta), out=out[:, 1])
 
 
-def joint_positions_2r(q1, q2, l1, l2):
+def joint_positions_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike,
+                       l2: npt.ArrayLike) -> np.ndarray:
     """The base, elbow and tip points, as rows of a (3, 2) array (a batch gives (N, 3, 2)).
 
     >>> joint_positions_2r(0.0, 0.0, 1.0, 0.5)
@@ -52,7 +54,8 @@ def joint_positions_2r(q1, q2, l1, l2):
     return finite_result("joint_positions_2r", np.stack([np.zeros_like(tip), elbow, tip], axis=-2))
 
 
-def fk_2r_chain(q1, q2, l1, l2):
+def fk_2r_chain(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike,
+                l2: npt.ArrayLike) -> np.ndarray:
     """The same FK as a chain of homogeneous transforms: ``T_0E = Rz(q1) Tx(l1) Rz(q2) Tx(l2)``.
 
     Returns the 4x4 pose of the tip frame in the base frame; its translation is (px, py, 0) and its
@@ -74,7 +77,8 @@ def _along_x(length):
     return homogeneous(np.eye(3), p)
 
 
-def ik_2r(px, py, l1, l2, elbow="down", unreachable="raise"):
+def ik_2r(px: npt.ArrayLike, py: npt.ArrayLike, l1: npt.ArrayLike, l2: npt.ArrayLike,
+          elbow: str = "down", unreachable: str = "raise") -> tuple[np.ndarray, np.ndarray]:
     """Inverse kinematics: joint angles ``(q1, q2)`` that put the tip at ``(px, py)``.
 
     ``elbow="down"`` gives the branch with ``q2 >= 0``, ``elbow="up"`` the one with ``q2 <= 0``.
@@ -118,7 +122,8 @@ def ik_2r(px, py, l1, l2, elbow="down", unreachable="raise"):
     return q1, q2
 
 
-def jacobian_2r(q1, q2, l1, l2):
+def jacobian_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike,
+                l2: npt.ArrayLike) -> np.ndarray:
     """Position Jacobian ``d(px, py) / d(q1, q2)``, a 2x2 matrix (a batch gives (N, 2, 2)).
 
     >>> jacobian_2r(0.0, np.pi / 2, 1.0, 1.0).round(12)
@@ -133,7 +138,8 @@ def jacobian_2r(q1, q2, l1, l2):
     return finite_result("jacobian_2r", J)
 
 
-def is_singular_2r(q1, q2, l1, l2, tol=1e-9):
+def is_singular_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike, l2: npt.ArrayLike,
+                   tol: float = 1e-9) -> bool | np.ndarray:
     """True where the arm is singular: ``det J = l1 l2 sin q2`` vanishes (arm straight or folded).
 
     >>> is_singular_2r(0.3, 0.0, 1.0, 1.0), is_singular_2r(0.3, np.pi, 1.0, 1.0), is_singular_2r(0.3, 1.0, 1.0, 1.0)
@@ -146,7 +152,8 @@ def is_singular_2r(q1, q2, l1, l2, tol=1e-9):
     return bool(singular) if singular.ndim == 0 else singular
 
 
-def manipulability_2r(q1, q2, l1, l2):
+def manipulability_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike,
+                      l2: npt.ArrayLike) -> np.ndarray:
     """Yoshikawa's manipulability ``sqrt(det(J J^T))``; for the square 2R Jacobian ``|det J|``,
     which is ``l1 l2 |sin q2|``: the area of the velocity ellipse over pi.
 
@@ -156,7 +163,8 @@ def manipulability_2r(q1, q2, l1, l2):
     return finite_result("manipulability_2r", np.abs(np.linalg.det(jacobian_2r(q1, q2, l1, l2))))
 
 
-def velocity_ellipse_2r(q1, q2, l1, l2, samples=72):
+def velocity_ellipse_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike, l2: npt.ArrayLike,
+                        samples: int = 72) -> np.ndarray:
     """Tip velocities ``J(q) @ (cos t, sin t)`` for ``samples`` angles t: the velocity ellipse.
 
     Every joint-rate vector of unit length, pushed through the Jacobian; shape ``(samples, 2)``
@@ -178,7 +186,8 @@ def velocity_ellipse_2r(q1, q2, l1, l2, samples=72):
     return finite_result("velocity_ellipse_2r", np.swapaxes(J @ unit, -1, -2))
 
 
-def joint_rates_2r(q1, q2, l1, l2, p_dot):
+def joint_rates_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike, l2: npt.ArrayLike,
+                   p_dot: npt.ArrayLike) -> np.ndarray:
     """Joint rates ``q_dot`` that move the tip at velocity ``p_dot``: solves ``J(q) q_dot = p_dot``.
 
     Refuses a singular configuration (``det J = 0``), where no joint rate gives some velocities.

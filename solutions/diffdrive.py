@@ -9,6 +9,7 @@ in the inertial frame ``xi_I = rotz(theta) @ xi_R``.
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from ._blocks import BLOCK
 from ._validate import (broadcast, choice, finite_result, positive_array, positive_scalar,
@@ -40,7 +41,7 @@ EPUCK = DiffDrive(wheel_radius=0.0205, axle_length=0.052, steps_per_rev=1000, ma
 """The e-puck: r = 20.5 mm, d = 52 mm, 1000 encoder steps per revolution, 6.28 rad/s top speed."""
 
 
-def wheel_distance(phi, r):
+def wheel_distance(phi: npt.ArrayLike, r: npt.ArrayLike) -> np.ndarray:
     """Distance rolled by a wheel of radius ``r`` turned by ``phi`` radians: ``x = r phi``.
 
     >>> float(wheel_distance(2 * np.pi, EPUCK.wheel_radius))
@@ -49,7 +50,8 @@ def wheel_distance(phi, r):
     return finite_result("wheel_distance", real_array("phi", phi) * positive_array("r", r))
 
 
-def body_velocity(phi_dot_l, phi_dot_r, r, d):
+def body_velocity(phi_dot_l: npt.ArrayLike, phi_dot_r: npt.ArrayLike, r: npt.ArrayLike,
+                  d: npt.ArrayLike) -> np.ndarray:
     """Velocity ``[x_dot_R, y_dot_R, theta_dot]`` in the robot frame from the wheel speeds (rad/s).
 
     >>> body_velocity(1.0, 1.0, 0.02, 0.05)  # both wheels alike: straight ahead
@@ -64,7 +66,7 @@ def body_velocity(phi_dot_l, phi_dot_r, r, d):
     return finite_result("body_velocity", out)
 
 
-def body_to_inertial(xi_R, theta):
+def body_to_inertial(xi_R: npt.ArrayLike, theta: npt.ArrayLike) -> np.ndarray:
     """Rotate a body velocity into the inertial frame: ``rotz(theta) @ xi_R`` (theta_dot passes).
 
     >>> body_to_inertial([1.0, 0.0, 0.5], np.pi / 2).round(12)
@@ -80,7 +82,7 @@ def body_to_inertial(xi_R, theta):
     return finite_result("body_to_inertial", np.einsum("...ij,...j->...i", rotz(theta), xi_R))
 
 
-def ticks_to_radians(ticks, steps_per_rev=EPUCK.steps_per_rev):
+def ticks_to_radians(ticks: npt.ArrayLike, steps_per_rev: int = EPUCK.steps_per_rev) -> np.ndarray:
     """Wheel angle in radians from encoder steps: ``2 pi ticks / steps_per_rev``.
 
     >>> float(ticks_to_radians(500))
@@ -122,7 +124,8 @@ def _displacement(ds, dtheta, theta, method, out=(None, None), scratch=(None, No
             np.multiply(length, np.sin(heading, out=trig), out=out[1]))
 
 
-def odometry_step(pose, dphi_l, dphi_r, r, d, method="euler"):
+def odometry_step(pose: npt.ArrayLike, dphi_l: npt.ArrayLike, dphi_r: npt.ArrayLike,
+                  r: npt.ArrayLike, d: npt.ArrayLike, method: str = "euler") -> np.ndarray:
     """One odometry update of ``pose = [x, y, theta]`` from the wheel increments ``dphi`` (rad).
 
     ``method``: ``"euler"`` (heading at the start of the step), ``"midpoint"`` (heading halfway) or
@@ -163,7 +166,9 @@ def _start_pose(pose0):
     return pose0
 
 
-def integrate_odometry(dphi_l, dphi_r, r, d, pose0=(0.0, 0.0, 0.0), method="exact"):
+def integrate_odometry(dphi_l: npt.ArrayLike, dphi_r: npt.ArrayLike, r: npt.ArrayLike,
+                       d: npt.ArrayLike, pose0: npt.ArrayLike = (0.0, 0.0, 0.0),
+                       method: str = "exact") -> np.ndarray:
     """Poses ``(N + 1, 3)`` from N wheel increments, starting at ``pose0``; vectorised, no loop.
 
     Headings are cumulative sums of the heading changes; each step's displacement then follows.
@@ -219,7 +224,8 @@ def _integrate_block(poses, dl, dr, half_r, r_over_d, method, scratch):
     np.add.accumulate(xy, out=xy)
 
 
-def turning_radius(phi_dot_l, phi_dot_r, r, d):
+def turning_radius(phi_dot_l: npt.ArrayLike, phi_dot_r: npt.ArrayLike, r: npt.ArrayLike,
+                   d: npt.ArrayLike) -> np.ndarray:
     """Signed radius ``R = v / omega = (d / 2) (phi_dot_r + phi_dot_l) / (phi_dot_r - phi_dot_l)``.
 
     The distance from the robot's centre to the instantaneous centre of rotation (ICC), positive
@@ -246,7 +252,8 @@ def _turning_radius(caller, phi_dot_l, phi_dot_r, r, d):
     return R
 
 
-def icc(pose, phi_dot_l, phi_dot_r, r, d):
+def icc(pose: npt.ArrayLike, phi_dot_l: npt.ArrayLike, phi_dot_r: npt.ArrayLike, r: npt.ArrayLike,
+        d: npt.ArrayLike) -> np.ndarray:
     """The instantaneous centre of rotation ``(x, y)`` of a robot at ``pose = [x, y, theta]``.
 
     It lies on the axle line, ``R`` to the left of the centre: ``(x - R sin theta, y + R cos theta)``
@@ -270,7 +277,8 @@ def icc(pose, phi_dot_l, phi_dot_r, r, d):
     return centre
 
 
-def wheel_speeds(v, omega, r, d):
+def wheel_speeds(v: npt.ArrayLike, omega: npt.ArrayLike, r: npt.ArrayLike,
+                 d: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Inverse kinematics of the drive: wheel speeds ``(phi_dot_l, phi_dot_r)`` (rad/s) for a
     forward speed ``v`` (m/s) and turn rate ``omega`` (rad/s): ``(v -+ omega d / 2) / r``.
 
@@ -287,7 +295,8 @@ def _wheel_speeds(caller, v, omega, r, d):
     return finite_result(caller, (v - half_turn) / r), finite_result(caller, (v + half_turn) / r)
 
 
-def wheel_speeds_for_circle(radius, v, r, d):
+def wheel_speeds_for_circle(radius: npt.ArrayLike, v: npt.ArrayLike, r: npt.ArrayLike,
+                            d: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Wheel speeds that drive a circle of signed ``radius`` (m, > 0 turning left) at speed ``v``.
 
     ``omega = v / radius``, then :func:`wheel_speeds`. A zero radius is refused (a spin on the
@@ -307,8 +316,10 @@ def wheel_speeds_for_circle(radius, v, r, d):
     return _wheel_speeds("wheel_speeds_for_circle", v, omega, r, d)
 
 
-def simulate_drives(dphi_l, dphi_r, r, d, runs=100, noise=0.0, slip=0.0, seed=0, method="exact",
-                    pose0=(0.0, 0.0, 0.0)):
+def simulate_drives(dphi_l: npt.ArrayLike, dphi_r: npt.ArrayLike, r: npt.ArrayLike,
+                    d: npt.ArrayLike, runs: int = 100, noise: float = 0.0, slip: float = 0.0,
+                    seed: int = 0, method: str = "exact",
+                    pose0: npt.ArrayLike = (0.0, 0.0, 0.0)) -> np.ndarray:
     """Where the robot really goes, ``runs`` times, when its motors turn by ``dphi_l, dphi_r``.
 
     The step counts (what odometry integrates) are the commanded increments; the ground does not

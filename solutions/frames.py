@@ -5,6 +5,7 @@ travel along each.
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ._validate import finite_result, positive_scalar, real_array, square_matrices
 
@@ -25,7 +26,7 @@ def _basis_and_vector(B, name, v):
     return B, v
 
 
-def from_coords(B, c):
+def from_coords(B: npt.ArrayLike, c: npt.ArrayLike) -> np.ndarray:
     """The vector whose coordinates in the basis with columns ``B`` are ``c``: ``p = B @ c``.
 
     >>> from_coords(np.eye(3), [1.0, 2.0, 3.0])
@@ -37,7 +38,7 @@ def from_coords(B, c):
     return finite_result("from_coords", np.einsum("...ij,...j->...i", B, c))
 
 
-def require_orthonormal(name, B, tol=1e-9):
+def require_orthonormal(name: str, B: npt.ArrayLike, tol: float = 1e-9) -> np.ndarray:
     """Return ``B`` if its columns are orthonormal (B^T B = I), else say by how much they are not.
 
     >>> require_orthonormal("B", [[1, 0], [0, 2]])
@@ -54,7 +55,7 @@ def require_orthonormal(name, B, tol=1e-9):
     return B
 
 
-def to_coords(B, p):
+def to_coords(B: npt.ArrayLike, p: npt.ArrayLike) -> np.ndarray:
     """Coordinates of ``p`` in the orthonormal basis with columns ``B``: ``c = B^T p``.
 
     Each coordinate is a projection (dot product) of ``p`` on a basis vector.

@@ -5,6 +5,7 @@ to coordinates in {A}: ``p_A = R_AB @ p_B``; column j of ``R_AB`` is B's j-th ax
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ._blocks import blockwise
 from ._validate import broadcast, finite_result, positive_scalar, real_array, square_matrices
@@ -13,7 +14,7 @@ __all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rotation_from_axes", "is_rot
            "require_rotation", "compose", "invert_rotation", "skew", "rodrigues", "axis_angle"]
 
 
-def rot2d(theta):
+def rot2d(theta: npt.ArrayLike) -> np.ndarray:
     """2x2 rotation by ``theta`` radians (counter-clockwise); broadcasts over ``theta``.
 
     >>> rot2d(np.pi / 2).round(12)
@@ -47,7 +48,7 @@ def _fill_elementary(R, theta, axis):
     np.negative(s, out=R[:, i, j])
 
 
-def rotx(theta):
+def rotx(theta: npt.ArrayLike) -> np.ndarray:
     """3x3 rotation by ``theta`` about the x axis.
 
     >>> rotx(np.pi / 2).round(12)
@@ -58,7 +59,7 @@ def rotx(theta):
     return _elementary(theta, 0)
 
 
-def roty(theta):
+def roty(theta: npt.ArrayLike) -> np.ndarray:
     """3x3 rotation by ``theta`` about the y axis.
 
     >>> roty(np.pi / 2).round(12)
@@ -69,7 +70,7 @@ def roty(theta):
     return _elementary(theta, 1)
 
 
-def rotz(theta):
+def rotz(theta: npt.ArrayLike) -> np.ndarray:
     """3x3 rotation by ``theta`` about the z axis.
 
     >>> rotz(np.pi / 2).round(12)
@@ -80,7 +81,7 @@ def rotz(theta):
     return _elementary(theta, 2)
 
 
-def rpy(roll, pitch, yaw):
+def rpy(roll: npt.ArrayLike, pitch: npt.ArrayLike, yaw: npt.ArrayLike) -> np.ndarray:
     """Rotation from roll, pitch, yaw angles: ``rotz(yaw) @ roty(pitch) @ rotx(roll)``.
 
     Roll about x, then pitch about the fixed y, then yaw about the fixed z (the airplane's axes).
@@ -114,7 +115,7 @@ def _fill_rpy(R, roll, pitch, yaw):
     R[:, 2, 2] = cp * cr
 
 
-def rotation_from_axes(axes_A, axes_B):
+def rotation_from_axes(axes_A: npt.ArrayLike, axes_B: npt.ArrayLike) -> np.ndarray:
     """``R_AB`` from the axes of two frames: ``R_AB[i, j] = A_i . B_j`` (the matrix of dot products).
 
     The rows of ``axes_X`` are the unit x, y (and z) axes of frame X expressed in one common frame.
@@ -144,7 +145,7 @@ def _rotation_defects(R, tol):
     return ortho, np.linalg.det(R)
 
 
-def is_rotation(R, tol=1e-9):
+def is_rotation(R: npt.ArrayLike, tol: float = 1e-9) -> bool | np.ndarray:
     """True where ``R`` is a rotation: R^T R = I and det R = +1, to within ``tol``.
 
     A batch of matrices (..., n, n) gives an array of booleans.
@@ -159,7 +160,7 @@ def is_rotation(R, tol=1e-9):
     return bool(ok) if ok.ndim == 0 else ok
 
 
-def require_rotation(name, R, tol=1e-9):
+def require_rotation(name: str, R: npt.ArrayLike, tol: float = 1e-9) -> np.ndarray:
     """Return ``R`` as an array if it is a rotation; otherwise say which property failed and by how much.
 
     >>> require_rotation("R_AB", np.diag([1.0, 1.0, -1.0]))
@@ -186,7 +187,7 @@ def require_rotation(name, R, tol=1e-9):
     return R
 
 
-def compose(*Rs):
+def compose(*Rs: npt.ArrayLike) -> np.ndarray:
     """Product of rotations, left to right: ``compose(R_AB, R_BC) = R_AB @ R_BC = R_AC``.
 
     >>> compose(rotz(0.1), rotz(0.2)).round(12).tolist() == rotz(0.3).round(12).tolist()
@@ -213,7 +214,7 @@ def _chain(name, mats):
     return finite_result(f"the product of {name}", out)
 
 
-def invert_rotation(R):
+def invert_rotation(R: npt.ArrayLike) -> np.ndarray:
     """Inverse of a rotation: its transpose. Refuses a matrix that is not a rotation.
 
     >>> invert_rotation(rotz(0.5)).round(12).tolist() == rotz(-0.5).round(12).tolist()
@@ -222,7 +223,7 @@ def invert_rotation(R):
     return np.swapaxes(require_rotation("R", R), -1, -2).copy()
 
 
-def skew(w):
+def skew(w: npt.ArrayLike) -> np.ndarray:
     """The matrix ``[w]`` with ``[w] @ v = w x v`` (cross product as a matrix); broadcasts.
 
     >>> skew([1.0, 2.0, 3.0])
@@ -247,7 +248,7 @@ def _unit_axis(axis):
     return finite_result("axis / |axis|", axis / norm)
 
 
-def rodrigues(axis, angle):
+def rodrigues(axis: npt.ArrayLike, angle: npt.ArrayLike) -> np.ndarray:
     """Rotation by ``angle`` about ``axis`` (Rodrigues): ``I + sin(a) [n] + (1 - cos(a)) [n]^2``.
 
     ``axis`` (..., 3) need not be a unit vector (it is normalised; zero is refused); ``angle`` in
@@ -271,7 +272,7 @@ def rodrigues(axis, angle):
     return np.eye(3) + s * K + (1 - c) * (K @ K)
 
 
-def axis_angle(R):
+def axis_angle(R: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """The axis (unit, (..., 3)) and angle (radians, in [0, pi]) of a rotation: its inverse of
     :func:`rodrigues`. Refuses a matrix that is not a rotation.
 

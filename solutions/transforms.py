@@ -6,6 +6,7 @@ Works for 3D (4x4) and planar (3x3) transforms alike.
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ._validate import finite_result, positive_scalar, real_array, square_matrices
 from .rotations import _chain, require_rotation
@@ -14,7 +15,7 @@ __all__ = ["homogeneous", "transform_point", "invert_transform", "compose_transf
            "require_transform"]
 
 
-def homogeneous(R, p):
+def homogeneous(R: npt.ArrayLike, p: npt.ArrayLike) -> np.ndarray:
     """The homogeneous transform with rotation ``R`` (n x n) and translation ``p`` (n).
 
     >>> homogeneous(np.eye(3), [1.0, 2.0, 3.0])
@@ -37,7 +38,8 @@ def homogeneous(R, p):
     return T
 
 
-def require_transform(name, T, rotation=False, tol=1e-9):
+def require_transform(name: str, T: npt.ArrayLike, rotation: bool = False,
+                      tol: float = 1e-9) -> np.ndarray:
     """Return ``T`` if it is a homogeneous transform (last row 0 ... 0 1; optionally a rotation block).
 
     >>> require_transform("T", np.zeros((4, 4)))
@@ -63,7 +65,7 @@ def require_transform(name, T, rotation=False, tol=1e-9):
     return T
 
 
-def transform_point(T, q):
+def transform_point(T: npt.ArrayLike, q: npt.ArrayLike) -> np.ndarray:
     """Express a point ``q`` known in {B} in {A}: ``R q + p``. ``q`` is a vector or a batch of rows.
 
     >>> T_AB = homogeneous(np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]), [1.0, 0, 0])
@@ -81,7 +83,7 @@ def transform_point(T, q):
                          + T[..., :n, n])
 
 
-def invert_transform(T):
+def invert_transform(T: npt.ArrayLike) -> np.ndarray:
     """Inverse of a rigid transform: ``[[R^T, -R^T p], [0, 1]]``. Refuses a non-rotation block.
 
     >>> T = homogeneous(np.eye(3), [1.0, 2.0, 3.0])
@@ -98,7 +100,7 @@ def invert_transform(T):
     return finite_result("invert_transform", out)
 
 
-def compose_transforms(*Ts):
+def compose_transforms(*Ts: npt.ArrayLike) -> np.ndarray:
     """Chain of frames, left to right: ``compose_transforms(T_AB, T_BC) = T_AC``.
 
     >>> T = compose_transforms(homogeneous(np.eye(3), [1.0, 0, 0]), homogeneous(np.eye(3), [0, 2.0, 0]))

@@ -33,7 +33,9 @@ import json
 import linecache
 import math
 import os
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -57,7 +59,7 @@ def _unnumber(x):
     return float(x) if isinstance(x, str) else x
 
 
-def encode(value, _depth=0):
+def encode(value: Any, _depth: int = 0) -> dict[str, Any]:
     """Plain-data description (JSON-safe) of a value a function returned, in the schema of
     :mod:`kinlab.schema` (which the batch grader checks).
 
@@ -92,7 +94,7 @@ def encode(value, _depth=0):
     return {"kind": "other", "type": text(type(value).__name__)}
 
 
-def decode(data):
+def decode(data: dict[str, Any]) -> Any:
     """Inverse of :func:`encode` for the kinds that carry values (used to build arguments).
 
     >>> decode(encode(np.arange(3.0)))
@@ -142,7 +144,7 @@ def _describe(data):
 NOT_WRITTEN = "NotWritten"
 """Error type that :func:`evaluate` records for a function whose body is still a stub."""
 
-_LIBRARY = tuple(os.path.dirname(m.__file__) + os.sep for m in (np, os, json)) + (__file__,)
+_LIBRARY = tuple(os.path.dirname(m.__file__ or "") + os.sep for m in (np, os, json)) + (__file__,)
 
 
 def _is_stub(func):
@@ -208,7 +210,7 @@ def _exception_hint(message):
     return ""
 
 
-def evaluate(func, case):
+def evaluate(func: Callable[..., object], case: dict[str, Any]) -> dict[str, Any]:
     """Call ``func`` on the case's inputs and return the encoded result (or the exception raised,
     with the line of the submission it came from; a stub gives the error type ``NotWritten``).
 
@@ -440,7 +442,9 @@ def _ik_tip_hint(case, got, reference):
 _CACHE = {"context": None, "reference": None, "diagnosis": None}
 
 
-def judge(case, got, reference=None, context=None):
+def judge(case: dict[str, Any], got: dict[str, Any],
+          reference: Mapping[str, Callable[..., object]] | None = None,
+          context: list[tuple[dict[str, Any], dict[str, Any]]] | None = None) -> "Verdict":
     """Compare an encoded result with the case; trusted code, never runs the submission.
 
     ``reference`` (trusted runners only) maps function names to reference callables, for
@@ -488,14 +492,15 @@ def judge(case, got, reference=None, context=None):
                                                            if found.kind == "mistake" else cause))
 
 
-def check(func, case, reference=None):
+def check(func: Callable[..., object], case: dict[str, Any],
+          reference: Mapping[str, Callable[..., object]] | None = None) -> "Verdict":
     """Run one case in this process; raise ``AssertionError`` with the feedback if it fails."""
     verdict = judge(case, evaluate(func, case), reference)
     assert verdict.passed, verdict.message
     return verdict
 
 
-def load_cases(path):
+def load_cases(path: str | os.PathLike[str]) -> dict[str, Any]:
     """Read a case file (JSON) written by the instructor tooling."""
     with open(path, encoding="utf-8") as fh:
         return json.load(fh)
@@ -525,7 +530,7 @@ def _error_type(got):
     return "an exception of its own class"
 
 
-def hidden_feedback(case, got, verdict):
+def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict") -> str:
     """Feedback for a hidden case: what kind of case failed, how (the error type, the wrong
     type/shape or value) and the named mistake, but never its inputs, its expected value or any
     text the submission controls (an exception message, a repr).
@@ -578,7 +583,9 @@ def hidden_feedback(case, got, verdict):
     return "\n".join(lines)
 
 
-def check_cases(namespace, cases, reference=None, context_cases=()):
+def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
+                reference: Mapping[str, Callable[..., object]] | None = None,
+                context_cases: Iterable[dict[str, Any]] = ()) -> None:
     """Run several cases against functions looked up by name in ``namespace`` (e.g. ``globals()``).
 
     All cases run; the ``AssertionError`` lists every failure, so one test reports them together.
@@ -638,7 +645,8 @@ def _once(messages):
     return "\n".join(out)
 
 
-def check_group(namespace, path, question, group, reference=None):
+def check_group(namespace: Mapping[str, object], path: str | os.PathLike[str], question: str,
+                group: str, reference: Mapping[str, Callable[..., object]] | None = None) -> None:
     """Run the cases of one ``question`` and ``group`` from a case file (one otter test cell).
 
     ``namespace`` maps function names to the student's functions (e.g. ``{"rotz": rotz}``); the

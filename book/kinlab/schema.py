@@ -35,6 +35,7 @@ kinlab.schema.Malformed: a number that is not a float
 
 import math
 import re
+from typing import Any
 
 MAX_ITEMS = 1_000_000
 """Largest array that is recorded element by element."""
@@ -60,7 +61,7 @@ class Malformed(ValueError):
     """A value that is not one of the kinds above; the message says what is wrong."""
 
 
-def text(value, limit=MAX_TEXT):
+def text(value: object, limit: int = MAX_TEXT) -> str:
     """``value`` as a string of at most ``limit`` characters that is valid Unicode (lone surrogates
     become ``\\udxxx`` escapes), whatever it is; never raises.
 
@@ -81,7 +82,7 @@ def text(value, limit=MAX_TEXT):
     return value
 
 
-def error(err):
+def error(err: BaseException) -> dict[str, str]:
     """The encoded value of an exception: its type name and its message, as :func:`text`.
 
     >>> error(KeyError("k"))
@@ -90,7 +91,7 @@ def error(err):
     return {"kind": "error", "type": text(type(err).__name__), "message": text(err, MAX_MESSAGE)}
 
 
-def check_text(value, limit=MAX_TEXT, what="a text"):
+def check_text(value: object, limit: int = MAX_TEXT, what: str = "a text") -> str:
     """``value`` if it is a string of at most ``limit`` characters with no lone surrogate."""
     if type(value) is not str or len(value) > limit:
         raise Malformed(f"{what} that is not a string of at most {limit} characters")
@@ -116,7 +117,7 @@ def _check_nested(value, shape, is_bool):
         _check_nested(v, shape[1:], is_bool)
 
 
-def validate(data, depth=0):
+def validate(data: Any, depth: int = 0) -> Any:
     """``data`` if it is a well-formed encoded value (strict schema), else :class:`Malformed`.
 
     >>> validate({"kind": "pickle", "value": "..."})
