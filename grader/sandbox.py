@@ -34,6 +34,7 @@ namespace, and the process rlimit is left alone (it would count every process of
 
 import atexit
 import functools
+import logging
 import os
 import random
 import resource
@@ -48,6 +49,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import system
+
+log = logging.getLogger(__name__)
 
 BWRAP = system.BUBBLEWRAP.path
 CHANNEL = "{channel}"
@@ -558,11 +561,14 @@ class _Running:
             peak = self.cgroup.memory_peak()
             throttled = self.cgroup.throttled()
             self.cgroup.remove()
-        return Outcome(returncode=returncode, ended=self.ended or "exited",
-                       stdout=bytes(self.bufs["stdout"]), stderr=bytes(self.bufs["stderr"]),
-                       channel=bytes(self.bufs["channel"]), output_bytes=self.output_bytes,
-                       wall=time.monotonic() - self.start, cgroup=self.cgroup is not None,
-                       memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
+        outcome = Outcome(returncode=returncode, ended=self.ended or "exited",
+                          stdout=bytes(self.bufs["stdout"]), stderr=bytes(self.bufs["stderr"]),
+                          channel=bytes(self.bufs["channel"]), output_bytes=self.output_bytes,
+                          wall=time.monotonic() - self.start, cgroup=self.cgroup is not None,
+                          memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
+        log.debug("sandbox %r: %s, exit %s, %.2f s, peak memory %s", self.task.key, outcome.ended,
+                  returncode, outcome.wall, peak)  # %r: the key may be an untrusted file name
+        return outcome
 
 
 def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[object, Outcome]]:
