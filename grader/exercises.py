@@ -15,7 +15,7 @@ True
 
 import zlib
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -406,7 +406,7 @@ def _integrate_odometry(c):
           pose0=[0.2, 0.1, 1.0], note="midpoint steps: heading theta + dtheta/2, length ds")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _all_cases(name):
     questions = {}
     for q in assignment(name).questions:  # the registry, grader.questions
@@ -445,8 +445,9 @@ _KINDS = {"random": "random inputs", "edge": "edge cases", "batch": "batches",
 def pass_note(cases):
     """What a passed public test did and did not check (otter shows it as the success message).
 
-    >>> pass_note(all_cases("frames")["to_coords"])
-    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and bad input (ValueError)'
+    >>> pass_note(all_cases("frames")["to_coords"])  # doctest: +NORMALIZE_WHITESPACE
+    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and
+    bad input (ValueError)'
     """
     public = sum(not c["hidden"] for c in cases)
     kinds = [_KINDS.get(g, g) for g, _, hidden in groups(cases) if hidden]

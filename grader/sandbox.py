@@ -34,22 +34,25 @@ namespace, and the process rlimit is left alone (it would count every process of
 
 import atexit
 import functools
+import logging
 import os
 import random
 import resource
 import selectors
-import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .debian import ensure_program
+from . import system
 
-BWRAP = "/usr/bin/bwrap"
+log = logging.getLogger(__name__)
+
+BWRAP = system.BUBBLEWRAP.path
 CHANNEL = "{channel}"
 """Placeholder in a task's argv for the number of the result channel's file descriptor: the
 sandbox writes its report there (a pipe that is neither stdout nor stderr)."""
@@ -121,21 +124,29 @@ class Task:
 
 # --------------------------------------------------------------------------- installation
 
-def ensure_bwrap(path=BWRAP):
-    """Return the bwrap executable, installing Debian's ``bubblewrap`` (as root) when it is missing.
+def ensure_bwrap() -> str:
+    """Return the bwrap executable, installing Debian's ``bubblewrap`` (announced, as root) when it
+    is missing: called at the start of every :func:`run_many`, never while building a command.
 
     >>> ensure_bwrap().endswith("bwrap")  # doctest: +SKIP
     True
     """
-    return ensure_program(path, "bubblewrap")
+    return system.ensure(system.BUBBLEWRAP)
 
 
-def python_path():
+def _bwrap() -> str:
+    found = system.find(system.BUBBLEWRAP)
+    if found is None:
+        raise system.SetupError(f"{BWRAP} is missing: run `python -m grader setup` first")
+    return found
+
+
+def python_path() -> str:
     """The real interpreter behind ``sys.executable`` (a venv's python is only a symlink)."""
     return os.path.realpath(sys.executable)
 
 
-def python_roots():
+def python_roots() -> list[str]:
     """Directories the sandbox needs for Python: the install prefix and sys.path's site-packages.
 
     >>> python_roots()[0] == os.path.realpath(sys.base_prefix)
@@ -150,7 +161,7 @@ def python_roots():
     return roots
 
 
-def python_paths_inside():
+def python_paths_inside() -> list[str]:
     """Where :func:`python_roots` are seen inside the sandbox: the install prefix at its own path,
     each site-packages directory as ``/opt/python/site-packages-<k>``.
 
@@ -164,7 +175,7 @@ def python_paths_inside():
 _REVEALING = ("__editable__*", "*.pth", "*.egg-link", "*.dist-info/direct_url.json")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _revealing_files(root):
     """Files in a site-packages directory (or the install's own) that name paths outside it."""
     dirs = [Path(root), *Path(root).glob("lib/python3*/site-packages")]
@@ -172,7 +183,7 @@ def _revealing_files(root):
                          if f.is_file()}))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _empty_file():
     """An empty read-only file to mount over hidden files (a device node would not open there)."""
     fd, path = tempfile.mkstemp(prefix="kinlab-sandbox-empty-")
@@ -182,7 +193,7 @@ def _empty_file():
     return path
 
 
-def sandbox_uid():
+def sandbox_uid() -> int:
     """A fresh unprivileged uid for one sandbox, so its process rlimit counts it alone."""
     return random.randrange(1_000_000, 2_000_000_000)
 
@@ -214,7 +225,7 @@ def _cgroup_dirs():
 
 
 _CONTROLLERS = ("memory", "pids", "cpu")
-_SWEPT = set()
+_SWEPT: set[Path] = set()
 
 
 def _sweep(base):
@@ -246,18 +257,18 @@ class Cgroup:
     True
     """
 
-    def __init__(self, dirs):
+    def __init__(self, dirs: dict[str, Path]) -> None:
         self.dirs = dirs
 
     @classmethod
-    def create(cls, limits):
+    def create(cls, limits: Limits) -> "Cgroup | None":
         """Make the cgroup and set its limits; ``None`` if either controller is unavailable."""
         base = _cgroup_dirs()
         if not {"memory", "pids"} <= set(base):
             return None
         _sweep(base)
         name = f"kinlab-sandbox-{os.getpid()}-{random.randrange(1 << 30)}"
-        made = {}
+        made: dict[str, Path] = {}
         try:
             for c, d in base.items():
                 path = d / name
@@ -289,13 +300,13 @@ class Cgroup:
             return None
         return cls(made)
 
-    def join_files(self):
+    def join_files(self) -> list[str]:
         """The ``cgroup.procs`` files a new process writes its pid to."""
         return sorted({str(d / "cgroup.procs") for d in self.dirs.values()})
 
-    def procs(self):
+    def procs(self) -> list[int]:
         """PIDs still in the cgroup."""
-        pids = set()
+        pids: set[int] = set()
         for d in self.dirs.values():
             try:
                 pids.update(int(x) for x in (d / "cgroup.procs").read_text().split())
@@ -303,26 +314,31 @@ class Cgroup:
                 pass
         return sorted(pids)
 
-    def throttled(self):
+    def throttled(self) -> int | None:
         """How many times the processor quota held the sandbox back, if there is a quota."""
         cpu = self.dirs.get("cpu")
+        if cpu is None:
+            return None
         try:
-            stats = dict(line.split() for line in (cpu / "cpu.stat").read_text().splitlines())
+            lines = (line.split() for line in (cpu / "cpu.stat").read_text().splitlines())
+            stats = {key: value for key, value in lines}
             return int(stats["nr_throttled"])
-        except (OSError, TypeError, ValueError, KeyError):
+        except (OSError, ValueError, KeyError):
             return None
 
-    def memory_peak(self):
+    def memory_peak(self) -> int | None:
         """Peak memory use in bytes, if the kernel tells."""
         mem = self.dirs.get("memory")
+        if mem is None:
+            return None
         for name in ("memory.max_usage_in_bytes", "memory.peak"):
             try:
                 return int((mem / name).read_text())
-            except (OSError, TypeError, ValueError):
+            except (OSError, ValueError):
                 continue
         return None
 
-    def kill_all(self):
+    def kill_all(self) -> int:
         """SIGKILL every process in the cgroup until none is left; returns how many were found."""
         found = 0
         for _ in range(200):
@@ -338,7 +354,7 @@ class Cgroup:
             time.sleep(0.005)
         return found
 
-    def remove(self):
+    def remove(self) -> None:
         for d in set(self.dirs.values()):
             for _ in range(100):
                 try:
@@ -352,7 +368,8 @@ class Cgroup:
 
 # --------------------------------------------------------------------------- the command
 
-def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
+def bwrap_command(argv: Sequence[str], *, binds: Iterable[tuple[str, str]] = (),
+                  limits: Limits = Limits(), cwd: str = "/tmp") -> list[str]:
     """The bwrap command line that runs ``argv`` in a fresh sandbox.
 
     ``binds`` are ``(host_path, sandbox_path)`` pairs mounted read-only; Python's own directories
@@ -362,7 +379,7 @@ def bwrap_command(argv, *, binds=(), limits=Limits(), cwd="/tmp"):
     >>> "--unshare-net" in cmd and "--die-with-parent" in cmd
     True
     """
-    cmd = [ensure_bwrap(), "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
+    cmd = [_bwrap(), "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
            "--unshare-cgroup-try", "--die-with-parent", "--new-session", "--clearenv"]
     if os.geteuid() == 0:  # privileged bwrap keeps capabilities: keep only what dropping root needs
         cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
@@ -544,14 +561,17 @@ class _Running:
             peak = self.cgroup.memory_peak()
             throttled = self.cgroup.throttled()
             self.cgroup.remove()
-        return Outcome(returncode=returncode, ended=self.ended or "exited",
-                       stdout=bytes(self.bufs["stdout"]), stderr=bytes(self.bufs["stderr"]),
-                       channel=bytes(self.bufs["channel"]), output_bytes=self.output_bytes,
-                       wall=time.monotonic() - self.start, cgroup=self.cgroup is not None,
-                       memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
+        outcome = Outcome(returncode=returncode, ended=self.ended or "exited",
+                          stdout=bytes(self.bufs["stdout"]), stderr=bytes(self.bufs["stderr"]),
+                          channel=bytes(self.bufs["channel"]), output_bytes=self.output_bytes,
+                          wall=time.monotonic() - self.start, cgroup=self.cgroup is not None,
+                          memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
+        log.debug("sandbox %r: %s, exit %s, %.2f s, peak memory %s", self.task.key, outcome.ended,
+                  returncode, outcome.wall, peak)  # %r: the key may be an untrusted file name
+        return outcome
 
 
-def run_many(tasks, jobs=None):
+def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[object, Outcome]]:
     """Run tasks in sandboxes, ``jobs`` at a time; yield ``(task.key, Outcome)`` as each finishes.
 
     Single-threaded: one selector watches every sandbox's pipes, so ``preexec_fn`` is safe.
@@ -560,9 +580,10 @@ def run_many(tasks, jobs=None):
     >>> sorted(o.stdout for _, o in run_many(tasks, jobs=2))  # doctest: +SKIP
     [b'0\\n', b'1\\n', b'2\\n']
     """
+    ensure_bwrap()
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     queue = iter(tasks)
-    running = []
+    running: list[_Running] = []
     with selectors.DefaultSelector() as sel:
         exhausted = False
         while True:
@@ -587,13 +608,14 @@ def run_many(tasks, jobs=None):
                 yield r.task.key, r.finish()
 
 
-def run(argv, stdin=b"", *, binds=(), limits=Limits(), cwd="/tmp"):
+def run(argv: Sequence[str], stdin: bytes = b"", *, binds: Iterable[tuple[str, str]] = (),
+        limits: Limits = Limits(), cwd: str = "/tmp") -> Outcome:
     """Run one command in a sandbox and return its :class:`Outcome` (see the module example)."""
     [(_, outcome)] = list(run_many([Task(None, list(argv), stdin, tuple(binds), limits, cwd)], 1))
     return outcome
 
 
-def describe():
+def describe() -> str:
     """One line saying which isolation this machine gives (for reports and the benchmark)."""
     cg = Cgroup.create(Limits())
     if cg:

@@ -13,8 +13,8 @@ Outputs in ``DIR`` (default ``_build/grades/<assignment>/``): ``gradebook.csv`` 
 file given: ``submission, <question>..., total, possible, status, detail, file``),
 ``feedback/<name>.md``, ``summary.txt`` and ``summary.png``, and ``journal.jsonl``, one fsync'd
 line per finished submission keyed by its path, its content hash and a hash of the cases and the
-grading code (:func:`.command.grader_version`): a rerun skips what is done, so a run killed at any moment (SIGKILL included) and run again
-grades every submission exactly once.
+grading code (:func:`.command.grader_version`): a rerun skips what is done, so a run killed at
+any moment (SIGKILL included) and run again grades every submission exactly once.
 
 Status: ``graded``; ``timeout`` (a cell or call ran out of time); ``crashed`` (the submission
 killed its own process, or printed too much); ``invalid`` (not a notebook of this assignment, a
@@ -30,14 +30,14 @@ name another assignment. Inside an otter export zip the notebook must be ``<assi
 the name otter gives it.
 """
 
-from .command import Run, add_parser, assess, cmd_grade, grade, grade_samples, not_graded
+from .command import Run, assess, grade, grade_samples, not_graded
 from .protocol import KINLAB, RUNNER, calls_of, parse_report, task_for
 from .reports import Graded, Journal, csv_cell, feedback_text, summary_table, write_gradebook
 from .scoring import STATUSES, group_scores, score, status_of
 from .submissions import (Invalid, feedback_name, find_submissions, read_notebook,
                           read_submission, row_names)
 
-__all__ = ["Run", "add_parser", "assess", "cmd_grade", "grade", "grade_samples", "not_graded",
+__all__ = ["Run", "assess", "grade", "grade_samples", "not_graded",
            "KINLAB", "RUNNER", "calls_of", "parse_report", "task_for", "Graded", "Journal",
            "csv_cell", "feedback_text", "summary_table", "write_gradebook", "STATUSES",
            "group_scores", "score", "status_of", "Invalid", "feedback_name", "find_submissions",
