@@ -31,7 +31,8 @@ of the registry)."""
 
 ITEM_NDIM = {f: q.item_ndim for a in ASSIGNMENTS.values() for q in a.questions
              if q.kind == "function" for f in q.names}
-"""Axes of one result per graded function (a view of the registry's questions): the diagnosis (:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
+"""Axes of one result per graded function (a view of the registry's questions): the diagnosis
+(:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
 
 STEPS = {"odometry_step": "pose + step", "integrate_odometry": "cumulative"}
 """Results made of steps (the new pose is the input pose plus a step; a path is the start pose

@@ -14,7 +14,6 @@ True
 """
 
 import zlib
-from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 

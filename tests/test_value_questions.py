@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader import batch, samples
+from grader import batch
 from grader.assign import otter_run, read_master, solution_cells
 from grader.cases import REFERENCE, write_cases
 from grader.exercises import VALUE_QUESTIONS, all_cases
@@ -121,7 +121,7 @@ def test_hidden_answers_are_in_no_public_case(tmp_path):
         questions = all_cases(name)
         public = json.loads(write_cases(name, questions, tmp_path / f"{name}.json",
                                         hidden=False).read_text())["questions"]
-        for q, cases in public.items():
+        for cases in public.values():
             for case in cases:
                 if case.get("kind") == "value" and case["compare"]["how"] == "form":
                     assert case["expect"] == {"kind": "form"} and case["mistakes"] == []
