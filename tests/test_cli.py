@@ -95,3 +95,14 @@ def test_readme_shows_the_current_help():
                           text=True, cwd=ROOT, timeout=120, env={**os.environ, "COLUMNS": "100"})
     assert done.returncode == 0
     assert f"$ python -m grader grade --help\n{done.stdout}```" in (ROOT / "README.md").read_text()
+
+
+@pytest.mark.parametrize("command", [[], ["grade"]], ids=["top", "grade"])
+def test_the_instructors_guide_quotes_the_help_as_printed(command):
+    """docs/instructors.md quotes ``--help`` (at 100 columns): it must be what the parser prints."""
+    done = subprocess.run([sys.executable, "-m", "grader", *command, "--help"], text=True,
+                          capture_output=True, cwd=ROOT, timeout=120,
+                          env={**os.environ, "COLUMNS": "100"})
+    assert done.returncode == 0
+    shown = " ".join(["python -m grader", *command, "--help"])
+    assert f"$ {shown}\n{done.stdout}```" in (ROOT / "docs" / "instructors.md").read_text()
