@@ -76,6 +76,16 @@ def test_build_passes_with_warnings_as_errors(built):
     assert re.search(r"WARNING: ", built.log) is None, "the build logged Sphinx warnings"
 
 
+def test_no_page_shows_an_error_or_a_warning_of_its_code(built):
+    """A figure cell whose drawing fails inside matplotlib (a mathtext error) prints a traceback to
+    stderr and still 'succeeds' under -W: no page may show such output."""
+    for page in _html_files(built.html):
+        text = page.read_text(encoding="utf-8")
+        shown = re.findall(r'class="output (?:stderr|traceback)[^"]*"', text)
+        assert shown == [], f"{page.name}: an error or warning output on the page: {shown[:2]}"
+        assert "Traceback (most recent call last)" not in text, f"{page.name}: a traceback"
+
+
 def test_site_has_only_toc_pages(built):
     """No master notebook, no stray file becomes a page: only the toc and Sphinx's own pages."""
     pages = {p.relative_to(built.html).with_suffix("").as_posix() for p in _html_files(built.html)
