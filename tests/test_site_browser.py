@@ -246,9 +246,9 @@ def test_math_speech_works_offline(served, browser):
 
 def _typeset(page):
     """Wait until MathJax has typeset the page and math-fit.js has fitted its equations."""
-    page.evaluate("async () => { if (window.MathJax && MathJax.startup && MathJax.startup.promise)"
-                  " await MathJax.startup.promise; }")
-    page.wait_for_timeout(300)
+    page.wait_for_function("() => !(window.MathJax && MathJax.startup) "
+                           "|| document.documentElement.dataset.mathFit === 'done'",
+                           timeout=20000)
 
 
 @pytest.mark.parametrize("docname", TOC)

@@ -120,14 +120,22 @@
     });
   }
 
+  // Each step in a task of its own (short tasks keep the page responsive); when done the page
+  // says so: <html data-math-fit="done">.
   function fit() {
-    breakLines();
-    scale();
+    setTimeout(function () {
+      breakLines();
+      setTimeout(function () {
+        scale();
+        document.documentElement.dataset.mathFit = "done";
+      }, 0);
+    }, 0);
   }
 
   var timer = null;
   mj.startup.promise.then(function () {
     var doc = mj.startup.document;
+    document.documentElement.dataset.mathFit = "pending";
     records = Array.from(doc.math || []).filter(function (item) {
       return item.display && item.typesetRoot && typeof item.math === "string";
     }).map(function (item) {
@@ -136,7 +144,10 @@
     fit();
     window.addEventListener("resize", function () {
       clearTimeout(timer);
-      timer = setTimeout(fit, 150);
+      timer = setTimeout(function () {
+        document.documentElement.dataset.mathFit = "pending";
+        fit();
+      }, 150);
     });
   });
 })();
