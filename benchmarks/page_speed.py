@@ -173,8 +173,10 @@ def on_phone(browser, modules, url):
     try:
         page.goto(url, wait_until="load")
         page.evaluate(PHONE_JS)
-        page.wait_for_function("() => !(window.MathJax && MathJax.startup) "  # math-fit.js
-                               "|| document.documentElement.dataset.mathFit === 'done'")
+        page.wait_for_function(  # math-fit.js (a site without it: MathJax is enough)
+            "() => !document.querySelector('script[src*=\"math-fit.js\"]') "
+            "|| !(window.MathJax && MathJax.startup) "
+            "|| document.documentElement.dataset.mathFit === 'done'")
         result = page.evaluate(WIDE_BLOCKS_JS)
         result["wide_equations"] = len(result["wide_equations"])
         result["wide_code"] = len(result["wide_code"])
