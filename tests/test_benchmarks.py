@@ -26,10 +26,11 @@ def test_kernel_benchmark_smoke_run():
         assert re.search(row, summary, re.MULTILINE), f"no summary row for {name}:\n{summary}"
 
 
-def test_page_weight_counts_html_and_its_own_images_once():
+def test_page_weight_counts_html_and_its_own_images_once(monkeypatch):
     import doctest
     import importlib.util
 
+    monkeypatch.syspath_prepend(str(ROOT / "benchmarks"))  # as a script sees its folder (_readme)
     spec = importlib.util.spec_from_file_location("site_build", ROOT / "benchmarks" / "site_build.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -83,13 +83,15 @@ def test_no_instructor_path_inside():
     it (finder, .pth, direct_url.json) are empty: nothing inside tells where the checkout is."""
     inside = sandbox.python_paths_inside()
     code = f"""
-import glob, os, sys
+import glob, os, re, sys
 seen = []
 for root in {inside[1:]!r}:
     for path in glob.glob(root + "/*") + glob.glob(root + "/*.dist-info/*"):
         if os.path.isfile(path) and os.path.getsize(path) < 1 << 20:
             seen.append(open(path, "rb").read())
-print(len(seen), {str(ROOT).encode()!r} in b"".join(seen), os.path.exists({str(ROOT)!r}))
+# the checkout as a path (/check, /check/...), not as part of a word (.../cython/checks.pyx)
+named = re.compile(rb"(?<![\\w.-])" + re.escape({str(ROOT).encode()!r}) + rb"(?![\\w.-])")
+print(len(seen), bool(named.search(b"\\0".join(seen))), os.path.exists({str(ROOT)!r}))
 """
     out = py(code)
     count, leaked, exists = out.stdout.decode().split()
