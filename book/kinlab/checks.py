@@ -525,6 +525,14 @@ def _error_type(got):
     return "an exception of its own class"
 
 
+def named_mistakes(case, got):
+    """The catalogued mistakes of ``case`` whose value the encoded result ``got`` is (under the
+    case's comparison): what "likely mistake" names for this one case."""
+    compare = case.get("compare", {"how": "allclose"})
+    return [m for m in case.get("mistakes", ()) if isinstance(got, dict) and "kind" in got
+            and _matches(got, m["value"], compare)]
+
+
 def hidden_feedback(case, got, verdict):
     """Feedback for a hidden case: what kind of case failed, how (the error type, the wrong
     type/shape or value) and the named mistake, but never its inputs, its expected value or any
@@ -569,9 +577,7 @@ def hidden_feedback(case, got, verdict):
             if worst is not None and worst < 1e-3:
                 how += ": close, but outside the tolerance (float32 arithmetic or a rounded constant?)"
     lines = [f"{head}: {how}"]
-    compare = case.get("compare", {"how": "allclose"})
-    named = [m for m in case.get("mistakes", ()) if isinstance(got, dict) and "kind" in got
-             and _matches(got, m["value"], compare)]
+    named = named_mistakes(case, got)
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
     if verdict.cause and not named:  # the diagnosis names no input (kinlab.diagnose)
         lines.append(f"  what went wrong, in every failing case: {verdict.cause}")

@@ -11,7 +11,9 @@ the results and :mod:`.command` is the command itself.
 
 Outputs in ``DIR`` (default ``_build/grades/<assignment>/``): ``gradebook.csv`` (one row per
 file given: ``submission, <question>..., total, possible, status, detail, file``),
-``feedback/<name>.md``, ``summary.txt`` and ``summary.png``, and ``journal.jsonl``, one fsync'd
+``feedback/<name>.md``, ``summary.txt``, ``summary.png`` and ``class_report.png`` (per question:
+who got it, and the named mistakes by how many students made them: :mod:`.class_report`), and
+``journal.jsonl``, one fsync'd
 line per finished submission keyed by its path, its content hash and a hash of the cases and the
 grading code (:func:`.command.grader_version`): a rerun skips what is done, so a run killed at any moment (SIGKILL included) and run again
 grades every submission exactly once.

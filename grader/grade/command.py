@@ -19,6 +19,7 @@ from pathlib import Path
 
 from .. import sandbox, written
 from ..exercises import ROOT, all_cases, assignment
+from .class_report import mistakes_of, report_figure, report_text
 from .protocol import KINLAB, RUNNER, calls_of, parse_report, task_for
 from .reports import (Graded, Journal, Progress, feedback_text, one_line, summary_figure,
                       summary_table, write_gradebook)
@@ -51,7 +52,8 @@ def assess(name, path, sha, questions, calls, outcome, seconds):
     detail = one_line("; ".join(reasons))
     text = feedback_text(name, status, detail, scores, possible, outcomes,
                          report["cell_errors"] if report else None)
-    return Graded(name, printable(str(path)), sha, scores, possible, status, detail, text, seconds)
+    return Graded(name, printable(str(path)), sha, scores, possible, status, detail, text, seconds,
+                  mistakes_of(outcomes))
 
 
 def _grader_error(stage, err):
@@ -80,6 +82,13 @@ class Run:
     seconds: float
     summary: str = ""
     statuses: dict = field(default_factory=dict)
+
+
+LIVE_GRADEBOOK = 5.0
+"""Seconds between rewrites of the gradebook while a run goes on (a live view). The journal is
+the durable record: the gradebook is rewritten from it at the end of every run, a rerun of a
+killed run included, so writing it after every submission (O(n^2) for n submissions) buys
+nothing."""
 
 
 def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, summary=True):
@@ -112,6 +121,8 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     def current():
         return [journal.done[keys[f][0]] for f in files if keys[f][0] in journal.done]
 
+    written_at = [time.monotonic()]
+
     def finish(f, graded):
         try:
             (out / "feedback" / feedback_name(graded.name)).write_text(graded.feedback,
@@ -119,7 +130,9 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         except (OSError, ValueError) as err:
             graded.status, graded.detail = "error", one_line(_grader_error("writing", err))
         journal.add(keys[f][0], graded)
-        write_gradebook(out / "gradebook.csv", questions, current())
+        if time.monotonic() - written_at[0] >= LIVE_GRADEBOOK:
+            write_gradebook(out / "gradebook.csv", questions, current())
+            written_at[0] = time.monotonic()
         if bar:
             bar.update(graded.status)
 
@@ -153,9 +166,10 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     run = Run(out, entries, len(todo), len(files) - len(todo), time.monotonic() - start)
     run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
     if summary and entries:
-        run.summary = summary_table(questions, entries)
+        run.summary = summary_table(questions, entries) + "\n" + report_text(questions, entries)
         (out / "summary.txt").write_text(run.summary, encoding="utf-8")
         summary_figure(out / "summary.png", name, questions, entries)
+        report_figure(out / "class_report.png", name, questions, entries)
     return run
 
 

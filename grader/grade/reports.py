@@ -7,7 +7,8 @@ progress bar (trusted code; the text a submission controls is data here, never m
 - ``feedback/<name>.md``: the submission's text (file name, exception messages, notes) only
   inside code spans and fenced blocks longer than any run of backticks in it, so it can neither
   add markdown (a fake score) nor raw HTML (:func:`feedback_text`);
-- ``summary.txt``, ``summary.png``: per-question statistics.
+- ``summary.txt``, ``summary.png``: per-question statistics (and the class report of
+  :mod:`.class_report`, ``class_report.png``).
 
 >>> csv_cell("=HYPERLINK(1)"), csv_cell("-3"), csv_cell(2.5)
 ("'=HYPERLINK(1)", "'-3", 2.5)
@@ -23,7 +24,7 @@ import os
 import re
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from kinlab.checks import hidden_feedback
@@ -56,6 +57,9 @@ class Graded:
     detail: str
     feedback: str
     seconds: float = 0.0
+    mistakes: dict = field(default_factory=dict)
+    """``{question: {label: cause}}``: the named mistakes of its failing cases
+    (:func:`grader.grade.class_report.mistakes_of`), for the class report."""
 
     @property
     def total(self):
@@ -154,7 +158,7 @@ class Journal:
     def add(self, key, graded):
         entry = {"key": key, **graded.row(), "scores": graded.scores,
                  "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256,
-                 "seconds": round(graded.seconds, 3)}
+                 "seconds": round(graded.seconds, 3), "mistakes": graded.mistakes}
         os.write(self._fd, (json.dumps(entry) + "\n").encode())
         os.fsync(self._fd)
         self.done[key] = entry
