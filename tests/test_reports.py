@@ -32,6 +32,7 @@ def test_generated_class_report_counts_exactly(tmp_path):
         wrong = [chosen[q] for chosen in plan.values() if q in chosen]
         assert counts[q]["full"] == len(plan) - len(wrong), q
         assert counts[q]["some"] + counts[q]["none"] == len(wrong), q
+        assert counts[q]["unnamed"] == 0, q  # every wrong version here is a catalogued one
         expected = collections.Counter(generated.expected_label(p) for p in wrong)
         assert {label: k for label, k, _ in counts[q]["mistakes"]} == dict(expected), q
         ranks = [k for _, k, _ in counts[q]["mistakes"]]
@@ -63,4 +64,5 @@ def test_a_student_counts_once_per_question_and_mistake():
         ("transpose", 2, "rows and columns swapped")]
     assert [counts[q][k] for q in ("rotz", "rotx") for k in ("full", "some", "none")] == \
         [0, 1, 2, 2, 0, 1]
+    assert (counts["rotz"]["unnamed"], counts["rotx"]["unnamed"]) == (1, 1)
     assert label_of("a or b: hint", {"a", "b"}) == ("a or b", "hint")

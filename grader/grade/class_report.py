@@ -16,7 +16,7 @@ is aggregated: it holds counts, never a submission's name or text.
 ...            {"status": "graded", "scores": {"rotz": 0.0}, "possible_q": {"rotz": 2.0},
 ...             "mistakes": {"rotz": {"transpose": "transpose: rows and columns swapped"}}}]
 >>> tally(["rotz"], entries)["rotz"]
-{'full': 1, 'some': 0, 'none': 1, 'mistakes': [('transpose', 1, 'rows and columns swapped')]}
+{'full': 1, 'some': 0, 'none': 1, 'unnamed': 0, 'mistakes': [('transpose', 1, 'rows and columns swapped')]}
 """
 
 from kinlab.checks import named_mistakes
@@ -25,6 +25,8 @@ from .reports import one_line
 
 FULL, SOME, NONE, MISTAKE = "#0072B2", "#56B4E9", "#E69F00", "#D55E00"
 """Okabe-Ito colours (safe for colour-blind readers; full/some/none also differ in lightness)."""
+GREY = "#999999"
+UNNAMED = "lost points, no named mistake"
 
 
 def label_of(cause, names):
@@ -67,8 +69,10 @@ def _scored(entries):
 
 
 def tally(questions, entries):
-    """Per question: how many scored submissions got ``full`` marks, ``some``, ``none``, and the
-    named ``mistakes`` as ``(label, students, hint)``, most frequent first (ties by label)."""
+    """Per question: how many scored submissions got ``full`` marks, ``some``, ``none``; how many
+    lost points with no named mistake (``unnamed``: not written, an exception, a value no cause
+    explains); and the named ``mistakes`` as ``(label, students, hint)``, most frequent first
+    (ties by label)."""
     graded = _scored(entries)
     out = {}
     for q in questions:
@@ -81,10 +85,13 @@ def tally(questions, entries):
                 hints.setdefault(label, cause[len(label) + 2:]
                                  if cause.startswith(label + ": ") else "")
         ranked = sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))
-        out[q] = {"full": sum(s >= p > 0 for s, p in got), "none": sum(s == 0 for s, _ in got),
+        full = sum(s >= p > 0 for s, p in got)
+        none = sum(s == 0 for s, _ in got)
+        unnamed = sum(float(e["scores"].get(q, 0.0)) < float(e["possible_q"].get(q, 0.0))
+                      and not e.get("mistakes", {}).get(q) for e in graded)
+        out[q] = {"full": full, "some": len(got) - full - none, "none": none,
+                  "unnamed": unnamed,
                   "mistakes": [(label, n, hints[label]) for label, n in ranked]}
-        out[q]["some"] = len(got) - out[q]["full"] - out[q]["none"]
-        out[q] = {k: out[q][k] for k in ("full", "some", "none", "mistakes")}
     return out
 
 
@@ -98,9 +105,10 @@ def report_text(questions, entries, top=None):
     n = len(_scored(entries))
     width = max([len("question"), *map(len, questions)])
     lines = [f"class report: {n} scored submissions", "",
-             f"{'question'.ljust(width)}  {'full':>5}  {'some':>5}  {'none':>5}"]
-    lines += [f"{q.ljust(width)}  {c['full']:>5}  {c['some']:>5}  {c['none']:>5}"
-              for q, c in counts.items()]
+             f"{'question'.ljust(width)}  {'full':>5}  {'some':>5}  {'none':>5}  "
+             f"{UNNAMED:>29}"]
+    lines += [f"{q.ljust(width)}  {c['full']:>5}  {c['some']:>5}  {c['none']:>5}  "
+              f"{c['unnamed']:>29}" for q, c in counts.items()]
     lines += ["", "named mistakes, by how many students made them (once per student, question "
               "and mistake):", "", f"{'question'.ljust(width)}  {'students':>8}  mistake"]
     rows = sorted(((q, *m) for q, c in counts.items() for m in c["mistakes"][:top]),
@@ -122,7 +130,9 @@ def report_figure(path, name, questions, entries, top=4):
     counts = tally(questions, entries)
     n = len(_scored(entries))
     qs = list(questions)
-    rows = [(q, label, k) for q in qs for label, k, _ in counts[q]["mistakes"][:top]]
+    rows = [row for q in qs for row in
+            [(q, label, k, MISTAKE) for label, k, _ in counts[q]["mistakes"][:top]]
+            + [(q, UNNAMED, counts[q]["unnamed"], GREY)] * bool(counts[q]["unnamed"])]
     fig, (ax1, ax2) = plt.subplots(
         2, 1, figsize=(9, 1.2 + 0.32 * len(qs) + 0.3 * max(1, len(rows)) + 1.2),
         gridspec_kw={"height_ratios": [max(1.5, 0.32 * len(qs)), max(1, 0.3 * len(rows))]})
@@ -143,9 +153,9 @@ def report_figure(path, name, questions, entries, top=4):
     ax1.set_title(f"{name}: who got each question ({n} scored submissions)", fontsize=10,
                   pad=22)
     if rows:
-        bars = ax2.barh(range(len(rows)), [k for _, _, k in rows], color=MISTAKE)
+        bars = ax2.barh(range(len(rows)), [r[2] for r in rows], color=[r[3] for r in rows])
         ax2.bar_label(bars, fontsize=8, padding=2)
-        ax2.set_yticks(range(len(rows)), [_cut(f"{q}: {label}", 60) for q, label, _ in rows],
+        ax2.set_yticks(range(len(rows)), [_cut(f"{q}: {label}", 60) for q, label, *_ in rows],
                        fontsize=8)
         ax2.invert_yaxis()
         for k in range(1, len(rows)):  # a line between the questions
@@ -158,7 +168,7 @@ def report_figure(path, name, questions, entries, top=4):
         ax2.text(0.5, 0.5, "no failing case had a named cause", ha="center", va="center",
                  transform=ax2.transAxes, fontsize=9)
     ax2.set_xlabel("students who made it", fontsize=9)
-    ax2.set_title(f"named mistakes, top {top} per question", fontsize=10)
+    ax2.set_title(f"named mistakes, top {top} per question (grey: {UNNAMED})", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
