@@ -6,6 +6,8 @@ import collections
 import importlib.util
 from pathlib import Path
 
+import pytest
+
 from grader import grade
 from grader.exercises import all_cases
 from grader.grade.class_report import label_of, mistakes_of, report_text, tally
@@ -18,8 +20,8 @@ generated = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(generated)
 
 
-def test_generated_class_report_counts_exactly(tmp_path):
-    name = "transforms"
+@pytest.mark.parametrize("name", ["transforms", "odometry", "rotations"])
+def test_generated_class_report_counts_exactly(tmp_path, name):
     plan = generated.write_class(name, 12, tmp_path / "class", seed=3, named_only=True)
     questions = list(all_cases(name))
     swapped = collections.Counter(f for chosen in plan.values() for f in chosen)
@@ -45,7 +47,8 @@ def test_generated_class_report_counts_exactly(tmp_path):
 
 
 def test_a_student_counts_once_per_question_and_mistake():
-    case = {"id": "x-1", "mistakes": [{"name": "transpose"}, {"name": "degrees"}]}
+    case = {"id": "x-1", "mistakes": [{"name": n, "hint": "h", "value": {"kind": "none"}}
+                                      for n in ("transpose", "degrees")]}
     wrong = Verdict(False, 0.0, "...", "transpose: rows and columns swapped")
     other = Verdict(False, 0.0, "...", "the result is 2 times the expected value")
     outcomes = {"rotz": [Group("random", 0.0, 2.0, False, 3, [(case, {}, wrong)] * 3),

@@ -1,9 +1,10 @@
 """The class report: per question how many students got it, and the named mistakes ranked by how
 many students made them, so a lecturer sees what to explain again (instructor-only output).
 
-A *named mistake* is what the feedback of a failing case names: a catalogued mistake of
-:mod:`grader.mistakes` whose value the result is (:func:`kinlab.checks.named_mistakes`, shown by
-its name, e.g. ``transpose``), or the cause the judge diagnosed (``Verdict.cause`` of
+A *named mistake* of a question is a catalogued mistake of :mod:`grader.mistakes` whose value
+the result is (:func:`kinlab.checks.named_mistakes`) in the most failing cases of the question
+(so a case where two mistakes give the same value, as at theta = 0, does not count both),
+shown by its name (e.g. ``transpose``); or the cause the judge diagnosed (``Verdict.cause`` of
 :func:`kinlab.checks.judge`: a catalogued mistake, or a relation such as ``the result is the
 negative of ...``). Hidden
 cases count too (the report shows no inputs, only the names). Each submission's journal entry
@@ -50,15 +51,18 @@ def mistakes_of(outcomes):
     out = {}
     for q, groups in outcomes.items():
         found = {}
-        for group in groups:
-            for case, got, verdict in group.failed:
-                for m in named_mistakes(case, got):
-                    found.setdefault(one_line(m["name"], 200), one_line(
-                        f"{m['name']}: {m['hint']}", 400))
-                if verdict.cause:
-                    label, _ = label_of(verdict.cause,
-                                        [m["name"] for m in case.get("mistakes", ())])
-                    found.setdefault(one_line(label, 200), one_line(verdict.cause, 400))
+        failed = [f for group in groups for f in group.failed]
+        matched, hints = {}, {}  # per catalogued mistake: how many failing cases it matches
+        for case, got, _ in failed:
+            for m in named_mistakes(case, got):
+                matched[m["name"]] = matched.get(m["name"], 0) + 1
+                hints.setdefault(m["name"], m["hint"])
+        for label in sorted(m for m, k in matched.items() if k == max(matched.values())):
+            found[one_line(label, 200)] = one_line(f"{label}: {hints[label]}", 400)
+        for case, got, verdict in failed:
+            if verdict.cause:
+                label, _ = label_of(verdict.cause, [m["name"] for m in case.get("mistakes", ())])
+                found.setdefault(one_line(label, 200), one_line(verdict.cause, 400))
         if found:
             out[q] = dict(sorted(found.items()))
     return out
