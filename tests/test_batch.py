@@ -198,6 +198,11 @@ def test_grade_samples_gradebook_feedback_summary(tmp_path):
                                        "float32.ipynb.md").read_text()
     assert (tmp_path / "out" / "summary.png").stat().st_size > 1000
     assert "question" in run.summary and (tmp_path / "out" / "summary.txt").exists()
+    assert (tmp_path / "out" / "class_report.png").stat().st_size > 1000
+    assert "class report: 4 scored submissions" in run.summary
+    # blank and partial are not written, float32 is outside the tolerance: no named mistake
+    assert all(e["mistakes"] == {} for e in run.entries)
+    assert "(none: no failing case had a named cause)" in run.summary
 
 
 def test_cli_grade(tmp_path):

@@ -22,7 +22,7 @@ is aggregated: it holds counts, never a submission's name or text.
 
 from kinlab.checks import named_mistakes
 
-from .reports import one_line
+from .reports import _scored, one_line
 
 FULL, SOME, NONE, MISTAKE = "#0072B2", "#56B4E9", "#E69F00", "#D55E00"
 """Okabe-Ito colours (safe for colour-blind readers; full/some/none also differ in lightness)."""
@@ -66,10 +66,6 @@ def mistakes_of(outcomes):
         if found:
             out[q] = dict(sorted(found.items()))
     return out
-
-
-def _scored(entries):
-    return [e for e in entries if e["status"] not in ("invalid", "error")]
 
 
 def tally(questions, entries):
@@ -152,6 +148,7 @@ def report_figure(path, name, questions, entries, top=4):
     ax1.set_yticks(list(y), qs, fontsize=9)
     ax1.invert_yaxis()
     ax1.set_xlim(0, max(1, n))
+    ax1.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax1.set_xlabel("students", fontsize=9)
     ax1.legend(ncol=3, fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
     ax1.set_title(f"{name}: who got each question ({n} scored submissions)", fontsize=10,
