@@ -97,6 +97,28 @@ def measure(mode, n, assignment, work, record):
     return result
 
 
+def gradebook_cost(assignment, out, sizes, repeats=3):
+    """What rewriting the gradebook after every submission cost: one rewrite of n rows (journal
+    entries of a real run, repeated), and the sum over a class, n t(n) / 2 for a cost linear in
+    the rows."""
+    from grader.exercises import all_cases
+    from grader.grade.reports import write_gradebook
+
+    questions = all_cases(assignment)
+    entries = [json.loads(line) for line in (out / "journal.jsonl").read_text().splitlines()]
+    lines = ["| rows | one gradebook rewrite, ms | after every submission: n t(n)/2, s | "
+             "that per submission, ms |", "|---:|---:|---:|---:|"]
+    for n in sizes:
+        rows = [entries[k % len(entries)] for k in range(n)]
+        best = float("inf")
+        for _ in range(repeats):
+            start = time.perf_counter()
+            write_gradebook(out / "bench.csv", questions, rows)
+            best = min(best, time.perf_counter() - start)
+        lines.append(f"| {n} | {1000 * best:.1f} | {n * best / 2:.1f} | {1000 * best / 2:.2f} |")
+    return "\n".join(lines)
+
+
 def table(rows, load, assignment):
     lines = [f"Assignment `{assignment}`, load average before / after: {load[0]} / {load[1]} "
              f"(2 cores, shared with other jobs).", "",
@@ -148,8 +170,10 @@ def main():
             if n <= args.every_up_to:
                 rows.append({"mode": "every", **measure("every", n, args.assignment, work,
                                                         record)})
+        rewrite = gradebook_cost(args.assignment, work / f"out-parent-{args.sizes[-1]}",
+                                 sorted({*args.sizes, 10000}))
     load.append(f"{os.getloadavg()[0]:.1f}")
-    text = table(rows, load, args.assignment)
+    text = table(rows, load, args.assignment) + "\n\n" + rewrite
     print(text)
     if args.readme:
         write_section("grading_scale", "## How grading cost grows with the class "
