@@ -684,6 +684,19 @@ def _error_type(got):
     return "an exception of its own class"
 
 
+def named_mistakes(case: dict[str, Any], got: dict[str, Any]) -> list[dict[str, Any]]:
+    """The catalogued mistakes of ``case`` that the encoded result ``got`` shows (under the case's
+    comparison; for a value question, any wrong option or count that the mistake produces): what
+    "likely mistake" names for this one case."""
+    compare = case.get("compare", {"how": "allclose"})
+    if not isinstance(got, dict) or "kind" not in got:
+        return []
+    if case.get("kind") == "value":
+        return [m for m in case.get("mistakes", ())
+                if _shows(got, m["value"], case["expect"], compare)]
+    return [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
+
+
 def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict") -> str:
     """Feedback for a hidden case: what kind of case failed, how (the error type, the wrong
     type/shape or value) and the named mistake, but never its inputs, its expected value or any
@@ -732,10 +745,7 @@ def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict
                 how += (": close, but outside the tolerance (float32 arithmetic or a rounded "
                         "constant?)")
     lines = [f"{head}: {how}"]
-    compare = case.get("compare", {"how": "allclose"})
-    shows = _shows if case.get("kind") == "value" else lambda g, m, _w, c: _matches(g, m, c)
-    named = [m for m in case.get("mistakes", ()) if isinstance(got, dict) and "kind" in got
-             and shows(got, m["value"], want, compare)]
+    named = named_mistakes(case, got)
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
     if verdict.cause and not named:  # the diagnosis names no input (kinlab.diagnose)
         lines.append(f"  what went wrong, in every failing case: {verdict.cause}")
