@@ -359,6 +359,19 @@ def _as_numeric(data):
     return None
 
 
+NEAR_MISS = "close, but outside the tolerance (float32 arithmetic or a rounded constant?)"
+
+
+def _near_miss(got, want, compare):
+    """The largest difference of two numeric (not boolean) results if it is below 1e-3 (a slip
+    of precision, not of formula), else None."""
+    g, w = _as_numeric(got), _as_numeric(want)
+    if g is None or w is None or g.dtype == bool or w.dtype == bool or g.shape != w.shape:
+        return None
+    worst = _close(g, w, compare)[1]
+    return worst if worst is not None and worst < 1e-3 else None
+
+
 def _close(got, want, compare):
     """Compare two numeric arrays of equal shape as the case says; returns (ok, worst error)."""
     if want.dtype == bool or compare.get("how") == "exact":
@@ -582,7 +595,7 @@ def _judge_value(case, got, points, call, compare):
     problem = _structure_problem(got, want)
     if problem is None and _matches(got, want, compare):
         return Verdict(True, points, f"{call}: ok")
-    named = [m for m in case.get("mistakes", ()) if _shows(got, m["value"], want, compare)]
+    named = named_mistakes(case, got)
     lines = [f"{call}: {problem or f'{_describe(got)} is not the answer'}"]
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
     if case.get("note") and not named:
@@ -626,12 +639,9 @@ def judge(case: dict[str, Any], got: dict[str, Any],
     comparable = problem is None or problem.startswith("fk_2r of your joint angles misses")
     cause = found.cause if comparable and found.cause else None
     if problem is None and not cause:
-        g, w = _as_numeric(got), _as_numeric(want)
-        if g is not None and w is not None and g.dtype != bool:
-            worst = _close(g, w, compare)[1]
-            if worst is not None and worst < 1e-3:
-                lines.append(f"  largest difference {worst:.3g}: close, but outside the tolerance "
-                             f"(float32 arithmetic or a rounded constant?)")
+        worst = _near_miss(got, want, compare)
+        if worst is not None:
+            lines.append(f"  largest difference {worst:.3g}: {NEAR_MISS}")
     if problem and problem.startswith("fk_2r of your joint angles misses"):
         lines += [f"  {h}" for h in [_ik_tip_hint(case, got, reference)] if h]
     if cause and found.kind == "mistake":
@@ -738,12 +748,8 @@ def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict
             f" (expected an array of shape {tuple(w.shape)})" if w is not None and w.ndim else "")
     else:
         how = "returned a wrong value"
-        g, w = _as_numeric(got), _as_numeric(want)
-        if g is not None and w is not None and g.dtype != bool and w.dtype != bool:
-            worst = _close(g, w, case.get("compare", {}))[1]
-            if worst is not None and worst < 1e-3:
-                how += (": close, but outside the tolerance (float32 arithmetic or a rounded "
-                        "constant?)")
+        if _near_miss(got, want, case.get("compare", {})) is not None:
+            how += f": {NEAR_MISS}"
     lines = [f"{head}: {how}"]
     named = named_mistakes(case, got)
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
