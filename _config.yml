@@ -103,6 +103,9 @@ sphinx:
       # (posters meanwhile), image sizes and full-size links, meta descriptions, named sidebar
       # toggles; see grader/site_html.py.
       - grader.site_html
+      # The theme's icon fonts (Font Awesome, 156 KB for the solid one) cut down to the icons the
+      # site shows, a few KB; see grader/site_fonts.py.
+      - grader.site_fonts
     # Theme templates of ours: the search scripts deferred, no fontawesome.js, the search
     # field's name matching its text.
     templates_path: [grader/site_assets/templates]

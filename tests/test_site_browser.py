@@ -350,3 +350,63 @@ def test_heaviest_widgets_work_by_keyboard(served, browser):
         watch.assert_clean()
     finally:
         page.close()
+
+
+# Every character the page draws in an icon font (its elements' ::before and ::after, hidden
+# ones too: computed styles do not need a layout), with the font file the page's @font-face
+# rules serve for that family and weight.
+ICONS_JS = """() => {
+  const faces = [];
+  for (const sheet of document.styleSheets) {
+    let rules;
+    try { rules = sheet.cssRules; } catch (e) { continue; }
+    for (const rule of rules) {
+      if (!(rule instanceof CSSFontFaceRule)) continue;
+      const family = rule.style.getPropertyValue('font-family').replace(/["']/g, '').trim();
+      const url = /url\\(["']?([^"')]+\\.woff2)/.exec(rule.style.getPropertyValue('src'));
+      if (/Font Awesome/.test(family) && url) {
+        faces.push({family, weight: rule.style.getPropertyValue('font-weight') || '400',
+                    url: new URL(url[1], sheet.href || location.href).pathname});
+      }
+    }
+  }
+  const drawn = [];
+  for (const e of document.querySelectorAll('*')) {
+    for (const pseudo of ['::before', '::after']) {
+      const s = getComputedStyle(e, pseudo);
+      if (!/Font Awesome/.test(s.fontFamily) || !/^".*"$/s.test(s.content)) continue;
+      const face = faces.find(f => s.fontFamily.includes(f.family) && f.weight == s.fontWeight);
+      for (const ch of JSON.parse(s.content)) {
+        drawn.push({url: face ? face.url : null, code: ch.codePointAt(0),
+                    where: (e.className.baseVal ?? e.className) + pseudo});
+      }
+    }
+  }
+  return drawn;
+}"""
+
+
+@pytest.mark.parametrize("docname", ["book/03-rotations/rotations", "book/05-arm2r/exercise",
+                                     "search"])
+def test_icon_fonts_hold_every_icon_drawn(served, browser, docname):
+    """The cut icon fonts (grader/site_fonts.py) have a glyph for each icon a page draws, and
+    are a few KB, not Font Awesome's whole 156 KB."""
+    from fontTools.ttLib import TTFont
+
+    page = browser.new_page(viewport=PHONE)
+    try:
+        page.goto(served + docname + ".html", wait_until="networkidle")
+        drawn = page.evaluate(ICONS_JS)
+    finally:
+        page.close()
+    assert len({d["code"] for d in drawn}) >= 5, f"too few icons found to test: {drawn}"
+    html = ROOT / "_build" / "html"
+    cmaps = {}
+    for d in drawn:
+        assert d["url"], f"no @font-face serves the font of {d}"
+        if d["url"] not in cmaps:
+            font = html / d["url"].lstrip("/")
+            assert font.stat().st_size < 20_000, f"{font.name}: {font.stat().st_size} bytes"
+            cmaps[d["url"]] = TTFont(font).getBestCmap()
+        assert d["code"] in cmaps[d["url"]], \
+            f"{d['where']} draws U+{d['code']:04X}, which {d['url']} does not have"
