@@ -15,6 +15,8 @@ exclude_patterns:
   - "**/master*"
   - "**/*-master.ipynb"
   - "**/*.master.ipynb"
+  # MathJax for Node.js, which typesets the math when the site is built: not a file of the site
+  - vendor/mathjax/node-main.js
   - "**/autograder/**"
   - "**/student/**"
   - "**/node_modules"
@@ -106,6 +108,9 @@ sphinx:
       # The theme's icon fonts (Font Awesome, 156 KB for the solid one) cut down to the icons the
       # site shows, a few KB; see grader/site_fonts.py.
       - grader.site_fonts
+      # The math typeset when the site is built (Node.js and the vendored MathJax), MathJax
+      # itself loaded only for its menu; see grader/site_math.py.
+      - grader.site_math
     # Theme templates of ours: the search scripts deferred, no fontawesome.js, the search
     # field's name matching its text.
     templates_path: [grader/site_assets/templates]

@@ -189,7 +189,7 @@ def on_phone(browser, modules, url):
         page.wait_for_timeout(500)
         shift = page.evaluate("window.kinlabShifts")
         page.evaluate(PHONE_JS)
-        page.evaluate(READ_ALL_MATH_JS)  # math a quick scroll passed by (typeset lazily)
+        page.evaluate(READ_ALL_MATH_JS)  # math a quick scroll passed by (put in place lazily)
         page.wait_for_function(MATH_DONE_JS)
         result = page.evaluate(WIDE_BLOCKS_JS)
         result["phone_shift"] = shift

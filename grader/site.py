@@ -36,6 +36,8 @@ VENDOR = Path("book/_static/vendor")  # what the site serves as _static/vendor/
 # destination under VENDOR -> source under node_modules. Folders are copied whole.
 VENDORED = {
     "mathjax/tex-chtml.js": "mathjax/es5/tex-chtml.js",
+    # MathJax for Node.js: grader/site_math.py typesets the pages' math with it (not served)
+    "mathjax/node-main.js": "mathjax/es5/node-main.js",
     "mathjax/input": "mathjax/es5/input",
     "mathjax/output": "mathjax/es5/output",  # output/chtml/fonts/woff-v2 holds the math fonts
     "mathjax/ui": "mathjax/es5/ui",

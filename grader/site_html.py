@@ -56,17 +56,15 @@ WIDE_BLOCKS_JS = """() => {
           wide_code: code.filter(e => wide(e)).map(said)};
 }"""
 
-# A reader going through the page to every math element MathJax has not typeset yet (it
-# typesets math as it comes near the view, see book/_static/math-fit.js), each one until MathJax
-# is done with it; back at the top, it returns how many of those in the page's layout are left
-# (0; math in a hidden part, a closed dropdown say, waits until it is opened). For tests/ and
-# benchmarks/ alike.
+# A reader going through the page to every math element not typeset yet (the build typesets
+# the math, grader/site_math.py, and book/_static/math-fit.js puts it in place as a reader comes
+# near; older builds had MathJax typeset it as it came near), each one until it is; back at the
+# top, it returns how many of those in the page's layout are left (0; math in a hidden part, a
+# closed dropdown say, waits until it is opened). For tests/ and benchmarks/ alike.
 READ_ALL_MATH_JS = """async () => {
   const pause = ms => new Promise(r => setTimeout(r, ms));
   const waiting = () => Array.from(document.querySelectorAll('.math'))
       .filter(e => !e.querySelector('mjx-container') && e.getClientRects().length);
-  if (!(window.MathJax && MathJax.startup && MathJax.startup.promise)) return 0;
-  await MathJax.startup.promise;
   for (let next; (next = waiting()[0]); ) {
     next.scrollIntoView({block: 'center'});
     for (let i = 0; i < 200 && !next.querySelector('mjx-container'); i++) await pause(50);
@@ -257,6 +255,14 @@ def defer(script):
     return type(script)(script.filename, priority=script.priority, **attrs)
 
 
+def mark_script(scripts, name, **data):
+    """Give the script ``name`` of a page's ``scripts`` the attributes ``data-KEY``."""
+    for i, js in enumerate(scripts):
+        if str(js.filename or "").endswith(name):
+            attrs = dict(js.attributes, **{f"data-{key}": value for key, value in data.items()})
+            scripts[i] = type(js)(js.filename, priority=js.priority, **attrs)
+
+
 def _image_sizes(app):
     """A function ``src -> (width, height)`` for the images Sphinx copies to ``_images``."""
     by_name = {dest: Path(app.srcdir) / src for src, dest in app.builder.images.items()}
@@ -286,10 +292,7 @@ def on_page(app, pagename, templatename, context, doctree):
             text = state.attributes["body"]
             page.write_text(f"{STATE_PREFIX}{text};\n", encoding="utf-8")
             body = widget_posters(body, json.loads(text))
-            for i, js in enumerate(scripts):
-                if str(js.filename or "").endswith(LOADER):
-                    attrs = dict(js.attributes, **{"data-state": page.name})
-                    scripts[i] = type(js)(js.filename, priority=js.priority, **attrs)
+            mark_script(scripts, LOADER, state=page.name)
     if body:
         context["body"] = full_size_links(sized_images(body, _image_sizes(app)))
     title = app.config.project or app.config.html_title or ""

@@ -75,7 +75,7 @@ class _Watch:
 
     def __init__(self, page, base):
         self.origin = urlsplit(base).netloc
-        self.outside, self.failed, self.errors = [], [], []
+        self.outside, self.failed, self.errors, self.urls = [], [], [], []
         page.on("request", self._request)
         page.on("requestfailed", lambda r: self.failed.append(f"{r.url}: {r.failure}"))
         page.on("response",
@@ -89,8 +89,13 @@ class _Watch:
         assert self.failed == [], f"failed requests: {self.failed[:5]}"
         assert self.errors == [], f"console errors: {self.errors[:5]}"
 
+    def requested(self, name):
+        """Whether the page has requested a URL with ``name`` in its path."""
+        return any(name in urlsplit(url).path for url in self.urls)
+
     def _request(self, request):
         url = request.url
+        self.urls.append(url)
         if url.startswith("data:"):
             return
         if url.startswith("blob:"):
@@ -197,8 +202,8 @@ def test_page_in_browser(served, browser, docname):
 
 
 SPEECH_JS = """async () => {
-  await MathJax.startup.promise;
-  MathJax.startup.document.menu.menu.pool.lookup('explorer').setValue(true);
+  const mj = await window.kinlabMathJax();
+  mj.startup.document.menu.menu.pool.lookup('explorer').setValue(true);
   for (let i = 0; i < 100 && !(MathJax._.a11y && MathJax._.a11y.sre); i++) {
     await new Promise(r => setTimeout(r, 100));
   }
@@ -208,12 +213,40 @@ SPEECH_JS = """async () => {
 }"""
 
 
-def test_math_speech_works_offline(served, browser):
-    """The MathJax menu's accessibility explorer loads the speech rules from the site itself."""
+# The build's MathML of the math elements MathJax (in the browser) has typeset again, and
+# MathJax's own for the same TeX.
+MATHML_JS = """async () => {
+  const mj = await window.kinlabMathJax();
+  const parsed = m => { const t = document.createElement('template'); t.innerHTML = m;
+                       return t.innerHTML; };  // as the browser writes it (no entities)
+  const clean = m => parsed(m).replace(/ data-[a-z-]+="[^"]*"/g, '')
+      .replace(/>\\s+</g, '><').trim();
+  return Array.from(document.querySelectorAll('.math[data-tex]')).slice(0, 12).map(e => {
+    const built = e.querySelector('mjx-assistive-mml math');
+    const display = e.tagName === 'DIV';
+    return [e.dataset.tex, clean(built ? built.outerHTML : ''),
+            clean(mj.tex2mml(e.dataset.tex, {display}))];
+  });
+}"""
+
+
+def test_math_menu_and_speech_load_on_demand_offline(served, browser):
+    """No MathJax at load; a right click on an equation loads it from the site itself and
+    opens its menu there; the menu's accessibility explorer loads the speech rules offline; the
+    build's MathML is MathJax's own."""
     page = browser.new_page()
     watch = _Watch(page, served)
     try:
         page.goto(served + "book/03-rotations/rotations.html", wait_until="networkidle")
+        assert not watch.requested("tex-chtml.js"), "MathJax loaded with the page"
+        assert page.evaluate("() => !(window.MathJax && MathJax.version)")
+        page.locator("div.math mjx-container").first.click(button="right")
+        page.locator(".CtxtMenu_Menu").first.wait_for(state="visible", timeout=20000)
+        assert watch.requested("tex-chtml.js")
+        page.keyboard.press("Escape")
+        for tex, built, mathjax in page.evaluate(MATHML_JS):
+            assert built == mathjax, f"the build's MathML of {tex!r} is not MathJax's:\n" \
+                f"{built}\n{mathjax}"
         assert page.evaluate(SPEECH_JS) == "x squared"
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
@@ -223,7 +256,6 @@ def test_math_speech_works_offline(served, browser):
 
 # The math elements in the first screen, those typeset, and all those still waiting.
 FIRST_SCREEN_JS = """async () => {
-  await MathJax.startup.promise;
   const inView = e => { const r = e.getBoundingClientRect();
                         return r.bottom > 0 && r.top < window.innerHeight; };
   const math = Array.from(document.querySelectorAll('.math'));
@@ -235,7 +267,8 @@ FIRST_SCREEN_JS = """async () => {
 
 
 def test_math_typesets_as_it_comes_into_view(served, browser):
-    """The first screen's math is typeset at load, the rest only when a reader nears it."""
+    """The first screen's math is typeset at load, the rest is put in place only when a reader
+    nears it (typeset by the build: no MathJax loads)."""
     page = browser.new_page(viewport=PHONE)
     watch = _Watch(page, served)
     try:
@@ -247,6 +280,7 @@ def test_math_typesets_as_it_comes_into_view(served, browser):
         _typeset(page)
         assert page.evaluate(FIRST_SCREEN_JS)["waiting"] == 0
         page.wait_for_load_state("networkidle")
+        assert not watch.requested("tex-chtml.js"), "MathJax loaded to typeset the page"
         watch.assert_clean()
     finally:
         page.close()
