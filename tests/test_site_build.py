@@ -135,7 +135,7 @@ def test_offline_assets_are_served(built):
     static = built.html / "_static"
     for rel in ("vendor/mathjax/tex-chtml.js", "vendor/requirejs/require.js",
                 "vendor/html-manager/embed-amd.js", "widgets-config.js", "mathjax2-bridge.js",
-                "widgets-loader.js", "math-fit.js", "site.css",
+                "widgets-loader.js", "math-fit.js", "site.css", "math.css",
                 "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff"):
         assert (static / rel).is_file(), rel
     assert list((static / "vendor" / "html-manager").glob("*.woff2")), "html-manager fonts missing"
@@ -194,6 +194,43 @@ def test_no_script_blocks_the_first_paint(built):
         assert blocking == [], f"{name}: {blocking}"
         assert "embed-amd.js" not in head and "require.js" not in head, \
             f"{name}: the widget code loads with the page, not when a widget is near"
+
+
+MATH_ELEMENT = re.compile(r'<(span|div) class="math notranslate nohighlight"([^>]*)>(.*?)</\1>', re.S)
+
+
+def test_math_is_typeset_by_the_build(built):
+    """Every math element carries MathJax's CommonHTML and MathML (in the page, or as script
+    text math-fit.js puts in place) and its TeX; no page loads MathJax; every font the math
+    stylesheet names is served."""
+    math_pages = 0
+    for name, text in _pages(built.html):
+        assert not re.search(r'<script[^>]*\bsrc="[^"]*tex-chtml\.js', text), \
+            f"{name} loads MathJax with the page"
+        found = MATH_ELEMENT.findall(text)
+        if not found:
+            continue
+        math_pages += 1
+        assert 'href="' in text and "_static/math.css" in _head(text), f"{name}: no math.css"
+        for tag, attrs, content in found:
+            assert 'data-tex="' in attrs, f"{name}: a math element without its TeX: {attrs}"
+            assert "<mjx-container" in content and "<mjx-assistive-mml" in content, \
+                f"{name}: math not typeset by the build: {content[:120]}"
+            shown = re.sub(r'<span class="eqno">.*?</span>', "", content, flags=re.S).lstrip()
+            assert shown.startswith("<mjx-container") or '<script type="text/html" ' \
+                'class="kinlab-math">' in shown, f"{name}: {shown[:120]}"
+    assert math_pages >= 6, f"only {math_pages} pages with math"
+    css = (built.html / "_static" / "math.css").read_text(encoding="utf-8")
+    fonts = re.findall(r'url\("([^"]+)"\)', css)
+    assert fonts and all((built.html / "_static" / f).is_file() for f in fonts), fonts[:3]
+    assert "@container" in css and "container-type: inline-size" in css
+
+
+def test_tex_error_fails_the_build(tmp_path):
+    """A TeX error (an undefined macro too) stops the build and names the page and the TeX."""
+    root = _one_page_project(tmp_path, "# Probe\n\nA formula $\\notamacro{x} + 1$ here.\n")
+    with pytest.raises(site.SiteBuildError, match=r"probe\.html: TeX error in .*notamacro"):
+        site.build_site(root)
 
 
 def test_pages_have_descriptions_sized_images_and_named_toggles(built):

@@ -168,7 +168,7 @@ async function main() {
     }
     const html = adaptor.outerHTML(node);
     if (html.includes("<mjx-merror")) {
-      const message = adaptor.getAttribute(node.childNodes[0] || node, "data-mjx-error")
+      const message = (/data-mjx-error="([^"]*)"/.exec(html) || [])[1]
         || adaptor.textContent(node);
       errors.push(`${where}: TeX error in ${JSON.stringify(tex.slice(0, 120))}: ${message}`);
     }
