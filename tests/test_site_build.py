@@ -211,8 +211,8 @@ def test_math_is_typeset_by_the_build(built):
         if not found:
             continue
         math_pages += 1
-        assert 'href="' in text and "_static/math.css" in _head(text), f"{name}: no math.css"
-        for tag, attrs, content in found:
+        assert "_static/math.css" in _head(text), f"{name}: no math.css"
+        for _tag, attrs, content in found:
             assert 'data-tex="' in attrs, f"{name}: a math element without its TeX: {attrs}"
             assert "<mjx-container" in content and "<mjx-assistive-mml" in content, \
                 f"{name}: math not typeset by the build: {content[:120]}"
