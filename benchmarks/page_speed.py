@@ -332,24 +332,27 @@ violations with their node counts). One run per page; the two sites are measured
 by page. Lighthouse simulates the slow network and CPU from what it observes, so a loaded
 machine (the 2 cores here are shared by several builds) raises TBT and lowers the performance
 score of both sites alike: compare the two columns, not the numbers with another day's. Its
-first paint is bimodal here, about 1.8 s or 2.7 s from one run to the next of the same page
-(LCP follows), which moves a score by about 10.
+simulated first paint counts every request that started before the observed one: the theme's
+156 KB icon font, or MathJax's script when it ran before the first paint, put it at about 2.7 s
+or 1.8 s from one run to the next of the same page (a score moves by about 10); the icon font is
+now cut to the 28 icons the site shows (2.8 KB) and MathJax no longer loads with the page.
 
-What the site does (grader/site_html.py, book/_static/widgets-loader.js, math-fit.js, site.css,
-grader/site_assets/templates): no script blocks the first paint (all deferred but the tiny
-`documentation_options.js`; the theme's 540 KB `fontawesome.js` dropped, its stylesheet draws
-the same icons); the widget state (`<page>.widgets.js`, 16-colour PNG frames) and code
+What the site does (grader/site_html.py, site_fonts.py, site_math.py, book/_static/
+widgets-loader.js, math-fit.js, site.css, grader/site_assets): no script blocks the first paint
+(all deferred but the tiny `documentation_options.js`; the theme's 540 KB `fontawesome.js`
+dropped, its stylesheet draws the same icons, from its fonts cut to those icons); the widget state (`<page>.widgets.js`, 16-colour PNG frames) and code
 (RequireJS and the 3.6 MB html-manager) load only when a reader comes within 200 px of a widget,
 which shows its first picture meanwhile, in the space the widget takes; images carry their size;
-every page has a meta description. MathJax 3 typesets in the browser (its menu, speech explorer
-and assistive MathML stay), but only the math near the view (math-fit.js gives MathJax its
-pageReady): the math elements within a screen of the view at once, fitted to a phone in the
-same task (fitting in later tasks shifted the page again: frames' and arm2r's CLS); the rest
-once the reader scrolls, a screen ahead of the view, 4 elements per task. Typesetting a whole
-chapter in one task (263 math elements on rotations) was most of the math chapters' TBT. What
-is left of the math's cost: MathJax's start (evaluating its 1.1 MB script, then typesetting the
-first screen's math, in one task) and the jump when it replaces that math's raw TeX, whose
-inline width differs and reflows the paragraphs (most of *all shifts at 390 px*)."""
+every page has a meta description. The math is typeset when the site is built (MathJax 3 in
+Node.js: CommonHTML and its MathML for screen readers): the first screens' math in the page,
+the rest as script text that math-fit.js puts in place a screen ahead of the reader (8 per
+task); display equations fit a phone by the build's stylesheet alone (container queries from
+the widths MathJax computes: broken into lines, or scaled down), so nothing is measured and
+nothing jumps. MathJax itself (1.1 MB) loads only when a reader opens the context menu on an
+equation (its menu, zoom, speech explorer). In the browser, typesetting had cost the math
+chapters most of their blocking time: about a second of a phone's CPU on rotations (evaluating
+MathJax, then typesetting the first screen), and the paragraphs reflowed when typeset math
+replaced the raw TeX."""
 
 
 if __name__ == "__main__":

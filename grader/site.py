@@ -57,8 +57,10 @@ FONT_DIR = "@jupyter-widgets/html-manager/dist"
 DEPENDENCIES = ("solutions", "book/kinlab", "requirements.txt")
 DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter_cache
 # The site's own static files (scripts, favicon, vendored assets) and what rewrites its pages
-# (grader/site_html.py, the theme templates): a change re-writes every page.
-STATIC = ("book/_static", "grader/site_html.py", "grader/site_assets/templates")
+# (grader/site_html.py, site_math.py and its typeset-math.js, site_fonts.py, the theme
+# templates): a change re-writes every page.
+STATIC = ("book/_static", "grader/site_html.py", "grader/site_math.py", "grader/site_fonts.py",
+          "grader/site_assets/typeset-math.js", "grader/site_assets/templates")
 STATIC_STAMP = ".site-static.sha256"
 # A kernel that could not start because its port was taken meanwhile: worth one retry.
 KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")

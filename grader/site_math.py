@@ -1,17 +1,18 @@
 """Sphinx extension: the site's math typeset when the site is built, not in the reader's browser.
 
-Typesetting in the browser cost a phone about a second of blocked CPU per chapter (evaluating
-MathJax's 1.1 MB script, then typesetting the first screen), and the text jumped when the raw
-TeX gave way to the typeset math. So:
+Typesetting in the browser cost a phone about a second of blocked CPU on a math chapter
+(evaluating MathJax's 1.1 MB script, then typesetting the first screen), and the paragraphs
+jumped when the typeset math replaced the raw TeX. So:
 
 - every page with math loses its MathJax script and gets ``_static/math.css`` instead (the
-  CommonHTML styles and MathJax's fonts); ``book/_static/math-fit.js`` gets the script's path
-  (``data-mathjax``) and loads MathJax only when a reader asks for its menu (a right click or
-  the context-menu key on an equation), or a widget label has TeX;
+  CommonHTML styles, MathJax's fonts and the rules that fit each display equation to its box);
+  ``book/_static/math-fit.js`` gets the script's path (``data-mathjax``) and loads MathJax only
+  when a reader opens the context menu on an equation (or a widget label has TeX);
 - when the build is finished, ``grader/site_assets/typeset-math.js`` (Node.js, with the
-  vendored MathJax and its ``node-main.js``) typesets every math element of every page in
-  place, with its MathML for screen readers, and writes that stylesheet. A TeX error fails the
-  build, naming the page and the equation.
+  vendored MathJax and its ``node-main.js``) typesets every math element of every page, with
+  its MathML for screen readers: the first screens' math in place, the rest as script text
+  that math-fit.js puts in place as the reader comes near; and writes that stylesheet. A TeX
+  error fails the build, naming the page and the equation.
 
 >>> math_files({"html_static_path": ["book/_static"], "mathjax_path": "vendor/mathjax/tex-chtml.js"},
 ...            "/repo")[1]

@@ -3,9 +3,10 @@
  * The math is typeset when the site is built (grader/site_math.py): that of the first screens
  * in the page; further down each math element keeps its TeX and carries its typeset math as
  * text (<script type="text/html" class="kinlab-math">), which the browser neither styles nor
- * lays out. This script puts that in place of the TeX: at once for the math within SCREENS
- * screens of the view, then, once the reader scrolls, for the math that comes within a screen
- * of the view (an IntersectionObserver), CHUNK elements per task; all of it before printing.
+ * lays out. This script puts that in place of the TeX: at once for the math in the view, then
+ * for the math within a screen of it, then, once the reader scrolls, for the math that comes
+ * within a screen of the view (an IntersectionObserver), CHUNK elements per task; all of it
+ * before printing.
  * No MathJax runs for that, and nothing is measured: the build's stylesheet fits each display
  * equation to its box (broken into lines, or scaled down). While math waits the page says
  * <html data-math-fit="pending">, then "done".
@@ -19,8 +20,7 @@
  */
 (function () {
   "use strict";
-  var SCREENS = 1;  // math this many screens around the view is put in place at once
-  var CHUNK = 8;  // math elements put in place per task afterwards
+  var CHUNK = 4;  // math elements put in place per task, but for those in the view
   var me = document.currentScript;
   var source = me && me.dataset.mathjax;  // MathJax's path in _static, next to this script
   var root = document.documentElement;
@@ -63,16 +63,17 @@
   }
 
   var math = Array.prototype.slice.call(document.querySelectorAll(".math")).filter(waiting);
-  var h = window.innerHeight, rest = [];
-  place(math.filter(function (e) {
+  var h = window.innerHeight, view = [], near = [], rest = [];
+  math.forEach(function (e) {
     var box = e.getBoundingClientRect();
-    var near = box.bottom > -SCREENS * h && box.top < (1 + SCREENS) * h;
-    if (!near) {
-      rest.push(e);
-    }
-    return near;
-  }));
+    (box.bottom > 0 && box.top < h ? view
+      : box.bottom > -h && box.top < 2 * h ? near : rest).push(e);
+  });
+  place(view);
   root.dataset.mathFit = "done";
+  if (near.length) {
+    later(near);
+  }
 
   // the rest when it comes within a screen of the view, not before the reader moves
   var observer = new IntersectionObserver(function (entries) {

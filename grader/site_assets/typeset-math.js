@@ -36,10 +36,12 @@ const MIN = 0.6;  // a display equation is scaled down to fit its box, to no les
 // The room an equation number takes beside its equation, in the text's em: "(6.12)", its link
 // and the theme's gap (pydata-sphinx-theme sets the number right of the equation, in a row).
 const NUMBER = 5;
-// Math within this many characters of text from the start of the article (about the first two
-// screens of a phone, one and a half of a laptop) is typeset in the page; the rest waits as text
-// for math-fit.js to put in place when the reader comes near.
-const IN_PAGE = 3000;
+// Math within this many characters of text from the start of the article (about the first
+// screen and a half of a phone, the first screen of a laptop; an equation counts as half its
+// TeX, a display as two lines) is typeset in the page; the rest waits as text for math-fit.js
+// to put in place when the reader comes near.
+const IN_PAGE = 1500;
+const DISPLAY_CHARACTERS = 100;
 
 function unescapeHtml(text) {
   return text.replace(/&(lt|gt|quot|#39|#x27|amp);/g, (_, e) =>
@@ -210,6 +212,7 @@ async function main() {
           : `${sphinx}<script type="text/html" class="kinlab-math">${chtml}${lines}</script>`,
         `</${tag}>`);
       last = m.index + whole.length;
+      read += display ? DISPLAY_CHARACTERS : tex.length / 2;
       count++;
     }
     out.push(text.slice(last));
