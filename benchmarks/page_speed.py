@@ -340,13 +340,14 @@ now cut to the 28 icons the site shows (2.8 KB) and MathJax no longer loads with
 What the site does (grader/site_html.py, site_fonts.py, site_math.py, book/_static/
 widgets-loader.js, math-fit.js, site.css, grader/site_assets): no script blocks the first paint
 (all deferred but the tiny `documentation_options.js`; the theme's 540 KB `fontawesome.js`
-dropped, its stylesheet draws the same icons, from its fonts cut to those icons); the widget state (`<page>.widgets.js`, 16-colour PNG frames) and code
+dropped, its stylesheet draws the same icons, from its fonts cut to those icons); the widget
+state (`<page>.widgets.js`, 16-colour PNG frames) and code
 (RequireJS and the 3.6 MB html-manager) load only when a reader comes within 200 px of a widget,
 which shows its first picture meanwhile, in the space the widget takes; images carry their size;
 every page has a meta description. The math is typeset when the site is built (MathJax 3 in
-Node.js: CommonHTML and its MathML for screen readers): the first screens' math in the page,
-the rest as script text that math-fit.js puts in place a screen ahead of the reader (8 per
-task); display equations fit a phone by the build's stylesheet alone (container queries from
+Node.js: CommonHTML and its MathML for screen readers): about the first screen's math in the
+page, the rest as script text that math-fit.js puts in place a screen ahead of the reader (4
+per task); display equations fit a phone by the build's stylesheet alone (container queries from
 the widths MathJax computes: broken into lines, or scaled down), so nothing is measured and
 nothing jumps. MathJax itself (1.1 MB) loads only when a reader opens the context menu on an
 equation (its menu, zoom, speech explorer). In the browser, typesetting had cost the math
