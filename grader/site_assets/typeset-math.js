@@ -10,11 +10,12 @@
  * math in a <script type="text/html" class="kinlab-math"> (text the browser neither styles
  * nor lays out: math-fit.js puts it in place when the reader comes near). A display
  * equation that its author spaced apart at \qquad or \quad outside any braces also gets itself
- * broken into lines at those spaces, in a second script, class "kinlab-math-lines": math-fit.js
- * shows that when the equation is wider than its box. A page typeset before is typeset again
- * (each run does every page: the stylesheet must hold the characters of all of them). One
- * stylesheet for all pages goes to CSS_FILE, its fonts under FONT_URL (relative to it). A TeX
- * error (an undefined macro too) fails the run, naming page and equation.
+ * broken into lines at those spaces, a second container (class kinlab-lines) after the whole
+ * one (kinlab-whole). One stylesheet for all pages goes to CSS_FILE, its fonts under FONT_URL
+ * (relative to it): MathJax's, and the rules that fit each display to its box (see fitting()).
+ * A page typeset before is typeset again (each run does every page: the stylesheet must hold
+ * the characters of all of them). A TeX error (an undefined macro too) fails the run, naming
+ * page and equation.
  */
 "use strict";
 const fs = require("fs");
@@ -31,8 +32,9 @@ const EQNO = /<span class="eqno">[\s\S]*?<\/span>/;
 const TYPESET = /<script type="text\/html" class="kinlab-math">[\s\S]*?<\/script>/g;
 const DATA_TEX = /\sdata-tex="([^"]*)"/;
 const SCALE = 1.2;  // the text's x-height over MathJax's (what MathJax measures in a browser)
-const MIN = 0.6;  // a display equation is scaled down to fit its box, to no less than this
-// of the text's size (half its own)
+// A display equation is scaled down to fit its box, to no less than this of the text's size
+// (half its own size).
+const MIN = 0.6;
 // The room an equation number takes beside its equation, in the text's em: "(6.12)", its link
 // and the theme's gap (pydata-sphinx-theme sets the number right of the equation, in a row).
 const NUMBER = 5;
@@ -177,6 +179,7 @@ async function main() {
     return html;
   }
 
+  const site = path.dirname(path.dirname(path.resolve(cssFile)));  // CSS_FILE is in _static/
   let count = 0;
   for (const page of pages) {
     const text = fs.readFileSync(page, "utf8");
@@ -193,7 +196,7 @@ async function main() {
       const article = before.lastIndexOf("<article");
       read = article >= 0 ? textLength(before.slice(article)) : read + textLength(before);
       const display = tag === "div";
-      const where = path.basename(page);
+      const where = path.relative(site, page);  // book/<chapter>/<page>.html
       const kept = DATA_TEX.exec(attrs);
       const tex = kept ? unescapeHtml(kept[1]) : texOf(content.replace(TYPESET, ""), display);
       const eqno = display ? (EQNO.exec(content) || [""])[0] : "";
