@@ -480,7 +480,8 @@ def _wheel_rule(v, omega, r, d, axle=1.0, divide_r=True):
     gives the wheels' rim speeds in m/s."""
     half = omega * axle * d / 2
     scale = r if divide_r else 1.0
-    return [(v - half) / scale, (v + half) / scale]
+    with np.errstate(divide="ignore", invalid="ignore"):  # r = 0: a bad-input case, inf as typed
+        return [(v - half) / scale, (v + half) / scale]
 
 
 def _wheel_speeds_by(swapped=False, **rule):
