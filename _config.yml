@@ -132,15 +132,14 @@ sphinx:
     # (the root index.html redirect of sphinx-external-toc).
     html_extra_path: [book/_static/root]
     html_js_files:
-      # ipywidgets 8 typesets with the MathJax 2 API; Sphinx loads MathJax 3. Deferred after MathJax.
+      # ipywidgets 8 typesets with the MathJax 2 API; the site has MathJax 3, loaded by
+      # math-fit.js. After math-fit.js.
       - [mathjax2-bridge.js, {defer: defer, priority: 600}]
-      # Before MathJax (it gives MathJax its pageReady): typesets the math near the view at once,
-      # the rest as it comes near; breaks display equations too wide for a phone into lines, or
-      # scales them.
+      # Puts the build's typeset math in place as the reader comes near (grader/site_math.py),
+      # and loads MathJax (mathjax_path) when a reader opens its menu on an equation.
       - [math-fit.js, {defer: defer, priority: 400}]
     html_css_files: [site.css]
     mathjax_path: vendor/mathjax/tex-chtml.js
-    mathjax_options: {defer: defer}
     # On widget pages only: a small loader that fetches the widget state and code (RequireJS,
     # widgets-config.js, the html-manager's embed-amd.js) when a reader nears a widget.
     nb_ipywidgets_js:

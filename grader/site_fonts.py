@@ -80,23 +80,24 @@ def _local(page, url, outdir):
 def site_codepoints(outdir):
     """Every codepoint of the icon fonts that a page of the built site ``outdir`` may show."""
     outdir = Path(outdir)
-    names, sheets = set(), set()
+    names, scripts, sheets = set(), set(), set()
     for page in outdir.rglob("*.html"):
-        text = page.read_text(encoding="utf-8", errors="replace")
+        text = _read(page)
         names |= icon_names(text)
-        for src in SCRIPT_SRC.findall(text):
-            script = _local(page, src, outdir)
-            if script is not None:
-                names |= icon_names(script.read_text(encoding="utf-8", errors="replace"))
+        scripts |= {_local(page, src, outdir) for src in SCRIPT_SRC.findall(text)}
         for link in STYLESHEET.findall(text):
             href = HREF.search(link)
-            sheet = href and _local(page, html.unescape(href[1]), outdir)
-            if sheet:
-                sheets.add(sheet)
+            sheets.add(href and _local(page, html.unescape(href[1]), outdir))
+    for script in scripts - {None}:  # each script once, not once per page that loads it
+        names |= icon_names(_read(script))
     kept = set()
-    for sheet in sheets:
-        kept |= icon_codepoints(sheet.read_text(encoding="utf-8", errors="replace"), names)
+    for sheet in sheets - {None}:
+        kept |= icon_codepoints(_read(sheet), names)
     return kept
+
+
+def _read(path):
+    return path.read_text(encoding="utf-8", errors="replace")
 
 
 def cut_font(source, target, codepoints):

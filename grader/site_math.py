@@ -14,8 +14,7 @@ jumped when the typeset math replaced the raw TeX. So:
   that math-fit.js puts in place as the reader comes near; and writes that stylesheet. A TeX
   error fails the build, naming the page and the equation.
 
->>> math_files({"html_static_path": ["book/_static"], "mathjax_path": "vendor/mathjax/tex-chtml.js"},
-...            "/repo")[1]
+>>> math_files("vendor/mathjax/tex-chtml.js", ["book/_static"], "/repo")[1]
 'vendor/mathjax/output/chtml/fonts/woff-v2'
 """
 
@@ -33,20 +32,16 @@ SCRIPT = Path(__file__).with_name("site_assets") / "typeset-math.js"
 MARKER = 'class="math notranslate nohighlight"'  # Sphinx's math elements (sphinx.ext.mathjax)
 
 
-def math_files(config, confdir):
+def math_files(mathjax_path, static_paths, confdir):
     """(the vendored MathJax folder holding ``node-main.js``, or None; the fonts' URL relative
-    to ``_static``) for a Sphinx ``config`` (a mapping of its values)."""
-    folder = Path(config["mathjax_path"]).parent.as_posix()
+    to ``_static``) for Sphinx's ``mathjax_path`` and ``html_static_path``."""
+    folder = Path(mathjax_path).parent.as_posix()
     fonts = f"{folder}/output/chtml/fonts/woff-v2"
-    for entry in config["html_static_path"]:
+    for entry in static_paths:
         candidate = Path(confdir, entry, folder)
         if (candidate / "node-main.js").is_file():
             return candidate, fonts
     return None, fonts
-
-
-def _config(app):
-    return {name: app.config[name] for name in ("html_static_path", "mathjax_path")}
 
 
 def on_page(app, pagename, templatename, context, doctree):
@@ -89,7 +84,8 @@ def on_finished(app, exception):
     pages = pages_with_math(app.builder.outdir)
     if not pages:
         return
-    mathjax, fonts = math_files(_config(app), app.confdir)
+    mathjax, fonts = math_files(app.config.mathjax_path, app.config.html_static_path,
+                                app.confdir)
     if mathjax is None:
         raise ExtensionError(f"no node-main.js next to {app.config.mathjax_path} in "
                              f"{app.config.html_static_path}: run `python -m grader site` "

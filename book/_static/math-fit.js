@@ -39,8 +39,11 @@
 
   // The typeset math of math elements in place of their TeX.
   function place(elements) {
-    elements.filter(waiting).forEach(function (element) {
+    elements.forEach(function (element) {
       var script = element.querySelector(":scope > script.kinlab-math");
+      if (!script) {
+        return;  // in place already
+      }
       var holder = document.createElement("template");
       holder.innerHTML = script.textContent;
       removeTeX(element);

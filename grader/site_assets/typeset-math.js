@@ -29,7 +29,6 @@ if (!mathjaxDir || !cssFile || !fontURL) {
 
 const MATH = /<(span|div) class="math notranslate nohighlight"([^>]*)>([\s\S]*?)<\/\1>/g;
 const EQNO = /<span class="eqno">[\s\S]*?<\/span>/;
-const TYPESET = /<script type="text\/html" class="kinlab-math">[\s\S]*?<\/script>/g;
 const DATA_TEX = /\sdata-tex="([^"]*)"/;
 const SCALE = 1.2;  // the text's x-height over MathJax's (what MathJax measures in a browser)
 // A display equation is scaled down to fit its box, to no less than this of the text's size
@@ -198,7 +197,7 @@ async function main() {
       const display = tag === "div";
       const where = path.relative(site, page);  // book/<chapter>/<page>.html
       const kept = DATA_TEX.exec(attrs);
-      const tex = kept ? unescapeHtml(kept[1]) : texOf(content.replace(TYPESET, ""), display);
+      const tex = kept ? unescapeHtml(kept[1]) : texOf(content, display);  // typeset before, or not
       const eqno = display ? (EQNO.exec(content) || [""])[0] : "";
       const chtml = await typeset(tex, display, where, "whole", !!eqno);
       const broken = display && parts(tex);
