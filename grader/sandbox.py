@@ -10,10 +10,18 @@ the cpu controller, its share of the processors (``Limits.cpus``, one by default
 several sandboxes at once no submission's threads slow its neighbours; BLAS and OpenMP are told
 to use one thread.
 
-Site-packages directories are mounted under ``/opt/python/`` (:func:`python_paths_inside`), not
-at their own paths, and the files that name where editable installs live (``__editable__*``,
-``*.pth``, ``*.egg-link``, ``direct_url.json``) are hidden: nothing inside shows where the
-instructor's checkout is.
+Nothing compiled that names the instructor is mounted. The sandbox's site-packages
+(``/opt/python/site-packages-1``, :func:`python_paths_inside`) is not the grader's: it is a copy
+(hard links where the file system allows) of only the distributions a student notebook needs
+(:func:`student_distributions`), without ``__pycache__``, ``.pth``, editable-install or
+``direct_url.json`` files, compiled with the path it has inside (:func:`staged_site_packages`,
+made once per machine and user in ``/var/tmp/kinlab-sandbox-<uid>``). The runner and kinlab are
+staged the same way, once per process (:func:`staged_sources`), and nothing is mounted from the
+checkout or the home folder (``/proc/self/mountinfo`` shows where mounts come from). What is left
+is the Python install itself, mounted at its own path: its stdlib bytecode, its ``sysconfig``
+data and its libpython (and the interpreter's RUNPATH) name that path, so a pyenv install under
+the home folder shows the home folder's name; mounting it elsewhere would not change those bytes,
+so it stays where it is.
 
 The parent enforces a wall-clock timeout and an output cap and, when the run ends for any reason,
 kills the sandbox's process group and every process left in its cgroup; ``--unshare-pid`` makes
@@ -23,7 +31,12 @@ When bwrap runs as root it keeps capabilities, so the sandbox drops all but ``CA
 ``CAP_SETGID`` and ``CAP_KILL``: the program inside must give up root itself before it runs
 anything untrusted (``grader.runner`` does, to a uid of its own from :func:`sandbox_uid`, so the
 process rlimit counts that sandbox alone). Without root, bwrap uses an unprivileged user
-namespace, and the process rlimit is left alone (it would count every process of the user).
+namespace of its own for each sandbox; the kernel (5.15 and later) counts ``RLIMIT_NPROC`` per user
+namespace and uid, so a process limit set inside the sandbox (``prlimit``, before the command
+starts) counts that sandbox alone and sandboxes still run side by side (:func:`process_cap`
+checks it once). Where neither that, nor root, nor a pids cgroup caps a sandbox's processes,
+:func:`run_many` runs one sandbox at a time, each with a process limit of the processes the user
+has now plus ``Limits.processes``: one submission's fork bomb cannot starve another's start.
 
 >>> limits = Limits(wall=5)
 >>> outcome = run([python_path(), "-I", "-S", "-c", "print(6 * 7)"],
@@ -33,13 +46,22 @@ namespace, and the process rlimit is left alone (it would count every process of
 """
 
 import atexit
+import compileall
+import fcntl
+import fnmatch
 import functools
+import hashlib
+import importlib.metadata
+import inspect
 import logging
 import os
 import random
+import re
 import resource
 import selectors
+import shutil
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -92,8 +114,10 @@ class Outcome:
     """What came out of one run: exit status, captured output, the result channel, and why it ended.
 
     ``returncode`` is negative (``-signal``) when the process was killed by a signal.
-    ``ended`` is ``"exited"``, ``"timeout"``, ``"output"`` (stdout/stderr over the cap) or
-    ``"channel"`` (result channel over the cap).
+    ``ended`` is ``"exited"``, ``"timeout"``, ``"output"`` (stdout/stderr over the cap),
+    ``"channel"`` (result channel over the cap) or ``"unstarted"``: bwrap could not be started
+    (``returncode`` -1, the reason in ``stderr``, nothing of the task ran; a row made of it is an
+    ``error`` to grade again, never the student's zero).
     """
 
     returncode: int
@@ -146,30 +170,230 @@ def python_path() -> str:
     return os.path.realpath(sys.executable)
 
 
+SITE_INSIDE = "/opt/python/site-packages-1"
+"""Where the sandbox sees its site-packages (:func:`staged_site_packages`)."""
+STAGING_FORMAT = 1
+"""Bumped when what :func:`staged_site_packages` puts in a folder changes (a new cache key)."""
+
+
 def python_roots() -> list[str]:
-    """Directories the sandbox needs for Python: the install prefix and sys.path's site-packages.
+    """Directories the sandbox needs for Python: the install prefix and the staged site-packages
+    (:func:`staged_site_packages`; staged now if this machine has not staged it yet).
 
     >>> python_roots()[0] == os.path.realpath(sys.base_prefix)
     True
     """
-    roots = [os.path.realpath(sys.base_prefix)]
-    for p in sys.path:
-        if os.path.basename(p) in ("site-packages", "dist-packages") and os.path.isdir(p):
-            real = os.path.realpath(p)
-            if not any(real == r or real.startswith(r + os.sep) for r in roots):
-                roots.append(real)
-    return roots
+    return [os.path.realpath(sys.base_prefix), str(staged_site_packages())]
 
 
 def python_paths_inside() -> list[str]:
     """Where :func:`python_roots` are seen inside the sandbox: the install prefix at its own path,
-    each site-packages directory as ``/opt/python/site-packages-<k>``.
+    the staged site-packages as ``/opt/python/site-packages-1``.
 
     >>> python_paths_inside()[1:2] in ([], ["/opt/python/site-packages-1"])
     True
     """
-    roots = python_roots()
-    return roots[:1] + [f"/opt/python/site-packages-{k}" for k in range(1, len(roots))]
+    return [os.path.realpath(sys.base_prefix), SITE_INSIDE]
+
+
+def _canonical(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def student_distributions() -> list[importlib.metadata.Distribution]:
+    """The installed distributions a student notebook needs: the closure of
+    :data:`grader.assign.STUDENT_REQUIREMENTS` (extras and markers as pip would read them) and
+    numpy, which the runner imports. A requirement that is not installed is left out (logged);
+    numpy missing is an error.
+
+    >>> "numpy" in {d.metadata["Name"].lower() for d in student_distributions()}
+    True
+    """
+    from packaging.requirements import Requirement
+
+    from .assign import STUDENT_REQUIREMENTS
+
+    found: dict[str, importlib.metadata.Distribution] = {}
+    done: set[tuple[str, str]] = set()
+    todo = [(Requirement(r), "") for r in [*STUDENT_REQUIREMENTS, "numpy"]]
+    while todo:
+        req, extra = todo.pop()
+        name = _canonical(req.name)
+        if (name, extra) in done:
+            continue
+        done.add((name, extra))
+        try:
+            dist = found.get(name) or importlib.metadata.distribution(req.name)
+        except importlib.metadata.PackageNotFoundError:
+            if name == "numpy":
+                raise system.SetupError("numpy is not installed: the sandbox's runner needs "
+                                        "it") from None
+            log.warning("%s is not installed: the sandbox does without it", req.name)
+            continue
+        found[name] = dist
+        for extra_wanted in {extra} | set(req.extras):
+            for line in dist.requires or []:
+                sub = Requirement(line)
+                if sub.marker is None or sub.marker.evaluate({"extra": extra_wanted}):
+                    todo.append((sub, ""))
+    return [found[k] for k in sorted(found)]
+
+
+_SKIPPED = ("__editable__*", "*.pth", "*.egg-link", "direct_url.json", "*.pyc", "*.pyo")
+
+
+def _staged_files(dist):
+    """``(source, relative path)`` of the files of ``dist`` that go into the staged folder:
+    those inside its site-packages, no bytecode, nothing that names where things are."""
+    for f in dist.files or ():
+        parts = Path(str(f)).parts
+        if not parts or Path(str(f)).is_absolute() or ".." in parts or "__pycache__" in parts or \
+                any(fnmatch.fnmatch(parts[-1], pattern) for pattern in _SKIPPED):
+            continue
+        source = Path(str(dist.locate_file(f)))
+        if source.is_file():
+            yield source, Path(*parts)
+
+
+def _readable(tree: Path) -> None:
+    """Folders 0755 and new bytecode 0644 (a umask of 077 must not hide them from the sandbox's
+    uid); hard-linked files are the installed ones and keep their own mode."""
+    tree.chmod(0o755)
+    for folder, dirs, files in os.walk(tree):
+        for d in dirs:
+            os.chmod(os.path.join(folder, d), 0o755)
+        if os.path.basename(folder) == "__pycache__":
+            for f in files:
+                os.chmod(os.path.join(folder, f), 0o644)
+
+
+def _compile(tree: Path, inside: str, workers: int = 1) -> None:
+    """Compile every module of ``tree`` as it is seen inside, at ``inside``: the bytecode names
+    those paths only (``co_filename``), never the folder outside. Files that do not compile
+    (test data of some packages) are left as they are."""
+    compileall.compile_dir(str(tree), quiet=2, stripdir=str(tree), prependdir=inside,
+                           workers=workers, optimize=0)
+
+
+CACHE = "/var/tmp/kinlab-sandbox-{uid}"
+"""Where :func:`staged_site_packages` keeps its folders: outside the home folder, since the
+sandbox's ``/proc/self/mountinfo`` shows the path a mount comes from (``/var/tmp`` persists
+across reboots and is usually on the file system of the install, so hard links work)."""
+
+
+def _cache_root() -> Path:
+    """This user's folder for staged site-packages (:data:`CACHE`), private to it; a temporary
+    folder for this process when it cannot be had (someone else made it, say)."""
+    root = Path(CACHE.format(uid=os.geteuid()))
+    try:
+        root.mkdir(mode=0o700, exist_ok=True)
+        st = os.lstat(root)
+        if not stat.S_ISDIR(st.st_mode) or st.st_uid != os.geteuid() or st.st_mode & 0o077:
+            raise PermissionError(f"{root} is not a private folder of this user")
+        return root
+    except OSError as err:
+        log.warning("no cache for the sandbox's site-packages (%s): staged for this process only",
+                    err)
+        return Path(_temporary("kinlab-sandbox-cache-"))
+
+
+def _temporary(prefix: str) -> str:
+    """A new folder removed when this process ends (not when a fork of it does)."""
+    path = tempfile.mkdtemp(prefix=prefix)
+    owner = os.getpid()
+
+    def remove() -> None:
+        if os.getpid() == owner:
+            shutil.rmtree(path, ignore_errors=True)
+    atexit.register(remove)
+    return path
+
+
+@functools.cache
+def staged_site_packages() -> Path:
+    """The sandbox's site-packages: :func:`student_distributions` copied (hard links where the
+    file system allows) into a folder of :data:`CACHE`, compiled for ``SITE_INSIDE``; made once
+    per machine, user and set of installed versions (the key), reused after.
+
+    The folder holds no ``__pycache__`` of the install (its bytecode names the venv's real path),
+    no ``.pth``, editable-install or ``direct_url.json`` file, and no file outside site-packages
+    (scripts); its bytecode names only ``/opt/python/site-packages-1/...``. Several graders may
+    stage at once: one does under a lock, the folder appears whole (a rename) or not at all.
+    """
+    dists = student_distributions()
+    key = hashlib.sha256(repr((STAGING_FORMAT, sys.version, python_path(), SITE_INSIDE, [
+        (d.metadata["Name"], d.version, d.read_text("RECORD") or d.read_text("installed-files.txt"))
+        for d in dists])).encode()).hexdigest()[:20]
+    root = _cache_root()
+    final = root / f"site-packages-{key}"
+    if final.is_dir():
+        return final
+    with open(root / f".{key}.lock", "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if final.is_dir():
+            return final
+        start = time.monotonic()
+        log.info("staging the sandbox's site-packages (%d distributions), once: %s", len(dists),
+                 final)
+        work = Path(tempfile.mkdtemp(prefix=f".site-packages-{key}-", dir=root))
+        try:
+            link, count = True, 0
+            for dist in dists:
+                for source, relative in _staged_files(dist):
+                    target = work / relative
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    if target.exists():
+                        continue
+                    if link:
+                        try:
+                            os.link(source, target)
+                        except OSError:
+                            link = False  # another file system, or not ours (protected links)
+                    if not link:
+                        shutil.copy2(source, target)
+                    count += 1
+            _compile(work, SITE_INSIDE, os.cpu_count() or 1)
+            _readable(work)
+            os.rename(work, final)
+        except BaseException:
+            shutil.rmtree(work, ignore_errors=True)
+            raise
+        log.info("staged %d files (%s) in %.1f s", count, "hard links" if link else "copies",
+                 time.monotonic() - start)
+    return final
+
+
+@functools.cache
+def staged_sources(source: str, inside: str) -> str:
+    """A copy, made once per process, of the package folder ``source`` holding only its ``.py``
+    files (no ``__pycache__``: the bytecode there names ``source``), compiled for ``inside``,
+    where the sandbox mounts it; or of the file ``source`` (a script: never compiled). The copy
+    lives in a temporary folder whose name tells nothing (the sandbox's ``/proc/self/mountinfo``
+    shows it); later edits of ``source`` are not seen.
+
+    >>> folder = staged_sources(os.path.dirname(__file__), "/opt/grader/lib/grader")
+    >>> os.path.isfile(os.path.join(folder, "sandbox.py")), "__pycache__" in os.listdir(folder)
+    (True, True)
+    >>> staged_sources(__file__, "/opt/grader/sandbox.py").endswith("/sandbox.py")
+    True
+    """
+    folder = Path(_temporary("kinlab-sandbox-src-"))
+    if os.path.isfile(source):
+        files = [(Path(source), Path(os.path.basename(source)))]
+    else:
+        files = [(path, path.relative_to(source)) for path in sorted(Path(source).rglob("*.py"))
+                 if "__pycache__" not in path.relative_to(source).parts]
+    for path, relative in files:
+        (folder / relative).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(path, folder / relative)
+        shutil.copystat(path, folder / relative)  # the bytecode checks the source's mtime
+        os.chmod(folder / relative, 0o644)
+    if os.path.isfile(source):
+        folder.chmod(0o755)
+        return str(folder / files[0][1])
+    _compile(folder, inside)
+    _readable(folder)
+    return str(folder)
 
 
 _REVEALING = ("__editable__*", "*.pth", "*.egg-link", "*.dist-info/direct_url.json")
@@ -177,7 +401,8 @@ _REVEALING = ("__editable__*", "*.pth", "*.egg-link", "*.dist-info/direct_url.js
 
 @functools.cache
 def _revealing_files(root):
-    """Files in a site-packages directory (or the install's own) that name paths outside it."""
+    """Files in a site-packages directory (the install's own) that name paths outside it; the
+    staged site-packages has none (:func:`staged_site_packages` leaves them out)."""
     dirs = [Path(root), *Path(root).glob("lib/python3*/site-packages")]
     return tuple(sorted({str(f) for d in dirs for pattern in _REVEALING for f in d.glob(pattern)
                          if f.is_file()}))
@@ -373,18 +598,27 @@ def bwrap_command(argv: Sequence[str], *, binds: Iterable[tuple[str, str]] = (),
     """The bwrap command line that runs ``argv`` in a fresh sandbox.
 
     ``binds`` are ``(host_path, sandbox_path)`` pairs mounted read-only; Python's own directories
-    (:func:`python_roots`) and the system libraries are always there.
+    (:func:`python_roots`) and the system libraries are always there. Without root, where the
+    kernel counts processes per user namespace, ``argv`` runs under ``prlimit --nproc``
+    (:func:`process_cap`).
 
     >>> cmd = bwrap_command(["/bin/true"])
     >>> "--unshare-net" in cmd and "--die-with-parent" in cmd
     True
     """
+    return _command(argv, binds, limits, cwd, _userns_nproc())
+
+
+def _command(argv, binds, limits, cwd, nproc_inside):
     cmd = [_bwrap(), "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
            "--unshare-cgroup-try", "--die-with-parent", "--new-session", "--clearenv"]
     if os.geteuid() == 0:  # privileged bwrap keeps capabilities: keep only what dropping root needs
         cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
                 "--cap-add", "CAP_KILL"]
     mounts = [(lib, lib) for lib in ("/usr/lib", "/usr/lib64", "/usr/lib32") if os.path.isdir(lib)]
+    if nproc_inside:
+        argv, extra = _nproc_inside(argv, limits)
+        mounts += extra
     hidden = []
     for root, inside in zip(python_roots(), python_paths_inside()):
         mounts.append((root, inside))
@@ -422,7 +656,7 @@ def bwrap_command(argv: Sequence[str], *, binds: Iterable[tuple[str, str]] = (),
     return cmd + list(argv)
 
 
-def _limit_self(limits, cgroup_files):
+def _limit_self(limits, cgroup_files, nproc=None):
     """preexec_fn: join the cgroup and set the rlimits (runs in the child before exec)."""
     for f in cgroup_files:
         fd = os.open(f, os.O_WRONLY)
@@ -430,12 +664,13 @@ def _limit_self(limits, cgroup_files):
             os.write(fd, b"0")  # "0" means the writing process
         finally:
             os.close(fd)
-    for res, value in _rlimits(limits):
+    for res, value in _rlimits(limits, nproc):
         resource.setrlimit(res, value)
 
 
-def _rlimits(limits):
-    """The (resource, (soft, hard)) pairs applied to the sandbox."""
+def _rlimits(limits, nproc=None):
+    """The (resource, (soft, hard)) pairs applied to the sandbox; ``nproc`` is the process limit
+    of one sandbox at a time (:func:`run_many` without a per-sandbox cap), counted for the uid."""
     cpu = int(limits.cpu)
     pairs = [(resource.RLIMIT_CPU, (cpu, cpu + 1)),
              (resource.RLIMIT_AS, (limits.memory, limits.memory)),
@@ -444,7 +679,111 @@ def _rlimits(limits):
              (resource.RLIMIT_CORE, (0, 0))]
     if os.geteuid() == 0:  # counted per uid: only useful once the sandbox runs as a uid of its own
         pairs.append((resource.RLIMIT_NPROC, (limits.processes, limits.processes)))
+    elif nproc is not None:
+        hard = resource.getrlimit(resource.RLIMIT_NPROC)[1]
+        if hard != resource.RLIM_INFINITY:
+            nproc = min(nproc, hard)
+        pairs.append((resource.RLIMIT_NPROC, (nproc, nproc)))
     return pairs
+
+
+# --------------------------------------------------------------------------- processes
+
+PRLIMIT = "/usr/bin/prlimit"
+"""Where util-linux's ``prlimit`` is mounted inside (it sets the process limit, then execs)."""
+_LAUNCH = ("import os, resource, sys; n = int(sys.argv[1]); "
+           "resource.setrlimit(resource.RLIMIT_NPROC, (n, n)); os.execvp(sys.argv[2], sys.argv[2:])")
+
+
+def _nproc_inside(argv, limits):
+    """``argv`` behind a launcher that sets ``RLIMIT_NPROC`` inside the sandbox, once bwrap has
+    made its user namespace (counted there: this sandbox's processes alone, bwrap's init and the
+    command's included), and the mounts the launcher needs: ``prlimit``, or Python where there is
+    no ``prlimit``."""
+    n = limits.processes + 1
+    prlimit = shutil.which("prlimit", path="/usr/bin:/bin")
+    if prlimit:
+        return [PRLIMIT, f"--nproc={n}:{n}", "--", *argv], [(os.path.realpath(prlimit), PRLIMIT)]
+    return [python_path(), "-I", "-S", "-c", _LAUNCH, str(n), *argv], []
+
+
+def _tasks_of(uid):
+    """How many tasks (threads: what ``RLIMIT_NPROC`` counts) of real uid ``uid`` /proc shows."""
+    tasks = 0
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/status") as f:
+                fields = dict(line.split(":", 1) for line in f if ":" in line)
+            if int(fields["Uid"].split()[0]) == uid:
+                tasks += int(fields["Threads"])
+        except (OSError, KeyError, ValueError):
+            continue
+    return tasks
+
+
+_PROBE = inspect.getsource(_tasks_of) + """
+import resource
+n = _tasks_of(os.getuid()) + 1
+resource.setrlimit(resource.RLIMIT_NPROC, (n, n))
+try:
+    pid = os.fork()
+except OSError:
+    print("per uid")
+else:
+    if pid == 0:
+        os._exit(0)
+    os.waitpid(pid, 0)
+    print("per user namespace")
+"""
+"""Run in a sandbox: a process limit of the tasks it sees + 1 lets it fork once if the kernel
+counts per user namespace (5.15 and later), not if it counts every process of the uid (the
+grader and bwrap, outside, are more)."""
+
+
+@functools.cache
+def _userns_nproc() -> bool:
+    """Whether a process limit set inside an unprivileged sandbox counts that sandbox alone."""
+    if os.geteuid() == 0:
+        return False
+    cmd = _command([python_path(), "-I", "-S", "-c", "import os\n" + _PROBE], (), Limits(),
+                   "/tmp", False)
+    try:
+        done = subprocess.run(cmd, capture_output=True, timeout=30, start_new_session=True)
+    except (OSError, subprocess.SubprocessError) as err:
+        log.warning("could not test how this kernel counts processes: %s", err)
+        return False
+    log.debug("the process limit counts %s", done.stdout.decode(errors="replace").strip())
+    return done.stdout == b"per user namespace\n"
+
+
+@functools.cache
+def process_cap() -> str | None:
+    """What caps the number of processes of one sandbox here, or ``None``:
+
+    - ``"cgroup"``: a pids cgroup of its own (:class:`Cgroup`);
+    - ``"uid"`` (root, no cgroup): ``grader.runner`` gives up root for a uid of its own and the
+      process rlimit counts that uid (a command that stays root is not capped);
+    - ``"user namespace"`` (not root): ``prlimit`` inside, counted in the sandbox's own user
+      namespace;
+    - ``None`` (not root, no cgroup, a kernel that counts per uid): :func:`run_many` then runs one
+      sandbox at a time, each limited to the processes the user has plus ``Limits.processes``.
+    """
+    if os.geteuid() != 0 and _userns_nproc():
+        return "user namespace"
+    cg = Cgroup.create(Limits())
+    if cg is not None:
+        cg.remove()
+        return "cgroup"
+    return "uid" if os.geteuid() == 0 else None
+
+
+@functools.cache
+def _one_at_a_time() -> None:
+    log.warning("no cgroup and not root (and this kernel counts processes per user, not per "
+                "sandbox): sandboxes run one at a time, so one submission's processes cannot "
+                "starve another's")
 
 
 # --------------------------------------------------------------------------- running
@@ -456,16 +795,27 @@ class _Running:
         self.task = task
         self.limits = task.limits
         self.cgroup = Cgroup.create(task.limits)
-        r_chan, w_chan = os.pipe()
-        argv = [str(w_chan) if a == CHANNEL else a for a in task.argv]
-        cmd = bwrap_command(argv, binds=task.binds, limits=task.limits, cwd=task.cwd)
-        files = self.cgroup.join_files() if self.cgroup else []
-        self.start = time.monotonic()
         try:
-            self.proc = subprocess.Popen(
-                cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                pass_fds=(w_chan,), start_new_session=True,
-                preexec_fn=lambda: _limit_self(task.limits, files))
+            r_chan, w_chan = os.pipe()
+        except OSError as err:
+            if self.cgroup:
+                self.cgroup.remove()
+            raise _Unstarted(err) from err
+        argv = [str(w_chan) if a == CHANNEL else a for a in task.argv]
+        files = self.cgroup.join_files() if self.cgroup else []
+        try:
+            cmd = bwrap_command(argv, binds=task.binds, limits=task.limits, cwd=task.cwd)
+            nproc = None
+            if self.cgroup is None and process_cap() is None:  # one sandbox at a time
+                nproc = _tasks_of(os.getuid()) + task.limits.processes + 2  # + bwrap, its init
+            self.start = time.monotonic()
+            try:
+                self.proc = subprocess.Popen(
+                    cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                    pass_fds=(w_chan,), start_new_session=True,
+                    preexec_fn=lambda: _limit_self(task.limits, files, nproc))
+            except (OSError, subprocess.SubprocessError) as err:
+                raise _Unstarted(err) from err
         except BaseException:
             os.close(r_chan)
             os.close(w_chan)
@@ -571,10 +921,28 @@ class _Running:
         return outcome
 
 
+class _Unstarted(Exception):
+    """bwrap could not be started (no pipe, no process: EAGAIN, EMFILE...)."""
+
+
+def _unstarted(err):
+    """The :class:`Outcome` of a sandbox that never started: no code of the task ran."""
+    cause = err.__cause__ or err
+    reason = f"the sandbox could not be started ({type(cause).__name__}: {cause})"
+    return Outcome(returncode=-1, ended="unstarted", stdout=b"", stderr=reason.encode(),
+                   channel=b"", output_bytes=0, wall=0.0, cgroup=False)
+
+
 def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[object, Outcome]]:
     """Run tasks in sandboxes, ``jobs`` at a time; yield ``(task.key, Outcome)`` as each finishes.
 
     Single-threaded: one selector watches every sandbox's pipes, so ``preexec_fn`` is safe.
+
+    A task whose sandbox cannot be started (bwrap's fork or its pipes fail: out of processes or
+    files) does not stop the run: its outcome is ``ended="unstarted"``, the reason in ``stderr``
+    (the submission never ran: the caller's row is an error to grade again, not a zero), and the
+    next task starts once a running one has finished. Where nothing caps one sandbox's processes
+    (:func:`process_cap` is ``None``), sandboxes run one at a time, whatever ``jobs`` says.
 
     >>> tasks = [Task(k, [python_path(), "-I", "-S", "-c", f"print({k})"]) for k in range(3)]
     >>> sorted(o.stdout for _, o in run_many(tasks, jobs=2))  # doctest: +SKIP
@@ -582,19 +950,32 @@ def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[o
     """
     ensure_bwrap()
     jobs = max(1, int(jobs or os.cpu_count() or 1))
+    if process_cap() is None:
+        if jobs > 1:
+            _one_at_a_time()
+        jobs = 1
     queue = iter(tasks)
     running: list[_Running] = []
     with selectors.DefaultSelector() as sel:
         exhausted = False
         while True:
-            while not exhausted and len(running) < jobs:
+            failed = False
+            while not exhausted and not failed and len(running) < jobs:
                 task = next(queue, None)
                 if task is None:
                     exhausted = True
-                else:
+                    break
+                try:
                     running.append(_Running(task, sel))
+                except _Unstarted as err:
+                    outcome = _unstarted(err)
+                    log.warning("sandbox %r: %s", task.key, outcome.stderr.decode())
+                    yield task.key, outcome
+                    failed = bool(running)  # try the next one once a running sandbox is done
             if not running:
-                return
+                if exhausted:
+                    return
+                continue
             now = time.monotonic()
             timeout = max(0.0, min(r.deadline for r in running) - now)
             if all(r.open == 0 for r in running):
@@ -621,8 +1002,11 @@ def describe() -> str:
     if cg:
         cg.remove()
     root = os.geteuid() == 0
+    cap = process_cap()
+    nproc = ", nproc" if root else {"user namespace": ", nproc (per user namespace)",
+                                    None: ", nproc (one sandbox at a time)"}.get(cap, "")
     parts = [f"bubblewrap {ensure_bwrap()}", "namespaces: mount, pid, net, ipc, uts",
-             "rlimits: cpu, as, fsize, nofile" + (", nproc" if root else " (no nproc: not root)"),
+             "rlimits: cpu, as, fsize, nofile" + nproc,
              (f"cgroup: {' + '.join(sorted(cg.dirs))}" if cg else
               "cgroup: unavailable (rlimits only)"),
              "root dropped inside" if root else "unprivileged user namespace"]

@@ -265,8 +265,11 @@ def test_runner_gets_inputs_only():
     calls = calls_of(questions)
     job = json.loads(task_for("k", ["x = 1"], calls, 20).stdin)
     text = json.dumps(job)
-    assert all(set(c) - {"kind"} == {"id", "function", "args", "kwargs"} for c in job["calls"])
+    assert all(set(c) - {"kind"} == {"id", "function", "args", "kwargs", "hidden"}
+               for c in job["calls"])
     assert {c.get("kind") for c in job["calls"]} == {None, "value"}  # a value: read, not called
+    hidden = [c["hidden"] for c in job["calls"]]
+    assert hidden == sorted(hidden) and any(hidden)  # every public case first
     assert '"expect"' not in text and '"mistakes"' not in text and "hint" not in text
 
 
@@ -278,3 +281,28 @@ def test_binds_are_what_the_runner_needs():
     assert not any(s.startswith(str(ROOT / "grader")) and s != str(RUNNER) for s in sources)
     assert all(flag in cmd for flag in ("--unshare-net", "--unshare-pid", "--die-with-parent",
                                         "--new-session", "--clearenv"))
+
+
+def test_a_sandbox_that_cannot_start_does_not_stop_the_others(monkeypatch):
+    """bwrap's fork fails (EAGAIN) for one task: it comes back ``unstarted`` with the reason,
+    and every other task still runs."""
+    import errno
+    import subprocess
+
+    real = subprocess.Popen
+
+    def popen(cmd, *args, **kwargs):
+        if "print('unstartable')" in cmd:
+            raise OSError(errno.EAGAIN, os.strerror(errno.EAGAIN))
+        return real(cmd, *args, **kwargs)
+
+    monkeypatch.setattr(sandbox.subprocess, "Popen", popen)
+    codes = {k: f"print({k!r})" for k in ("first", "unstartable", "third", "fourth")}
+    tasks = [sandbox.Task(k, [PY, "-I", "-S", "-c", code]) for k, code in codes.items()]
+    got = dict(sandbox.run_many(tasks, jobs=2))
+    assert sorted(got) == sorted(codes)
+    bad = got.pop("unstartable")
+    assert (bad.ended, bad.returncode, bad.channel) == ("unstarted", -1, b"")
+    assert b"Resource temporarily unavailable" in bad.stderr, bad
+    assert {k: (o.ended, o.stdout) for k, o in got.items()} == {
+        k: ("exited", f"{k}\n".encode()) for k in got}
