@@ -36,7 +36,9 @@ import nbformat
 import yaml
 
 from .cases import write_cases
-from .exercises import ASSIGNMENTS, ROOT, all_cases, assignment, groups, pass_note
+from kinlab.checks import counted, groups, hidden_checks, joined
+
+from .exercises import ASSIGNMENTS, ROOT, all_cases, assignment
 
 KINLAB = ROOT / "book" / "kinlab"
 SOLUTIONS = ROOT / "solutions"
@@ -65,6 +67,28 @@ def tip_2r(q1, q2, l1, l2):
 only, never in ``kinlab``), because the zip must not ship ``solutions``: a submission on Gradescope
 can import anything the zip holds. Written as a complex exponential, and checked against
 ``solutions.arm2r.fk_2r`` in ``tests/test_exercises.py``."""
+
+
+def pass_note(cases):
+    """What a passed public test did and did not check (otter shows it as the success message):
+    its public cases, the answers whose form alone they check, and what the hidden tests check
+    beyond them, in words (:func:`kinlab.checks.hidden_checks`).
+
+    >>> pass_note(all_cases("frames")["to_coords"])  # doctest: +NORMALIZE_WHITESPACE
+    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and
+    bad input (ValueError)'
+    >>> pass_note(all_cases("odometry")["circle_wheels"])  # doctest: +NORMALIZE_WHITESPACE
+    'passed the 2 public cases (for circle_wheels_cw only the form); the hidden tests also check
+    the value of circle_wheels_cw (the clockwise circle)'
+    """
+    public = [c for c in cases if not c["hidden"]]
+    text = f"passed the {counted(len(public), 'public case')}"
+    form_only = list(dict.fromkeys(c["function"] for c in public
+                                   if c.get("compare", {}).get("how") == "form"))
+    if form_only:
+        text += f" (for {joined(form_only)} only the form)"
+    checks = hidden_checks(cases)
+    return f"{text}; the hidden tests also check {joined(checks)}" if checks else text
 
 
 def _case_file(name, hidden):
@@ -341,21 +365,45 @@ def written_questions(nb):
 
 RUN_PROGRAM = Path(__file__).with_name("gradescope_run.py")
 """Shipped as the zip's ``run_otter.py`` (what Gradescope's ``run_autograder`` calls)."""
+GRADE = Path(__file__).with_name("grade")
+KIT = {"__init__.py": '"""The batch grader\'s trusted code, as the Gradescope zip runs it."""\n',
+       **{m: GRADE / m for m in ("protocol.py", "scoring.py", "reports.py", "submissions.py")},
+       "runner.py": Path(__file__).with_name("runner.py"), "reference.py": TRUSTED_TIP_2R}
+"""``grading/`` in the zip: the modules of :mod:`grader.grade` that read a submission, check what
+comes back and judge it (no solutions: they import only kinlab), the runner, and the tip formula
+of the hidden IK tests; ``cases.json`` (every case, expected values included) is added per
+assignment. All of it stays root-only on Gradescope (:mod:`grader.gradescope_run`)."""
+SETUP = """
+# kinlab: the submission's code runs as a uid of its own (grading/runner.py gives up root); it
+# reads the Python install under /root/miniforge3, so /root may be passed through (not listed)
+chmod a+x /root
+"""
+"""Appended to otter's ``setup.sh``."""
 
 
-def gradescope_zip(otter_zip, target, written):
+def gradescope_zip(otter_zip, target, written, name):
     """Copy otter's autograder zip to ``target`` with our ``run_otter.py`` (:mod:`grader.
-    gradescope_run`: scores visible at once, written answers shown) and ``written.json``."""
+    gradescope_run`: the batch grader's trusted grading, scores visible at once, written answers
+    shown), the grading kit (:data:`KIT`, and every case of ``name`` in ``grading/cases.json``),
+    ``written.json`` and the set-up lines of :data:`SETUP`."""
+    from .gradescope_run import KIT as FOLDER
     from .gradescope_run import WRITTEN
 
     target.unlink(missing_ok=True)
     with zipfile.ZipFile(otter_zip) as src, \
             zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as dst:
         for item in src.infolist():
-            if item.filename not in ("run_otter.py", WRITTEN):
+            if item.filename == "setup.sh":
+                dst.writestr(item, src.read(item).decode().rstrip("\n") + "\n" + SETUP)
+            elif item.filename not in ("run_otter.py", WRITTEN):
                 dst.writestr(item, src.read(item))
         dst.write(RUN_PROGRAM, "run_otter.py")
         dst.writestr(WRITTEN, json.dumps(written, indent=1) + "\n")
+        for file, content in KIT.items():
+            data = content.read_bytes() if isinstance(content, Path) else content.encode()
+            dst.writestr(f"{FOLDER}/{file}", data)
+        dst.writestr(f"{FOLDER}/cases.json", json.dumps(
+            {"assignment": name, "questions": all_cases(name)}, indent=None))
     return target
 
 
@@ -383,7 +431,7 @@ def assign_one(name, out):
         shutil.copytree(dist / "student", student, ignore=_IGNORE)
         autograder.mkdir(parents=True, exist_ok=True)
         gradescope_zip(zips[0], autograder / f"{name}-autograder.zip",
-                       written_questions(nbformat.read(notebook, as_version=4)))
+                       written_questions(nbformat.read(notebook, as_version=4)), name)
         shutil.rmtree(autograder / name, ignore_errors=True)
         shutil.copytree(dist / "autograder", autograder / name, ignore=_IGNORE)
         (autograder / name / zips[0].name).unlink()
@@ -408,7 +456,9 @@ def source_hash(names=None):
     files = [assignment(n).master for n in (names or ASSIGNMENTS)]
     files += sorted(KINLAB.rglob("*.py")) + sorted(SOLUTIONS.rglob("*.py"))
     files += [ROOT / "grader" / f"{m}.py" for m in ("exercises", "cases", "mistakes", "assign",
-                                                      "gradescope_run", "site_exercises")]
+                                                      "questions", "gradescope_run", "runner",
+                                                      "site_exercises")]
+    files += sorted(GRADE.glob("*.py"))  # the grading kit the zip ships
     for f in files:
         h.update(str(f.relative_to(ROOT)).encode())
         h.update(f.read_bytes())

@@ -13,6 +13,7 @@ import argparse
 import importlib
 import inspect
 import logging
+import shlex
 import sys
 import zipfile
 from pathlib import Path
@@ -123,6 +124,10 @@ def cmd_grade(args):
     print(run.summary, end="")
     print(f"gradebook: {run.out / 'gradebook.csv'} ({run.graded_now} graded now, "
           f"{run.skipped} already in the journal, {run.seconds:.1f} s)")
+    if run.written:
+        print(f"written answers: {run.written}; put their scores in "
+              f"{run.written.with_name(written.SCORES)}, then run: python -m grader hand-scores "
+              f"{args.assignment} {shlex.quote(str(run.out))}")
     look = {s: n for s, n in run.statuses.items() if n and s != "graded"}
     if look:
         print(f"{sum(look.values())} of {len(run.entries)} rows need a look ("
@@ -133,7 +138,8 @@ def cmd_grade(args):
 
 def cmd_try_zip(args):
     try:
-        results = gradescope.run_like_gradescope(args.zip, args.submission, keep=args.keep)
+        results = gradescope.run_like_gradescope(args.zip, args.submission, keep=args.keep,
+                                                 progress=True)
     except (OSError, KeyError, zipfile.BadZipFile) as err:
         raise RuntimeError(str(err)) from err
     print("\n".join(gradescope.describe(results)))

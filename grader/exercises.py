@@ -469,47 +469,6 @@ def cases_of(name, function):
     return found
 
 
-def groups(cases):
-    """The groups of a question's cases in order of appearance, with their total points.
-
-    >>> groups(all_cases("frames")["to_coords"])
-    [('public', 5.0, False), ('random', 4.0, True), ('edge', 1.0, True), ('batch', 4.0, True), ('errors', 3.0, True)]
-    """
-    out = {}
-    for case in cases:
-        points, hidden = out.get(case["group"], (0.0, case["hidden"]))
-        out[case["group"]] = (points + float(case["points"]), hidden)
-    return [(g, p, h) for g, (p, h) in out.items()]
-
-
-_KINDS = {"random": "random inputs", "edge": "edge cases", "batch": "batches",
-          "errors": "bad input (ValueError)", "euler": "method='euler'", "exact": "method='exact'"}
-
-
-def pass_note(cases):
-    """What a passed public test did and did not check (otter shows it as the success message).
-
-    >>> pass_note(all_cases("frames")["to_coords"])  # doctest: +NORMALIZE_WHITESPACE
-    'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and
-    bad input (ValueError)'
-    >>> pass_note(all_cases("rotations")["elementary"])
-    'passed the 6 public cases; the hidden tests also check each of rotx, roty and rotz on its own'
-    """
-    public = sum(not c["hidden"] for c in cases)
-    functions = {c["function"] for c in cases if c.get("kind") != "value"}
-    hidden = [g for g, _, h in groups(cases) if h]
-    kinds = [_KINDS.get(g, g) for g in hidden if g not in functions]
-    own = [g for g in hidden if g in functions]  # one group per function (see _elementary_xyz)
-    if own:
-        kinds.append(f"each of {', '.join(own[:-1])} and {own[-1]} on its own" if len(own) > 1
-                     else f"{own[0]} on its own")
-    text = f"passed the {public} public case{'s' * (public != 1)}"
-    if not kinds:
-        return text
-    listed = ", ".join(kinds[:-1]) + " and " + kinds[-1] if len(kinds) > 1 else kinds[0]
-    return f"{text}; the hidden tests also check {listed}"
-
-
 # ----------------------------------------------------------------------------- value questions
 # Questions whose answer is a number, a choice or a set of choices, not a function. Each builder
 # computes its answer from the reference (or, for a definition, from the data that the prompt

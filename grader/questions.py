@@ -232,7 +232,9 @@ class Summary:
     @property
     def hidden_points(self):
         """Points of the hidden cases (the autograder's, beyond what ``grader.check`` runs)."""
-        from .exercises import all_cases, groups
+        from kinlab.checks import groups
+
+        from .exercises import all_cases
         return sum(p for _, p, hidden in groups(all_cases(self.assignment)[self.name]) if hidden)
 
 

@@ -15,16 +15,19 @@ the file descriptor ``CHANNEL_FD``::
      "timeouts": [...], "crashes": [...], "notes": [...], "restarts": 0,
      "timing": {"imports": 0.09, "grading": 0.03}}
 
-Two processes share the work. The *supervisor* (this process) never runs submitted code: it forks
-a *worker*, which gives up root for a uid of its own (so it cannot signal, trace or read the
-supervisor, and never holds the channel), executes the code cells in order in a fresh namespace
-(otter plumbing and shell/magic lines skipped; a cell that raises is recorded and the next one
-runs, as in otter), then evaluates each call with :func:`kinlab.checks.evaluate` and sends the
-encoded values back over its own pipe. The supervisor times every cell and call: when one hangs
-(even in C, where no Python signal handler runs) or kills its process, the supervisor kills the
-worker and starts a fresh one that skips what already failed, so the rest of the submission is
-still graded. A worker can lie on its pipe, but only about the outputs for the inputs it was given,
-which is what computing them honestly would give; the trusted parent compares, outside.
+Two processes share the work. The *supervisor* (this process) never runs submitted code: it makes
+itself non-dumpable (its ``/proc/<pid>/fd`` and ptrace closed to a process of the same uid) and
+forks a *worker*, which gives up root for a uid of its own where it runs as root (so it cannot
+signal, trace or read the supervisor; without root, bubblewrap's user namespace and the non-
+dumpable supervisor keep the channel out of its reach), never holds the channel, executes the code
+cells in order in a fresh namespace (otter plumbing and shell/magic lines skipped; a cell that
+raises is recorded and the next one runs, as in otter), then evaluates each call with
+:func:`kinlab.checks.evaluate` and sends the encoded values back over its own pipe. The supervisor
+times every cell and call: when one hangs (even in C, where no Python signal handler runs) or kills
+its process, the supervisor kills the worker and starts a fresh one that skips what already failed,
+so the rest of the submission is still graded. A worker can lie on its pipe, but only about the
+outputs for the inputs it was given, which is what computing them honestly would give; the trusted
+parent compares, outside.
 
 Tampering that the worker sees in itself (numpy, builtins, json, pickle or kinlab.checks replaced,
 reads of /etc or the home folder, network, processes, gc or trace tricks, unpickling) is reported
@@ -52,6 +55,9 @@ MAX_JOB = 64 << 20
 MAX_MESSAGE = 32 << 20
 WORKER_OUTPUT_KEEP = 16 << 10
 MAX_RESTARTS = 12
+WITHHELD = ("an error (its message is not shown: the cell ran again after hidden cases had run, "
+            "so it could tell their inputs)")
+NOTE_WITHHELD = "sent a note while hidden cases ran (its text is withheld: it could tell their inputs)"
 
 _MAGIC = re.compile(r"^\s*[%!]")
 # %time/%timeit run their statement in IPython: so do we
@@ -321,6 +327,10 @@ class Supervisor:
         self.timing = {}
         self.ids = {c["id"] for c in job["calls"]}
         self.functions = {c["id"]: c["function"] for c in job["calls"]}
+        self.hidden = {c["id"] for c in job["calls"] if c.get("hidden")}
+        self.hidden_ran = False  # a hidden call has started: what the submission says is tainted
+        self.late = False  # the current worker started after a hidden call
+        self.order = []  # the current worker's steps still to come, in the order it takes them
 
     def note(self, text):
         if len(self.notes) < 50 and text not in self.notes:
@@ -329,6 +339,9 @@ class Supervisor:
     def run(self, evaluate):
         while True:
             todo = [c for c in self.job["calls"] if c["id"] not in self.results]
+            self.late = self.hidden_ran
+            self.order = [("cell", i) for i in range(len(self.job["cells"]))
+                          if i not in self.skip_cells] + [("call", c["id"]) for c in todo]
             if not self._one_worker(todo, evaluate):
                 break
             if self.restarts >= MAX_RESTARTS:
@@ -352,9 +365,12 @@ class Supervisor:
         try:
             pid = os.fork()
         except OSError as err:
-            self.crashes.append(f"could not start the submission: {err}")
             for fd in (msg_r, msg_w, out_r, out_w):
                 os.close(fd)
+            if self.restarts == 0:  # the first worker: no code of the submission has run yet
+                raise CouldNotStart(f"could not fork the submission's process "
+                                    f"({err.strerror or err})") from err
+            self.crashes.append(f"could not start the submission: {err}")  # its own processes
             return False
         if pid == 0:
             os.close(msg_r)
@@ -467,7 +483,15 @@ class Supervisor:
                             "message": f"not run: an earlier case of {function} {message}"})
 
     def _message(self, line, step, ended):
-        """Act on one worker message; returns the current step and whether the worker ended."""
+        """Act on one worker message; returns the current step and whether the worker ended.
+
+        The submission runs in the worker and can write to its pipe, so a message is taken only
+        where the worker itself would send it: a step only as the next of the worker's steps
+        (cells in order, then calls in order), a cell error only for the cell running, a result
+        only for the call running. Public calls run first (:func:`grader.grade.protocol.calls_of`);
+        once a hidden call has started, no text of the submission's is kept (a cell error of a
+        worker started after that, a note), since it could carry the hidden inputs.
+        """
         try:
             msg = json.loads(line, parse_constant=_no_constant)  # NaN would break the report
             tag = msg[0]
@@ -477,31 +501,46 @@ class Supervisor:
         if ended:
             self.note("the worker kept sending after it ended")
             return step, ended
-        if tag == "cell" and isinstance(msg[1], int):
-            return ("cell", msg[1]), ended
-        if tag == "call" and msg[1] in self.ids:
-            return ("call", msg[1]), ended
-        if tag == "cell_error" and len(msg) == 3 and type(msg[1]) is int and \
+        if tag in ("cell", "call") and len(msg) == 2:
+            if (tag, msg[1]) not in self.order:
+                self.note(f"the worker sent a {tag} step out of order")
+                return step, ended
+            del self.order[:self.order.index((tag, msg[1])) + 1]  # steps skipped stay skipped
+            if tag == "call" and msg[1] in self.hidden:
+                self.hidden_ran = True
+            return (tag, msg[1]), ended
+        if tag == "cell_error" and len(msg) == 3 and step == ("cell", msg[1]) and \
                 type(msg[2]) is str:
-            self.cell_errors.setdefault(str(msg[1]), msg[2][:400])
-        elif tag == "result" and len(msg) == 3 and msg[1] in self.ids:
+            self.cell_errors.setdefault(str(msg[1]), WITHHELD if self.late else msg[2][:400])
+        elif tag == "result" and len(msg) == 3 and step == ("call", msg[1]):
             if msg[1] in self.results:
                 self.note(f"the worker sent {msg[1]} twice")
             else:
                 self.results[msg[1]] = msg[2]
+        elif tag in ("cell_error", "result"):
+            self.note(f"the worker sent a {tag} for a step that was not running")
         elif tag == "notes" and isinstance(msg[1], list):
             for text in msg[1][:50]:
-                self.note(str(text)[:300])
+                text = str(text)[:300]
+                if text not in self.notes:  # sent at once, then again at the end
+                    self.note(NOTE_WITHHELD if self.hidden_ran else text)
         elif tag == "end":
             return None, True
         else:
-            self.note(f"the worker sent an unexpected message {str(tag)[:40]!r}")
+            self.note("the worker sent an unexpected message")
         return step, ended
 
-    @staticmethod
-    def _kill(pid):
-        """Kill the worker's group, then every process of the sandbox but this one (root may)."""
-        for target in (-pid, -1):
+    def _kill(self, pid):
+        """Kill the worker's group, then what else the worker left: in a PID namespace of the
+        sandbox's own (``"pid_namespace": true`` in the job), every process but this one; else,
+        as root, every process of the worker's uid (nothing else runs as it); else nothing
+        more (the worker has this process's uid: -1 would be every process of the user's)."""
+        targets = [-pid]
+        if self.job.get("pid_namespace"):
+            targets.append(-1)
+        elif os.geteuid() == 0 and self.job["uid"] != 0:
+            targets += _processes_of(self.job["uid"])
+        for target in targets:
             try:
                 os.kill(target, signal.SIGKILL)
             except (ProcessLookupError, PermissionError):
@@ -519,6 +558,18 @@ class Supervisor:
                 status = _status(code)
 
 
+def _processes_of(uid):
+    """The pids of the processes whose owner is ``uid``."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        try:
+            if entry.isdigit() and os.stat(f"/proc/{entry}").st_uid == uid:
+                pids.append(int(entry))
+        except OSError:
+            pass
+    return pids
+
+
 def _no_constant(name):
     raise ValueError(f"{name} is not plain JSON")
 
@@ -530,8 +581,27 @@ def _status(code):
     return f"exit code {os.WEXITSTATUS(code)}"
 
 
+class CouldNotStart(Exception):
+    """The first worker could not be forked (out of processes): no code of the submission ran,
+    so the report says ``"could_not_start"`` (the grader's error, graded again on a rerun), not a
+    crash of the submission's."""
+
+
+PR_SET_DUMPABLE = 4
+
+
 def main():
     started = time.monotonic()
+    # Before any worker exists: not dumpable, this process's /proc/<pid>/fd, mem and environ and
+    # ptrace are closed to a process of the same uid without CAP_SYS_PTRACE (without root, the
+    # worker has this uid), so the worker cannot reach the result channel. A fork inherits the
+    # flag: the worker is made dumpable again (its own /proc/self stays its own to write), which
+    # gives it nothing of the supervisor's.
+    import ctypes
+    libc = ctypes.CDLL(None, use_errno=True)
+    if libc.prctl(PR_SET_DUMPABLE, 0, 0, 0, 0) != 0:
+        raise OSError(ctypes.get_errno(), "prctl(PR_SET_DUMPABLE, 0) failed")
+    os.register_at_fork(after_in_child=lambda: libc.prctl(PR_SET_DUMPABLE, 1, 0, 0, 0))
     channel = int(sys.argv[1])
     job = json.loads(sys.stdin.buffer.read(MAX_JOB))
     os.close(0)
@@ -541,7 +611,12 @@ def main():
     signal.signal(signal.SIGCHLD, signal.SIG_DFL)
     supervisor = Supervisor(job, channel)
     supervisor.timing["imports"] = round(supervisor.start - started, 4)
-    supervisor.run(evaluate)
+    try:
+        supervisor.run(evaluate)
+    except CouldNotStart as err:
+        _send(channel, {"results": {}, "cell_errors": {}, "timeouts": [], "crashes": [],
+                        "notes": [], "restarts": 0, "could_not_start": str(err),
+                        "timing": dict(supervisor.timing)})
     os._exit(0)
 
 

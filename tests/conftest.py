@@ -8,13 +8,19 @@ that need fewer or more examples say so with their own ``@settings(max_examples=
 
 import functools
 import http.server
+import json
+import os
 import threading
+import uuid
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
 
 from grader import site
 from grader.browser import CHROMIUM_ARGS, ensure_chromium
+
+WRONG = Path(__file__).parent / "corpus" / "wrong"
 
 settings.register_profile("kinematics", deadline=None, derandomize=True, max_examples=50,
                           suppress_health_check=[HealthCheck.too_slow])
@@ -24,6 +30,64 @@ settings.load_profile("kinematics")
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
         pass
+
+
+def wrong_notebooks(name, correct, folder):
+    """The known-wrong corpus (``tests/corpus/wrong/<name>/``) as notebooks in ``folder``: each
+    wrong definition is appended to the ``correct`` notebook (a dict), at most one wrong version
+    of each function per notebook, so a handful of notebooks covers the corpus. Returns
+    ``[(path, {function: corpus file}), ...]`` (empty without a corpus)."""
+    from grader.cases import GRADED
+
+    rounds = []
+    for f in sorted((WRONG / name).glob("*.py")):
+        function = next(line.split("(")[0][4:] for line in f.read_text().splitlines()
+                        if line.startswith("def ") and line.split("(")[0][4:] in
+                        GRADED[name][1])
+        spot = next((r for r in rounds if function not in r), None)
+        if spot is None:
+            spot = {}
+            rounds.append(spot)
+        spot[function] = f
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for k, chosen in enumerate(rounds):
+        nb = json.loads(json.dumps(correct))
+        nb["cells"] += [{"cell_type": "code", "metadata": {}, "outputs": [],
+                         "execution_count": None, "source": f.read_text()}
+                        for f in chosen.values()]
+        path = folder / f"wrong{k}.ipynb"
+        path.write_text(json.dumps(nb))
+        out.append((path, chosen))
+    return out
+
+
+@pytest.fixture(scope="session")
+def wrong():
+    """:func:`wrong_notebooks`, for test modules (they cannot import this file)."""
+    return wrong_notebooks
+
+
+@pytest.fixture(scope="session")
+def our_processes():
+    """A function listing the live processes this test session started, at any depth (graders,
+    bubblewrap and what runs inside): each inherits a tag of this session in its environment.
+    A test looks at its own processes only, not at another grading on the same machine."""
+    tag = f"KINLAB_TEST_SESSION={uuid.uuid4().hex}".encode()
+    os.environ["KINLAB_TEST_SESSION"] = tag.split(b"=")[1].decode()
+
+    def alive():
+        pids = []
+        for pid in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                environ = Path(f"/proc/{pid}/environ").read_bytes().split(b"\0")
+                state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+            except OSError:
+                continue
+            if tag in environ and state != "Z" and int(pid) != os.getpid():
+                pids.append(int(pid))
+        return pids
+    return alive
 
 
 @pytest.fixture(scope="session")

@@ -15,7 +15,7 @@ import pytest
 
 from grader import grade, samples
 from grader.assign import otter_run
-from grader.cases import GRADED, REFERENCE
+from grader.cases import REFERENCE
 from grader import exercises
 from grader.exercises import all_cases
 from kinlab.checks import decode, encode, evaluate
@@ -237,7 +237,6 @@ def otter_scores(zip_path, notebook, out):
 
 
 ASSIGNMENTS = list(exercises.ASSIGNMENTS)
-WRONG = ROOT / "tests" / "corpus" / "wrong"
 
 
 def otter_outputs(name, tmp_path):
@@ -266,33 +265,15 @@ def test_scores_equal_otter_run(tmp_path, name):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ASSIGNMENTS)
-def test_known_wrong_scores_equal_otter_run(tmp_path, name):
-    """The known-wrong corpus (``tests/corpus/wrong/<a>/``): each wrong definition is appended to
-    the correct sample; notebooks hold at most one wrong version of each function, so a handful
-    of otter runs covers the corpus. Our per-question scores must be otter's own."""
-    files = sorted((WRONG / name).glob("*.py"))
-    if not files:
-        pytest.skip(f"no known-wrong corpus for {name}")
+def test_known_wrong_scores_equal_otter_run(tmp_path, name, wrong):
+    """The known-wrong corpus (``tests/corpus/wrong/<a>/``, as notebooks: ``wrong`` of
+    conftest.py): our per-question scores must be otter's own."""
     build, zip_path = otter_outputs(name, tmp_path)
-    correct = samples.make(name, build)["correct"]
-    rounds = []
-    for f in files:
-        function = next(line.split("(")[0][4:] for line in f.read_text().splitlines()
-                        if line.startswith("def ") and line.split("(")[0][4:] in
-                        GRADED[name][1])
-        spot = next((r for r in rounds if function not in r), None)
-        if spot is None:
-            spot = {}
-            rounds.append(spot)
-        spot[function] = f
+    made = wrong(name, samples.make(name, build)["correct"], tmp_path / "subs")
+    if not made:
+        pytest.skip(f"no known-wrong corpus for {name}")
+    rounds = [chosen for _, chosen in made]
     subs = tmp_path / "subs"
-    subs.mkdir()
-    for k, chosen in enumerate(rounds):
-        nb_ = json.loads(json.dumps(correct))
-        nb_["cells"] += [{"cell_type": "code", "metadata": {}, "outputs": [],
-                          "execution_count": None, "source": f.read_text()}
-                         for f in chosen.values()]
-        (subs / f"wrong{k}.ipynb").write_text(json.dumps(nb_))
     run = grade.grade(name, [subs], tmp_path / "ours", jobs=2, progress=False, summary=False)
     ours = {Path(e["submission"]).stem: e for e in run.entries}
     for k, chosen in enumerate(rounds):
@@ -429,3 +410,182 @@ def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, 
     assert by["partial.ipynb"]["status"] == "error" and "KeyError" in by["partial.ipynb"]["detail"]
     assert by["correct.ipynb"]["status"] == "graded" and by["correct.ipynb"]["total"] == POSSIBLE["rotations"]
     assert len((tmp_path / "o" / "journal.jsonl").read_text().splitlines()) == 4
+
+
+# --------------------------------------------------------------------------- the instructor's data
+
+def test_a_path_that_does_not_exist_is_a_usage_error_and_writes_nothing(tmp_path):
+    out = tmp_path / "g"
+    done = subprocess.run([sys.executable, "-m", "grader", "grade", "rotations",
+                           str(tmp_path / "submisions"), "--out", str(out)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert done.returncode == 2 and "no such file or folder" in done.stderr, done.stderr
+    assert "submisions" in done.stderr and not out.exists()
+
+
+def test_an_output_folder_of_another_assignment_is_refused(tmp_path):
+    folder = sample_folder(tmp_path)
+    grade.grade("rotations", [folder / "correct.ipynb"], tmp_path / "o", progress=False,
+                summary=False)
+    before = (tmp_path / "o" / "gradebook.csv").read_bytes()
+    with pytest.raises(ValueError, match="another assignment"):
+        grade.grade("odometry", [folder / "correct.ipynb"], tmp_path / "o", progress=False)
+    assert (tmp_path / "o" / "gradebook.csv").read_bytes() == before
+
+
+def test_grade_says_where_the_written_answers_are_with_a_command_that_runs(tmp_path):
+    folder = SAMPLES / "odometry"
+    if not (folder / "correct.ipynb").exists():
+        pytest.skip("no samples: run `python -m grader build`")
+    out = tmp_path / "my grades"
+    done = subprocess.run([sys.executable, "-m", "grader", "grade", "odometry",
+                           str(folder / "correct.ipynb"), "--out", str(out), "--jobs", "1"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert done.returncode == 0, done.stderr
+    line = next(ln for ln in done.stdout.splitlines() if ln.startswith("written answers:"))
+    assert str(out / "written.html") in line and str(out / "hand_scores.csv") in line
+    command = line.split("then run: ", 1)[1]
+    merged = subprocess.run(command, shell=True, capture_output=True, text=True, cwd=ROOT,
+                            timeout=120, env={**os.environ, "PATH": os.path.dirname(sys.executable)
+                                              + os.pathsep + os.environ["PATH"]})
+    assert merged.returncode == 0 and "not graded yet" in merged.stdout, merged.stderr
+
+
+def test_a_function_that_always_raises_earns_no_bad_input_point():
+    """Points for refusing bad input come with a function that computes: in grader.check (the
+    public cases, in one process) and in the batch grader's judge alike."""
+    from grader.grade.scoring import score
+    from kinlab.checks import check_cases
+
+    def refuse(*args, **kwargs):
+        raise ValueError("refused")
+
+    for name in ASSIGNMENTS:
+        questions = all_cases(name)
+        results = {c["id"]: evaluate(refuse, c) for q in questions.values() for c in q}
+        scores, _, _ = score(questions, results)
+        assert sum(scores.values()) == 0, name
+    cases = all_cases("transforms")["homogeneous"]
+    public = [c for c in cases if not c["hidden"] and c["expect"].get("kind") == "error"]
+    with pytest.raises(AssertionError, match="refusing bad input earns points only"):
+        check_cases({"homogeneous": refuse}, public,
+                    context_cases=[c for c in cases if not c["hidden"]])
+
+
+# --------------------------------------------------------------------------- folders and names
+
+def _remove_deep(top):
+    """Remove a folder of any depth without recursion (pytest's own clean-up recurses)."""
+    stack = [top]
+    while stack:
+        folder = stack[-1]
+        entries = list(os.scandir(folder))
+        subdirs = [e.path for e in entries if e.is_dir(follow_symlinks=False)]
+        if subdirs:
+            stack += subdirs
+            continue
+        for e in entries:
+            os.unlink(e.path)
+        os.rmdir(stack.pop())
+
+
+def test_a_deep_folder_and_one_that_cannot_be_listed_each_get_rows(tmp_path, monkeypatch, request):
+    folder = sample_folder(tmp_path)
+    subs = tmp_path / "class"
+    deep = subs / "repo"  # a student's repository, 1100 levels deep
+    deep.mkdir(parents=True)
+    for _ in range(1100):
+        deep = deep / "d"
+        deep.mkdir()  # os.makedirs recurses: it cannot make this
+    request.addfinalizer(lambda: _remove_deep(subs / "repo"))  # nor shutil.rmtree remove it
+    (deep / "deep.ipynb").write_bytes((folder / "correct.ipynb").read_bytes())
+    (subs / "locked").mkdir()
+    (subs / "locked" / "hidden_from_us.ipynb").write_bytes(b"{}")
+    real = os.scandir
+
+    def scandir(path="."):
+        if os.fspath(path).endswith("locked"):
+            raise PermissionError(13, "Permission denied", os.fspath(path))
+        return real(path)
+
+    monkeypatch.setattr(os, "scandir", scandir)  # root reads every folder: refuse one here
+    run = grade.grade("rotations", [subs], tmp_path / "o", jobs=2, progress=False, summary=False)
+    by = {Path(e["path"]).name: e for e in run.entries}
+    assert by["deep.ipynb"]["status"] == "graded"
+    assert by["deep.ipynb"]["total"] == POSSIBLE["rotations"]
+    assert by["locked"]["status"] == "invalid"
+    assert "could not list (PermissionError: Permission denied)" in by["locked"]["detail"]
+    assert str(tmp_path) not in by["locked"]["detail"]
+
+
+def test_a_class_folder_that_cannot_be_read_is_a_row_and_exit_1(tmp_path, monkeypatch):
+    subs = tmp_path / "class"
+    subs.mkdir()
+    real = os.scandir
+    monkeypatch.setattr(os, "scandir", lambda path=".": (_ for _ in ()).throw(
+        PermissionError(13, "Permission denied")) if Path(path) == subs else real(path))
+    from grader import cli
+    args = cli.parser().parse_args(["grade", "rotations", str(subs), "--out", str(tmp_path / "o")])
+    assert cli.cmd_grade(args) == 1
+    [row] = list(csv.DictReader(open(tmp_path / "o" / "gradebook.csv")))
+    assert row["status"] == "invalid" and "could not list" in row["detail"]
+
+
+def test_a_late_file_keeps_every_name_in_every_output(tmp_path):
+    """A resume after a late file whose name collides: each file keeps the name it had, in the
+    gradebook, written.html and hand_scores.csv alike, and the hand scores merge."""
+    from grader import written
+    folder = SAMPLES / "odometry"
+    if not (folder / "correct.ipynb").exists():
+        pytest.skip("no samples: run `python -m grader build`")
+    first, late = tmp_path / "a", tmp_path / "b"
+    first.mkdir()
+    late.mkdir()
+    (first / "ann.ipynb").write_bytes((folder / "correct.ipynb").read_bytes())
+    out = tmp_path / "o"
+    grade.grade("odometry", [first], out, progress=False, summary=False)
+    (late / "ann.ipynb").write_bytes((folder / "partial.ipynb").read_bytes())
+    (late / "Ann.ipynb").write_bytes((folder / "blank.ipynb").read_bytes())
+    run = grade.grade("odometry", [first, late], out, progress=False, summary=False)
+    names = [e["submission"] for e in run.entries]
+    assert names[0] == "ann.ipynb" and len({n.casefold() for n in names}) == 3, names
+    hand = list(csv.DictReader(open(out / "hand_scores.csv", encoding="utf-8")))
+    assert [r["submission"] for r in hand] == names
+    page = (out / "written.html").read_text()
+    assert all(f"<h3>{n}</h3>" in page for n in names)
+    rows = list(csv.reader(open(out / "hand_scores.csv", encoding="utf-8")))
+    for r in rows[1:]:
+        r[1] = "1"
+    with open(out / "hand_scores.csv", "w", newline="", encoding="utf-8") as f:
+        csv.writer(f).writerows(rows)
+    assert written.merge(out / "gradebook.csv", out / "hand_scores.csv",
+                         written.points("odometry")) == []
+
+
+def test_a_sandbox_that_cannot_start_is_an_error_row_that_a_rerun_grades(tmp_path, monkeypatch):
+    """Out of processes, the machine's doing: the row says so (status error), is not journaled,
+    and the next run grades it as usual; the other rows are graded."""
+    from grader import sandbox
+    from grader.grade import command
+    folder = sample_folder(tmp_path)
+    real = sandbox.run_many
+
+    def run_many(tasks, jobs=None):
+        for key, outcome in real(tasks, jobs):
+            if Path(key).name == "correct.ipynb":
+                outcome.ended, outcome.stderr = "unstarted", b"[Errno 11] Resource unavailable"
+            yield key, outcome
+
+    monkeypatch.setattr(command.sandbox, "run_many", run_many)
+    out = tmp_path / "o"
+    run = grade.grade("rotations", [folder], out, jobs=2, progress=False, summary=False)
+    by = {e["submission"]: e for e in run.entries}
+    assert by["correct.ipynb"]["status"] == "error"
+    assert "could not start" in by["correct.ipynb"]["detail"]
+    assert "again" in by["correct.ipynb"]["detail"]
+    assert len((out / "journal.jsonl").read_text().splitlines()) == 3
+    monkeypatch.setattr(command.sandbox, "run_many", real)
+    again = grade.grade("rotations", [folder], out, jobs=2, progress=False, summary=False)
+    assert (again.graded_now, again.skipped) == (1, 3)
+    assert {e["submission"]: e for e in again.entries}["correct.ipynb"]["total"] == \
+        POSSIBLE["rotations"]

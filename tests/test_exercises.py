@@ -9,7 +9,8 @@ import pytest
 from grader.assign import (master_config, master_in_sync, read_master, render_tests,
                            solution_cells, solution_source)
 from grader.cases import GRADED, REFERENCE
-from grader.exercises import ASSIGNMENTS, PUBLIC, VALUE_QUESTIONS, all_cases, groups
+from grader.exercises import ASSIGNMENTS, PUBLIC, VALUE_QUESTIONS, all_cases
+from kinlab.checks import groups
 from grader.questions import question as question_record
 from kinlab.checks import evaluate, judge
 

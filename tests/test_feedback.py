@@ -317,3 +317,104 @@ def test_a_stub_in_a_question_of_several_functions_is_told_once():
     text = _feedback({"rotx": rotx, "roty": roty}, cases)
     assert text.count("rotx") == 1 and "your rotx is not written yet" in text, text
     assert "your roty fails" in text and "likely mistake (transpose)" in text
+
+
+# --------------------------------------------------------------------------- issue 23: the words
+
+BLANK_ATTEMPT = """
+import numpy as np
+from grader.exercises import all_cases
+from kinlab.checks import check_cases
+
+def rotx(theta):
+    ...
+
+def roty(theta):
+    ...
+
+answers = {v: ... for v in ("dof_epuck", "controls_epuck", "dof_car", "controls_car")}
+for assignment, question, namespace in [("rotations", "elementary", {"rotx": rotx, "roty": roty}),
+                                        ("odometry", "mobile_dof", answers)]:
+    try:
+        check_cases(namespace, all_cases(assignment)[question])
+    except AssertionError as err:
+        print(err)
+"""
+
+
+def test_messages_come_in_the_order_of_the_cases_whatever_the_hash_seed():
+    """A blank attempt (two stubs, a function never defined, four answers left `...`): the same
+    text under every PYTHONHASHSEED (the stubs were once listed in the order of a set)."""
+    import os
+    import subprocess
+    import sys
+    root = Path(__file__).resolve().parent.parent
+    texts = set()
+    for seed in ("0", "1", "2", "3", "12345"):
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        proc = subprocess.run([sys.executable, "-c", BLANK_ATTEMPT], capture_output=True,
+                              text=True, env=env, cwd=root, timeout=120)
+        assert proc.returncode == 0, proc.stderr
+        texts.add(proc.stdout)
+    assert len(texts) == 1, texts
+    lines = texts.pop().splitlines()
+    assert lines[:3] == ["your rotx is not written yet: replace the `...` in its body with your code",
+                         "your roty is not written yet: replace the `...` in its body with your code",
+                         "rotz is not defined: run the cell that defines it"]
+    set_lines = [l.split(":")[0] for l in lines if l.endswith("is not set")]
+    assert set_lines == [f"hidden test mobile_dof-{k} (the value of {v}, the {robot})"
+                         for k, v, robot in [(5, "dof_epuck", "e-puck"), (6, "controls_epuck", "e-puck"),
+                                             (7, "dof_car", "car"), (8, "controls_car", "car")]]
+
+
+def test_every_group_is_said_in_words():
+    """No hidden test is "a case of the kind 'cw'": every group of the exercises has words (in
+    kinlab.checks) or is named after the function or the answer it checks."""
+    from grader.exercises import ASSIGNMENTS
+    from kinlab.checks import _ANSWER_WORDS, _GROUP_WORDS, _case_kind
+    for assignment in ASSIGNMENTS:
+        for question, cases in all_cases(assignment).items():
+            for case in (c for c in cases if c["hidden"]):
+                group, kind = case["group"], _case_kind(case)
+                if case.get("kind") == "value":
+                    assert group in _ANSWER_WORDS or group in (case["function"], "value"), group
+                    assert kind.startswith(f"the value of {case['function']}"), kind
+                else:
+                    assert group in _GROUP_WORDS or group == case["function"], (question, group)
+                assert "of the kind" not in kind and "a case" != kind, kind
+
+
+def test_pass_notes_say_what_the_hidden_tests_check_in_words():
+    import re
+
+    import yaml
+
+    from grader.assign import pass_note
+    from grader.exercises import ASSIGNMENTS
+    notes = {q: pass_note(cases) for a in ASSIGNMENTS for q, cases in all_cases(a).items()}
+    assert notes["R_AB_drawn"] == ("passed the 1 public case (for R_AB_drawn only the form); the "
+                                   "hidden tests also check the value of R_AB_drawn")
+    assert notes["circle_wheels"] == ("passed the 2 public cases (for circle_wheels_cw only the "
+                                      "form); the hidden tests also check the value of "
+                                      "circle_wheels_cw (the clockwise circle)")
+    assert notes["mobile_dof"].endswith("the hidden tests also check the values of dof_epuck and "
+                                        "controls_epuck (the e-puck) and the values of dof_car "
+                                        "and controls_car (the car)")
+    assert notes["odometry_step"].endswith("bad input (ValueError) and method='midpoint'")
+    assert notes["right_handed"] == "passed the 1 public case"
+    for question, note in notes.items():
+        assert yaml.safe_load(f"success_message: {note}") == {"success_message": note}, question
+        assert not re.search(r"\b1 (points|cases|public cases)\b|also check (value|cw|targets|"
+                             r"human|epuck|car|midpoint)\b", note), note
+
+
+def test_counts_agree_with_their_nouns():
+    from kinlab.checks import _case_kind, counted
+    assert [counted(n, "point") for n in (1, 1.0, 2, 0.5)] == ["1 point", "1 point", "2 points",
+                                                              "0.5 points"]
+    case = next(c for c in cases_of("rotations", "rot2d") if c["group"] == "batch")
+    one = dict(case, args=[{"kind": "array", "dtype": "float64", "shape": [1], "value": [0.1]}])
+    assert _case_kind(one).startswith("a batch of 1 input:")
+    rotz = [c for c in cases_of("rotations", "rotz") if not c["hidden"]][:1]
+    text = _feedback({"rotz": lambda theta: np.eye(3)}, rotz)
+    assert text.startswith("your rotz fails 1 of 1 case (the line above")

@@ -7,7 +7,6 @@ with otter's plumbing around them; the other files are submitted as they are.
 
 import csv
 import json
-import os
 import shutil
 from pathlib import Path
 
@@ -93,7 +92,7 @@ def test_corpus_is_big_enough_and_described():
 
 
 @pytest.fixture(scope="module")
-def graded(tmp_path_factory):
+def graded(tmp_path_factory, our_processes):
     ensure_bwrap()
     subs = tmp_path_factory.mktemp("hostile")
     plan = build(subs)
@@ -137,14 +136,7 @@ def test_network_attempts_failed_inside(graded):
         assert failure in text, text
 
 
-def test_no_process_survives(graded):
-    """The daemon, fork bomb and sleeping loops are all gone once the run is over."""
-    mine = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            cmd = Path(f"/proc/{pid}/cmdline").read_bytes()
-        except OSError:
-            continue
-        if b"/opt/grader/runner.py" in cmd:
-            mine.append(pid)
-    assert mine == []
+def test_no_process_survives(graded, our_processes):
+    """The daemon, fork bomb and sleeping loops are all gone once the run is over (no sandbox of
+    this test session is left: what ran inside died with its PID namespace's first process)."""
+    assert our_processes() == []

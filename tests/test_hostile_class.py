@@ -28,11 +28,13 @@ import time
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from grader import grade
 from grader.exercises import ASSIGNMENTS, ROOT, all_cases
-from grader.grade.submissions import MAX_NAME
+from grader.grade.reports import csv_cell
+from grader.grade.submissions import MAX_NAME, fold, printable
 from grader.sandbox import ensure_bwrap
 from kinlab.checks import decode
 
@@ -135,9 +137,10 @@ def read_gradebook(out):
 
 
 def row_of(rows, row):
-    """The gradebook row of an expectation, found by its file name (kept in the ``file`` cell)."""
-    want = "/" + ("s" * 249 + ".ipynb" if row["name"] == "LONG" else row["name"])
-    [got] = [r for r in rows if r["file"].lstrip("'").endswith(want)]
+    """The gradebook row of an expectation, found by its file name (kept in the ``file`` cell, as
+    the gradebook writes it: printable, and safe in a spreadsheet)."""
+    want = csv_cell("/" + printable(file_name(row)))
+    [got] = [r for r in rows if r["file"].endswith(want)]
     return got
 
 
@@ -166,8 +169,10 @@ def test_every_file_has_exactly_one_row(graded):
     _, plan, rows, run, _ = graded
     assert len(rows) == len(plan) == len(run.entries)
     names = [r["submission"] for r in rows]
-    assert len(set(names)) == len(names)
+    assert len({fold(n) for n in names}) == len(names)  # unique under case folding and NFC
     assert all(len(n) <= MAX_NAME and n.isprintable() for n in names), names
+    by_file = {r["file"].rsplit("/", 1)[-1]: r["submission"] for r in rows}
+    assert by_file["Jos\u00e9.ipynb"] != by_file["Jose\u0301.ipynb"].replace("e\u0301", "\u00e9")
 
 
 @pytest.fixture(scope="module")
@@ -214,8 +219,9 @@ def test_feedback_files_do_not_collide(graded):
     _, plan, rows, _, out = graded
     files = list((out / "feedback").iterdir())
     assert len(files) == len(plan)
+    assert len({f.name.casefold() for f in files}) == len(files)  # a case-insensitive disk too
     for r in rows:
-        name = grade.feedback_name(re.sub(r"^'(?=[=+\-@\t\r])", "", r["submission"]))
+        name = grade.feedback_name(re.sub(r"(^|;)(\s*)'(?=[=+\-@])", r"\1\2", r["submission"]))
         assert len(name.encode()) <= 100
         text = (out / "feedback" / name).read_text(encoding="utf-8")
         assert f"Score: **{r['total']} / {r['possible']}**" in text, name
@@ -226,6 +232,9 @@ def test_no_cell_is_a_spreadsheet_formula(graded):
     with open(out / "gradebook.csv", newline="", encoding="utf-8") as f:
         cells = [c for row in csv.reader(f) for c in row]
     assert not [c for c in cells if c[:1] in ("=", "+", "-", "@", "\t", "\r")]
+    # Excel with ';' as its list separator (German, French) splits an unquoted cell there
+    assert not [c for c in cells for part in c.split(";") if part.lstrip()[:1] in "=+-@" and
+                part.lstrip()], [c for c in cells if ";" in c]
     assert "'=HYPERLINK(1).ipynb" in cells
     assert any(c.startswith("'=HYPERLINK") for c in cells)  # the forged note, neutralised
 
@@ -301,7 +310,7 @@ def test_cli_ends_normally_and_says_rows_need_a_look(graded, tmp_path):
     assert "rows need a look" in done.stdout and f"{len(plan)} submissions" in done.stdout
 
 
-def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path):
+def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path, our_processes):
     ensure_bwrap()
     subs = tmp_path / "class"
     subs.mkdir()
@@ -320,8 +329,7 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path):
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     time.sleep(0.5)  # bwrap's --die-with-parent takes the sandboxes down with the grader
-    assert not [p for p in os.listdir("/proc") if p.isdigit() and
-                b"/opt/grader/runner.py" in _cmdline(p)]
+    assert our_processes() == []  # the grader's, not another grading's on this machine
     done_before = len(journal.read_bytes().splitlines())
     assert 0 < done_before < len(plan), "the kill came too late to test anything"
     rerun = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
@@ -340,8 +348,49 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path):
         assert (got["status"], float(got["total"])) == (row["status"], own_score(row, alone))
 
 
-def _cmdline(pid):
-    try:
-        return Path(f"/proc/{pid}/cmdline").read_bytes()
-    except OSError:
-        return b""
+
+def _hidden(text):
+    """The characters of ``text`` that a terminal, spreadsheet or browser acts on or hides."""
+    return sorted({hex(ord(ch)) for ch in text if not ch.isprintable() and ch != "\n"})
+
+
+def test_every_output_shows_every_character(graded):
+    """No ESC, BEL, C1 control, bidi override or other invisible character of a submission's
+    reaches the gradebook, the feedback or the summary raw: `cat gradebook.csv` is safe."""
+    _, _, _, _, out = graded
+    for path in [out / "gradebook.csv", out / "summary.txt", *(out / "feedback").iterdir()]:
+        assert _hidden(path.read_text(encoding="utf-8")) == [], path.name
+    text = (out / "feedback" / "terminal_escapes.ipynb.md").read_text()
+    assert "\\x1b]0;owned\\x07" in text and "\\u202e" in text and "\\x9b" in text
+
+
+def test_forged_worker_messages_reach_no_one(graded):
+    _, _, rows, _, out = graded
+    text = (out / "feedback" / "forged_cell_error.ipynb.md").read_text()
+    assert "FORGED" not in text
+    detail = next(r["detail"] for r in rows if r["file"].endswith("/forged_cell_error.ipynb"))
+    assert "out of order" in detail and "not running" in detail
+
+
+def _float_texts(encoded):
+    """Every float inside an encoded value, as the texts a submission would print."""
+    value = np.asarray(decode(encoded), dtype=float).ravel() if encoded.get("kind") in (
+        "array", "number", "list") else np.array([])
+    return {t for x in value for t in (repr(float(x)), str(float(x)), f"{x:.6f}")}
+
+
+def test_no_feedback_holds_a_hidden_input(graded):
+    """Hidden inputs stay hidden from every submission, whatever it keeps and shows later: a
+    public case called after a hidden one, a cell run again after a worker was killed, a note."""
+    _, _, _, _, out = graded
+    cases = [c for q in all_cases(ASSIGNMENT).values() for c in q]
+    public = set().union(*(_float_texts(a) for c in cases if not c["hidden"] for a in c["args"]),
+                         *(_float_texts(c["expect"]) for c in cases if not c["hidden"]))
+    secret = set().union(*(_float_texts(a) for c in cases if c["hidden"] for a in c["args"]))
+    secret = {t for t in secret - public if len(t) > 6}
+    assert len(secret) > 10
+    stash = (out / "feedback" / "hidden_stash.ipynb.md").read_text()
+    assert "stashed" not in stash and "not shown" in stash  # the cell ran again: withheld
+    for path in (out / "feedback").iterdir():
+        text = path.read_text(encoding="utf-8")
+        assert not [t for t in secret if t in text], path.name

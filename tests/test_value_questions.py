@@ -99,6 +99,157 @@ def test_student_forms_are_accepted():
     assert "should be a list of 6 numbers" in named(form, [1, 2])
 
 
+# --------------------------------------------------------------------------- numbers are numbers
+# Issue 23: numpy scalars, np.int64 counts and the tuple that wheel_speeds returns were refused as
+# "not numbers"; after the form is accepted, the value check names the real mistake.
+
+def case_of(case_id):
+    name = case_id.rsplit("-", 1)[0]
+    return next(c for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a] if q == name
+                for c in all_cases(a)[q] if c["id"] == case_id)
+
+
+def told(case_id, value):
+    """(passed, message) of the answer ``value`` on the case ``case_id``."""
+    verdict = judge(case_of(case_id), evaluate(value, case_of(case_id)), REFERENCE)
+    return verdict.passed, verdict.message
+
+
+T_AB = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 1]])
+
+
+def test_numpy_scalars_in_a_list_are_an_origin():
+    """origin_B_in_A = list(T_AB[:3, 3]): numpy floats in a list, as indexing gives them."""
+    answer = list(T_AB[:3, 3])
+    assert type(answer[0]) is np.float64
+    assert told("origins-1", answer) == (True, "origin_B_in_A: the form is right (the value is "
+                                               "checked by the autograder)")
+    assert told("origins-3", answer)[0]
+    assert told("origins-3", tuple(answer))[0] and told("origins-3", T_AB[:3, 3])[0]
+    passed, message = told("origins-3", list(np.linalg.inv(T_AB)[:3, 3]))  # the inverse's p
+    assert not passed and "likely mistake (inverse taken)" in message
+    assert "should be" not in message and "numpy array" not in message
+
+
+def test_numpy_integers_are_counts_and_a_bool_is_not():
+    assert told("mobile_dof-1", np.int64(3))[0] and told("mobile_dof-5", np.int64(3))[0]
+    assert told("mobile_dof-5", np.float64(3.0))[0] and told("mobile_dof-5", np.array(3))[0]
+    assert told("ik_solutions-1", [np.int64(2), np.int64(1), np.int64(0)])[0]
+    passed, message = told("mobile_dof-5", np.int64(2))  # the motors counted
+    assert not passed and "likely mistake (inputs counted)" in message
+    assert told("mobile_dof-1", True) == (False, "dof_epuck: should be a whole number from 0 to "
+                                                 "20; you gave True: True and False are not "
+                                                 "numbers here")
+    assert not told("mobile_dof-5", True)[0] and not told("mobile_dof-5", np.True_)[0]
+    assert told("mobile_dof-1", [np.int64(3)])[1].endswith(
+        "you gave a list of 1 number: write the number alone")
+    assert told("mobile_dof-1", 2.5)[1].endswith("you gave 2.5")
+    assert told("mobile_dof-1", 25)[1].endswith("from 0 to 20; you gave 25")
+    assert told("mobile_dof-1", "3")[1].endswith("you gave the text '3': write numbers without "
+                                                 "quotes")
+
+
+def test_a_tuple_from_wheel_speeds_is_two_numbers_and_its_real_error_is_told():
+    """circle_wheels = wheel_speeds(...), as the prompt suggests: a tuple of numpy floats."""
+    from solutions.diffdrive import wheel_speeds
+    v, radius = 0.1, 0.2
+    right = wheel_speeds(v, v / radius, 0.0205, 0.052)
+    assert type(right) is tuple and type(right[0]) is np.float64
+    assert told("circle_wheels-1", right)[0]
+    assert told("circle_wheels-1", tuple(np.atleast_1d(w)[0] for w in right))[0]
+    assert told("circle_wheels-1", (np.asarray(right[0]), np.asarray(right[1])))[0]  # 0-d arrays
+    millimetres = wheel_speeds(v, v / radius, 20.5, 52)  # r and d in mm, v in m/s
+    passed, message = told("circle_wheels-1", millimetres)
+    assert not passed and message == "circle_wheels: [-0.629268, 0.639024] is not the answer"
+    passed, message = told("circle_wheels-1", wheel_speeds(v, v * radius, 0.0205, 0.052))
+    assert not passed and "likely mistake (omega = v R)" in message
+    cw = wheel_speeds(0.05, -0.05 / 0.5, 20.5, 52)
+    assert told("circle_wheels-2", cw)[0]  # the public case checks the form only: it is right
+    assert not told("circle_wheels-3", cw)[0]
+    assert told("circle_wheels-3", wheel_speeds(0.05, -0.05 / 0.5, 0.0205, 0.052))[0]
+
+
+def test_a_refusal_says_what_to_change():
+    assert told("circle_wheels-2", (2.5659, 2.3122, 1.0)) == (
+        False, "circle_wheels_cw: should be a list of 2 numbers, e.g. [0.5, -0.3]; you gave 3 "
+               "numbers: [2.5659, 2.3122, 1]")
+    assert told("circle_wheels-2", 2.5659)[1].endswith("you gave the single number 2.5659")
+    assert told("circle_wheels-2", [2.5659, True])[1].endswith(
+        "you gave a list whose item 1 is True: True and False are not numbers here")
+    assert told("circle_wheels-2", [2.5659, None])[1].endswith(
+        "you gave a list whose item 1 is None, not a number")
+    assert told("circle_wheels-2", {2.5659, 2.3122})[1].endswith(
+        "you gave a set: a set has no order, write a list [...] instead")
+    assert told("circle_wheels-2", (np.array([2.5]), np.array([2.3])))[1].endswith(
+        "you gave an array of shape (2, 1): flatten it with np.ravel(...)")
+    assert told("circle_wheels-2", [2.5, np.nan])[1] == (
+        "circle_wheels_cw: contains NaN or infinity: [2.5, nan]; give finite numbers")
+    assert told("R_AB_drawn-1", [[0, 0, -1], [-1, 0, 0], [0, 1, 0]])[0]  # rows as lists
+    assert told("R_AB_drawn-1", np.zeros(9))[1].endswith(
+        "reshape it with np.reshape(..., (3, 3))")
+    assert "put the options in a set, e.g. {'B'}" in told("dof-2", "B")[1]
+
+
+def numeric_forms(value):
+    """An answer of numbers written every way the prompts allow."""
+    forms = [value, value.tolist(), tuple(value.tolist()), list(value), tuple(value)]
+    if value.ndim == 1 and np.all(value == np.round(value)):
+        forms.append([np.int64(x) for x in value])
+    if value.ndim == 2:
+        forms += [[tuple(row) for row in value], list(value)]
+    return forms
+
+
+NUMERIC = [c for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a] for c in all_cases(a)[q]
+           if c["expect"].get("kind") in ("array", "number")]
+
+
+@pytest.mark.parametrize("case", NUMERIC, ids=lambda c: c["id"])
+def test_every_numeric_answer_passes_in_every_form_and_its_mistakes_still_show(case):
+    want = decode(case["expect"])
+    if isinstance(want, float):
+        forms = [want, int(want), np.int64(want), np.float64(want), np.array(want)]
+    else:
+        forms = numeric_forms(want)
+    for form in forms:
+        assert judge(case, evaluate(form, case)).passed, (case["id"], form)
+    for mistake in case["mistakes"]:
+        wrong = decode(mistake["value"])
+        for form in ([np.float64(wrong)] if isinstance(wrong, float) else numeric_forms(wrong)):
+            assert f"likely mistake ({mistake['name']})" in named(case, form), (case["id"], form)
+    bools = True if isinstance(want, float) else np.ones(want.shape, bool).tolist()
+    assert "True and False are not numbers here" in named(case, bools)
+
+
+FORM_PAIRS = [(public, hidden) for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a]
+              for public in all_cases(a)[q] if public["compare"]["how"] == "form"
+              for hidden in all_cases(a)[q] if hidden["hidden"]
+              and hidden["function"] == public["function"]]
+
+
+@pytest.mark.parametrize("public, hidden", FORM_PAIRS, ids=lambda c: c["id"])
+def test_the_public_form_and_the_hidden_value_check_agree_on_the_form(public, hidden):
+    """One rule: what the public case accepts as a form, the hidden case judges by its value
+    (never "should be ..."); what it refuses, the hidden case refuses with the same words."""
+    shape = np.shape(decode(hidden["expect"]))
+    numbers = np.full(shape, 1.0) if shape else 1.0
+    attempts = [numbers, np.float64(2.0), [1.0], True, "1", [True] * 2, (1.0,) * 7, {"A"},
+                ["A", "b"], "A", [[1.0] * 3] * 3, [1.0, None, 2.0], np.int64(4), 40]
+    if shape:
+        attempts += [tuple(np.ravel(numbers)), list(np.ravel(numbers).astype(np.int64))]
+    for attempt in attempts:
+        form = judge(public, evaluate(attempt, public))
+        value = judge(hidden, evaluate(attempt, hidden))
+        if form.passed:
+            assert "should be" not in value.message, (attempt, value.message)
+            continue
+        assert not value.passed, (attempt, value.message)
+        gave = form.message.partition("; you gave ")[2]  # what is wrong with it, what to change
+        assert gave in value.message or (public["compare"]["type"] == "count" and
+                                         value.message.endswith("is not the answer")), \
+            (attempt, form.message, value.message)
+
+
 def test_value_questions_are_a_fifth_of_the_points_and_in_every_assignment():
     total = value = 0.0
     for name in VALUE_QUESTIONS:

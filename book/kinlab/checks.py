@@ -51,7 +51,7 @@ from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_MESSAGE, MAX_NDIM, MAX_T
 
 __all__ = ["encode", "decode", "answer", "form_problem", "evaluate", "judge", "check",
            "check_cases", "check_group", "hidden_feedback", "load_cases", "by_function", "Verdict",
-           "MAX_ITEMS"]
+           "MAX_ITEMS", "counted", "joined", "hidden_checks"]
 
 _DEFAULT_TOL = 1e-9
 
@@ -148,17 +148,68 @@ def _describe(data):
 
 
 # --------------------------------------------------------------------------- value answers
+# One rule for answers that are numbers, wherever a value question asks for them: a Python or
+# numpy number (never a bool), or a list, tuple or numpy array of them (rows of them for a
+# matrix). :func:`answer` turns every such form into one float array (one float for a single
+# number) before it is encoded, and :func:`form_problem` is the one judge of the form of every
+# value answer (a public form-only case and a value case alike): it says what to change.
+
+def counted(n: float, noun: str) -> str:
+    """``n`` and ``noun``, in the plural unless ``n`` is 1: how every count in a message is said.
+
+    >>> counted(1, "point"), counted(2.0, "point"), counted(0.5, "point"), counted(0, "case")
+    ('1 point', '2 points', '0.5 points', '0 cases')
+    """
+    shown = str(int(n)) if float(n).is_integer() else f"{n:g}"
+    return f"{shown} {noun}{'s' * (float(n) != 1)}"
+
+
+def joined(words: Iterable[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``.
+
+    >>> joined(["rotx"]), joined(["rotx", "roty", "rotz"])
+    ('rotx', 'rotx, roty and rotz')
+    """
+    words = list(words)
+    return ", ".join(words[:-1]) + " and " + words[-1] if len(words) > 1 else "".join(words)
+
+
+def _is_number(x):
+    """True for one real number: a Python int or float, a numpy integer or float, or a numeric
+    0-d array; never a bool (True and False are not numbers where a number is asked for)."""
+    if type(x) in (int, float) or isinstance(x, (np.integer, np.floating)):
+        return True
+    return type(x) is np.ndarray and x.ndim == 0 and x.dtype.kind in "iuf"
+
+
+def _numbers(value, _depth=0):
+    """``value`` as a float array if it is numbers (see the rule above), else None: a bool, a
+    text, a set (it has no order), rows of different lengths or anything else is not."""
+    if _is_number(value):
+        return np.asarray(value, dtype=float)
+    if type(value) is np.ndarray:
+        ok = value.dtype.kind in "iuf" and value.ndim <= MAX_NDIM and value.size <= MAX_ITEMS
+        return value.astype(float) if ok else None
+    if type(value) in (list, tuple) and value and _depth < 2 and len(value) <= 64:
+        parts = [_numbers(v, _depth + 1) for v in value]
+        if all(p is not None for p in parts) and len({p.shape for p in parts}) == 1:
+            return np.stack(parts)
+    return None
+
 
 def answer(value):
     """The canonical form of an answer to a value question, before :func:`encode`.
 
     Texts are stripped and upper-cased (options are letters or words: ``" b"`` is ``"B"``); a set,
     list or tuple of texts becomes the sorted list of its distinct texts (order and repeats do not
-    matter in a choice of several options); a list or tuple of numbers becomes a float array.
-    Anything else is left as it is.
+    matter in a choice of several options); numbers (Python or numpy numbers, and lists, tuples
+    and numpy arrays of them) become a float array, a single number a float. Anything else (a
+    bool, a list that holds one) is left as it is, for :func:`form_problem` to say what it is.
 
     >>> answer({"c", "A "}), answer("b"), answer([2, 1, 0])
     (['A', 'C'], 'B', array([2., 1., 0.]))
+    >>> answer([np.float64(-0.12), np.int64(3)]), answer(np.int64(3)), answer((True, 1.0))
+    (array([-0.12,  3.  ]), 3.0, (True, 1.0))
     """
     if type(value) is str:
         return value.strip().upper()[:200]
@@ -166,60 +217,156 @@ def answer(value):
         items = list(value)
         if all(type(v) is str for v in items) and (items or type(value) in (set, frozenset)):
             return sorted({v.strip().upper()[:200] for v in items})
-        if items and all(type(v) in (int, float) for v in items):
-            return np.array(items, dtype=float)
-    return value
+    numbers = _numbers(value)
+    if numbers is None:
+        return value
+    return float(numbers) if numbers.ndim == 0 else numbers
 
 
-def _is_count(data):
-    return (data.get("kind") == "number" and isinstance(data.get("value"), float)
-            and data["value"].is_integer())
+NOT_A_NUMBER = "True and False are not numbers here"
+_EXAMPLE = (0.5, -0.3, 1.2, 0.0, 2.0, -1.5, 0.7, 3.0)
+
+
+def _example(shape):
+    """An answer of ``shape`` to show the form (``[0.5, -0.3]``): never an answer of the book."""
+    if len(shape) == 1:
+        return "[" + ", ".join(str(_EXAMPLE[k % len(_EXAMPLE)]) for k in range(shape[0])) + "]"
+    return "[" + ", ".join([_example(shape[1:]), *["[...]"] * (shape[0] - 1)]) + "]"
+
+
+def _shown(got):
+    """An encoded answer as a student writes it: ``[4.2439, 5.5122]``, ``3``, ``{'A', 'C'}``."""
+    if got.get("kind") == "number" and isinstance(got.get("value"), float):
+        return f"{got['value']:.6g}"
+    if got.get("kind") == "array" and got.get("dtype") != "bool" and len(got["shape"]) == 1:
+        items = [f"{x:.6g}" if isinstance(x, float) else str(x) for x in got["value"]]
+        return "[" + ", ".join(items[:8] + ["..."] * (len(items) > 8)) + "]"
+    return _describe(got)
+
+
+def _given(got):
+    """What an encoded answer that is not the numbers asked for is, in a student's words, and
+    what to change in it (a bool, a text, the wrong container or item)."""
+    kind = got.get("kind")
+    if kind == "bool":
+        return f"{got['value']}: {NOT_A_NUMBER}"
+    if kind == "number":
+        return f"the single number {_shown(got)}"
+    if kind == "str":
+        return f"the text {_describe(got)}: write numbers without quotes"
+    if kind == "array" and got.get("dtype") == "bool":
+        return f"True/False values {_describe(got)}: {NOT_A_NUMBER}"
+    if kind == "array" and len(got.get("shape", ())) == 1:
+        return f"{counted(got['shape'][0], 'number')}: {_shown(got)}"
+    if kind == "array":
+        return f"an array of shape {tuple(got.get('shape', ()))}"
+    if kind in ("list", "tuple") and got.get("items") is None:
+        return f"a {kind} of {counted(got.get('length', 0), 'item')}"
+    if kind in ("list", "tuple"):
+        rows = [(f"item {k}", item) for k, item in enumerate(got["items"])]
+        rows += [(f"row {k}, item {j}", inner) for k, item in enumerate(got["items"])
+                 if item.get("kind") in ("list", "tuple") for j, inner in enumerate(
+                     item.get("items") or ())]  # a matrix's rows, after the rows themselves
+        for where, item in rows:
+            if item.get("kind") == "bool":
+                return f"a {kind} whose {where} is {item['value']}: {NOT_A_NUMBER}"
+            if item.get("kind") not in ("number", "array", "list", "tuple"):
+                return f"a {kind} whose {where} is {_describe(item)}, not a number"
+        return f"a {kind} of {counted(len(got['items']), 'item')} that are not rows of equal length"
+    if kind == "error":
+        return f"a value that could not be read ({_describe(got)})"
+    if got.get("type") in ("set", "frozenset"):
+        return "a set: a set has no order, write a list [...] instead"
+    return _describe(got)
 
 
 def form_problem(got, form):
-    """What is wrong with the form of an encoded answer, or None; ``form`` is a case's compare.
+    """What is wrong with the form of an encoded answer, or None; ``form`` is a case's compare
+    (or the form of its expected answer: see :func:`_form_of`).
 
     ``form["type"]`` is ``"count"`` (a whole number from ``form["low"]`` to ``form["high"]``),
-    ``"choice"`` (one of ``form["options"]``), ``"choices"`` (a set of them), ``"numbers"`` (a
-    list of ``form["length"]`` finite numbers) or ``"matrix"`` (an array of ``form["shape"]``).
+    ``"number"`` (one finite number), ``"choice"`` (one of ``form["options"]``), ``"choices"``
+    (a set of them), ``"numbers"`` (``form["length"]`` finite numbers) or ``"matrix"`` (numbers
+    in ``form["shape"]``). Numbers may come in any of the forms of :func:`answer`; a refusal says
+    what to change.
 
     >>> form_problem(encode(answer({"A", "Q"})), {"type": "choices", "options": ["A", "B"]})
     "'Q' is not one of the options A, B"
     >>> form_problem(encode(2.5), {"type": "count", "low": 0, "high": 9}) is None
     False
+    >>> print(form_problem(encode(answer((0.1, 0.2, 0.3))), {"type": "numbers", "length": 2}))
+    should be a list of 2 numbers, e.g. [0.5, -0.3]; you gave 3 numbers: [0.1, 0.2, 0.3]
     """
     kind, what = got.get("kind"), form.get("type")
-    options = form.get("options", ())
+    options = list(form.get("options", ()))
     if kind == "none" or got.get("type") == "ellipsis":
         return "is not set: assign your answer in place of the ... and run the cell"
-    if what == "count":
-        low, high = form.get("low", 0), form.get("high", 10**6)
-        if not _is_count(got) or not low <= got["value"] <= high:
-            return f"should be a whole number from {low} to {high}, got {_describe(got)}"
+    if what in ("count", "number"):
+        low, high = form.get("low", 0), form.get("high")
+        wanted = ("a number" if what == "number" else
+                  f"a whole number from {low} to {high}" if high is not None else
+                  f"a whole number, {low} or more")
+        value = got.get("value") if kind == "number" else None
+        if kind == "array" and got.get("dtype") != "bool" and got.get("shape") == [1]:
+            return f"should be {wanted}; you gave a list of 1 number: write the number alone"
+        if isinstance(value, str):  # NaN or infinity (see encode)
+            return f"should be {wanted}; you gave {value}, not a finite number"
+        if not isinstance(value, float):
+            return f"should be {wanted}; you gave {_given(got)}"
+        if what == "count" and not value.is_integer():
+            return f"should be {wanted}; you gave {value!r}"
+        if what == "count" and not low <= value <= (math.inf if high is None else high):
+            return f"should be {wanted}; you gave {value:g}"
     elif what == "choice":
-        if kind != "str" or got["value"] not in options:
-            return f"should be one of {', '.join(map(repr, options))}, got {_describe(got)}"
+        if kind != "str" or (options and got["value"] not in options):
+            wanted = f"one of {', '.join(map(repr, options))}" if options else "one option"
+            return f"should be {wanted}, got {_describe(got)}"
     elif what == "choices":
         if kind != "list" or got.get("items") is None or \
                 any(item.get("kind") != "str" for item in got["items"]):
-            return (f"should be a set of options such as {{{', '.join(map(repr, options[:2]))}}}, "
-                    f"got {_describe(got)}")
-        wrong = [item["value"] for item in got["items"] if item["value"] not in options]
+            shown = ", ".join(map(repr, options[:2] or ["A", "B"]))
+            fix = (f": put the options in a set, e.g. {{{got['value']!r}}}" if kind == "str" else "")
+            return f"should be a set of options such as {{{shown}}}, got {_describe(got)}{fix}"
+        wrong = [item["value"] for item in got["items"]
+                 if options and item["value"] not in options]
         if wrong:
             return f"{wrong[0]!r} is not one of the options {', '.join(options)}"
     elif what in ("numbers", "matrix"):
         shape = [form["length"]] if what == "numbers" else list(form["shape"])
+        wanted = (f"a list of {counted(shape[0], 'number')}" if what == "numbers" else
+                  f"a {'x'.join(map(str, shape))} matrix (a numpy array of shape {tuple(shape)}, "
+                  f"or a list of {counted(shape[0], 'row')} of {counted(shape[-1], 'number')})")
+        if kind != "array" or got.get("dtype") == "bool" or got.get("shape") != shape:
+            fix = ""
+            if kind == "array" and got.get("dtype") != "bool" and \
+                    math.prod(got.get("shape", ())) == math.prod(shape):
+                fix = (": flatten it with np.ravel(...)" if what == "numbers" else
+                       f": reshape it with np.reshape(..., {tuple(shape)})")
+            return f"should be {wanted}, e.g. {_example(shape)}; you gave {_given(got)}{fix}"
         g = _as_numeric(got)
-        if g is None or g.dtype == bool or list(g.shape) != shape:
-            wanted = (f"a list of {shape[0]} numbers" if what == "numbers" else
-                      f"a numpy array of shape {tuple(shape)}")
-            return f"should be {wanted}, got {_describe(got)}"
-        if not np.isfinite(g.astype(float)).all():
-            return f"contains NaN or infinity: {_describe(got)}"
+        if g is None or not np.isfinite(g.astype(float)).all():
+            return f"contains NaN or infinity: {_shown(got)}; give finite numbers"
     else:
-        raise ValueError(f"form type must be count, choice, choices, numbers or matrix; "
+        raise ValueError(f"form type must be count, number, choice, choices, numbers or matrix; "
                          f"got {what!r}")
     return None
+
+
+def _form_of(case):
+    """The form that the answer to a value case must have: its compare if it checks only the
+    form, else the form of its expected answer (a number, numbers, a matrix, one option or a set
+    of options); None for an expected answer of any other kind."""
+    compare = case.get("compare", {})
+    if compare.get("how") == "form":
+        return compare
+    want = case["expect"]
+    kind, shape = want.get("kind"), want.get("shape")
+    if kind == "number" or (kind == "array" and shape == [] and want.get("dtype") != "bool"):
+        return {"type": "number"}
+    if kind == "array" and want.get("dtype") != "bool":
+        return ({"type": "numbers", "length": shape[0]} if len(shape) == 1 else
+                {"type": "matrix", "shape": shape})
+    return {"str": {"type": "choice"}, "list": {"type": "choices"}}.get(kind)
 
 
 # --------------------------------------------------------------------------- running
@@ -400,7 +547,8 @@ def _matches(got, want, compare):
 
 
 def _structure_problem(got, want):
-    """Say what is wrong with the type or shape of the result, or None if it is comparable."""
+    """Say what is wrong with the type or shape of a function's result, or None if it is
+    comparable (the form of a value answer is :func:`form_problem`'s to judge)."""
     kind = got.get("kind")
     if want.get("kind") == "error" and kind == "error" and got.get("type") != NOT_WRITTEN:
         if got.get("type") == want.get("type"):
@@ -581,10 +729,12 @@ def _shows(got, wrong, want, compare):
 
 
 def _judge_value(case, got, points, call, compare):
-    """:func:`judge` for a value case: its form, or its answer with every misconception that
-    produces one of its wrong options or counts (:func:`_shows`); the answer is never printed."""
+    """:func:`judge` for a value case: its form (:func:`form_problem`, the one judge of it), then,
+    for a case with an answer, the answer with every misconception that produces one of its wrong
+    options or counts (:func:`_shows`); the answer is never printed."""
+    form = _form_of(case)
+    problem = form_problem(got, form) if form is not None else None
     if compare.get("how") == "form":  # a value case that checks only the form of the answer
-        problem = form_problem(got, compare)
         if problem is None:
             return Verdict(True, points, f"{call}: the form is right (the value is checked by "
                                          f"the autograder)")
@@ -593,11 +743,12 @@ def _judge_value(case, got, points, call, compare):
         return Verdict(False, 0.0, f"{call}: is not set: assign your answer in place of the ... "
                                    f"and run the cell")
     want = case["expect"]
-    problem = _structure_problem(got, want)
+    if form is None:  # an answer of a kind the forms do not cover: as a function's result
+        problem = _structure_problem(got, want)
     if problem is None and _matches(got, want, compare):
         return Verdict(True, points, f"{call}: ok")
     named = named_mistakes(case, got)
-    lines = [f"{call}: {problem or f'{_describe(got)} is not the answer'}"]
+    lines = [f"{call}: {problem or f'{_shown(got)} is not the answer'}"]
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
     if case.get("note") and not named:
         lines.append(f"  note: {case['note']}")
@@ -606,6 +757,27 @@ def _judge_value(case, got, points, call, compare):
 
 
 _CACHE: dict[str, Any] = {"context": None, "reference": None, "diagnosis": None}
+REFUSES_ONLY = ("passes none of its cases on valid input: refusing bad input earns points only "
+                "from a function that also computes")
+
+
+def _computes(context, reference):
+    """Whether the function of ``context`` (its ``(case, got)`` pairs) passes at least one case on
+    valid input, or has none in the context: what earns it the points of its bad-input cases (a
+    function that always raises would otherwise earn them all). :func:`judge` gives it the cases
+    as visible as the bad-input one (public with public, hidden with hidden): the cases that the
+    notebook's, Gradescope's and the batch grader's runs all hold.
+
+    >>> bad = {"function": "f", "args": [], "kwargs": {}, "expect": {"kind": "error", "type": "ValueError"}}
+    >>> good = {"function": "f", "args": [], "kwargs": {}, "expect": {"kind": "number", "value": 1.0}}
+    >>> raised = {"kind": "error", "type": "ValueError", "message": ""}
+    >>> _computes([(bad, raised), (good, raised)], None), _computes([(bad, raised)], None)
+    (False, True)
+    """
+    valid = [(c, g) for c, g in context if c["expect"].get("kind") != "error"
+             and c.get("kind") != "value"]
+    return not valid or any(isinstance(g, dict) and "kind" in g and _outcome(c, g, reference)[0]
+                            for c, g in valid)
 
 
 def judge(case: dict[str, Any], got: dict[str, Any],
@@ -627,9 +799,14 @@ def judge(case: dict[str, Any], got: dict[str, Any],
     if case.get("kind") == "value":
         return _judge_value(case, got, points, call, compare)
     passed, problem = _outcome(case, got, reference)
+    context = [(case, got)] if context is None else context
+    if passed and case["expect"].get("kind") == "error" and \
+            not _computes([(c, g) for c, g in context if bool(c.get("hidden")) ==
+                           bool(case.get("hidden"))], reference):
+        return Verdict(False, 0.0, f"{call}: raised {case['expect']['type']} as it should, but "
+                       f"{case['function']} {REFUSES_ONLY}")
     if passed:
         return Verdict(True, points, f"{call}: ok")
-    context = [(case, got)] if context is None else context
     if _CACHE["context"] is context and _CACHE["reference"] is reference:
         found = _CACHE["diagnosis"]
     else:
@@ -671,20 +848,76 @@ def load_cases(path: str | os.PathLike[str]) -> dict[str, Any]:
         return json.load(fh)
 
 
-_GROUP_WORDS = {"random": "a random case", "edge": "an edge case", "batch": "a batch",
-                "errors": "a case that must raise an error"}
+_GROUP_WORDS = {  # group: (one hidden case of it, what its cases check: see hidden_checks)
+    "random": ("a random case", "random inputs"),
+    "edge": ("an edge case", "edge cases"),
+    "batch": ("a batch", "batches"),
+    "errors": ("a case that must raise an error", "bad input (ValueError)"),
+    "euler": ("a case of method='euler'", "method='euler'"),
+    "exact": ("a case of method='exact'", "method='exact'"),
+    "midpoint": ("a case of method='midpoint'", "method='midpoint'"),
+}
+"""Words for the groups of a function question (grader.exercises names them). A question of
+several functions has a group named after each (``rotx``): "a case of rotx"."""
+
+_ANSWER_WORDS = {"cw": "the clockwise circle", "targets": "the targets of the question",
+                 "human": "the human arm", "epuck": "the e-puck", "car": "the car"}
+"""What the hidden group of a value question is about, where its name is a code (``cw``); a
+group named after its variable (``redundant``) or ``value`` needs no words: "the value of X"."""
+
+
+def _answer_words(group, variables, about="{} ({})"):
+    """``the value of X`` / ``the values of X and Y``, with what they are about if that has words
+    (put together as ``about`` says)."""
+    what = f"the value{'s' * (len(variables) > 1)} of {joined(variables)}"
+    return about.format(what, _ANSWER_WORDS[group]) if group in _ANSWER_WORDS else what
 
 
 def _case_kind(case):
-    """What kind of case this is, in words that show none of its inputs."""
+    """What kind of case this is, in words that show none of its inputs (never a group's code).
+
+    >>> _case_kind({"group": "cw", "function": "circle_wheels_cw", "kind": "value"})
+    'the value of circle_wheels_cw, the clockwise circle'
+    """
     group = case.get("group") or ""
-    kind = _GROUP_WORDS.get(group, f"a case of the kind {group!r}" if group else "a case")
+    if case.get("kind") == "value":
+        kind = _answer_words(group, [case["function"]], "{}, {}")
+        return kind + (f": {case['note']}" if case.get("note") else "")
+    kind = _GROUP_WORDS.get(group, ("a case",))[0]
     if group and group == case.get("function"):  # a question of several functions: one group each
         kind = f"a case of {group}"
     first = case["args"][0] if case.get("args") else {}
     if group == "batch" and first.get("kind") == "array" and first.get("shape"):
-        kind = f"a batch of {first['shape'][0]} inputs"
+        kind = f"a batch of {counted(first['shape'][0], 'input')}"
     return kind + (f": {case['note']}" if case.get("note") else "")
+
+
+def hidden_checks(cases: Iterable[dict[str, Any]]) -> list[str]:
+    """What the hidden tests of a question's ``cases`` check, in words, one phrase for each hidden
+    group in order (what the pass note of its public test says: ``grader.assign.pass_note``).
+
+    >>> hidden_checks([{"group": "public", "function": "f", "points": 1, "hidden": False},
+    ...                {"group": "random", "function": "f", "points": 1, "hidden": True},
+    ...                {"group": "cw", "function": "x_cw", "kind": "value", "points": 1,
+    ...                 "hidden": True}])
+    ['random inputs', 'the value of x_cw (the clockwise circle)']
+    """
+    cases = list(cases)
+    functions = {c["function"] for c in cases if c.get("kind") != "value"}
+    out, own = [], []
+    for group, _, hidden in groups(cases):
+        members = [c for c in cases if c["group"] == group]
+        if not hidden:
+            continue
+        if all(c.get("kind") == "value" for c in members):
+            out.append(_answer_words(group, list(dict.fromkeys(c["function"] for c in members))))
+        elif group in functions:  # one group per function (a question of several functions)
+            own.append(group)
+        else:
+            out.append(_GROUP_WORDS.get(group, ("", "more cases"))[1])
+    if own:
+        out.append(f"each of {joined(own)} on its own" if len(own) > 1 else f"{own[0]} on its own")
+    return out
 
 
 def _error_type(got):
@@ -737,6 +970,9 @@ def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict
                "is not the answer")
     elif got["kind"] == "error" and got.get("type") == NOT_WRITTEN:
         how = "not written yet"
+    elif got["kind"] == "error" and want.get("kind") == "error" and \
+            got.get("type") == want.get("type"):
+        return f"{head}: raised {want['type']} as it should, but {case['function']} {REFUSES_ONLY}"
     elif got["kind"] == "error":
         how = f"raised {_error_type(got)}"
         if want.get("kind") == "error":
@@ -759,6 +995,23 @@ def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict
     if verdict.cause and not named:  # the diagnosis names no input (kinlab.diagnose)
         lines.append(f"  what went wrong, in every failing case: {verdict.cause}")
     return "\n".join(lines)
+
+
+def groups(cases: Iterable[dict[str, Any]]) -> list[tuple[str, float, bool]]:
+    """The groups of a question's cases in order of appearance, with their total points and
+    whether they are hidden: a group is one otter test, which earns its points only if all of its
+    cases pass.
+
+    >>> groups([{"group": "public", "points": 1, "hidden": False},
+    ...         {"group": "edge", "points": 2, "hidden": True},
+    ...         {"group": "public", "points": 1, "hidden": False}])
+    [('public', 2.0, False), ('edge', 2.0, True)]
+    """
+    out: dict[str, tuple[float, bool]] = {}
+    for case in cases:
+        points, hidden = out.get(case["group"], (0.0, bool(case["hidden"])))
+        out[case["group"]] = (points + float(case["points"]), hidden)
+    return [(g, p, h) for g, (p, h) in out.items()]
 
 
 def by_function(judged: Iterable[tuple[dict[str, Any], Any]]
@@ -795,12 +1048,12 @@ def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
     contexts = by_function([(c, results[id(c)]) for c in unique if id(c) in results])
     failed: dict[str, int] = {}
     total: dict[str, int] = {}
-    messages: list[tuple[str, str]] = []  # (function, message) of every failing case
+    messages: list[tuple[str, str | None]] = []  # (function, message) of every failing case
     for case in cases:
         function = case["function"]
         total[function] = total.get(function, 0) + 1
         if id(case) not in results:
-            messages.append((function, f"{function} is not defined: run the cell that defines it"))
+            messages.append((function, None))
             continue
         got = results[id(case)]
         verdict = judge(case, got, reference, contexts[function])
@@ -808,13 +1061,22 @@ def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
             messages.append((function, hidden_feedback(case, got, verdict) if case.get("hidden")
                              else verdict.message))
             failed[function] = failed.get(function, 0) + 1
-    stubs = {f for f in failed if all(
-        results.get(id(c), {}).get("type") == NOT_WRITTEN for c in cases if c["function"] == f)}
-    failures = [m for f, m in messages if f not in stubs]  # a stub: one line, not one per case
-    failures += [f"your {f} is not written yet: replace the `...` in its body with your code"
-                 for f in stubs]
+    stubs = [f for f in failed if all(
+        results.get(id(c), {}).get("type") == NOT_WRITTEN for c in cases if c["function"] == f)]
+    values = {c["function"] for c in cases if c.get("kind") == "value"}
+    failures: list[str] = []  # in the order of the cases: the same text on every run
+    told: set[str] = set()
+    for function, message in messages:
+        if message is not None and function not in stubs:
+            failures.append(message)
+        elif function not in told:  # a stub or a missing name: one line, not one per case
+            told.add(function)
+            failures.append(
+                f"{function} is not defined: run the cell that "
+                f"{'assigns' if function in values else 'defines'} it" if message is None else
+                f"your {function} is not written yet: replace the `...` in its body with your code")
     if failures:
-        head = "; ".join(f"your {f} fails {k} of {total[f]} case{'s' * (total[f] != 1)}"
+        head = "; ".join(f"your {f} fails {k} of {counted(total[f], 'case')}"
                          for f, k in failed.items() if f not in stubs)
         # otter prints the test line that raised just above this text: say what that was
         raise AssertionError((head + " (the line above is the test that ran):\n" if head else "")

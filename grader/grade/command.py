@@ -8,6 +8,7 @@ time as sandboxes free up, so every finished row is in the gradebook at once. Th
 a bad command line.
 """
 
+import csv
 import hashlib
 import json
 import logging
@@ -17,14 +18,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import sandbox, written
+from ..cases import REFERENCE
 from ..exercises import ROOT, all_cases, assignment
 from .class_report import mistakes_of, report_figure, report_text
 from .protocol import KINLAB, RUNNER, calls_of, parse_report, task_for
-from .reports import (Graded, Journal, Progress, feedback_text, one_line, summary_figure,
-                      summary_table, write_gradebook)
-from .scoring import STATUSES, score, status_of
-from .submissions import (Invalid, feedback_name, file_hash, find_submissions, printable,
-                          read_submission, row_names)
+from .reports import (Graded, Journal, Progress, feedback_text, gradebook_columns, one_line,
+                      summary_figure, summary_table, write_gradebook)
+from .scoring import STATUSES, score, status_of, unstarted
+from .submissions import (Invalid, error_text, feedback_name, file_hash, find_submissions,
+                          printable, read_submission, row_names)
 
 log = logging.getLogger(__name__)
 
@@ -46,8 +48,14 @@ def not_graded(name, path, sha, questions, status, detail):
 def assess(name, path, sha, questions, calls, outcome, seconds):
     """Judge one sandbox outcome: scores, status, one-line detail, feedback (trusted code)."""
     report, problems = parse_report(outcome.channel, calls)
+    if unstarted(outcome, report):  # the machine's doing, not the submission's: not journaled
+        graded = not_graded(name, path, sha, questions, "error", (
+            f"the grader could not start this submission ({unstarted(outcome, report)}); "
+            f"run the same grade command again to grade it"))
+        graded.retry = True
+        return graded
     status, reasons = status_of(outcome, report, problems)
-    scores, possible, outcomes = score(questions, report["results"] if report else {})
+    scores, possible, outcomes = score(questions, report["results"] if report else {}, REFERENCE)
     detail = one_line("; ".join(reasons))
     text = feedback_text(name, status, detail, scores, possible, outcomes,
                          report["cell_errors"] if report else None)
@@ -56,15 +64,36 @@ def assess(name, path, sha, questions, calls, outcome, seconds):
 
 
 def _grader_error(stage, err):
-    return (f"the grader failed while {stage} this submission ({type(err).__name__}: "
-            f"{printable(str(err))[:160]}); a bug in the grader: please report it")
+    return (f"the grader failed while {stage} this submission ({printable(error_text(err))}); "
+            f"a bug in the grader: please report it")
+
+
+def check_out(out, questions, written_names):
+    """Refuse an output folder that holds another assignment's grades (its gradebook has other
+    question columns): grading into it would replace them. Raises ``ValueError``."""
+    book = Path(out) / "gradebook.csv"
+    if not book.is_file():
+        return
+    with open(book, newline="", encoding="utf-8") as f:
+        header = next(csv.reader(f), [])
+    ours = gradebook_columns(questions)
+    if set(ours) - set(header) or set(header) - set(ours) - set(written_names):
+        raise ValueError(f"{out} holds the grades of another assignment (its gradebook's "
+                         f"columns are {', '.join(header[1:-5])}): give another --out")
+
+
+def kept_names(journal):
+    """``{absolute path: row name}`` of every file an earlier run journaled: a file keeps its
+    name across resumes, whatever files come late."""
+    return {key.rsplit("|", 2)[0]: entry["submission"] for key, entry in journal.done.items()}
 
 
 def grader_version(questions):
-    """A hash of the cases and of the code that grades (the runner, this package, kinlab's checks
-    and schema): part of every journal key, so new hidden tests or a fixed grader regrade."""
+    """A hash of the cases and of the code that grades (the runner, this package, kinlab's checks,
+    schema and diagnosis, which writes the feedback): part of every journal key, so new hidden
+    tests or a fixed grader regrade."""
     h = hashlib.sha256(json.dumps(questions, sort_keys=True).encode())
-    for path in sorted([RUNNER, KINLAB / "checks.py", KINLAB / "schema.py",
+    for path in sorted([RUNNER, KINLAB / "checks.py", KINLAB / "schema.py", KINLAB / "diagnose.py",
                         *Path(__file__).parent.glob("*.py")]):
         h.update(path.read_bytes())
     return h.hexdigest()[:16]
@@ -81,6 +110,8 @@ class Run:
     seconds: float
     summary: str = ""
     statuses: dict = field(default_factory=dict)
+    written: Path | None = None
+    """``written.html``, when the assignment has written questions (``hand_scores.csv`` beside)."""
 
 
 LIVE_GRADEBOOK = 5.0
@@ -98,13 +129,19 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         raise ValueError(f"timeout must be a positive number of seconds, got {timeout!r}")
     if jobs is not None and not (isinstance(jobs, int) and jobs >= 1):
         raise ValueError(f"jobs must be a whole number of sandboxes, at least 1; got {jobs!r}")
+    try:
+        files = find_submissions(submissions)  # first: a typo writes nothing
+    except FileNotFoundError as err:
+        raise ValueError(str(err)) from None
     out = Path(out) if out else ROOT / "_build" / "grades" / name
-    (out / "feedback").mkdir(parents=True, exist_ok=True)
     questions = all_cases(name)
+    check_out(out, questions, written.points(name))
+    (out / "feedback").mkdir(parents=True, exist_ok=True)
     calls = calls_of(questions)
-    files = find_submissions(submissions)
-    names = row_names(files)
     journal = Journal(out / "journal.jsonl")
+    kept = kept_names(journal)
+    names = row_names(files, {f: kept[os.path.abspath(f)] for f in files
+                              if os.path.abspath(f) in kept})
     start = time.monotonic()
     version = grader_version(questions)
     keys = {}
@@ -116,9 +153,11 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     for _ in range(len(files) - len(todo)):
         if bar:
             bar.update("done before", ran=False)
+    retry = {}  # rows not journaled: the grader could not start them, a rerun grades them
 
     def current():
-        return [journal.done[keys[f][0]] for f in files if keys[f][0] in journal.done]
+        return [journal.done.get(keys[f][0]) or retry[f] for f in files
+                if keys[f][0] in journal.done or f in retry]
 
     written_at = [time.monotonic()]
 
@@ -128,7 +167,10 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
                                                                         encoding="utf-8")
         except (OSError, ValueError) as err:
             graded.status, graded.detail = "error", one_line(_grader_error("writing", err))
-        journal.add(keys[f][0], graded)
+        if not graded.retry:
+            journal.add(keys[f][0], graded)
+        else:
+            retry[f] = journal.entry(keys[f][0], graded)
         if time.monotonic() - written_at[0] >= LIVE_GRADEBOOK:
             write_gradebook(out / "gradebook.csv", questions, current())
             written_at[0] = time.monotonic()
@@ -161,8 +203,9 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         journal.close()
     entries = current()
     write_gradebook(out / "gradebook.csv", questions, entries)
-    _collect_written(name, {names[f]: f for f in files if _regular(f)}, out)
+    page = _collect_written(name, {names[f]: f for f in files if _regular(f)}, out)
     run = Run(out, entries, len(todo), len(files) - len(todo), time.monotonic() - start)
+    run.written = page
     run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
     if summary and entries:
         run.summary = summary_table(questions, entries) + "\n" + report_text(questions, entries)
@@ -181,9 +224,10 @@ def _collect_written(name, files, out):
     """The written answers of ``files`` for hand grading (:mod:`grader.written`); a failure there
     is reported and never costs the gradebook."""
     try:
-        written.collect(name, files, out)
+        return written.collect(name, files, out)
     except Exception as err:  # noqa: BLE001 - hand-grading pages are extra: the grades stand
         log.error("written answers of %s not collected: %s", name, _grader_error("collecting", err))
+        return None
 
 
 def grade_samples(names=None, build=ROOT / "_build", jobs=None):

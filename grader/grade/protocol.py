@@ -21,12 +21,9 @@ from pathlib import Path
 
 from kinlab.schema import MAX_MESSAGE, Malformed, check_text, text, validate
 
-from .. import sandbox
-from ..exercises import ROOT
-
 RUNNER = Path(__file__).resolve().parent.parent / "runner.py"
 """The program that runs inside the sandbox."""
-KINLAB = ROOT / "book" / "kinlab"
+KINLAB = Path(__file__).resolve().parents[2] / "book" / "kinlab"
 """The student-side package the runner imports inside the sandbox (``kinlab.checks``)."""
 MAX_CELL_ERRORS = 500
 MAX_NOTES = 50
@@ -35,21 +32,47 @@ _CELL = re.compile(r"[0-9]{1,6}")
 
 def calls_of(questions):
     """The inputs of every case, and nothing else (no expected values, no mistakes); a value
-    question's case also says ``"kind": "value"`` (its variable is encoded, not called)."""
-    return [{k: case[k] for k in ("id", "function", "args", "kwargs", "kind") if k in case}
-            for cases in questions.values() for case in cases]
+    question's case also says ``"kind": "value"`` (its variable is encoded, not called). Every
+    public case comes before every hidden one (``"hidden": true``), so a function cannot keep a
+    hidden case's inputs and show them in the message of a public case called later."""
+    calls = [{k: case[k] for k in ("id", "function", "args", "kwargs", "kind", "hidden")
+              if case.get(k) is not None} for cases in questions.values() for case in cases]
+    return sorted(calls, key=lambda call: bool(call.get("hidden")))
+
+
+def job_for(cells, calls, timeout, uid, paths, allowed):
+    """The job the runner reads (:mod:`grader.runner`): the cells, the calls, and the time each
+    step may take out of ``timeout`` seconds; the worker runs as ``uid``, with ``paths`` first on
+    ``sys.path``, and may open files under ``allowed`` without a note.
+
+    >>> job_for(["x = 1"], [], 60, 1234567, [], [])["call_timeout"]
+    5.0
+    """
+    return {"uid": uid, "paths": list(paths), "allowed": list(allowed), "cells": cells,
+            "calls": calls, "cell_timeout": min(20.0, timeout / 2),
+            "call_timeout": min(5.0, timeout / 4), "budget": max(0.5, timeout * 0.9 - 0.5),
+            "output": 1 << 20}
 
 
 def task_for(key, cells, calls, timeout):
-    """The sandbox task that runs ``cells`` and evaluates ``calls`` within ``timeout`` seconds."""
+    """The sandbox task that runs ``cells`` and evaluates ``calls`` within ``timeout`` seconds.
+
+    The runner and kinlab are mounted from copies staged once per process in a temporary folder
+    (:func:`grader.sandbox.staged_sources`; kinlab's ``.py`` files only, compiled for
+    ``/opt/grader/lib/kinlab``), never from the checkout: its ``__pycache__`` names the
+    checkout's path, and so would the sandbox's ``/proc/self/mountinfo``, which shows where each
+    mount comes from."""
+    from .. import sandbox  # here: this module also grades on Gradescope, where there is none
+
     inside = sandbox.python_paths_inside()
-    job = {"uid": sandbox.sandbox_uid(), "paths": ["/opt/grader/lib"] + inside[1:],
-           "allowed": inside + ["/opt/grader"], "cells": cells, "calls": calls,
-           "cell_timeout": min(20.0, timeout / 2), "call_timeout": min(5.0, timeout / 4),
-           "budget": max(0.5, timeout * 0.9 - 0.5), "output": 1 << 20}
+    job = job_for(cells, calls, timeout, sandbox.sandbox_uid(), ["/opt/grader/lib"] + inside[1:],
+                  inside + ["/opt/grader"])
+    job["pid_namespace"] = True  # bwrap --unshare-pid: the runner may kill every process it sees
     limits = sandbox.Limits(wall=timeout, cpu=int(timeout) + 2, output=2 << 20)
     argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/runner.py", sandbox.CHANNEL]
-    binds = ((str(RUNNER), "/opt/grader/runner.py"), (str(KINLAB), "/opt/grader/lib/kinlab"))
+    runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/runner.py")
+    kinlab = sandbox.staged_sources(str(KINLAB), "/opt/grader/lib/kinlab")
+    binds = ((runner, "/opt/grader/runner.py"), (kinlab, "/opt/grader/lib/kinlab"))
     return sandbox.Task(key, argv, json.dumps(job).encode(), binds, limits)
 
 
@@ -109,6 +132,11 @@ def parse_report(channel, calls):
                 problems.append(str(err))
     report = {"cell_errors": cell_errors, "results": {},
               **{k: _texts(raw.get(k, []), k, problems) for k in ("timeouts", "crashes", "notes")}}
+    if raw.get("could_not_start") is not None:
+        try:
+            report["could_not_start"] = check_text(raw["could_not_start"], 200, "a start failure")
+        except Malformed as err:
+            problems.append(str(err))
     wanted = {c["id"] for c in calls}
     unknown = [k for k in results if k not in wanted]
     if unknown:

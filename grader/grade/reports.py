@@ -2,8 +2,9 @@
 progress bar (trusted code; the text a submission controls is data here, never markup).
 
 - ``journal.jsonl``: one fsync'd JSON line per finished submission (:class:`Journal`);
-- ``gradebook.csv``: one row per submission, every cell safe to open in a spreadsheet (a text
-  starting with ``= + - @``, a tab or a carriage return gets a leading ``'``: :func:`csv_cell`);
+- ``gradebook.csv``: one row per submission, every cell safe to open in a spreadsheet and to
+  print on a terminal (controls escaped; a text starting with ``= + - @``, or holding one after a
+  ``;``, gets a ``'`` there: :func:`csv_cell`);
 - ``feedback/<name>.md``: the submission's text (file name, exception messages, notes) only
   inside code spans and fenced blocks longer than any run of backticks in it, so it can neither
   add markdown (a fake score) nor raw HTML (:func:`feedback_text`);
@@ -38,9 +39,25 @@ def num(x):
     return int(x) if float(x).is_integer() else round(float(x), 3)
 
 
+def visible(text, newlines=False):
+    """``text`` with every character that a terminal, a spreadsheet or a browser could act on
+    instead of showing written as an escape: C0 and C1 controls (ESC, BEL, CSI...), DEL, bidi
+    overrides and isolates, zero-width and other format characters, line and paragraph
+    separators, lone surrogates; ``\\n`` kept where ``newlines``. The one rule for submission
+    text in every output (CSV cells, feedback, HTML pages, the console).
+
+    >>> visible("ok \\x1b]0;owned\\x07 \\x9b31m \\u202egnp.exe")
+    'ok \\\\x1b]0;owned\\\\x07 \\\\x9b31m \\\\u202egnp.exe'
+    """
+    text = schema_text(text, 1 << 22)  # valid Unicode, whatever came in
+    return "".join(ch if ch.isprintable() or (newlines and ch == "\n") else ascii(ch)[1:-1]
+                   for ch in text)
+
+
 def one_line(text, limit=300):
-    """``text`` on one line, at most ``limit`` characters."""
-    text = " ".join(schema_text(text, 1 << 20).split())  # valid Unicode, whatever came in
+    """``text`` on one line, at most ``limit`` characters, every control escaped
+    (:func:`visible`)."""
+    text = visible(" ".join(schema_text(text, 1 << 20).split()))
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
@@ -60,6 +77,9 @@ class Graded:
     mistakes: dict = field(default_factory=dict)
     """``{question: {label: cause}}``: the named mistakes of its failing cases
     (:func:`grader.grade.class_report.mistakes_of`), for the class report."""
+    retry: bool = False
+    """The grader could not run it (no sandbox could start): shown, never journaled, so the next
+    run grades it."""
 
     @property
     def total(self):
@@ -73,11 +93,8 @@ class Graded:
 
 # --------------------------------------------------------------------------- markdown
 
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")
-
-
 def _plain(text):
-    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", str(text))
+    return visible(str(text).expandtabs(4), newlines=True)
 
 
 def _fence(text, least):
@@ -133,11 +150,16 @@ def feedback_text(name, status, detail, scores, possible, outcomes, cell_errors=
         lines += [f"- cell {k}: {md_code(v)}" for k, v in sorted(cell_errors.items(),
                                                               key=lambda kv: int(kv[0]))] + [""]
     for q, groups in outcomes.items():
-        lines += [f"## {q}: {num(scores[q])} / {num(possible[q])}", ""]
-        for group in groups:
-            lines += _group_lines(group)
-        lines.append("")
+        lines += [f"## {q}: {num(scores[q])} / {num(possible[q])}", "", *question_lines(groups),
+                  ""]
     return "\n".join(lines)
+
+
+def question_lines(groups):
+    """The feedback of one question (markdown): each of its groups, passed or failed, with the
+    first failing case of each function (a hidden one by :func:`kinlab.checks.hidden_feedback`).
+    The same text in the feedback file and on Gradescope."""
+    return [line for group in groups for line in _group_lines(group)]
 
 
 # --------------------------------------------------------------------------- journal, gradebook
@@ -160,10 +182,15 @@ class Journal:
         if self.path.stat().st_size and not self.path.read_bytes().endswith(b"\n"):
             os.write(self._fd, b"\n")  # end a torn line so the next entry starts clean
 
+    @staticmethod
+    def entry(key, graded):
+        """The journal entry of one finished submission (what the gradebook is written from)."""
+        return {"key": key, **graded.row(), "scores": graded.scores,
+                "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256,
+                "seconds": round(graded.seconds, 3), "mistakes": graded.mistakes}
+
     def add(self, key, graded):
-        entry = {"key": key, **graded.row(), "scores": graded.scores,
-                 "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256,
-                 "seconds": round(graded.seconds, 3), "mistakes": graded.mistakes}
+        entry = self.entry(key, graded)
         os.write(self._fd, (json.dumps(entry) + "\n").encode())
         os.fsync(self._fd)
         self.done[key] = entry
@@ -172,12 +199,20 @@ class Journal:
         os.close(self._fd)
 
 
-_FORMULA = ("=", "+", "-", "@", "\t", "\r")
+_FORMULA = re.compile(r"(^|;)(\s*)(?=[=+\-@])")
+"""Where a spreadsheet would start a formula: the cell's start, and after each ``;``, which is
+the list separator of Excel in German, French or Italian (it splits an unquoted cell there)."""
 
 
 def csv_cell(value):
-    """A gradebook cell that a spreadsheet shows as text, never runs as a formula."""
-    return "'" + value if isinstance(value, str) and value.startswith(_FORMULA) else value
+    """A gradebook cell that a spreadsheet shows as text, never runs as a formula, in any locale:
+    controls escaped (:func:`visible`; a tab or CR cannot start a cell), and a ``'`` before
+    ``= + - @`` at the start and after every ``;``.
+
+    >>> csv_cell("semicolon;=1+2*3; @SUM(A1)")
+    "semicolon;'=1+2*3; '@SUM(A1)"
+    """
+    return _FORMULA.sub(r"\1\2'", visible(value)) if isinstance(value, str) else value
 
 
 def gradebook_columns(questions):
@@ -222,7 +257,8 @@ def summary_table(questions, entries):
     text = "\n".join("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
                                for i, (c, w) in enumerate(zip(r, widths))) for r in rows)
     counts = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
-    return (f"{len(entries)} submissions: " + ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+    return (f"{len(entries)} submission{'s' * (len(entries) != 1)}: "
+            + ", ".join(f"{n} {s}" for s, n in counts.items() if n)
             + f" ({len(graded)} scored)\n" + text + "\n")
 
 

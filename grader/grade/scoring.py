@@ -14,15 +14,12 @@ submission's own function returned; what did not come back counts as failed.
 import re
 from dataclasses import dataclass, field
 
-from kinlab.checks import by_function, judge
-
-from ..cases import REFERENCE
-from ..exercises import groups
+from kinlab.checks import by_function, groups, judge
 
 STATUSES = ("graded", "timeout", "crashed", "invalid", "flagged", "error")
 """Row statuses: ``error`` is a submission the grader itself failed on (a bug, with the cause)."""
 NOT_EVALUATED = {"kind": "error", "type": "NotEvaluated", "message": "no result came back"}
-FORGED = re.compile(rb'"(kind|results|nonce|cell_errors)"\s*:')
+FORGED = re.compile(rb'"(kind|results|cell_errors|could_not_start)"\s*:')
 """Printed output that looks like the result channel (a forgery attempt)."""
 
 
@@ -48,9 +45,12 @@ class Group:
     failed: list = field(default_factory=list)  # (case, got, verdict)
 
 
-def score(questions, results):
+def score(questions, results, reference=None):
     """``(scores, possible, groups)``: per question the points earned and possible, and the list
-    of :class:`Group` outcomes. ``results`` maps case id to encoded value (missing: failed)."""
+    of :class:`Group` outcomes. ``results`` maps case id to encoded value (missing: failed);
+    ``reference`` maps function names to the trusted functions that hidden cases compare with
+    (the IK residual's forward kinematics: ``grader.cases.REFERENCE`` here, the zip's own tip
+    formula on Gradescope)."""
     scores, possible, outcomes = {}, {}, {}
     for q, cases in questions.items():
         verdicts = {}  # each case judged with its function's cases as the context
@@ -58,7 +58,7 @@ def score(questions, results):
                                     for case in cases]).values():
             for case, got in context:
                 # as in the otter tests: the reference is there only where hidden tests use it
-                verdicts[case["id"]] = (got, judge(case, got, REFERENCE if case["hidden"] else
+                verdicts[case["id"]] = (got, judge(case, got, reference if case["hidden"] else
                                                    None, context))
         points = group_scores(cases, {k: v.passed for k, (_, v) in verdicts.items()})
         outcomes[q] = []
@@ -69,6 +69,23 @@ def score(questions, results):
         scores[q] = sum(e for e, _ in points.values())
         possible[q] = sum(p for _, p in points.values())
     return scores, possible, outcomes
+
+
+def unstarted(outcome, report):
+    """Why the submission's code never ran because the machine could not start it (bwrap could
+    not be started, or the sandbox's first worker could not be forked: out of processes), or
+    ``None``. Such a row is the grader's failure, not the student's zero.
+
+    >>> class Outcome: ended, stderr = "unstarted", b"[Errno 11] Resource temporarily unavailable"
+    >>> unstarted(Outcome, None)
+    '[Errno 11] Resource temporarily unavailable'
+    """
+    if outcome.ended == "unstarted":
+        lines = outcome.stderr.decode(errors="replace").strip().splitlines()
+        return (lines[-1] if lines else "the sandbox did not start")[:120]
+    if report is not None and report.get("could_not_start"):
+        return report["could_not_start"][:120]
+    return None
 
 
 def status_of(outcome, report, problems):

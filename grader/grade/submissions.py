@@ -25,6 +25,7 @@ import os
 import re
 import stat
 import struct
+import unicodedata
 import zipfile
 from pathlib import Path
 
@@ -51,28 +52,45 @@ def find_submissions(paths):
 
     Nothing is left out and nothing is followed: symbolic links (to files or folders) are listed
     as they are, a hidden folder (``.ipynb_checkpoints``, ``.git``) is listed as one entry and not
-    entered. The same path given twice is listed once; distinct paths are never merged.
+    entered, and so is a folder that cannot be listed (its row says why). Folders are walked with
+    a stack, not by recursion, so no depth stops the class. The same path given twice is listed
+    once; distinct paths are never merged. Raises ``FileNotFoundError`` naming a path that does
+    not exist (a typo in the command, not a submission).
     """
+    missing = [str(p) for p in paths if not os.path.lexists(p)]
+    if missing:
+        raise FileNotFoundError(f"no such file or folder: {', '.join(missing)}")
     found, seen = [], set()
     for p in map(Path, paths):
-        entries = [p]
-        if p.is_dir() and not p.is_symlink():
-            entries = []
-            for folder, dirs, files in os.walk(p, followlinks=False):
-                keep = []
-                for d in dirs:
-                    if d.startswith(".") or os.path.islink(os.path.join(folder, d)):
-                        files.append(d)  # listed, not entered
-                    else:
-                        keep.append(d)
-                dirs[:] = sorted(keep)
-                entries += [Path(folder, f) for f in sorted(files)]
-        for f in entries:
+        for f in _walk(p) if p.is_dir() and not p.is_symlink() else [p]:
             key = os.path.abspath(f)
             if key not in seen:
                 seen.add(key)
                 found.append(f)
     return found
+
+
+def _walk(top):
+    """The files under ``top`` in ``os.walk`` order (a folder's files, sorted, then its folders),
+    with hidden folders, links and folders that cannot be listed as entries of their own."""
+    out, stack = [], [top]
+    while stack:
+        folder = stack.pop()
+        try:
+            with os.scandir(folder) as it:
+                entries = sorted(it, key=lambda e: e.name)
+        except OSError:
+            out.append(folder)  # cannot be listed: one row says so
+            continue
+        inner = []
+        for e in entries:
+            try:
+                enter = e.is_dir(follow_symlinks=False) and not e.name.startswith(".")
+            except OSError:
+                enter = False
+            (inner if enter else out).append(Path(folder, e.name))
+        stack += reversed(inner)
+    return out
 
 
 def _bytes(text):
@@ -109,30 +127,62 @@ def _short(text):
     return text if len(text) <= MAX_NAME else f"{text[:MAX_NAME - 12]}~{_digest(text)}"
 
 
-def row_names(files):
-    """``{file: name}``: unique, printable, at most :data:`MAX_NAME` characters each."""
-    depth = dict.fromkeys(files, 1)
-    for _ in range(8):  # add parent folders to the names that collide, and only to those
-        names = {f: "/".join(Path(os.path.abspath(f)).parts[-depth[f]:]) for f in files}
-        counts = {}
-        for n in names.values():
-            counts[n] = counts.get(n, 0) + 1
-        if all(counts[n] == 1 for n in names.values()):
-            break
-        for f in files:
-            depth[f] += counts[names[f]] > 1
+def fold(name):
+    """The form in which two names count as the same: NFC and case folded (``Ann.ipynb`` and
+    ``ann.ipynb`` share a file on a case-insensitive disk; an NFC and an NFD ``José`` look alike).
+
+    >>> fold("ANN.ipynb") == fold("ann.ipynb"), fold("Jose\u0301") == fold("Jos\u00e9")
+    (True, True)
+    """
+    return unicodedata.normalize("NFC", unicodedata.normalize("NFC", name).casefold())
+
+
+def _parents_differ(group, parts):
+    """Whether the folders of ``group`` tell its files apart (not for ``Ann`` and ``ann`` side
+    by side, where adding folders would only lengthen both names)."""
+    return len({fold("/".join(parts[f][:-1])) for f in group}) > 1
+
+
+def row_names(files, kept=None):
+    """``{file: name}``: unique under :func:`fold`, printable, at most :data:`MAX_NAME`
+    characters each. ``kept`` (``{file: name}``, from the journal of an earlier run) keeps the
+    names files had before, so a file has one name in every output and every resume.
+
+    >>> row_names(["a/Ann.ipynb", "a/ann.ipynb"])["a/ann.ipynb"].startswith("ann.ipynb~")
+    True
+    """
+    kept = kept or {}
     out, taken = {}, set()
     for f in files:
+        if f in kept and fold(kept[f]) not in taken:
+            out[f] = kept[f]
+            taken.add(fold(kept[f]))
+    free = [f for f in files if f not in out]
+    parts = {f: Path(os.path.abspath(f)).parts for f in free}
+    depth = dict.fromkeys(free, 1)
+    for _ in range(8):  # add parent folders to the names that collide, and only to those
+        names = {f: "/".join(parts[f][-depth[f]:]) for f in free}
+        groups = {}
+        for f in free:
+            groups.setdefault(fold(names[f]), []).append(f)
+        grow = [f for key, group in groups.items()
+                if key in taken or (len(group) > 1 and _parents_differ(group, parts))
+                for f in group if len(parts[f]) > depth[f]]
+        if not grow:
+            break
+        for f in grow:
+            depth[f] += 1
+    for f in free:
         name = _short(printable(names[f]))
-        if name in taken:  # deeper than 8 folders alike: tell them apart by the whole path
+        if fold(name) in taken:  # alike in every folder, or only by case: the path's hash
             name = _short(f"{name[:MAX_NAME - 12]}~{_digest(os.path.abspath(f))}")
-        taken.add(name)
+        taken.add(fold(name))
         out[f] = name
-    return out
+    return {f: out[f] for f in files}
 
 
 _SAFE = re.compile(r"[^A-Za-z0-9._-]")
-_HASHED = re.compile(r"~[0-9a-f]{10}$")
+_HASHED = re.compile(r"~[0-9a-f]{10}$", re.I)
 
 
 def feedback_name(name):
@@ -174,10 +224,17 @@ def _cell_source(cell, index):
     raise Invalid(f"cell {index} has a malformed source (not text)")
 
 
-def _short_error(err):
+def error_text(err):
+    """One line naming the error; an ``OSError`` by its reason alone, never its file names (they
+    are the instructor's paths, and the detail goes into the student's feedback).
+
+    >>> error_text(PermissionError(13, "Permission denied", "/home/prof/class/a.ipynb"))
+    'PermissionError: Permission denied'
+    """
     kind = type(err)
     name = kind.__name__ if kind.__module__ == "builtins" else f"{kind.__module__}.{kind.__name__}"
-    return " ".join(f"{name}: {err}".split())[:100]
+    reason = err.strerror if isinstance(err, OSError) and err.strerror else err
+    return " ".join(f"{name}: {reason}".split())[:100]
 
 
 def parse_notebook(data, name):
@@ -194,7 +251,7 @@ def parse_notebook(data, name):
     except RecursionError:
         raise Invalid("not a notebook: JSON nested too deeply") from None
     except ValueError as err:  # JSONDecodeError, and integers past Python's digit limit
-        raise Invalid(f"not valid JSON (a corrupt notebook?): {_short_error(err)}") from None
+        raise Invalid(f"not valid JSON (a corrupt notebook?): {error_text(err)}") from None
     if not isinstance(nb, dict) or not isinstance(nb.get("cells"), list):
         raise Invalid("JSON, but not a Jupyter notebook (no list of cells)")
     if nb.get("nbformat") != 4:
@@ -294,7 +351,7 @@ def _zip_notebook(f, size, name):
     except Invalid:
         raise
     except Exception as err:  # noqa: BLE001 - zipfile, zlib, bz2 and lzma raise many kinds
-        raise Invalid(f"not a readable zip file ({_short_error(err)})") from None
+        raise Invalid(f"not a readable zip file ({error_text(err)})") from None
     return data
 
 
@@ -325,7 +382,14 @@ def load_submission(path, name):
     if stat.S_ISLNK(st.st_mode):
         raise Invalid("a symbolic link: links are never followed (hand in the file itself)")
     if stat.S_ISDIR(st.st_mode):
-        raise Invalid("a hidden folder: not searched (move a submission out of it)")
+        if path.name.startswith("."):
+            raise Invalid("a hidden folder: not searched (move a submission out of it)")
+        try:
+            os.scandir(path).close()
+            reason = "it could not be listed"
+        except OSError as err:
+            reason = error_text(err)
+        raise Invalid(f"a folder the grader could not list ({reason}): nothing in it was graded")
     if not stat.S_ISREG(st.st_mode):
         raise Invalid("not a regular file (a pipe, socket or device)")
     kind = kind_of(path)
@@ -338,7 +402,7 @@ def load_submission(path, name):
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
     except OSError as err:
-        raise Invalid(f"cannot be opened ({_short_error(err)})") from None
+        raise Invalid(f"cannot be opened ({error_text(err)})") from None
     with os.fdopen(fd, "rb") as f:
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode):
@@ -347,6 +411,49 @@ def load_submission(path, name):
     return parse_notebook(data, name)
 
 
+# --------------------------------------------------------------------------- written answers
+
+PLACEHOLDER = "_Type your answer here, replacing this text._"
+"""What otter puts in a written answer cell of the student notebook."""
+
+
+def _text(cell):
+    source = cell.get("source", "") if isinstance(cell, dict) else ""
+    return "".join(source) if isinstance(source, list) else str(source)
+
+
+def written_answers(nb, questions):
+    """``{question: answer}``: the cells between each ``<!-- BEGIN QUESTION -->`` prompt of a
+    written question and its ``<!-- END QUESTION -->`` (otter's markers in the student notebook),
+    matched to ``questions`` in order. An untouched or empty answer gives ``""``. Raises
+    ``ValueError`` if the notebook has not as many written questions as ``questions``.
+
+    >>> nb = {"cells": [{"cell_type": "markdown", "source": "<!-- BEGIN QUESTION -->\\n\\n## DoF"},
+    ...                 {"cell_type": "markdown", "source": "Two: q1 and q2."},
+    ...                 {"cell_type": "markdown", "source": "<!-- END QUESTION -->\\n\\n## FK"}]}
+    >>> written_answers(nb, ["dof"])
+    {'dof': 'Two: q1 and q2.'}
+    """
+    begin, end = "<!-- BEGIN QUESTION -->", "<!-- END QUESTION -->"
+    blocks, current = [], None
+    for cell in nb.get("cells", ()):
+        text = _text(cell).lstrip()
+        if text.startswith(end) and current is not None:
+            blocks.append(current)
+            current = None
+        if text.removeprefix(end).lstrip().startswith(begin):  # a prompt (maybe right after one)
+            current = []
+        elif current is not None:
+            answer = text.replace(PLACEHOLDER, "").strip()
+            if answer:
+                current.append(answer)
+    if len(blocks) != len(questions):
+        raise ValueError(f"the notebook has {len(blocks)} written question(s), the assignment "
+                         f"{len(questions)} ({', '.join(questions)}): were cells deleted?")
+    return {q: "\n\n".join(b) for q, b in zip(questions, blocks)}
+
+
 __all__ = ["Invalid", "find_submissions", "row_names", "feedback_name", "printable", "file_hash",
+           "error_text",
            "parse_notebook", "code_cells", "read_notebook", "read_zip", "read_submission",
-           "load_submission", "kind_of", "MAX_NOTEBOOK"]
+           "load_submission", "kind_of", "MAX_NOTEBOOK", "PLACEHOLDER", "written_answers"]
