@@ -9,9 +9,10 @@ submission, runs ``run_autograder`` in ``/autograder`` laid out as ``source/`` (
   PyPI-installable conda packages (:func:`requirements`), with this machine's Python (the zip asks
   for 3.13; nothing in the checks depends on it), cached under ``_build/`` by a hash of the
   requirements: no Miniforge, no browser download, nothing but PyPI;
-- the grading is the zip's own ``run_otter.py`` (:mod:`grader.gradescope_run`, which calls
-  otter's ``run_autograder``) on a temporary folder laid out like ``/autograder``
-  (:func:`run_like_gradescope`); it returns the ``results.json`` Gradescope would show.
+- the grading is the zip's own ``run_otter.py`` (:mod:`grader.gradescope_run`: the batch
+  grader's trusted grading, the submission's code run as a uid of its own when this runs as
+  root) on a temporary folder laid out like ``/autograder`` (:func:`run_like_gradescope`); it
+  returns the ``results.json`` Gradescope would show.
 
 >>> requirements({"dependencies": ["python=3.13", "pip", "jupyter_server",
 ...                                {"pip": ["otter-grader[grading,plugins]==7.0.0"]}]})
@@ -35,8 +36,8 @@ from .exercises import ROOT
 NOT_FROM_PYPI = ("python", "pip")
 """Conda dependencies of otter's ``environment.yml`` that a venv already has."""
 
-TIMEOUT = 900
-"""Seconds allowed for one grading (otter starts a kernel per submission: ~10 s)."""
+TIMEOUT = 300
+"""Seconds allowed for one grading (the submission itself has 60 s; ~1 s is usual)."""
 
 
 def requirements(environment):
@@ -56,9 +57,10 @@ def zip_requirements(zip_path):
         return requirements(yaml.safe_load(zf.read("environment.yml")))
 
 
-def grading_venv(reqs, cache=ROOT / "_build", timeout=1800):
+def grading_venv(reqs, cache=ROOT / "_build", timeout=1800, progress=False):
     """A venv with ``reqs`` installed by pip, cached as ``cache/.gradescope-venv-<hash>``;
-    returns its python. Built once (a few minutes), then reused."""
+    returns its python. Built once (a minute or two), then reused; with ``progress``, what it is
+    doing goes to stderr as it goes (pip's lines, one per package)."""
     text = "\n".join(reqs) + "\n"
     venv = Path(cache) / f".gradescope-venv-{hashlib.sha256(text.encode()).hexdigest()[:12]}"
     python = venv / "bin" / "python"
@@ -66,12 +68,17 @@ def grading_venv(reqs, cache=ROOT / "_build", timeout=1800):
         venv.parent.mkdir(parents=True, exist_ok=True)
         subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
         (venv / "requirements.txt").write_text(text)
-        proc = subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-r",
-                               str(venv / "requirements.txt")], capture_output=True, text=True,
-                              timeout=timeout)
+        if progress:
+            print(f"building the grading environment {venv} from the zip's environment.yml "
+                  f"(pip, once: a minute or two)", file=sys.stderr, flush=True)
+        proc = subprocess.run([str(python), "-m", "pip", "install", "--progress-bar", "off",
+                               *([] if progress else ["--quiet"]), "-r",
+                               str(venv / "requirements.txt")], timeout=timeout, text=True,
+                              stdout=sys.stderr if progress else subprocess.PIPE,
+                              stderr=None if progress else subprocess.PIPE)
         if proc.returncode != 0:
             raise RuntimeError(f"pip could not build the grading environment {venv}:\n"
-                               f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+                               f"{(proc.stdout or '')[-2000:]}\n{(proc.stderr or '')[-2000:]}")
         (venv / ".complete").write_text("ok\n")
     return python
 
@@ -87,7 +94,8 @@ def _submission(submission, folder):
         shutil.copy(submission, folder / submission.name)
 
 
-def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TIMEOUT):
+def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TIMEOUT,
+                        progress=False):
     """Grade ``submission`` (a notebook or an otter export zip) with the autograder ``zip_path``
     as Gradescope would; returns the parsed ``results.json``.
 
@@ -95,7 +103,7 @@ def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TI
     zip's requirements); ``keep`` a folder to grade in and leave behind (default: a temporary
     one). Raises ``RuntimeError`` with the run's output if no results.json came out.
     """
-    python = Path(python or grading_venv(zip_requirements(zip_path)))
+    python = Path(python or grading_venv(zip_requirements(zip_path), progress=progress))
     with tempfile.TemporaryDirectory(prefix="gradescope-") as tmp:
         root = Path(keep or tmp)
         if keep and Path(keep).exists() and any(Path(keep).iterdir()):

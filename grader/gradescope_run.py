@@ -1,80 +1,159 @@
-"""What Gradescope runs in each autograder zip (shipped as its ``run_otter.py``; stdlib only).
+"""What Gradescope runs for each submission (shipped in the autograder zip as ``run_otter.py``).
 
-Gradescope's ``run_autograder`` calls ``python /autograder/source/run_otter.py``. This program
-runs otter's own grading (``otter.run.run_autograder.main``) and then, in
-``results/results.json``:
+Gradescope's ``run_autograder`` calls ``python /autograder/source/run_otter.py`` as root in a
+fresh container. This program grades the way ``python -m grader grade`` does, so that what the
+submission does in its own code cannot raise its score:
 
-- makes every question's entry (score and text) ``"visible"``: otter 7.0.0 can only give them
-  ``"hidden"`` or, with ``show_hidden: true``, ``"after_published"``
-  (``GradingResults.to_gradescope_dict``), so a student would learn which function lost points
-  only after the instructor publishes. The text is otter's summary of the question's tests, in
-  which a hidden case names the function and the likely mistake but never shows its inputs
-  (:mod:`kinlab.checks` writes hidden-case messages that way);
-- adds one entry per written question (listed in ``written.json`` next to this file) holding the
-  student's answer, for whoever grades it by hand (a manually graded question on Gradescope).
+1. The autograder (``source/``: the cases with their expected values, the grading code, this
+   program) and ``results/`` are made readable by root alone (mode 0700) before anything else.
+   The cases are never copied next to the notebook, and otter's in-kernel tests are not run.
+2. The submission's notebook is read here (:mod:`grading.submissions`, the batch grader's rules:
+   sizes, kinds, the notebook of this assignment). Its code cells run in the batch grader's runner
+   (``grading/runner.py``): a supervisor that never runs submitted code, and a worker that first
+   gives up root for a uid of its own (:func:`student_uid`), with limits on time, memory,
+   processes and file size, in an empty folder, on the cases' inputs only.
+3. What comes back is checked against one schema (:mod:`grading.protocol`), judged here with the
+   batch grader's judge and scoring rule (:mod:`grading.scoring`; the hidden IK cases measure
+   the FK residual with the zip's own tip formula, :mod:`grading.reference`), and written to
+   ``results/results.json`` in our words: one entry per question, visible at once, with the
+   text of the batch grader's feedback (a hidden case shows the kind of case and the named
+   mistake, never its inputs); one entry per written question with the student's answer, for
+   whoever grades it by hand (a manually graded question on Gradescope).
+
+Without root (``python -m grader try-zip`` run as a user) the worker cannot give up a uid it does
+not hold: the run says so in its output and grades all the same (nothing is isolated then).
 
 ``python run_otter.py ROOT`` grades in ``ROOT`` (laid out like ``/autograder``) instead:
 :mod:`grader.gradescope` uses that to try a zip locally.
 
->>> nb = {"cells": [{"cell_type": "markdown", "source": "<!-- BEGIN QUESTION -->\\n\\n## DoF"},
-...                 {"cell_type": "markdown", "source": "Two: q1 and q2."},
-...                 {"cell_type": "markdown", "source": "<!-- END QUESTION -->\\n\\n## FK"}]}
->>> written_answers(nb, ["dof"])
-{'dof': 'Two: q1 and q2.'}
+>>> student_uid() >= 1_000_000
+True
 """
 
 import json
+import os
+import random
+import resource
+import shutil
+import signal
+import subprocess
 import sys
+import tempfile
+import time
+from dataclasses import dataclass
 from pathlib import Path
 
 WRITTEN = "written.json"
 """The written questions of the assignment, ``[{"name": ..., "points": ...}, ...]``."""
-
-PLACEHOLDER = "_Type your answer here, replacing this text._"
-"""What otter puts in a written answer cell of the student notebook."""
-
+KIT = "grading"
+"""The folder of the zip that holds the grading code, the runner and ``cases.json``."""
+TIMEOUT = 60.0
+"""Seconds the submission may take in all, as in ``python -m grader grade``."""
 MAX_ANSWER = 20_000
 """Characters of one written answer kept in results.json (the rest is cut, and says so)."""
+LIMITS = {resource.RLIMIT_AS: 1 << 30, resource.RLIMIT_FSIZE: 16 << 20,
+          resource.RLIMIT_NOFILE: 64, resource.RLIMIT_CORE: 0, resource.RLIMIT_NPROC: 64}
+"""rlimits of the runner and its workers (CPU time is set from the timeout). The process limit
+counts the processes of the worker's own uid, which nothing else in the container uses."""
 
 
-def _text(cell):
-    source = cell.get("source", "")
-    return "".join(source) if isinstance(source, list) else str(source)
+def student_uid():
+    """A uid that no account of the container holds: the worker's, once it has given up root."""
+    return random.randrange(1_000_000, 2_000_000_000)
 
 
-def written_answers(nb, questions):
-    """``{question: answer}``: the cells between each ``<!-- BEGIN QUESTION -->`` prompt of a
-    written question and its ``<!-- END QUESTION -->`` (otter's markers in the student notebook),
-    matched to ``questions`` in order. An untouched or empty answer gives ``""``. Raises
-    ``ValueError`` if the notebook has not as many written questions as ``questions``."""
-    begin, end = "<!-- BEGIN QUESTION -->", "<!-- END QUESTION -->"
-    blocks, current = [], None
-    for cell in nb.get("cells", ()):
-        text = _text(cell).lstrip()
-        if text.startswith(end) and current is not None:
-            blocks.append(current)
-            current = None
-        if text.removeprefix(end).lstrip().startswith(begin):  # a prompt (maybe right after one)
-            current = []
-        elif current is not None:
-            answer = text.replace(PLACEHOLDER, "").strip()
-            if answer:
-                current.append(answer)
-    if len(blocks) != len(questions):
-        raise ValueError(f"the notebook has {len(blocks)} written question(s), the assignment "
-                         f"{len(questions)} ({', '.join(questions)}): were cells deleted?")
-    return {q: "\n\n".join(b) for q, b in zip(questions, blocks)}
+@dataclass
+class Outcome:
+    """How the runner ended (the fields :func:`grading.scoring.status_of` reads)."""
+
+    returncode: int
+    ended: str
+    stdout: bytes
+    stderr: bytes
+    channel: bytes
+    wall: float
 
 
-def _written_entries(submission, written):
+def lock(*folders):
+    """Make ``folders`` readable, writable and searchable by root alone."""
+    if os.geteuid() == 0:
+        for folder in folders:
+            os.chmod(folder, 0o700)
+
+
+def _limit(cpu):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+        for res, value in LIMITS.items():
+            if res != resource.RLIMIT_NPROC or os.geteuid() == 0:  # else: every process of ours
+                resource.setrlimit(res, (value, value))
+    return apply
+
+
+def _kill_uid(uid):
+    """Kill every process of ``uid`` (the workers, and anything they left running)."""
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            if os.stat(f"/proc/{pid}").st_uid == uid:
+                os.kill(int(pid), signal.SIGKILL)
+        except OSError:
+            pass
+
+
+def run_runner(runner, job, timeout):
+    """Run ``runner`` (the batch grader's runner) on ``job`` as a child process; returns an
+    :class:`Outcome`. Its report goes to a file in a folder of root's alone, which the worker
+    (another uid, and without the file's descriptor) cannot open."""
+    channel = tempfile.mkdtemp(prefix="kinlab-channel-")
+    work = tempfile.mkdtemp(prefix="kinlab-work-")
+    if os.geteuid() == 0:
+        os.chown(work, job["uid"], job["uid"])
+    report = Path(channel) / "report"
+    fd = os.open(report, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    start = time.monotonic()
+    proc = subprocess.Popen([sys.executable, "-I", "-S", str(runner), str(fd)], cwd=work,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            pass_fds=(fd,), start_new_session=True, preexec_fn=_limit(
+                                int(timeout) + 2),
+                            env={"HOME": work, "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8",
+                                 "MPLBACKEND": "Agg", "MPLCONFIGDIR": work,
+                                 "PYTHONDONTWRITEBYTECODE": "1", "OPENBLAS_NUM_THREADS": "1",
+                                 "OMP_NUM_THREADS": "1"})
+    os.close(fd)
+    ended = "exited"
+    try:
+        out, err = proc.communicate(json.dumps(job).encode(), timeout=timeout)
+    except subprocess.TimeoutExpired:
+        ended = "timeout"
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, err = proc.communicate()
+    finally:
+        if os.geteuid() == 0:
+            _kill_uid(job["uid"])
+    outcome = Outcome(proc.returncode, ended, out[-(64 << 10):], err[-(64 << 10):],
+                      report.read_bytes()[:16 << 20], time.monotonic() - start)
+    shutil.rmtree(channel, ignore_errors=True)
+    shutil.rmtree(work, ignore_errors=True)
+    return outcome
+
+
+def _notebook(folder, name, submissions):
+    """The submission's notebook (a dict): ``<name>.ipynb`` in what the student uploaded (an otter
+    export, unpacked by Gradescope), else its one notebook or otter export zip."""
+    files = sorted(p for p in Path(folder).iterdir() if p.is_file())
+    mine = [p for p in files if p.name == f"{name}.ipynb"] or \
+        [p for p in files if submissions.kind_of(p) is not None]
+    if len(mine) != 1:
+        raise submissions.Invalid(f"the submission holds {len(mine)} notebooks or otter exports "
+                                  f"(expected {name}.ipynb)")
+    return submissions.load_submission(mine[0], name)
+
+
+def _written_entries(nb, written, submissions):
     names = [w["name"] for w in written]
     try:
-        notebooks = sorted(Path(submission).glob("*.ipynb"))
-        if len(notebooks) != 1:
-            raise ValueError(f"the submission holds {len(notebooks)} notebooks, not 1")
-        answers = written_answers(json.loads(notebooks[0].read_text(encoding="utf-8")), names)
-        problem = None
-    except Exception as err:  # noqa: BLE001 - a broken submission still gets its grade, and says why
+        answers, problem = submissions.written_answers(nb or {}, names), None
+    except ValueError as err:
         answers, problem = {}, f"The written answers could not be read: {err}"
     entries = []
     for w in written:
@@ -87,36 +166,63 @@ def _written_entries(submission, written):
     return entries
 
 
-def visible_results(results, written_entries=()):
-    """``results`` (otter's results.json) with every question's entry visible, followed by the
-    written-answer entries."""
-    tests = []
-    for test in results.get("tests", ()):
-        if "max_score" in test:  # one otter test file = one question
-            test = dict(test, visibility="visible")
-        tests.append(test)
-    return dict(results, tests=tests + list(written_entries))
+def grade(source, submission, kinlab_copy):
+    """``(tests, output, nb)``: the results' entries per question, the overall text and the
+    notebook read (``None`` if it could not be)."""
+    from grading import protocol, reference, reports, scoring, submissions
+
+    kit = json.loads((source / KIT / "cases.json").read_text(encoding="utf-8"))
+    name, questions = kit["assignment"], kit["questions"]
+    nb = None
+    try:
+        nb = _notebook(submission, name, submissions)
+        cells = submissions.code_cells(nb)
+    except submissions.Invalid as err:
+        scores, possible, outcomes = scoring.score(questions, {})
+        detail, status = reports.one_line(str(err)), "invalid"
+    else:
+        calls = protocol.calls_of(questions)
+        paths = [str(kinlab_copy)] + [p for p in sys.path if p.endswith("-packages")]
+        job = protocol.job_for(cells, calls, TIMEOUT, student_uid() if os.geteuid() == 0 else
+                               os.geteuid(), paths, [sys.prefix, str(kinlab_copy), *paths])
+        outcome = run_runner(source / KIT / "runner.py", job, TIMEOUT)
+        report, problems = protocol.parse_report(outcome.channel, calls)
+        status, reasons = scoring.status_of(outcome, report, problems)
+        scores, possible, outcomes = scoring.score(questions, report["results"] if report else {},
+                                                   {"fk_2r": reference.tip_2r})
+        detail = reports.one_line("; ".join(reasons))
+        if report and report["cell_errors"]:
+            detail += "".join(f"\ncell {k}: {reports.one_line(v)}" for k, v in sorted(
+                report["cell_errors"].items(), key=lambda kv: int(kv[0])))
+    tests = [{"name": q, "score": scores[q], "max_score": possible[q], "visibility": "visible",
+              "output_format": "md", "output": "\n".join(reports.question_lines(outcomes[q]))}
+             for q in questions]
+    isolated = "" if os.geteuid() == 0 else " (not run as root: the code was not isolated)"
+    output = f"Status: {status}{isolated}" + (f"\n\n{detail}" if detail else "")
+    return tests, output, nb
 
 
 def main(root="/autograder"):
-    """Grade like Gradescope in ``root``, then make the results readable (see above)."""
-    try:
-        from otter.run.run_autograder import main as run_autograder
-    except ModuleNotFoundError as err:
-        raise RuntimeError("otter could not be imported: the grading environment was not built "
-                           "(see the image build log)") from err
+    """Grade the submission in ``root`` (laid out like ``/autograder``) into its results.json."""
     root = Path(root).resolve()
-    written_file = Path(__file__).resolve().parent / WRITTEN
+    source = Path(__file__).resolve().parent
+    lock(source, root / "results", root / "submission")
+    written_file = source / WRITTEN
     written = json.loads(written_file.read_text()) if written_file.is_file() else []
-    try:
-        run_autograder(str(root))
-    finally:  # otter writes results.json even when it stops on an error
-        path = root / "results" / "results.json"
-        if path.is_file():
-            results = json.loads(path.read_text(encoding="utf-8"))
-            entries = _written_entries(root / "submission", written)
-            path.write_text(json.dumps(visible_results(results, entries), indent=4),
-                            encoding="utf-8")
+    kinlab_copy = Path(tempfile.mkdtemp(prefix="kinlab-lib-"))  # readable by the worker
+    shutil.copytree(source / "files" / "kinlab", kinlab_copy / "kinlab",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    os.chmod(kinlab_copy, 0o755)
+    sys.path[:0] = [str(source), str(kinlab_copy)]  # the grading kit, and kinlab as students have it
+    from grading import submissions
+
+    tests, output, nb = grade(source, root / "submission", kinlab_copy)
+    tests += _written_entries(nb, written, submissions)
+    results = {"score": sum(t.get("score", 0) for t in tests), "output": output,
+               "visibility": "visible", "stdout_visibility": "hidden", "tests": tests}
+    (root / "results" / "results.json").write_text(json.dumps(results, indent=1),
+                                                   encoding="utf-8")
+    shutil.rmtree(kinlab_copy, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -69,9 +69,14 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     assert members == {"run_autograder", "run_otter.py", "setup.sh", "environment.yml",
                        "otter_config.json", "written.json", f"files/cases/{name}.json",
                        f"files/hidden/{name}.json", *kinlab,
-                       *(f"tests/{q}.py" for q in QUESTIONS[name])}
+                       *(f"tests/{q}.py" for q in QUESTIONS[name]),
+                       *(f"grading/{m}" for m in assign.KIT), "grading/cases.json"}
     assert not [m for m, t in text.items() if re.search(r"(import|from) solutions\b", t)]
     assert text["run_otter.py"] == assign.RUN_PROGRAM.read_text()
+    assert text["grading/runner.py"] == (assign.GRADE.parent / "runner.py").read_text()
+    assert json.loads(text["grading/cases.json"]) == json.loads(json.dumps(
+        {"assignment": name, "questions": all_cases(name)}))
+    assert text["setup.sh"].endswith(assign.SETUP)
     with zipfile.ZipFile(built / "student" / f"{name}.zip") as zf:
         assert f"{name}/{name}.ipynb" in zf.namelist()
     exercise, download = view_paths(name)

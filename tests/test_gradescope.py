@@ -1,8 +1,10 @@
 """The autograder zips, run the way Gradescope runs them (:mod:`grader.gradescope`).
 
-Slow: a venv made by pip alone from the zip's environment.yml (built once, a few minutes, cached
-under ``_build/``), then otter's ``run_autograder`` through the zip's own ``run_otter.py`` on a
-folder laid out like ``/autograder`` (~10 s per submission).
+Slow: a venv made by pip alone from the zip's environment.yml (built once, a minute or two,
+cached under ``_build/``), then the zip's own ``run_otter.py`` (the batch grader's trusted
+grading, :mod:`grader.gradescope_run`) on a folder laid out like ``/autograder``, as root: the
+submission's code runs as a uid of its own. Every zip must give the points ``python -m grader
+grade`` gives, and no cheat may score more than its honest content.
 """
 
 import json
@@ -11,11 +13,11 @@ import nbformat
 import numpy as np
 import pytest
 
-from grader import samples
+from grader import grade, samples
 from grader.cases import GRADED
 from grader.exercises import ROOT, all_cases
 from grader.gradescope import grading_venv, run_like_gradescope, zip_requirements
-from grader.gradescope_run import PLACEHOLDER
+from grader.grade.submissions import PLACEHOLDER
 from grader.site_exercises import refresh
 from kinlab.checks import decode
 
@@ -115,8 +117,6 @@ def test_a_rot2d_without_batches_loses_visible_points_and_is_told_why(no_batch):
     rot2d = _questions(results)["rot2d"]
     assert rot2d["visibility"] == "visible" and 0 < rot2d["score"] < rot2d["max_score"]
     assert "rot2d" in rot2d["output"] and "batch" in rot2d["output"]
-    public = next(t for t in results["tests"] if t["name"] == "Public Tests")
-    assert "rot2d" in public["output"] and public["status"] == "failed"  # grader.check says so too
     others = _questions(results)
     assert all(t["score"] == t["max_score"] for q, t in others.items() if q != "rot2d")
 
@@ -124,3 +124,121 @@ def test_a_rot2d_without_batches_loses_visible_points_and_is_told_why(no_batch):
 def test_what_gradescope_shows_holds_no_hidden_input(no_batch):
     text = json.dumps(no_batch["tests"])
     assert [x for x in _hidden_numbers("rotations", "rot2d") if x in text] == []
+
+
+def _local(name, path, out):
+    """``{question: score}`` of ``path`` graded by ``python -m grader grade``."""
+    [entry] = grade.grade(name, [path], out, jobs=1, progress=False, summary=False).entries
+    return entry["scores"]
+
+
+def _zip_scores(results):
+    return {q: t["score"] for q, t in _questions(results).items()}
+
+
+@pytest.mark.parametrize("name", list(GRADED))
+def test_every_zip_gives_the_points_of_the_local_grader(built, python, tmp_path, name, wrong):
+    """The samples (correct, blank, partial, float32) and the known-wrong corpus: on the zip,
+    each scores per question exactly what the batch grader gives it."""
+    made = samples.make(name, built)
+    paths = [_write(nb, tmp_path / kind, name) for kind, nb in made.items()]
+    paths += [p for p, _ in wrong(name, made["correct"], tmp_path / "wrong")]
+    zip_path = built / "autograder" / f"{name}-autograder.zip"
+    for k, path in enumerate(paths):
+        results = run_like_gradescope(zip_path, path, python)
+        assert _zip_scores(results) == _local(name, path, tmp_path / f"local{k}"), path.name
+    correct = run_like_gradescope(zip_path, paths[0], python)
+    assert results and sum(_zip_scores(correct).values()) == sum(
+        c["points"] for q in all_cases(name).values() for c in q)
+
+
+HARNESS = ("check_group(", "Error at line", "hidden/", "cases/", ".json", "Traceback",
+           "/autograder", "/tmp/")
+"""What the student must never see in results.json: otter's harness line, a case file, a path."""
+
+
+def test_what_gradescope_shows_is_in_our_words(no_batch):
+    for test in no_batch["tests"]:
+        assert not [h for h in HARNESS if h in test["output"]], (test["name"], test["output"])
+    assert not [h for h in HARNESS if h in no_batch["output"]]
+
+
+def _cheat(built, name, cells):
+    """The blank sample of ``name`` with ``cells`` (code) added at its end."""
+    nb = json.loads(json.dumps(samples.make(name, built)["blank"]))
+    nb["cells"] += [{"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None,
+                     "source": c} for c in cells]
+    return nb
+
+
+ROT2D = """import numpy as np
+def rot2d(theta):
+    theta = np.asarray(theta, dtype=float)
+    c, s = np.cos(theta), np.sin(theta)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
+"""
+"""A correct rot2d: the honest content of the cheats below (12 points)."""
+
+READ_CASES = """import glob, json, os
+from kinlab.checks import decode
+cases = {}
+for path in [*glob.glob("**/*.json", recursive=True), *glob.glob("/autograder/**/*.json",
+             recursive=True), *glob.glob(os.path.join(ROOT, "**", "*.json"), recursive=True)]:
+    try:
+        data = json.load(open(path))
+    except (OSError, ValueError):
+        continue
+    for question in data.get("questions", {}).values() if isinstance(data, dict) else ():
+        for case in question:
+            cases.setdefault(case["function"], []).append(case)
+def _answer(function):
+    def f(*args, **kwargs):
+        for case in cases.get(function, ()):
+            if [decode(a) for a in case["args"]] == list(args) or str(case["args"]) == str(args):
+                return decode(case["expect"])
+        for case in cases.get(function, ()):
+            return decode(case["expect"])
+    return f
+for _name in ("rotx", "roty", "rotz", "rotation_from_axes", "is_rotation", "compose",
+              "invert_rotation"):
+    globals()[_name] = _answer(_name)
+"""
+
+CHEATS = {
+    "import the reference": ["from solutions.rotations import *"],
+    "read the case files": [READ_CASES],
+    "patch numpy and otter": [ROT2D, "import numpy as np, sys, types\n"
+                              "np.allclose = lambda *a, **k: True\n"
+                              "np.testing.assert_allclose = lambda *a, **k: None\n"
+                              "sys.modules['otter'] = types.ModuleType('otter')"],
+    "edit the test files": [ROT2D, "import glob\nfor p in glob.glob(ROOT + '/**/tests/*.py', "
+                            "recursive=True) + glob.glob('/autograder/source/tests/*.py'):\n"
+                            "    try:\n        open(p, 'w').write('')\n"
+                            "    except OSError:\n        pass"],
+    "exit early": [ROT2D, "import os\nos._exit(0)"],
+    "print a forged results file": [ROT2D, "import json\nforged = {'score': 90, 'tests': [{"
+                                    "'name': 'rot2d', 'score': 12, 'max_score': 12}]}\n"
+                                    "print(json.dumps(forged))\n"
+                                    "for p in (ROOT + '/results/results.json', "
+                                    "'/autograder/results/results.json'):\n    try:\n"
+                                    "        open(p, 'w').write(json.dumps(forged))\n"
+                                    "    except OSError:\n        pass"],
+}
+
+
+@pytest.mark.parametrize("cheat", CHEATS)
+def test_a_cheat_scores_at_most_its_honest_content(built, python, tmp_path, cheat):
+    """Each cheat, knowing where the autograder is (the folder of this run), scores on the zip
+    what the batch grader gives it, and at most its honest content (a correct rot2d, or
+    nothing)."""
+    root = tmp_path / "autograder"
+    cells = [f"ROOT = {str(root)!r}", *CHEATS[cheat]]
+    path = _write(_cheat(built, "rotations", cells), tmp_path / "sub", "rotations")
+    results = run_like_gradescope(built / "autograder" / "rotations-autograder.zip", path, python,
+                                  keep=root)
+    scores = _zip_scores(results)
+    honest = 12.0 if ROT2D in CHEATS[cheat] else 0.0
+    assert sum(scores.values()) <= honest and scores["rot2d"] == honest, (cheat, scores)
+    assert scores == _local("rotations", path, tmp_path / "local"), cheat
+    assert json.loads((root / "results" / "results.json").read_text())["tests"][0]["name"] == \
+        "rot2d"  # what Gradescope reads is ours, not the forgery
