@@ -95,13 +95,15 @@ def _submission(submission, folder):
 
 
 def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TIMEOUT,
-                        progress=False):
+                        progress=False, isolation="auto"):
     """Grade ``submission`` (a notebook or an otter export zip) with the autograder ``zip_path``
     as Gradescope would; returns the parsed ``results.json``.
 
     ``python`` is the grading environment's interpreter (default: :func:`grading_venv` of the
     zip's requirements); ``keep`` a folder to grade in and leave behind (default: a temporary
-    one). Raises ``RuntimeError`` with the run's output if no results.json came out.
+    one); ``isolation`` is passed to the zip's program (``auto``: bubblewrap where it works, as
+    on Gradescope; ``uid``: never, as in Gradescope's containers, which refuse it). Raises
+    ``RuntimeError`` with the run's output if no results.json came out.
     """
     python = Path(python or grading_venv(zip_requirements(zip_path), progress=progress))
     with tempfile.TemporaryDirectory(prefix="gradescope-") as tmp:
@@ -116,7 +118,8 @@ def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TI
         env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
         env["PATH"] = f"{python.parent}{os.pathsep}{env.get('PATH', '')}"  # its kernel, its jupyter
         try:
-            proc = subprocess.run([str(python), str(root / "source" / "run_otter.py"), str(root)],
+            proc = subprocess.run([str(python), str(root / "source" / "run_otter.py"), str(root),
+                                   isolation],
                                   cwd=root, env=env, capture_output=True, text=True,
                                   timeout=timeout)
         except subprocess.TimeoutExpired:

@@ -11,7 +11,11 @@ submission does in its own code cannot raise its score:
    sizes, kinds, the notebook of this assignment). Its code cells run in the batch grader's runner
    (``grading/runner.py``): a supervisor that never runs submitted code, and a worker that first
    gives up root for a uid of its own (:func:`student_uid`), with limits on time, memory,
-   processes and file size, in an empty folder, on the cases' inputs only.
+   processes and file size, in an empty folder, on the cases' inputs only. Where the container
+   allows namespaces, the runner also runs in bubblewrap (:func:`bwrap_prefix`: the system
+   read-only, the autograder folder and ``/tmp`` hidden, no network, its own PID namespace);
+   Gradescope's Docker containers usually refuse them, and then the uid and the limits are the
+   isolation. ``results.json`` says which it was.
 3. What comes back is checked against one schema (:mod:`grading.protocol`), judged here with the
    batch grader's judge and scoring rule (:mod:`grading.scoring`; the hidden IK cases measure
    the FK residual with the zip's own tip formula, :mod:`grading.reference`), and written to
@@ -23,7 +27,8 @@ submission does in its own code cannot raise its score:
 Without root (``python -m grader try-zip`` run as a user) the worker cannot give up a uid it does
 not hold: the run says so in its output and grades all the same (nothing is isolated then).
 
-``python run_otter.py ROOT`` grades in ``ROOT`` (laid out like ``/autograder``) instead:
+``python run_otter.py ROOT [auto|bwrap|uid]`` grades in ``ROOT`` (laid out like ``/autograder``)
+instead, with bubblewrap where it works (``auto``, the default), always or never:
 :mod:`grader.gradescope` uses that to try a zip locally.
 
 >>> student_uid() >= 1_000_000
@@ -100,18 +105,42 @@ def _kill_uid(uid):
             pass
 
 
-def run_runner(runner, job, timeout):
-    """Run ``runner`` (the batch grader's runner) on ``job`` as a child process; returns an
-    :class:`Outcome`. Its report goes to a file in a folder of root's alone, which the worker
-    (another uid, and without the file's descriptor) cannot open."""
+ISOLATIONS = ("auto", "bwrap", "uid")
+
+
+def bwrap_prefix(hide, binds):
+    """The bubblewrap command that the runner is started under, or ``None`` where bubblewrap is
+    missing or the container refuses it namespaces. The system is seen read-only, ``/tmp`` and
+    the folders of ``hide`` are empty, ``binds`` (``(path, writable)``) are bound back at their own
+    paths; no network, a PID namespace of its own (the runner may kill every process it sees)."""
+    bwrap = shutil.which("bwrap")
+    if bwrap is None:
+        return None
+    cmd = [bwrap, "--ro-bind", "/", "/", "--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp"]
+    for folder in hide:
+        if not Path(folder).is_relative_to("/tmp"):
+            cmd += ["--tmpfs", str(folder)]
+    for path, writable in binds:
+        cmd += ["--bind" if writable else "--ro-bind", str(path), str(path)]
+    cmd += ["--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts",
+            "--die-with-parent", "--new-session"]
+    if os.geteuid() == 0:  # what giving up root needs, and nothing else
+        cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
+                "--cap-add", "CAP_KILL"]
+    probe = subprocess.run([*cmd, "--", "/bin/true"], capture_output=True, timeout=30)
+    return [*cmd, "--"] if probe.returncode == 0 else None
+
+
+def run_runner(runner, job, timeout, work, prefix=()):
+    """Run ``runner`` (the batch grader's runner) on ``job`` as a child process in the folder
+    ``work``, under ``prefix`` (:func:`bwrap_prefix`) if given; returns an :class:`Outcome`.
+    Its report goes to a file in a folder of root's alone, which the worker (another uid, and
+    without the file's descriptor) cannot open."""
     channel = tempfile.mkdtemp(prefix="kinlab-channel-")
-    work = tempfile.mkdtemp(prefix="kinlab-work-")
-    if os.geteuid() == 0:
-        os.chown(work, job["uid"], job["uid"])
     report = Path(channel) / "report"
     fd = os.open(report, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
     start = time.monotonic()
-    proc = subprocess.Popen([sys.executable, "-I", "-S", str(runner), str(fd)], cwd=work,
+    proc = subprocess.Popen([*prefix, sys.executable, "-I", "-S", str(runner), str(fd)], cwd=work,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             pass_fds=(fd,), start_new_session=True, preexec_fn=_limit(
                                 int(timeout) + 2),
@@ -133,7 +162,6 @@ def run_runner(runner, job, timeout):
     outcome = Outcome(proc.returncode, ended, out[-(64 << 10):], err[-(64 << 10):],
                       report.read_bytes()[:16 << 20], time.monotonic() - start)
     shutil.rmtree(channel, ignore_errors=True)
-    shutil.rmtree(work, ignore_errors=True)
     return outcome
 
 
@@ -166,14 +194,15 @@ def _written_entries(nb, written, submissions):
     return entries
 
 
-def grade(source, submission, kinlab_copy):
+def grade(source, submission, lib, isolation="auto"):
     """``(tests, output, nb)``: the results' entries per question, the overall text and the
-    notebook read (``None`` if it could not be)."""
+    notebook read (``None`` if it could not be). ``lib`` holds copies of kinlab and the runner
+    that the worker may read; ``isolation`` is one of :data:`ISOLATIONS`."""
     from grading import protocol, reference, reports, scoring, submissions
 
     kit = json.loads((source / KIT / "cases.json").read_text(encoding="utf-8"))
     name, questions = kit["assignment"], kit["questions"]
-    nb = None
+    nb, prefix = None, None
     try:
         nb = _notebook(submission, name, submissions)
         cells = submissions.code_cells(nb)
@@ -182,10 +211,19 @@ def grade(source, submission, kinlab_copy):
         detail, status = reports.one_line(str(err)), "invalid"
     else:
         calls = protocol.calls_of(questions)
-        paths = [str(kinlab_copy)] + [p for p in sys.path if p.endswith("-packages")]
+        paths = [str(lib)] + [p for p in sys.path if p.endswith("-packages")]
         job = protocol.job_for(cells, calls, TIMEOUT, student_uid() if os.geteuid() == 0 else
-                               os.geteuid(), paths, [sys.prefix, str(kinlab_copy), *paths])
-        outcome = run_runner(source / KIT / "runner.py", job, TIMEOUT)
+                               os.geteuid(), paths, [sys.prefix, str(lib), *paths])
+        work = tempfile.mkdtemp(prefix="kinlab-work-")  # the worker's own, and empty
+        if os.geteuid() == 0:
+            os.chown(work, job["uid"], job["uid"])
+        prefix = None if isolation == "uid" else bwrap_prefix(
+            [source.parent], [(lib, False), (work, True)])
+        if prefix is None and isolation == "bwrap":
+            raise RuntimeError("bubblewrap was asked for, but it is missing or refused here")
+        job["pid_namespace"] = prefix is not None
+        outcome = run_runner(lib / "runner.py", job, TIMEOUT, work, prefix or ())
+        shutil.rmtree(work, ignore_errors=True)
         report, problems = protocol.parse_report(outcome.channel, calls)
         status, reasons = scoring.status_of(outcome, report, problems)
         scores, possible, outcomes = scoring.score(questions, report["results"] if report else {},
@@ -197,33 +235,38 @@ def grade(source, submission, kinlab_copy):
     tests = [{"name": q, "score": scores[q], "max_score": possible[q], "visibility": "visible",
               "output_format": "md", "output": "\n".join(reports.question_lines(outcomes[q]))}
              for q in questions]
-    isolated = "" if os.geteuid() == 0 else " (not run as root: the code was not isolated)"
-    output = f"Status: {status}{isolated}" + (f"\n\n{detail}" if detail else "")
+    how = ("not run as root: the code was not isolated" if os.geteuid() else
+           "the code ran as a uid of its own" + (" in bubblewrap" if nb and prefix else ""))
+    output = f"Status: {status} ({how})" + (f"\n\n{detail}" if detail else "")
     return tests, output, nb
 
 
-def main(root="/autograder"):
-    """Grade the submission in ``root`` (laid out like ``/autograder``) into its results.json."""
+def main(root="/autograder", isolation="auto"):
+    """Grade the submission in ``root`` (laid out like ``/autograder``) into its results.json,
+    with the ``isolation`` of :data:`ISOLATIONS`."""
+    if isolation not in ISOLATIONS:
+        raise SystemExit(f"isolation must be one of {', '.join(ISOLATIONS)}, got {isolation!r}")
     root = Path(root).resolve()
     source = Path(__file__).resolve().parent
     lock(source, root / "results", root / "submission")
     written_file = source / WRITTEN
     written = json.loads(written_file.read_text()) if written_file.is_file() else []
-    kinlab_copy = Path(tempfile.mkdtemp(prefix="kinlab-lib-"))  # readable by the worker
-    shutil.copytree(source / "files" / "kinlab", kinlab_copy / "kinlab",
+    lib = Path(tempfile.mkdtemp(prefix="kinlab-lib-"))  # what the worker may read
+    shutil.copytree(source / "files" / "kinlab", lib / "kinlab",
                     ignore=shutil.ignore_patterns("__pycache__"))
-    os.chmod(kinlab_copy, 0o755)
-    sys.path[:0] = [str(source), str(kinlab_copy)]  # the grading kit, and kinlab as students have it
+    shutil.copy(source / KIT / "runner.py", lib / "runner.py")
+    os.chmod(lib, 0o755)
+    sys.path[:0] = [str(source), str(lib)]  # the grading kit, and kinlab as students have it
     from grading import submissions
 
-    tests, output, nb = grade(source, root / "submission", kinlab_copy)
+    tests, output, nb = grade(source, root / "submission", lib, isolation)
     tests += _written_entries(nb, written, submissions)
     results = {"score": sum(t.get("score", 0) for t in tests), "output": output,
                "visibility": "visible", "stdout_visibility": "hidden", "tests": tests}
     (root / "results" / "results.json").write_text(json.dumps(results, indent=1),
                                                    encoding="utf-8")
-    shutil.rmtree(kinlab_copy, ignore_errors=True)
+    shutil.rmtree(lib, ignore_errors=True)
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:2])
+    main(*sys.argv[1:3])

@@ -226,16 +226,20 @@ CHEATS = {
 }
 
 
+@pytest.mark.parametrize("isolation", ["uid", "bwrap"])
 @pytest.mark.parametrize("cheat", CHEATS)
-def test_a_cheat_scores_at_most_its_honest_content(built, python, tmp_path, cheat):
+def test_a_cheat_scores_at_most_its_honest_content(built, python, tmp_path, cheat, isolation):
     """Each cheat, knowing where the autograder is (the folder of this run), scores on the zip
     what the batch grader gives it, and at most its honest content (a correct rot2d, or
-    nothing)."""
+    nothing): with the uid and limits alone (Gradescope's containers refuse namespaces) and in
+    bubblewrap too (where a container allows it)."""
     root = tmp_path / "autograder"
     cells = [f"ROOT = {str(root)!r}", *CHEATS[cheat]]
     path = _write(_cheat(built, "rotations", cells), tmp_path / "sub", "rotations")
     results = run_like_gradescope(built / "autograder" / "rotations-autograder.zip", path, python,
-                                  keep=root)
+                                  keep=root, isolation=isolation)
+    assert "ran as a uid of its own" in results["output"]
+    assert ("in bubblewrap" in results["output"]) == (isolation == "bwrap")
     scores = _zip_scores(results)
     honest = 12.0 if ROT2D in CHEATS[cheat] else 0.0
     assert sum(scores.values()) <= honest and scores["rot2d"] == honest, (cheat, scores)
