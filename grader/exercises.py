@@ -395,7 +395,8 @@ def _odometry_step(c):
     c.add(PUBLIC, np.array([[0.0, 0.0, 0.0], pose]), np.array([1.0, 0.5]), np.array([1.0, 0.9]),
           R_E, D_E, method="exact", note="a batch: N poses (N, 3) and N increments give N poses")
     c.add(PUBLIC, pose, 0.1, 0.1, R_E, D_E, method="runge-kutta",
-          note="method must be 'euler' or 'exact': raise ValueError for anything else")
+          note="method must be 'euler', 'midpoint' or 'exact': raise ValueError for anything "
+          "else")
     for _ in range(2):
         p = [*c.rng.normal(size=2), float(c.angles())]
         c.add("euler", p, *c.rng.uniform(-0.4, 0.4, 2), R_E, D_E)
@@ -571,7 +572,7 @@ def _ik_solutions(c):
 
 
 CONSTRAINTS = {  # what kind of constraint each option of the holonomic question is
-    "A": "position",       # 2R arm: the tip position is a function of q1, q2
+    "A": "position",       # 2R arm with its tip held at a fixed point: an equation on q1, q2
     "B": "nonintegrable",  # e-puck: no sideways motion, y_dot_R = 0
     "C": "integrable",     # wheel on a straight rail without slipping: x_dot = r phi_dot
     "D": "nonintegrable",  # car: no sideways sliding
@@ -679,10 +680,13 @@ def _chain_cases(c, point_of):
     """Cases of camera_to_world / world_to_camera; ``point_of(T_WR, T_RC, p_C)`` is the point
     each is given (the camera point itself, or its world coordinates)."""
     c.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [0.1, 0.0, 0.0]),
-          note="a point 10 cm in front of the camera")
+          note="a point 10 cm in front of the camera: this camera's axes are the robot's, and it "
+          "looks along its own +x, the robot's forward +x")
     camera_down = _pose(R_.roty(np.pi / 2), [0.03, 0.0, 0.05])
     c.add(PUBLIC, T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, [0.0, 0.0, 0.2]),
-          note="a camera looking down: its z axis is the robot's -x turned by roty(pi/2)")
+          note="a camera turned by roty(pi/2), looking down: its x axis (the way it looks) is the "
+          "robot's -z, its y the robot's y, its z the robot's +x; the point, 20 cm along the "
+          "camera's z, is 20 cm ahead of the camera, not below it")
     c.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [[0.1, 0.0, 0.0], [0.0, 0.2, 0.0]]),
           note="a batch: N points as rows (N, 3) give N points")
     c.add(PUBLIC, T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],

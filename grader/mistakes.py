@@ -305,8 +305,9 @@ MISTAKES = {
     "rotx": _rotation_mistakes(rotations.rotx),
     "roty": _rotation_mistakes(rotations.roty),
     "rotz": _rotation_mistakes(rotations.rotz),
-    "is_rotation": [Mistake("determinant not checked", "a reflection (det R = -1) has "
-                            "orthonormal columns too: also check det R = +1", _orthogonal_only)],
+    "is_rotation": [Mistake("determinant not checked", "an improper rotation (det R = -1: a "
+                            "reflection, maybe combined with a rotation) has orthonormal columns "
+                            "too: also check det R = +1", _orthogonal_only)],
     "rotation_from_axes": [Mistake("transpose", "you built R_BA (B_i . A_j); R_AB[i, j] = A_i . B_j: "
                                    "columns are B's axes expressed in A",
                                    lambda A, B: rotations.rotation_from_axes(B, A))],

@@ -372,7 +372,7 @@ def simulate_drives(dphi_l: npt.ArrayLike, dphi_r: npt.ArrayLike, r: npt.ArrayLi
 # The e-puck's encoders count whole motor steps, steps_per_rev per wheel revolution, read as running
 # totals: odometry differences consecutive readings into wheel increments and integrates them. Its
 # two parameters are best measured by driving: a straight run of known length gives r, spinning on
-# the spot by a known angle then gives d (chapter: "Encoders and calibration matter more").
+# the spot by a known angle then gives d (chapter: "Step counts and calibration matter more").
 
 def _readings(name, ticks):
     ticks = real_array(name, ticks)

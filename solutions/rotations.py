@@ -166,7 +166,7 @@ def require_rotation(name: str, R: npt.ArrayLike, tol: float = 1e-9) -> np.ndarr
     >>> require_rotation("R_AB", np.diag([1.0, 1.0, -1.0]))
     Traceback (most recent call last):
     ...
-    ValueError: R_AB is not a rotation matrix: det R = -1 (a reflection, not a rotation)
+    ValueError: R_AB is not a rotation matrix: det R = -1 (an improper rotation, not a rotation)
     """
     R = square_matrices(name, R)
     tol = positive_scalar("tol", tol)
@@ -183,7 +183,7 @@ def require_rotation(name: str, R: npt.ArrayLike, tol: float = 1e-9) -> np.ndarr
         idx = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
         where = f" (matrix at index {tuple(map(int, idx))})" if bad.ndim else ""
         raise ValueError(f"{name} is not a rotation matrix{where}: det R = {det[idx]:.6g} "
-                         f"(a reflection, not a rotation)")
+                         f"(an improper rotation, not a rotation)")
     return R
 
 

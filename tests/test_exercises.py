@@ -208,9 +208,9 @@ ANSWERS_NOT_IN_PROMPTS = {
     "transforms": ["-R^T p", r"R q + p", "[[R^T", r"R\,Q_B + p"],
     "arm2r": [r"l_1\cos q_1 + l_2\cos(q_1+q_2)", r"\arccos", r"\cos q_2 = \frac",
               r"l_1(\cos q_1, \sin q_1)"],
-    "odometry": [r"\frac{r(\dot\varphi_l + \dot\varphi_r)}{2}", r"R_z(\theta)\,\xi_R",
-                 "rotz(theta) @",
-                 r"\Delta s = r(\Delta\varphi_l", r"\operatorname{sinc}(\Delta\theta/2)$ (with"],
+    "odometry": [r"\frac{r(\dot\phi_l + \dot\phi_r)}{2}", r"R_z(\theta)\,\xi_R",
+                 "rotz(theta) @", r"\Delta s = r(\Delta\phi_l",
+                 r"\operatorname{sinc}(\Delta\theta/2)$ (with"],
 }
 
 

@@ -210,7 +210,7 @@ def test_rotation_from_axes_mixed_dimensions():
 
 
 def test_require_rotation_says_which_property_failed():
-    with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix: det R = -1 \(a reflection"):
+    with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix: det R = -1 \(an improper rotation"):
         require_rotation("R_AB", np.diag([1.0, 1.0, -1.0]))
     with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix: R\^T R differs from the identity by 3"):
         require_rotation("R_AB", 2 * np.eye(3))
