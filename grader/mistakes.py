@@ -333,15 +333,16 @@ MISTAKES = {
                 lambda q1, q2, l1, l2: arm2r.fk_2r(q1, q2, 1.0, 1.0)),
         Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2 (angles add along the "
                 "chain), not q2", _fk_q2_for_sum),
-        Mistake("theta = q2", "the tip's orientation is theta = q1 + q2", _fk_theta_q2),
+        Mistake("theta = q2", "the tip's orientation is the second link's direction, which "
+                "turns with both joints", _fk_theta_q2),
         Mistake("l1 and l2 swapped", "l1 is the first link (from the base), l2 the second",
                 lambda q1, q2, l1, l2: arm2r.fk_2r(q1, q2, l2, l1)),
         Mistake("degrees", DEGREES_HINT,
                 lambda q1, q2, l1, l2: arm2r.fk_2r(np.radians(q1), np.radians(q2), l1, l2)),
         *_partial_degrees(arm2r.fk_2r),
-        Mistake("q2 left out", "the second link points along q1 + q2 and theta = q1 + q2: q2 "
-                "is missing", lambda q1, q2, l1, l2: arm2r.fk_2r(q1, 0 * np.asarray(q2, float),
-                                                                l1, l2)),
+        Mistake("q2 left out", "the second link's direction turns with both joints, and so does "
+                "the tip's orientation: q2 is missing",
+                lambda q1, q2, l1, l2: arm2r.fk_2r(q1, 0 * np.asarray(q2, float), l1, l2)),
         Mistake("sin and cos swapped", "px and py are swapped: px uses the cosines, py the sines",
                 lambda *a: _swap_xy(arm2r.fk_2r(*a))),
     ],
@@ -494,8 +495,8 @@ def _wheel_speeds_by(swapped=False, **rule):
 
 
 WHEEL_SPEED_MISTAKES = [
-    Mistake("half axle", "the wheels are d/2 from the centre: phi_dot = (v -+ omega d/2) / r "
-            "with d the full distance between them", _wheel_speeds_by(axle=2.0)),
+    Mistake("half axle", "d is the full distance between the two wheels; how far is each wheel "
+            "from the centre the robot turns about?", _wheel_speeds_by(axle=2.0)),
     Mistake("wheels swapped", "turning left (counter-clockwise) needs the RIGHT wheel "
             "faster; for clockwise the left one", _wheel_speeds_by(swapped=True)),
     Mistake("not divided by r", "these are the rims' speeds in m/s: the wheel speed is "
@@ -631,8 +632,9 @@ def _calibrate_wrong(rolled_factor=0.5, axle_factor=1.0, angle_scale=2 * np.pi):
 _inverse = transforms.invert_transform
 LECTURE_MISTAKES = {
     "compose": [
-        Mistake("wrong order", "R_AC = R_AB @ R_BC: the frames chain left to right, A from B "
-                "from C (matrix products do not commute)", lambda R_AB, R_BC: rotations.compose(
+        Mistake("wrong order", "matrix products do not commute: each matrix maps the frame of its "
+                "right index to that of its left one, so chain them where the indices meet",
+                lambda R_AB, R_BC: rotations.compose(
                     np.asarray(R_BC, float), np.asarray(R_AB, float))),
         Mistake("elementwise product", "`*` multiplies entry by entry; the composition is the "
                 "matrix product `@`", lambda R_AB, R_BC: np.asarray(R_AB, float) * R_BC),
@@ -644,24 +646,28 @@ LECTURE_MISTAKES = {
                 "transpose, not R_AB itself", lambda R: np.asarray(R, float).copy()),
     ],
     "camera_to_world": [
-        Mistake("wrong order", "the chain is T_WC = T_WR @ T_RC (world from robot from camera), "
-                "not T_RC @ T_WR", _chain_wrong(lambda WR, RC: RC @ WR)),
-        Mistake("camera offset ignored", "the point is sensed in the camera frame: map it to the "
-                "robot with T_RC first, then to the world with T_WR", _chain_wrong(lambda WR, RC: WR)),
+        Mistake("wrong order", "matrix products do not commute: the point starts in the camera "
+                "frame, so the matrix that takes camera coordinates must act on it first",
+                _chain_wrong(lambda WR, RC: RC @ WR)),
+        Mistake("camera offset ignored", "the point is sensed in the camera frame, which is not "
+                "the robot's: it has to reach the robot's frame before the world's",
+                _chain_wrong(lambda WR, RC: WR)),
         Mistake("robot pose inverted", "T_WR already maps robot coordinates to world ones; do "
                 "not invert it", _chain_wrong(lambda WR, RC: _inverse(WR) @ RC)),
     ],
     "world_to_camera": [
-        Mistake("not inverted", "this maps the camera to the world; the way back is the inverse, "
-                "(T_WR T_RC)^-1", _chain_wrong(lambda WR, RC: WR @ RC)),
-        Mistake("inverses in the wrong order", "(T_WR T_RC)^-1 = T_RC^-1 T_WR^-1: the inverses "
-                "come in the reverse order", _chain_wrong(lambda WR, RC: _inverse(WR) @ _inverse(RC))),
+        Mistake("not inverted", "this maps camera coordinates to the world's; the question asks "
+                "for the way back", _chain_wrong(lambda WR, RC: WR @ RC)),
+        Mistake("inverses in the wrong order", "undoing a chain of motions undoes the last one "
+                "first (shoes off before socks): check the order of your inverses",
+                _chain_wrong(lambda WR, RC: _inverse(WR) @ _inverse(RC))),
         Mistake("camera offset ignored", "the camera is not at the robot's centre: undo T_RC too",
                 _chain_wrong(lambda WR, RC: _inverse(WR))),
     ],
     "odometry_from_ticks": [
-        Mistake("steps as radians", "encoder readings count steps: a wheel increment is "
-                "2 pi (ticks[k+1] - ticks[k]) / steps_per_rev radians", _ticks_wrong(scale=1000.0)),
+        Mistake("steps as radians", "encoder readings count steps, not radians: how many steps "
+                "make one turn of the wheel, and how many radians is a turn?",
+                _ticks_wrong(scale=1000.0)),
         Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
                 "for radians", _ticks_wrong(scale=1.0)),
         Mistake("euler for midpoint", "this is the Euler update; the midpoint rule moves along the "
@@ -669,10 +675,11 @@ LECTURE_MISTAKES = {
     ],
     "wheel_speeds": WHEEL_SPEED_MISTAKES,
     "calibrate_drive": [
-        Mistake("sum not halved", "the centre travels the mean of the two wheels, r (phi_l + "
-                "phi_r) / 2, not their sum", _calibrate_wrong(rolled_factor=1.0)),
-        Mistake("half axle", "d is the full distance between the wheels: theta = r (phi_r - "
-                "phi_l) / d, with no 2 in front of d", _calibrate_wrong(axle_factor=0.5)),
+        Mistake("sum not halved", "the centre travels the mean of the two wheels' distances, not "
+                "their sum", _calibrate_wrong(rolled_factor=1.0)),
+        Mistake("half axle", "your d is half the one the chapter uses: d is the full distance "
+                "between the wheels, and in a spin each wheel is d/2 from the centre",
+                _calibrate_wrong(axle_factor=0.5)),
         Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
                 "for the wheel angle in radians", _calibrate_wrong(angle_scale=1.0)),
     ],

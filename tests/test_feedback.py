@@ -7,13 +7,14 @@ Each must lose points on the assignment's cases, and the feedback of the *public
 in ``tests/test_assign.py``.
 """
 
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from grader.cases import GRADED, REFERENCE, make_case
-from grader.exercises import all_cases, cases_of
+from grader.exercises import ASSIGNMENTS, all_cases, cases_of
 from kinlab.checks import check_cases, evaluate, judge
 
 CORPUS = Path(__file__).parent / "corpus" / "wrong"
@@ -418,3 +419,39 @@ def test_counts_agree_with_their_nouns():
     rotz = [c for c in cases_of("rotations", "rotz") if not c["hidden"]][:1]
     text = _feedback({"rotz": lambda theta: np.eye(3)}, rotz)
     assert text.startswith("your rotz fails 1 of 1 case (the line above")
+
+
+def _formula(text):
+    """``text`` as a formula's characters say it: no spaces, ``*``, backticks or ``np.``."""
+    return re.sub(r"np\.|numpy\.|[\s*`]", "", text)
+
+
+def test_no_hint_hands_over_the_line_that_fixes_it():
+    """A hint names the misconception and points at the idea; the line that fixes the answer is
+    only in the solutions an instructor releases: no hint holds a line (or a returned
+    expression) of a master's solution code, however it is spaced."""
+    from grader.assign import solution_source
+    from grader.mistakes import MISTAKES, VALUE_MISTAKES
+
+    lines = set()
+    for name in ASSIGNMENTS:
+        for line in solution_source(name).splitlines():
+            code = line.strip().removeprefix("return ")
+            if not code.startswith(("def ", "#", '"""', "import ", "raise ", "if ", "elif ",
+                                    "else", "for ")) and len(_formula(code)) >= 5:
+                lines.add(_formula(code))
+    assert len(lines) > 50
+    hints = {(f, m.name): m.hint for f, ms in {**MISTAKES, **VALUE_MISTAKES}.items() for m in ms}
+    assert len(hints) > 60
+    assert [(k, h, line) for k, h in hints.items() for line in lines if line in _formula(h)] == []
+    assert "R_AB@R_BC" in lines and "r(phi_r-phi_l)/d" not in _formula(" ".join(hints.values()))
+
+
+def test_otter_keeps_the_closing_quote_of_a_message():
+    """otter prints ``str(e).strip("'")``: a message that ends with a quoted answer (``got 'ACD'``)
+    would lose its quote, so every message ends on a newline, which the strip leaves alone."""
+    case = next(c for c in all_cases("frames")["right_handed"] if not c["hidden"])
+    for answer in ("ACD", {"A"}, None):
+        with pytest.raises(AssertionError) as err:
+            check_cases({"right_handed": answer}, [case])
+        assert str(err.value).endswith("\n") and str(err.value).strip("'") == str(err.value)

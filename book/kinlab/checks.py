@@ -1078,9 +1078,10 @@ def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
     if failures:
         head = "; ".join(f"your {f} fails {k} of {counted(total[f], 'case')}"
                          for f, k in failed.items() if f not in stubs)
-        # otter prints the test line that raised just above this text: say what that was
+        # otter prints the test line that raised just above this text: say what that was; it
+        # strips quotes from both ends of the text (str(e).strip("'")): end on a newline
         raise AssertionError((head + " (the line above is the test that ran):\n" if head else "")
-                             + _once(failures))
+                             + _once(failures) + "\n")
 
 
 def _once(messages):
