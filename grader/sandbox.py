@@ -933,6 +933,26 @@ def _unstarted(err):
                    channel=b"", output_bytes=0, wall=0.0, cgroup=False)
 
 
+@functools.cache
+def install_in_home() -> str | None:
+    """The Python install's path when it lies in a home folder (pyenv, conda, uv), else ``None``;
+    warns once. The install is mounted at its own path, and its own files (the interpreter's
+    library search path, its bytecode, ``sysconfig``) name that path, so a submission can read
+    the home folder's name: a system Python (``/usr``) or one under ``/opt`` names no one.
+
+    >>> install_in_home() in (None, os.path.realpath(sys.base_prefix))
+    True
+    """
+    prefix = os.path.realpath(sys.base_prefix)
+    homes = {os.path.realpath(os.path.expanduser("~")), "/root", "/home"}
+    if not any(prefix == h or prefix.startswith(h.rstrip("/") + "/") for h in homes):
+        return None
+    log.warning("the Python install %s is in a home folder: the sandbox mounts it at that path, "
+                "so a submission can read the folder's name (a system Python, or one under /opt, "
+                "names no one)", prefix)
+    return prefix
+
+
 def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[object, Outcome]]:
     """Run tasks in sandboxes, ``jobs`` at a time; yield ``(task.key, Outcome)`` as each finishes.
 
@@ -949,6 +969,7 @@ def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[o
     [b'0\\n', b'1\\n', b'2\\n']
     """
     ensure_bwrap()
+    install_in_home()
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     if process_cap() is None:
         if jobs > 1:

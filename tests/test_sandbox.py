@@ -306,3 +306,21 @@ def test_a_sandbox_that_cannot_start_does_not_stop_the_others(monkeypatch):
     assert b"Resource temporarily unavailable" in bad.stderr, bad
     assert {k: (o.ended, o.stdout) for k, o in got.items()} == {
         k: ("exited", f"{k}\n".encode()) for k in got}
+
+
+def test_a_python_install_in_a_home_folder_is_told(monkeypatch, caplog):
+    """The install is mounted at its own path and its files name it: grading warns, once, when
+    that path is a home folder's (pyenv, conda), and says what names no one."""
+    import logging
+    import os
+    import sys
+    for prefix, told in (("/usr", False), (os.path.expanduser("~/.pyenv/versions/3.11.7"), True),
+                         ("/home/prof/miniforge3", True), ("/opt/python3.11", False)):
+        sandbox.install_in_home.cache_clear()
+        monkeypatch.setattr(sys, "base_prefix", prefix)
+        caplog.clear()
+        with caplog.at_level(logging.WARNING, logger="grader.sandbox"):
+            found = sandbox.install_in_home()
+        assert (found is not None) == told, prefix
+        assert bool([r for r in caplog.records if "home folder" in r.getMessage()]) == told
+    sandbox.install_in_home.cache_clear()
