@@ -95,16 +95,6 @@ def _limit(cpu):
     return apply
 
 
-def _kill_uid(uid):
-    """Kill every process of ``uid`` (the workers, and anything they left running)."""
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            if os.stat(f"/proc/{pid}").st_uid == uid:
-                os.kill(int(pid), signal.SIGKILL)
-        except OSError:
-            pass
-
-
 ISOLATIONS = ("auto", "bwrap", "uid")
 
 
@@ -157,8 +147,13 @@ def run_runner(runner, job, timeout, work, prefix=()):
         os.killpg(proc.pid, signal.SIGKILL)
         out, err = proc.communicate()
     finally:
-        if os.geteuid() == 0:
-            _kill_uid(job["uid"])
+        if os.geteuid() == 0:  # the workers, and anything they left running
+            from grading.runner import processes_of
+            for pid in processes_of(job["uid"]):
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except OSError:
+                    pass
     outcome = Outcome(proc.returncode, ended, out[-(64 << 10):], err[-(64 << 10):],
                       report.read_bytes()[:16 << 20], time.monotonic() - start)
     shutil.rmtree(channel, ignore_errors=True)

@@ -539,7 +539,7 @@ class Supervisor:
         if self.job.get("pid_namespace"):
             targets.append(-1)
         elif os.geteuid() == 0 and self.job["uid"] != 0:
-            targets += _processes_of(self.job["uid"])
+            targets += processes_of(self.job["uid"])
         for target in targets:
             try:
                 os.kill(target, signal.SIGKILL)
@@ -558,8 +558,9 @@ class Supervisor:
                 status = _status(code)
 
 
-def _processes_of(uid):
-    """The pids of the processes whose owner is ``uid``."""
+def processes_of(uid):
+    """The pids of the processes whose owner is ``uid`` (also swept by the Gradescope program,
+    :mod:`grader.gradescope_run`, after the runner ends)."""
     pids = []
     for entry in os.listdir("/proc"):
         try:

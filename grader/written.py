@@ -112,7 +112,7 @@ def _shown(text):
     >>> _shown("<b>\\x1b[31m\\u202e</b>\\nok")
     '&lt;b&gt;\\\\x1b[31m\\\\u202e&lt;/b&gt;\\nok'
     """
-    return html.escape(visible(str(text).expandtabs(4), newlines=True))
+    return html.escape(visible(text, newlines=True))
 
 
 def hand_scores_command(name, out):

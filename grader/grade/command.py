@@ -48,9 +48,10 @@ def not_graded(name, path, sha, questions, status, detail):
 def assess(name, path, sha, questions, calls, outcome, seconds):
     """Judge one sandbox outcome: scores, status, one-line detail, feedback (trusted code)."""
     report, problems = parse_report(outcome.channel, calls)
-    if unstarted(outcome, report):  # the machine's doing, not the submission's: not journaled
+    why = unstarted(outcome, report)
+    if why:  # the machine's doing, not the submission's: not journaled
         graded = not_graded(name, path, sha, questions, "error", (
-            f"the grader could not start this submission ({unstarted(outcome, report)}); "
+            f"the grader could not start this submission ({why}); "
             f"run the same grade command again to grade it"))
         graded.retry = True
         return graded

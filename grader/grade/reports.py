@@ -43,13 +43,15 @@ def visible(text, newlines=False):
     """``text`` with every character that a terminal, a spreadsheet or a browser could act on
     instead of showing written as an escape: C0 and C1 controls (ESC, BEL, CSI...), DEL, bidi
     overrides and isolates, zero-width and other format characters, line and paragraph
-    separators, lone surrogates; ``\\n`` kept where ``newlines``. The one rule for submission
-    text in every output (CSV cells, feedback, HTML pages, the console).
+    separators, lone surrogates; where ``newlines`` (a block of text), ``\\n`` kept and tabs shown
+    as spaces. The one rule for submission text in every output (CSV cells, feedback, HTML
+    pages, the console).
 
     >>> visible("ok \\x1b]0;owned\\x07 \\x9b31m \\u202egnp.exe")
     'ok \\\\x1b]0;owned\\\\x07 \\\\x9b31m \\\\u202egnp.exe'
     """
     text = schema_text(text, 1 << 22)  # valid Unicode, whatever came in
+    text = text.expandtabs(4) if newlines else text
     return "".join(ch if ch.isprintable() or (newlines and ch == "\n") else ascii(ch)[1:-1]
                    for ch in text)
 
@@ -93,10 +95,6 @@ class Graded:
 
 # --------------------------------------------------------------------------- markdown
 
-def _plain(text):
-    return visible(str(text).expandtabs(4), newlines=True)
-
-
 def _fence(text, least):
     runs = [len(r) for r in re.findall(r"`+", text)]
     return "`" * max(least, max(runs, default=0) + 1)
@@ -104,7 +102,7 @@ def _fence(text, least):
 
 def md_code(text):
     """``text`` on one line as an inline code span that nothing inside can close."""
-    text = one_line(_plain(text), 400)
+    text = one_line(visible(text, newlines=True), 400)
     fence = _fence(text, 1)
     pad = " " if text.startswith("`") or text.endswith("`") or not text.strip() else ""
     return f"{fence}{pad}{text}{pad}{fence}"
@@ -112,7 +110,7 @@ def md_code(text):
 
 def md_block(text, indent="  "):
     """``text`` as a fenced code block (indented under a list item) that nothing inside closes."""
-    text = _plain(text)
+    text = visible(text, newlines=True)
     fence = _fence(text, 3)
     return [indent + fence, *(indent + line for line in text.splitlines()), indent + fence]
 
