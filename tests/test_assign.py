@@ -175,6 +175,7 @@ for cell in nb.cells:
             sys.stdout.write(out["text"])
 export = [c for c in nb.cells if "grader.export(" in c.source]
 print("EXPORT", json.dumps([o.get("name") or o["output_type"] for c in export for o in c.outputs]))
+print("EXPORT_ERR", json.dumps([o["text"] for c in export for o in c.outputs if o.get("name") == "stderr"]))
 """
 
 
@@ -192,12 +193,12 @@ def test_student_notebook_runs_in_a_fresh_venv_with_only_its_requirements(built,
                           cwd=work)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     lines = {l.split(" ", 1)[0]: json.loads(l.split(" ", 1)[1])
-             for l in proc.stdout.splitlines() if l.split(" ", 1)[0] in ("BLANK", "FEEDBACK",
-                                                                          "SOLVED", "EXPORT")}
+             for l in proc.stdout.splitlines()
+             if l.split(" ", 1)[0] in ("BLANK", "FEEDBACK", "SOLVED", "EXPORT", "EXPORT_ERR")}
     assert set(lines["BLANK"]) == set(QUESTIONS[name])
     assert all(not any(r) for r in lines["BLANK"].values()), lines["BLANK"]
     assert all("is not written yet" in text or "is not set" in text
                for text in lines["FEEDBACK"].values())
     assert lines["SOLVED"] == {q: True for q in QUESTIONS[name]}
     assert "display_data" in lines["EXPORT"], lines["EXPORT"]  # the download link: exported
-    assert "stderr" not in lines["EXPORT"], lines["EXPORT"]  # and no red warning under it
+    assert "stderr" not in lines["EXPORT"], lines["EXPORT_ERR"]  # and no red warning under it
