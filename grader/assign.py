@@ -314,8 +314,8 @@ SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDE
 """Text that must never reach a student notebook (otter left a solution or hidden test in)."""
 
 
-QUIET_EXPORT = ("from kinlab.submit import hide_kernel_tcp_warning\n"
-                "hide_kernel_tcp_warning()  # a harmless kernel message; real problems still show\n")
+QUIET_EXPORT = ("from kinlab.submit import hide_kernel_chatter\n"
+                "hide_kernel_chatter()  # the grading kernel's chatter; tracebacks still show\n")
 """Put before ``grader.export(...)`` in the export cell (see :mod:`kinlab.submit`)."""
 
 
