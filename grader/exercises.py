@@ -334,6 +334,51 @@ def _ik_2r(c):
           "(rounding makes cos q2 a hair below -1: clip it to [-1, 1])")
 
 
+L3 = 0.3
+"""The tool link of the planar 3R arm of fk_3r and ik_3r (the 2R arm's links are L1, L2)."""
+
+
+def _fk_3r(c):
+    """The planar 3R arm: a mechanism the chapter has not worked (its 2R chain is the method)."""
+    c.add(PUBLIC, 0.0, 0.0, 0.0, L1, L2, L3, note="the arm stretched along x_0")
+    c.add(PUBLIC, 0.3, 0.5, -0.4, L1, L2, L3)
+    c.add(PUBLIC, np.array([0.0, 0.3]), np.array([np.pi / 2, 0.5]), np.array([0.2, -0.4]),
+          L1, L2, L3, note="arrays of N joint angles give N rows [px, py, phi]")
+    for q in c.angles((3, 3)):
+        c.add("random", *map(float, q), L1, L2, L3)
+    c.add("edge", 2.0, 2.5, 2.0, 0.5, 0.8, 0.2, note="angles summing past 2 pi; l2 longest")
+    c.add("edge", 0.4, np.pi, 0.0, L1, L2, L3, note="the elbow folded back")
+    c.add("batch", *c.angles((3, 4)), L1, L2, L3, note="arrays of N joint angles give N rows")
+    c.add(PUBLIC, 0.1, 0.2, 0.3, L1, L2, 0.0, points=0.5,
+          note="a link length must be positive: raise ValueError")
+
+
+def _ik_3r(c):
+    """Tool poses reached by known configurations (so every target is reachable on its branch)."""
+    from solutions.arm2r import fk_3r
+
+    def pose(q1, q2, q3, l1=L1, l2=L2, l3=L3):
+        return [float(v) for v in fk_3r(q1, q2, q3, l1, l2, l3)]
+
+    c.add(PUBLIC, L1 + L2 + L3, 0.0, 0.0, L1, L2, L3, note="the arm stretched along x_0")
+    c.add(PUBLIC, *pose(0.5, 2.0, -1.5), L1, L2, L3, note="elbow='down' is the branch with q2 >= 0")
+    c.add(PUBLIC, *pose(0.6, -2.0, 1.9), L1, L2, L3, elbow="up")
+    c.add(PUBLIC, *np.array([pose(0.5, 2.0, -1.5), pose(1.0, 1.7, 0.4)]).T, L1, L2, L3,
+          note="arrays px, py, phi of N tool poses give N rows [q1, q2, q3]")
+    for q, elbow in zip(c.angles((4, 3)), ["down", "up", "down", "up"]):
+        q[1] = abs(q[1]) * (1 if elbow == "down" else -1)
+        c.add("random", *pose(*q), L1, L2, L3, elbow=elbow)
+    c.add("edge", *pose(2.5, 1.0, 2.9), L1, L2, L3, note="a tool pose behind the base")
+    c.add("edge", *pose(-0.7, 0.4, 0.0, 0.5, 0.8, 0.2), 0.5, 0.8, 0.2, elbow="down",
+          note="l2 longer than l1")
+    q = c.angles((3, 4))
+    q[1] = np.abs(q[1])
+    c.add("batch", *np.array([pose(*k) for k in q.T]).T, L1, L2, L3,
+          note="arrays px, py, phi of N tool poses give N rows [q1, q2, q3]")
+    c.add(PUBLIC, 2.5, 0.0, 0.0, L1, L2, L3, points=0.5,
+          note="a tool pose out of reach: raise ValueError")
+
+
 # ----------------------------------------------------------------------------- odometry
 
 R_E, D_E = EPUCK.wheel_radius, EPUCK.axle_length
@@ -569,6 +614,74 @@ def _ik_solutions(c):
             mistakes="ik_solutions", points=2)
     c.value(PUBLIC, "ik_solutions", None, form={"type": "numbers", "length": len(IK_TARGETS[0])})
     c.value("targets", "ik_solutions", _ik_count(*IK_TARGETS), (*IK_TARGETS, L1, L2), points=8)
+
+
+ARMS = {  # (arm, first joint's value, second joint's value) of the singular question
+    "A": ("2R", 0.0, 0.0),
+    "B": ("2R", 0.0, np.pi / 2),
+    "C": ("2R", 1.2, np.pi),
+    "D": ("2R", 0.7, 2 * np.pi),
+    "E": ("RP", 0.0, 0.8),
+    "F": ("RP", 1.0, 0.0),
+    "G": ("RP", np.pi / 2, 0.5),
+}
+"""The configurations of the singular question: the 2R arm (l1 = 1, l2 = 0.6) at (q1, q2), and
+the RP arm at (q1, d), whose tip is at (d cos q1, d sin q1)."""
+
+
+def _rp_jacobian(q1, d):
+    """d(px, py) / d(q1, d) of the RP arm, by central differences of its tip (an oracle that
+    shares no formula with the chapter's 2R Jacobian)."""
+    def tip(a, b):
+        return np.array([b * np.cos(a), b * np.sin(a)])
+    h = 1e-6
+    return np.column_stack([(tip(q1 + h, d) - tip(q1 - h, d)) / (2 * h),
+                            (tip(q1, d + h) - tip(q1, d - h)) / (2 * h)])
+
+
+def _is_singular(arm, a, b):
+    from solutions import arm2r
+    if arm == "2R":
+        return bool(arm2r.is_singular_2r(a, b, L1, L2))
+    return abs(np.linalg.det(_rp_jacobian(a, b))) < 1e-6
+
+
+def _singular(c):
+    c.value(PUBLIC, "singular", None, form={"type": "choices", "options": sorted(ARMS)})
+    c.value("singular", "singular", {k for k, arm in ARMS.items() if _is_singular(*arm)}, ARMS,
+            points=8)
+
+
+RATES_P_DOT = (0.0, 0.1)
+RATES_AT = {"rates_bent": (0.2, 1.6), "rates_near": (0.2, 0.05)}
+"""Tip velocity (m/s) and configurations (q1, q2) of the joint_rates question (arm L1, L2)."""
+
+
+def _joint_rates(c):
+    from solutions import arm2r
+    for variable in RATES_AT:
+        c.value(PUBLIC, variable, None, form={"type": "numbers", "length": 2})
+    for variable, q in RATES_AT.items():
+        c.value(variable, variable, arm2r.joint_rates_2r(*q, L1, L2, RATES_P_DOT),
+                (*q, L1, L2, RATES_P_DOT), mistakes="joint_rates", points=4,
+                compare=dict(TOLERANCE_HAND))
+
+
+MECHANISMS = {  # (space, bodies with the ground, joints) of the mobility question
+    "four-bar": ("planar", 4, "RRRR"),
+    "slider-crank": ("planar", 4, "RRRP"),
+    "five-bar": ("planar", 5, "RRRRR"),
+    "3-RPR": ("planar", 8, "RPR" * 3),
+    "Stewart-Gough (6-UPS)": ("spatial", 14, "UPS" * 6),
+}
+"""The mechanisms of the mobility question, in the order of its list."""
+
+
+def _mobility(c):
+    from solutions.mobility import grubler
+    c.value(PUBLIC, "mobility", None, form={"type": "numbers", "length": len(MECHANISMS)})
+    c.value("mobility", "mobility", [grubler(*m) for m in MECHANISMS.values()],
+            list(MECHANISMS.values()), points=10)
 
 
 CONSTRAINTS = {  # what kind of constraint each option of the holonomic question is

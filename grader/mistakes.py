@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from solutions import arm2r, diffdrive, frames, rotations, transforms
+from solutions import arm2r, diffdrive, frames, mobility, rotations, transforms
 
 
 @dataclass(frozen=True)
@@ -95,6 +95,30 @@ def _joints_q2_for_sum(q1, q2, l1, l2):
 
 def _ik_other_branch(px, py, l1, l2, elbow="down", unreachable="raise"):
     return arm2r.ik_2r(px, py, l1, l2, "up" if elbow == "down" else "down", unreachable)
+
+
+# ----------------------------------------------------------------------------- the planar 3R arm
+
+def _fk_3r_variant(q1, q2, q3, l1, l2, l3, absolute=False, phi_q3=False, tool=True):
+    """fk_3r with a mistake: joint angles used as ``absolute`` link directions, the tool angle
+    taken as q3 alone (``phi_q3``), or the tool link left out (``tool`` False)."""
+    q1, q2, q3 = (np.asarray(q, float) for q in (q1, q2, q3))
+    a1, a2, a3 = (q1, q2, q3) if absolute else (q1, q1 + q2, q1 + q2 + q3)
+    reach = l3 if tool else 0.0
+    px = l1 * np.cos(a1) + l2 * np.cos(a2) + reach * np.cos(a3)
+    py = l1 * np.sin(a1) + l2 * np.sin(a2) + reach * np.sin(a3)
+    phi = q3 if phi_q3 or absolute else a3
+    return np.stack(np.broadcast_arrays(px, py, phi), axis=-1)
+
+
+def _ik_3r_variant(px, py, phi, l1, l2, l3, elbow="down", wrist=-1.0, q3_is_phi=False):
+    """ik_3r with a mistake: the 2R target at ``p + wrist l3 (cos phi, sin phi)`` (right: -1;
+    the tool tip itself: 0; the wrong side: +1), or q3 returned as phi (``q3_is_phi``)."""
+    phi = np.asarray(phi, float)
+    q1, q2 = arm2r.ik_2r(px + wrist * l3 * np.cos(phi), py + wrist * l3 * np.sin(phi), l1, l2,
+                         elbow)
+    q3 = phi if q3_is_phi else np.pi - np.mod(np.pi - (phi - q1 - q2), 2 * np.pi)
+    return np.stack(np.broadcast_arrays(q1, q2, q3), axis=-1)
 
 
 def _homogeneous_row(R, p):
@@ -377,6 +401,33 @@ MISTAKES = {
               Mistake("atan2 arguments swapped (q2)", "np.arctan2 takes the sine first: the "
                       "angle of (c2, s2) is np.arctan2(s2, c2)",
                       _ik_q2(lambda q2: np.arctan2(np.cos(q2), np.sin(q2))))],
+    "fk_3r": [
+        Mistake("joint angles as link directions", "a joint turns everything after it, so a "
+                "link's direction is not its own joint angle alone (the 2R chain's rule, one "
+                "joint further)", lambda *a: _fk_3r_variant(*a, absolute=True)),
+        Mistake("tool angle = q3", "the tool turns with every joint before it, not only with the "
+                "last one", lambda *a: _fk_3r_variant(*a, phi_q3=True)),
+        Mistake("tool link left out", "the pose asked for is the tool's, at the far end of the "
+                "last link, not the wrist's", lambda *a: _fk_3r_variant(*a, tool=False)),
+        Mistake("degrees", DEGREES_HINT, lambda q1, q2, q3, *a: arm2r.fk_3r(
+            *(np.radians(q) for q in (q1, q2, q3)), *a)),
+    ],
+    "ik_3r": [
+        Mistake("tool tip as the 2R target", "the first two links must bring joint 3 (the wrist) "
+                "to its place, not the tool tip: the wrist is one tool length away from the tip",
+                lambda *a, **k: _ik_3r_variant(*a, **k, wrist=0.0)),
+        Mistake("wrist point on the wrong side", "the wrist point lies behind the tool tip, "
+                "against the tool's direction phi, not ahead of it",
+                lambda *a, **k: _ik_3r_variant(*a, **k, wrist=1.0)),
+        Mistake("q3 = phi", "q3 is the wrist's angle relative to link 2; phi is the tool's "
+                "direction from x_0, which all three joints turn",
+                lambda *a, **k: _ik_3r_variant(*a, **k, q3_is_phi=True)),
+        Mistake("other elbow", "you returned the other elbow branch: elbow='down' has q2 >= 0, "
+                "elbow='up' has q2 <= 0", lambda *a, elbow="down": arm2r.ik_3r(
+                    *a, elbow="up" if elbow == "down" else "down")),
+        Mistake("degrees", "the joint angles came back in degrees; return radians (do not call "
+                "np.degrees/np.rad2deg)", lambda *a, **k: np.degrees(arm2r.ik_3r(*a, **k))),
+    ],
     "body_velocity": _axle_mistakes(diffdrive.body_velocity) + [
         Mistake("missing 1/2", "x_dot = r (phi_dot_l + phi_dot_r) / 2, the mean of the two wheel "
                 "speeds: the factor 1/2 is missing", _body_velocity_scaled(2.0, 1.0)),
@@ -567,6 +618,43 @@ VALUE_MISTAKES = {
         Mistake("inner circle forgotten", "the workspace is a ring: a target closer than "
                 "|l1 - l2| to the base is out of reach too",
                 lambda t: _ik_count_rule(*t, inner=False)),
+    ],
+    "singular": [
+        Mistake("the base angle decides", "the first joint turns the whole arm rigidly: it "
+                "changes where the arm points, never whether the joints can move the tip in "
+                "every direction", lambda arms: _letters(arms, lambda a: abs(np.sin(a[1])) < 1e-9)),
+        Mistake("only 0 and pi themselves", "angles are periodic: a joint angle of 2 pi is the "
+                "same shape as 0", lambda arms: _letters(arms, lambda a: (
+                    a[0] == "2R" and min(abs(a[2]), abs(abs(a[2]) - np.pi)) < 1e-9) or (
+                    a[0] == "RP" and abs(a[2]) < 1e-9))),
+        Mistake("the RP arm judged by the 2R rule", "the RP arm has its own Jacobian: derive it "
+                "from its forward kinematics; what makes it singular is not where the 2R arm's "
+                "singularities are", lambda arms: _letters(arms, lambda a: abs(np.sin(
+                    a[2] if a[0] == "2R" else a[1])) < 1e-9)),
+    ],
+    "joint_rates": [
+        Mistake("J instead of its inverse", "J maps joint rates to tip velocities; here the tip "
+                "velocity is given and the joint rates are wanted",
+                lambda t: arm2r.jacobian_2r(*t[:4]) @ np.asarray(t[4], float)),
+        Mistake("Jacobian transposed", "the columns of J are the tip velocities of each joint "
+                "moving alone; built by rows, it is the transpose",
+                lambda t: np.linalg.solve(arm2r.jacobian_2r(*t[:4]).T, np.asarray(t[4], float))),
+        Mistake("degrees per second", "joint rates in rad/s, as every angle in code is in radians",
+                lambda t: np.degrees(arm2r.joint_rates_2r(*t))),
+    ],
+    "mobility": [
+        Mistake("joints counted as DoF", "in a closed chain the joints do not move independently: "
+                "each loop takes freedoms away; count bodies and joints with Grübler's formula",
+                lambda ms: [len(j) for _, _, j in ms]),
+        Mistake("ground forgotten", "the ground is one of the N bodies of Grübler's formula, "
+                "though it does not move", lambda ms: [
+                    mobility.grubler(space, n, j) - mobility.SPACE[space] for space, n, j in ms]),
+        Mistake("planar m for a spatial mechanism", "a free rigid body in space has 6 DoF, not 3: "
+                "m depends on the space the mechanism moves in",
+                lambda ms: [mobility.grubler("planar", n, j) for _, n, j in ms]),
+        Mistake("every joint one freedom", "a universal joint leaves 2 freedoms and a spherical "
+                "joint 3, not 1", lambda ms: [mobility.grubler(space, n, "R" * len(j))
+                                              for space, n, j in ms]),
     ],
     "holonomic": [
         Mistake("every velocity constraint non-holonomic", "a constraint on velocities is "

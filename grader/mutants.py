@@ -46,13 +46,21 @@ class Mutant:
 
 
 def _solutions(assignment):
-    """{graded function: its module source (``import numpy as np`` + the solution cell)}."""
+    """{graded function: its module source (``import numpy as np``, the solution cells of the
+    functions it calls, as ``ik_3r`` calls ``ik_2r``, then its own solution cell)}."""
+    cells = solution_cells(read_master(assignment))
+    defines = {n.name: cell for cell in cells for n in ast.parse(cell).body
+               if isinstance(n, ast.FunctionDef)}
     out = {}
-    for cell in solution_cells(read_master(assignment)):
+    for cell in cells:
         tree = ast.parse(cell)
+        called = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
+        needed = dict.fromkeys(defines[f] for f in sorted(called & set(defines))
+                               if defines[f] != cell)
         for node in tree.body:
             if isinstance(node, ast.FunctionDef) and node.name in GRADED[assignment][1]:
-                out[node.name] = "import numpy as np\n\n" + cell
+                prelude = "".join(c + "\n\n" for c in needed)
+                out[node.name] = "import numpy as np\n\n" + prelude + cell
     return out
 
 

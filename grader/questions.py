@@ -36,7 +36,11 @@ TOLERANCE = {"how": "allclose", "rtol": 1e-9, "atol": 1e-9}
 """The comparison of every function question that names none."""
 HEADING = dict(TOLERANCE, angle_index=[2])
 """Poses [x, y, theta]: the heading compared by its wrapped difference."""
+ASKS = ("transcribe", "apply", "reason")
+"""What a question can ask (see :attr:`Question.asks`)."""
 POSE, VELOCITY = ("x", "y", "theta"), ("x_dot", "y_dot", "theta_dot")
+RATES = ("rates_bent", "rates_near")
+"""The variables of the joint_rates question (see ``exercises.RATES_AT``)."""
 
 
 @dataclass(frozen=True)
@@ -64,6 +68,14 @@ class Question:
     per_case: object = None
     """``per_case(*args, **kwargs)``: comparison entries that depend on a case's inputs (IK,
     graded by the FK residual, needs the target and the links); None for most questions."""
+    asks: str = "transcribe"
+    """What the question asks of the student (one of :data:`ASKS`): to *transcribe* a formula the
+    book prints, to *apply* the book's method to something it has not worked, or to *reason*
+    (a choice, a count, a number derived by hand)."""
+
+    def __post_init__(self):
+        if self.asks not in ASKS:
+            raise ValueError(f"{self.name}: asks must be one of {', '.join(ASKS)}; got {self.asks!r}")
 
     @property
     def mistakes(self):
@@ -98,7 +110,7 @@ class Question:
 def function(name, builder, compare=None, item_ndim=1, names=None, **details):
     """A question that asks for the function ``name`` (or for the functions ``names``, graded as
     one question), whose one result has ``item_ndim`` axes; ``details`` are the other fields of
-    :class:`Question` (``components``, ``rows``, ``steps``, ``per_case``)."""
+    :class:`Question` (``components``, ``rows``, ``steps``, ``per_case``, ``asks``)."""
     return Question(name, "function", tuple(names or (name,)), builder, compare, item_ndim,
                     **details)
 
@@ -117,8 +129,8 @@ def ik_residual(px, py, l1, l2, elbow="down"):
 
 
 def values(name, variables, builder):
-    """A question that asks for the values of ``variables``."""
-    return Question(name, "value", tuple(variables), builder)
+    """A question that asks for the values of ``variables``: reasoning (see :attr:`Question.asks`)."""
+    return Question(name, "value", tuple(variables), builder, asks="reason")
 
 
 @dataclass(frozen=True)
@@ -186,6 +198,12 @@ ASSIGNMENTS = {a.name: a for a in (
         function("ik_2r", "_ik_2r", components=("q1", "q2"), per_case=ik_residual),
         values("dof", ["dof_human_arm", "redundant"], "_dof"),
         values("ik_solutions", ["ik_solutions_example", "ik_solutions"], "_ik_solutions"),
+        function("fk_3r", "_fk_3r", HEADING, components=("px", "py", "phi"), asks="apply"),
+        function("ik_3r", "_ik_3r", dict(TOLERANCE, angle_index=[0, 1, 2]),
+                 components=("q1", "q2", "q3"), asks="apply"),
+        values("singular", ["singular"], "_singular"),
+        values("joint_rates", list(RATES), "_joint_rates"),
+        values("mobility", ["mobility"], "_mobility"),
     )),
     Assignment("odometry", "06-odometry", diffdrive, (
         function("body_velocity", "_body_velocity", components=VELOCITY),
@@ -228,6 +246,7 @@ class Summary:
     points: float
     misconceptions: tuple
     instant: str
+    asks: str = "transcribe"
 
     @property
     def hidden_points(self):
@@ -259,7 +278,8 @@ def summary(assignment):
                              kind=cases[0].get("kind", "function"),
                              names=tuple(dict.fromkeys(c["function"] for c in cases)),
                              points=sum(float(c["points"]) for c in cases),
-                             misconceptions=tuple(named), instant=_instant(cases))
+                             misconceptions=tuple(named), instant=_instant(cases),
+                             asks=question(assignment, name).asks)
     return out
 
 
@@ -272,20 +292,25 @@ def table():
     the misconceptions its feedback names, and what the instant check verifies.
 
     >>> print(table().splitlines()[0])
-    | assignment | question | kind | points (hidden) | misconceptions named | instant check |
+    | assignment | question | kind | asks | points (hidden) | misconceptions named | instant check |
     """
-    lines = ["| assignment | question | kind | points (hidden) | misconceptions named | "
-             "instant check |", "|---|---|---|---|---|---|"]
+    lines = ["| assignment | question | kind | asks | points (hidden) | misconceptions named | "
+             "instant check |", "|---|---|---|---|---|---|---|"]
     totals = {"function": 0.0, "value": 0.0}
+    asked = dict.fromkeys(ASKS, 0.0)
     for assignment in ASSIGNMENTS:
         for q in summary(assignment).values():
             totals[q.kind] += q.points
+            asked[q.asks] += q.points
             what = f"`{q.name}`" if q.names == (q.name,) else \
                 f"`{q.name}` ({', '.join(f'`{n}`' for n in q.names)})"
-            lines.append(f"| {assignment} | {what} | {q.kind} | {_points(q.points)} "
+            lines.append(f"| {assignment} | {what} | {q.kind} | {q.asks} | {_points(q.points)} "
                          f"({_points(q.hidden_points)}) | {'; '.join(q.misconceptions) or '-'} "
                          f"| {q.instant} |")
     total = sum(totals.values())
     lines += ["", f"Auto-graded points: {_points(total)}, of which {_points(totals['value'])} "
-                  f"({100 * totals['value'] / total:.0f} %) for values (numbers, choices, counts)."]
+                  f"({100 * totals['value'] / total:.0f} %) for values (numbers, choices, counts). "
+                  "By what they ask: " + ", ".join(
+                      f"{kind} {_points(p)} ({100 * p / total:.0f} %)" for kind, p in asked.items())
+              + "."]
     return "\n".join(lines)

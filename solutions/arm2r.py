@@ -1,4 +1,5 @@
-"""The planar 2R arm (lecture: "Example: direct kinematics of 2R arm").
+"""Planar serial arms: the 2R arm of the lecture ("Example: direct kinematics of 2R arm"), and the
+3R arm of the exercise (a 2R arm with a wrist joint), solved by reduction to the 2R.
 
 Joint space ``q = (q1, q2)``, operational space ``r = (px, py, theta)``, and ``r = f(q)``:
 ``px = l1 cos q1 + l2 cos(q1 + q2)``, ``py = l1 sin q1 + l2 sin(q1 + q2)``, ``theta = q1 + q2``.
@@ -14,7 +15,7 @@ from .rotations import rotz
 from .transforms import compose_transforms, homogeneous
 
 __all__ = ["fk_2r", "joint_positions_2r", "fk_2r_chain", "ik_2r", "jacobian_2r", "is_singular_2r",
-           "manipulability_2r", "velocity_ellipse_2r", "joint_rates_2r"]
+           "manipulability_2r", "velocity_ellipse_2r", "joint_rates_2r", "fk_3r", "ik_3r"]
 
 
 def _arm_args(q1, q2, l1, l2):
@@ -209,3 +210,45 @@ def joint_rates_2r(q1: npt.ArrayLike, q2: npt.ArrayLike, l1: npt.ArrayLike, l2: 
     J = np.broadcast_to(J, shape + (2, 2))
     v = np.broadcast_to(v, shape + (2,))
     return finite_result("joint_rates_2r", np.linalg.solve(J, v[..., None])[..., 0])
+
+
+# ----------------------------------------------------------------------------- the planar 3R arm
+
+def fk_3r(q1: npt.ArrayLike, q2: npt.ArrayLike, q3: npt.ArrayLike, l1: npt.ArrayLike,
+          l2: npt.ArrayLike, l3: npt.ArrayLike) -> np.ndarray:
+    """Tool pose ``[px, py, phi]`` of a planar 3R arm: ``Rz(q1) Tx(l1) Rz(q2) Tx(l2) Rz(q3) Tx(l3)``,
+    so the tool angle is ``phi = q1 + q2 + q3``; a batch gives shape (N, 3).
+
+    >>> fk_3r(0.0, np.pi / 2, -np.pi / 2, 1.0, 0.5, 0.2).round(12)
+    array([1.2, 0.5, 0. ])
+    """
+    q1, q2, q3, l1, l2, l3 = broadcast(
+        q1=real_array("q1", q1), q2=real_array("q2", q2), q3=real_array("q3", q3),
+        l1=positive_array("l1", l1), l2=positive_array("l2", l2), l3=positive_array("l3", l3))
+    wrist = fk_2r(q1, q2, l1, l2)
+    phi = wrist[..., 2] + q3
+    return finite_result("fk_3r", np.stack([wrist[..., 0] + l3 * np.cos(phi),
+                                            wrist[..., 1] + l3 * np.sin(phi), phi], axis=-1))
+
+
+def ik_3r(px: npt.ArrayLike, py: npt.ArrayLike, phi: npt.ArrayLike, l1: npt.ArrayLike,
+          l2: npt.ArrayLike, l3: npt.ArrayLike, elbow: str = "down") -> np.ndarray:
+    """Joint angles ``[q1, q2, q3]`` that put the tool of a planar 3R arm at ``(px, py)`` turned by
+    ``phi``: the wrist point ``w = p - l3 (cos phi, sin phi)`` is a 2R target (:func:`ik_2r`, whose
+    ``elbow`` branch it takes), and ``q3 = phi - q1 - q2`` (wrapped to (-pi, pi]). A tool pose whose
+    wrist point the 2R arm cannot reach raises ``ValueError``.
+
+    >>> ik_3r(1.2, 0.5, 0.0, 1.0, 0.5, 0.2).round(12)
+    array([ 0.        ,  1.57079633, -1.57079633])
+    """
+    px, py, phi, l3 = broadcast(px=real_array("px", px), py=real_array("py", py),
+                                phi=real_array("phi", phi), l3=positive_array("l3", l3))
+    try:
+        q1, q2 = ik_2r(px - l3 * np.cos(phi), py - l3 * np.sin(phi), l1, l2, elbow)
+    except ValueError as refused:
+        if "out of reach" not in str(refused):
+            raise
+        raise ValueError("the tool pose is out of reach: " + str(refused).replace(
+            "target (px, py)", "the wrist point p - l3 (cos phi, sin phi)")) from None
+    q3 = np.pi - np.mod(np.pi - (phi - q1 - q2), 2 * np.pi)
+    return finite_result("ik_3r", np.stack([q1, q2, q3], axis=-1))

@@ -360,3 +360,38 @@ def test_new_2r_functions_refuse_bad_input():
         manipulability_2r(0.3, 1.0, 1.0, -0.7)
     with pytest.raises(TypeError, match="q2 must be a real number"):
         manipulability_2r(0.3, "1", 1.0, 0.7)
+
+
+def test_3r_ik_is_the_branch_asked_for_and_refuses_what_is_out_of_reach():
+    from solutions.arm2r import fk_3r, ik_3r
+    q = ik_3r(*fk_3r(0.5, 2.0, -1.5, 1.0, 0.6, 0.3), 1.0, 0.6, 0.3, elbow="up")
+    assert q[1] < 0  # the other branch of the same tool pose
+    np.testing.assert_allclose(fk_3r(*q, 1.0, 0.6, 0.3), fk_3r(0.5, 2.0, -1.5, 1.0, 0.6, 0.3),
+                               atol=1e-12)
+    with pytest.raises(ValueError, match="the tool pose is out of reach: the wrist point"):
+        ik_3r(2.5, 0.0, 0.0, 1.0, 0.6, 0.3)
+    with pytest.raises(ValueError, match="l1 must be positive"):
+        ik_3r(1.0, 0.0, 0.0, -1.0, 0.6, 0.3)
+
+
+@pytest.mark.parametrize("space, bodies, joints, dof", [
+    ("planar", 4, "RRRR", 1),        # Modern Robotics, example 2.3: the four-bar
+    ("planar", 4, "RRRP", 1),        # the slider-crank
+    ("planar", 6, "R" * 7, 1),       # Watt's and Stephenson's six-bars
+    ("planar", 5, "RRRRR", 2),       # the five-bar
+    ("spatial", 14, "UPS" * 6, 6),   # the Stewart-Gough platform
+    ("spatial", 7, "R" * 6, 6),      # a 6R arm: an open chain has its joints' DoF
+    ("planar", 3, "RRR", 0),         # a triangle: a structure
+])
+def test_grubler_on_textbook_mechanisms(space, bodies, joints, dof):
+    from solutions.mobility import grubler
+    assert grubler(space, bodies, joints) == dof
+
+
+def test_grubler_refuses_what_it_cannot_count():
+    from solutions.mobility import grubler
+    for args, what in ((("plane", 4, "RRRR"), "space"), (("planar", 0, "R"), "bodies"),
+                       (("planar", 4.0, "RRRR"), "bodies"), (("planar", 4, "RRXR"), "joints"),
+                       (("planar", 4, ["R"]), "joints")):
+        with pytest.raises(ValueError, match=what):
+            grubler(*args)

@@ -14,7 +14,8 @@ Oracle functions used:
   ``transformations.transform_from``, ``transformations.invert_transform``,
   ``transformations.concat``, ``transformations.transform``, ``transformations.vector_to_point``.
 - roboticstoolbox: ``models.DH.Planar2`` (``.links[i].a``, ``.fkine``, ``.jacob0``) against
-  fk_2r / fk_2r_chain / jacobian_2r; ``mobile.DiffSteer(W=d)`` (``.deriv(x, u, limits=False)``)
+  fk_2r / fk_2r_chain / jacobian_2r; ``models.DH.Planar3`` (``.fkine``) against fk_3r and, through
+  it, ik_3r; ``mobile.DiffSteer(W=d)`` (``.deriv(x, u, limits=False)``)
   against body_velocity / body_to_inertial.
 """
 
@@ -31,7 +32,7 @@ from roboticstoolbox import mobile as rtb_mobile
 from roboticstoolbox import models as rtb_models
 from scipy.spatial.transform import RigidTransform, Rotation
 
-from solutions.arm2r import fk_2r, fk_2r_chain, jacobian_2r
+from solutions.arm2r import fk_2r, fk_2r_chain, fk_3r, ik_3r, jacobian_2r
 from solutions.diffdrive import EPUCK, body_to_inertial, body_velocity
 from solutions.rotations import invert_rotation, is_rotation, rot2d, rotx, roty, rotz, rpy
 from solutions.transforms import compose_transforms, homogeneous, invert_transform, transform_point
@@ -213,6 +214,25 @@ def test_2r_batch_vs_planar2(planar2):
     A = np.array(planar2.fkine(q).A)
     np.testing.assert_allclose(fk_2r_chain(q[:, 0], q[:, 1], 1.0, 1.0), A, **TOL)
     np.testing.assert_allclose(fk_2r(q[:, 0], q[:, 1], 1.0, 1.0)[:, :2], A[:, :2, 3], **TOL)
+
+
+@pytest.fixture(scope="module")
+def planar3():
+    robot = rtb_models.DH.Planar3()
+    assert [link.a for link in robot.links] == [1, 1, 1]  # the oracle's link lengths
+    return robot
+
+
+@settings(max_examples=40)
+@given(q=st.tuples(angles, angles, angles), elbow=st.sampled_from(["down", "up"]))
+def test_3r_and_its_ik_vs_planar3(planar3, q, elbow):
+    A = planar3.fkine(list(q)).A
+    px, py, phi = fk_3r(*q, 1.0, 1.0, 1.0)
+    np.testing.assert_allclose([px, py], A[:2, 3], **TOL)
+    np.testing.assert_allclose(rotz(phi), A[:3, :3], **TOL)
+    if abs(np.sin(q[1])) > 1e-3:  # away from the 2R part's singularity, where IK is ill-posed
+        back = planar3.fkine(list(ik_3r(px, py, phi, 1.0, 1.0, 1.0, elbow))).A
+        np.testing.assert_allclose(back, A, rtol=0, atol=1e-9)
 
 
 @settings(max_examples=40)
