@@ -552,6 +552,64 @@ def _R_AB_drawn(c):
 TOLERANCE_HAND = {"how": "allclose", "rtol": 1e-3, "atol": 1e-6}
 """Answers a student may compute by hand: three significant digits."""
 
+SEQUENCE = (("moving", "x", 90.0), ("moving", "z", 180.0), ("fixed", "y", 90.0))
+"""The turns of the sequence question, in order: (axes, axis, degrees), starting from {S}."""
+
+
+def sequence_matrix(steps, kinds=None):
+    """The orientation after ``steps`` (see :data:`SEQUENCE`): a turn about a fixed axis
+    premultiplies, one about the moving axis postmultiplies; ``kinds`` replaces each step's
+    "fixed" or "moving" (for the mistakes).
+
+    >>> sequence_matrix(SEQUENCE).round(12).tolist()[2]
+    [1.0, 0.0, 0.0]
+    """
+    turn = {"x": R_.rotx, "y": R_.roty, "z": R_.rotz}
+    R = np.eye(3)
+    for (_, axis, degrees), kind in zip(steps, kinds or [s[0] for s in steps]):
+        step = turn[axis](np.radians(degrees))
+        R = step @ R if kind == "fixed" else R @ step
+    return R
+
+
+def _sequence(c):
+    c.value(PUBLIC, "R_sequence", None, form={"type": "matrix", "shape": [3, 3]})
+    c.value("R_sequence", "R_sequence", sequence_matrix(SEQUENCE), SEQUENCE, points=8,
+            compare=dict(TOLERANCE_HAND))
+
+
+RPY_R1 = R_.rpy(0.7, -0.4, 2.3)
+RPY_LOCKED = R_.rpy(0.3, -np.pi / 2, 0.9)
+"""The matrices of the rpy_angles question (the prompt prints them to 6 decimals)."""
+GIMBAL_OPTIONS = {"A": "the roll alone", "B": "the yaw alone", "C": "roll + yaw",
+                  "D": "yaw - roll", "E": "roll and yaw, each"}
+"""What the locked matrix determines: the options of gimbal_determined (the answer is C)."""
+
+
+def _rpy_angles(c):
+    c.value(PUBLIC, "rpy_R1", None, form={"type": "numbers", "length": 3})
+    c.value(PUBLIC, "gimbal_determined", None, form={"type": "choice",
+                                                      "options": sorted(GIMBAL_OPTIONS)})
+    c.value(PUBLIC, "gimbal_value", None, form={"type": "number"})
+    c.value("rpy_R1", "rpy_R1", R_.rpy_angles(RPY_R1), RPY_R1, points=5,
+            compare=dict(TOLERANCE_HAND, angle_index=[0, 1, 2]))
+    c.value("gimbal_determined", "gimbal_determined", "C", GIMBAL_OPTIONS, points=3)
+    c.value("gimbal_value", "gimbal_value", R_.rpy_angles(RPY_LOCKED)[2], RPY_LOCKED, points=2,
+            compare=dict(TOLERANCE_HAND, angles=True))
+
+
+AXIS_ANGLE_R3 = R_.rodrigues(np.array([2.0, -3.0, 6.0]) / 7, 2.1)
+"""The matrix of the axis_angle_of question (printed to 6 decimals in the prompt)."""
+
+
+def _axis_angle_of(c):
+    c.value(PUBLIC, "angle_R3", None, form={"type": "number"})
+    c.value(PUBLIC, "axis_R3", None, form={"type": "numbers", "length": 3})
+    axis, angle = R_.axis_angle(AXIS_ANGLE_R3)
+    c.value("angle_R3", "angle_R3", float(angle), AXIS_ANGLE_R3, points=4,
+            compare=dict(TOLERANCE_HAND))
+    c.value("axis_R3", "axis_R3", axis, AXIS_ANGLE_R3, points=4, compare=dict(TOLERANCE_HAND))
+
 T_AB_GIVEN = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 1]])
 """T_AB of the question origins (a quarter turn about z, then p = (2, 1, 0.5))."""
 

@@ -121,6 +121,30 @@ def _ik_3r_variant(px, py, phi, l1, l2, l3, elbow="down", wrist=-1.0, q3_is_phi=
     return np.stack(np.broadcast_arrays(q1, q2, q3), axis=-1)
 
 
+# ----------------------------------------------------------------------------- rotation sequences
+
+def _exercises():
+    from . import exercises  # the question's own data and rule (exercises imports this module)
+    return exercises
+
+
+def _sequence_as(steps, kind, swap=False):
+    """The sequence with every turn taken about ``kind`` axes, or with fixed and moving swapped."""
+    flip = {"fixed": "moving", "moving": "fixed"}
+    kinds = [flip[s[0]] if swap else kind for s in steps]
+    return _exercises().sequence_matrix(steps, kinds)
+
+
+def _sequence_in_degrees(steps):
+    return _exercises().sequence_matrix([(k, a, np.degrees(d)) for k, a, d in steps])
+
+
+def _rpy_by_atan(R):
+    roll, pitch, yaw = rotations.rpy_angles(R)
+    R = np.asarray(R, float)
+    return np.array([np.arctan(R[2, 1] / R[2, 2]), pitch, np.arctan(R[1, 0] / R[0, 0])])
+
+
 def _homogeneous_row(R, p):
     return _swap_last(transforms.homogeneous(_swap_last(R), p))
 
@@ -575,6 +599,61 @@ VALUE_MISTAKES = {
                 "expressed in A (that matrix is R_BA)", lambda R: _swap_last(R)),
         Mistake("z = y × x", "the third axis of a right-handed frame is z = x × y (right-hand "
                 "rule), not y × x", lambda R: np.asarray(R) * [1.0, 1.0, -1.0]),
+    ],
+    "R_sequence": [
+        Mistake("every turn about the fixed axes", "a turn about the body's own (moving) axis "
+                "acts on the body's frame, not the room's: it goes on the other side of the "
+                "product", lambda steps: _sequence_as(steps, "fixed")),
+        Mistake("every turn about the moving axes", "a turn about an axis fixed in the room "
+                "acts on the room's frame, not the body's: it goes on the other side of the "
+                "product", lambda steps: _sequence_as(steps, "moving")),
+        Mistake("fixed and moving swapped", "each factor is on the wrong side: which side a turn "
+                "multiplies from depends on whose axis it is", lambda steps: _sequence_as(
+                    steps, None, swap=True)),
+        Mistake("transpose", "your matrix is the transpose: the COLUMNS of ^S_B R are the body's "
+                "axes written in {S}", lambda steps: _exercises().sequence_matrix(steps).T),
+        Mistake("degrees", "the angles went into the rotation functions in degrees; they take "
+                "radians", lambda steps: _sequence_in_degrees(steps)),
+    ],
+    "rpy_R1": [
+        Mistake("degrees", "angles in radians, as everywhere in code",
+                lambda R: np.degrees(rotations.rpy_angles(R))),
+        Mistake("atan for atan2", "a plain arctan of a ratio loses the quadrant (yaw and yaw "
+                "+- pi have the same tangent): atan2 keeps it", lambda R: _rpy_by_atan(R)),
+        Mistake("pitch sign", "the pitch's sine sits in the matrix with a minus sign "
+                "(chapter: Reading the angles back)",
+                lambda R: rotations.rpy_angles(R) * [1.0, -1.0, 1.0]),
+        Mistake("rows for columns", "the angles were read off the transposed matrix: the "
+                "entries of column 1 and row 3 trade places", lambda R: rotations.rpy_angles(
+                    np.swapaxes(R, -1, -2))),
+    ],
+    "gimbal_determined": [
+        Mistake("the +90° case carried over", "at pitch -90° the roll and yaw axes line up the "
+                "other way round than at +90°: work out the product for this pitch",
+                lambda options: "D"),
+        Mistake("nothing lost at the lock", "at gimbal lock roll and yaw turn about one line: "
+                "only one combination of them shows in the matrix",
+                lambda options: "E"),
+    ],
+    "gimbal_value": [
+        Mistake("degrees", "angles in radians, as everywhere in code",
+                lambda R: np.degrees(rotations.rpy_angles(R)[2])),
+        Mistake("sign of the sine", "the sine of the angle sits in the matrix with a minus sign "
+                "(read the second column)", lambda R: -rotations.rpy_angles(R)[2]),
+    ],
+    "angle_R3": [
+        Mistake("degrees", "the angle in radians, as everywhere in code",
+                lambda R: np.degrees(rotations.axis_angle(R)[1])),
+        Mistake("trace without the 1", "the trace of a rotation is 1 + 2 cos(angle): the 1 is the "
+                "axis itself, which stays put", lambda R: float(np.arccos(np.clip(
+                    np.trace(R) / 2, -1, 1)))),
+    ],
+    "axis_R3": [
+        Mistake("axis sign flipped", "the antisymmetric part is (R - R^T) / 2, not (R^T - R) / 2: "
+                "the axis came out reversed", lambda R: -rotations.axis_angle(R)[0]),
+        Mistake("axis not normalised", "the antisymmetric part gives sin(angle) times the axis: "
+                "divide by its length to get a unit axis",
+                lambda R: np.sin(rotations.axis_angle(R)[1]) * rotations.axis_angle(R)[0]),
     ],
     "origin_B_in_A": [
         Mistake("inverse taken", "the origin of B, written in A, is the translation p of T_AB "

@@ -182,6 +182,9 @@ ASSIGNMENTS = {a.name: a for a in (
         function("compose", "_compose", item_ndim=2),
         function("invert_rotation", "_invert_rotation", item_ndim=2),
         values("R_AB_drawn", ["R_AB_drawn"], "_R_AB_drawn"),
+        values("sequence", ["R_sequence"], "_sequence"),
+        values("rpy_angles", ["rpy_R1", "gimbal_determined", "gimbal_value"], "_rpy_angles"),
+        values("axis_angle_of", ["angle_R3", "axis_R3"], "_axis_angle_of"),
     )),
     Assignment("transforms", "04-transforms", transforms, (
         function("homogeneous", "_homogeneous", item_ndim=2),

@@ -10,7 +10,7 @@ import numpy.typing as npt
 from ._blocks import blockwise
 from ._validate import broadcast, finite_result, positive_scalar, real_array, square_matrices
 
-__all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rotation_from_axes", "is_rotation",
+__all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rpy_angles", "rotation_from_axes", "is_rotation",
            "require_rotation", "compose", "invert_rotation", "skew", "rodrigues", "axis_angle"]
 
 
@@ -113,6 +113,34 @@ def _fill_rpy(R, roll, pitch, yaw):
     R[:, 0, 2] = cy_sp * cr + sy * sr
     R[:, 1, 2] = sy_sp * cr - cy * sr
     R[:, 2, 2] = cp * cr
+
+
+def rpy_angles(R: npt.ArrayLike, lock_tol: float = 1e-9) -> np.ndarray:
+    """Roll, pitch and yaw ``[roll, pitch, yaw]`` of a rotation: the inverse of :func:`rpy`, with
+    the pitch in [-pi/2, pi/2] and roll and yaw in (-pi, pi].
+
+    From ``R = rotz(yaw) @ roty(pitch) @ rotx(roll)``: ``R[2, 0] = -sin(pitch)``, the rest of
+    column 0 is ``cos(pitch) (cos yaw, sin yaw)`` and the rest of row 2 ``cos(pitch) (sin roll,
+    cos roll)``. At gimbal lock (``cos(pitch)`` within ``lock_tol`` of 0) only ``yaw - roll``
+    (pitch +pi/2) or ``yaw + roll`` (pitch -pi/2) is determined: the roll is set to 0 and that
+    combination is read off ``R[0, 1]`` and ``R[1, 1]``.
+
+    >>> rpy_angles(rpy(0.1, 0.2, 0.3)).round(12)
+    array([0.1, 0.2, 0.3])
+    >>> rpy_angles(rpy(0.1, np.pi / 2, 0.3)).round(12)   # only yaw - roll = 0.2 is determined
+    array([0.        , 1.57079633, 0.2       ])
+    """
+    R = require_rotation("R", R)
+    if R.shape[-1] != 3:
+        raise ValueError(f"R must have shape (..., 3, 3); got shape {R.shape}")
+    cos_pitch = np.hypot(R[..., 0, 0], R[..., 1, 0])
+    pitch = np.arctan2(-R[..., 2, 0], cos_pitch)
+    locked = cos_pitch < lock_tol
+    roll = np.where(locked, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
+    # at the lock R = rotz(yaw -+ roll) @ roty(+-pi/2): its column 1 is (-sin, cos, 0) of that angle
+    yaw = np.where(locked, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
+                   np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    return np.stack([roll, pitch, yaw], axis=-1)
 
 
 def rotation_from_axes(axes_A: npt.ArrayLike, axes_B: npt.ArrayLike) -> np.ndarray:

@@ -3,7 +3,8 @@
 Oracle functions used:
 - scipy.spatial.transform: ``Rotation.from_euler`` (``"x"``, ``"y"``, ``"z"`` with batch angles of
   shape (N, 1), as scipy 1.17 requires; extrinsic ``"xyz"`` and intrinsic ``"ZYX"`` for rpy),
-  ``Rotation.as_matrix``, ``RigidTransform.from_components``, ``.as_matrix``, ``.inv``, ``*``
+  ``Rotation.as_matrix``, ``Rotation.as_euler("ZYX")`` (rpy_angles, on matrices built from
+  angles), ``RigidTransform.from_components``, ``.as_matrix``, ``.inv``, ``*``
   (composition), ``.apply``. ``Rotation.from_matrix`` is never used to judge a matrix: it silently
   orthonormalises its input. Oracle objects are built from angles and translations only.
 - spatialmath: ``SO2(theta)``, ``SE2(x, y, theta)`` (``.A``, ``.inv()``, ``*``, ``* point``),
@@ -34,7 +35,8 @@ from scipy.spatial.transform import RigidTransform, Rotation
 
 from solutions.arm2r import fk_2r, fk_2r_chain, fk_3r, ik_3r, jacobian_2r
 from solutions.diffdrive import EPUCK, body_to_inertial, body_velocity
-from solutions.rotations import invert_rotation, is_rotation, rot2d, rotx, roty, rotz, rpy
+from solutions.rotations import (invert_rotation, is_rotation, rot2d, rotx, roty, rotz, rpy,
+                                 rpy_angles)
 from solutions.transforms import compose_transforms, homogeneous, invert_transform, transform_point
 
 TOL = dict(rtol=0, atol=1e-12)
@@ -302,3 +304,20 @@ def test_manipulability_vs_planar2(planar2, q1, q2):
     from solutions.arm2r import manipulability_2r
     oracle = planar2.manipulability([q1, q2], axes=[True, True, False, False, False, False])
     np.testing.assert_allclose(manipulability_2r(q1, q2, 1.0, 1.0), oracle, rtol=0, atol=1e-9)
+
+
+@settings(max_examples=60)
+@given(roll=angles, pitch=st.floats(-1.5, 1.5), yaw=angles)
+def test_rpy_angles_vs_scipy_as_euler(roll, pitch, yaw):
+    scipy_rotation = Rotation.from_euler("ZYX", [yaw, pitch, roll])   # intrinsic z-y'-x''
+    got = rpy_angles(scipy_rotation.as_matrix())
+    np.testing.assert_allclose(got, scipy_rotation.as_euler("ZYX")[::-1], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("pitch", [np.pi / 2, -np.pi / 2])
+def test_rpy_angles_at_gimbal_lock_give_the_same_matrix(pitch):
+    for roll, yaw in np.random.default_rng(5).uniform(-np.pi, np.pi, (20, 2)):
+        R = Rotation.from_euler("ZYX", [yaw, pitch, roll]).as_matrix()
+        got = rpy_angles(R)
+        assert got[0] == 0.0 and abs(got[1] - pitch) < 1e-7
+        np.testing.assert_allclose(rpy(*got), R, rtol=0, atol=1e-9)

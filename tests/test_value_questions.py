@@ -30,7 +30,7 @@ def master_answers(name):
 
 def literal(value):
     """Python source that a student would type for a (decoded) answer."""
-    if isinstance(value, list):
+    if isinstance(value, list) and all(isinstance(v, str) for v in value):
         return repr(set(value)) if value else "set()"
     if isinstance(value, np.ndarray):
         return f"np.array({value.tolist()!r})"
@@ -208,7 +208,9 @@ NUMERIC = [c for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a] for c in all_c
 def test_every_numeric_answer_passes_in_every_form_and_its_mistakes_still_show(case):
     want = decode(case["expect"])
     if isinstance(want, float):
-        forms = [want, int(want), np.int64(want), np.float64(want), np.array(want)]
+        forms = [want, np.float64(want), np.array(want)]
+        if want.is_integer():  # a count may come as an int too
+            forms += [int(want), np.int64(want)]
     else:
         forms = numeric_forms(want)
     for form in forms:
