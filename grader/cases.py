@@ -19,7 +19,7 @@ GRADED = {a.name: (a.module, a.functions) for a in ASSIGNMENTS.values()}
 """Graded functions per assignment, and the reference module that defines them (a view of the
 registry, :mod:`grader.questions`)."""
 
-REFERENCE = {name: getattr(module, name) for module, names in GRADED.values() for name in names}
+REFERENCE = {name: a.reference(name) for a in ASSIGNMENTS.values() for name in a.functions}
 """Reference callables by graded function name (trusted runners pass this to ``judge``)."""
 
 QUESTION_OF = {f: q for a in ASSIGNMENTS.values() for q in a.questions if q.kind == "function"

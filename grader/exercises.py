@@ -795,6 +795,48 @@ def _circle_wheels(c):
 
 
 
+L_TRICYCLE = 0.4
+"""Wheelbase (m) of the tricycle of tricycle_velocity."""
+
+
+def _tricycle_velocity(c):
+    c.add(PUBLIC, 0.5, 0.0, L_TRICYCLE, note="the front wheel straight: straight ahead")
+    c.add(PUBLIC, 0.5, 0.6, L_TRICYCLE)
+    c.add(PUBLIC, np.array([0.5, -0.3]), np.array([0.6, 1.2]), L_TRICYCLE,
+          note="arrays of N wheel speeds and angles give N rows [v, omega]")
+    c.add(PUBLIC, 0.5, 0.6, 0.0, points=0.5, note="the wheelbase must be positive: ValueError")
+    for v, alpha in zip(c.rng.uniform(-1, 1, 3), c.angles(3, -np.pi / 2, np.pi / 2)):
+        c.add("random", float(v), float(alpha), L_TRICYCLE)
+    c.add("edge", 0.3, np.pi / 2, L_TRICYCLE, note="the wheel turned across: a turn on the spot")
+    c.add("edge", -0.4, -0.8, 1.2, note="backwards, steered right, a longer wheelbase")
+    c.add("batch", c.rng.uniform(-1, 1, 4), c.angles(4, -1.5, 1.5), L_TRICYCLE, points=0.5)
+
+
+TRICYCLE_TRACE = ((0.5, 0.0, 2.0), (0.5, 90.0, 1.0), (0.5, 0.0, 2.0))
+TRICYCLE_L = 0.5
+"""The tricycle_trace question: (front wheel speed m/s, steering angle in degrees, seconds) per
+segment, from the pose (0, 0, 0), wheelbase 0.5 m."""
+
+
+def tricycle_pose(segments, L, velocity=None):
+    """The pose after ``segments`` (see :data:`TRICYCLE_TRACE`), from (0, 0, 0), with the
+    reference ``tricycle_velocity`` or a wrong ``velocity(v, alpha, L)``.
+
+    >>> tricycle_pose(TRICYCLE_TRACE, TRICYCLE_L).round(4).tolist()
+    [1.5403, 0.8415, 1.0]
+    """
+    from solutions import steered
+    velocity = velocity or steered.tricycle_velocity
+    twists = [velocity(v, np.radians(a), L) for v, a, _ in segments]
+    return steered.drive_segments([0.0, 0.0, 0.0], twists, [t for *_, t in segments])[-1]
+
+
+def _tricycle_trace(c):
+    c.value(PUBLIC, "tricycle_trace", None, form={"type": "numbers", "length": 3})
+    c.value("tricycle_trace", "tricycle_trace", tricycle_pose(TRICYCLE_TRACE, TRICYCLE_L),
+            (TRICYCLE_TRACE, TRICYCLE_L), points=8, compare=dict(TOLERANCE_HAND, angle_index=[2]))
+
+
 # ----------------------------------------------------------------------------- lecture examples
 # Function questions on the lecture's worked examples: compose and invert its rotations, chain
 # world -> robot -> camera and back, odometry from encoder readings, calibrating r and d.

@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from solutions import arm2r, diffdrive, frames, mobility, rotations, transforms
+from solutions import arm2r, diffdrive, frames, mobility, rotations, steered, transforms
 
 
 @dataclass(frozen=True)
@@ -143,6 +143,23 @@ def _rpy_by_atan(R):
     roll, pitch, yaw = rotations.rpy_angles(R)
     R = np.asarray(R, float)
     return np.array([np.arctan(R[2, 1] / R[2, 2]), pitch, np.arctan(R[1, 0] / R[0, 0])])
+
+
+def _rear_driven(v, alpha, L):
+    """The rear-driven car's [v, v tan(alpha) / L] (a zero L gives inf, as the student's would)."""
+    v = np.asarray(v, float)
+    with np.errstate(divide="ignore"):
+        return np.stack(np.broadcast_arrays(v, v * np.tan(alpha) / L), axis=-1)
+
+
+def _trace_without_heading(segments, L):
+    """The tricycle trace with every leg along the world's x axis (the heading still summed)."""
+    pose = _exercises().tricycle_pose(segments, L)
+    return np.array([sum(v * np.cos(np.radians(a)) * t for v, a, t in segments), 0.0, pose[2]])
+
+
+def _front_wheel(pose, L):
+    return np.array([pose[0] + L * np.cos(pose[2]), pose[1] + L * np.sin(pose[2]), pose[2]])
 
 
 def _homogeneous_row(R, p):
@@ -452,6 +469,19 @@ MISTAKES = {
         Mistake("degrees", "the joint angles came back in degrees; return radians (do not call "
                 "np.degrees/np.rad2deg)", lambda *a, **k: np.degrees(arm2r.ik_3r(*a, **k))),
     ],
+    "tricycle_velocity": [
+        Mistake("rear-driven formula", "here the FRONT wheel drives, along its own direction "
+                "turned by alpha: only part of its speed is along the robot's x axis",
+                lambda v, a, L: _rear_driven(v, a, L)),
+        Mistake("sin and cos swapped", "the part of the wheel's speed along x_R goes with the "
+                "cosine of the steering angle, the part across with the sine",
+                lambda v, a, L: steered.tricycle_velocity(v, np.pi / 2 - np.asarray(a, float), L)),
+        Mistake("wheelbase left out", "the turn rate is the front wheel's sideways speed over "
+                "its distance from the rear axle", lambda v, a, L: steered.tricycle_velocity(
+                    v, a, L) * np.stack(np.broadcast_arrays(1.0, np.asarray(L, float)), -1)),
+        Mistake("degrees", DEGREES_HINT,
+                lambda v, a, L: steered.tricycle_velocity(v, np.radians(a), L)),
+    ],
     "body_velocity": _axle_mistakes(diffdrive.body_velocity) + [
         Mistake("missing 1/2", "x_dot = r (phi_dot_l + phi_dot_r) / 2, the mean of the two wheel "
                 "speeds: the factor 1/2 is missing", _body_velocity_scaled(2.0, 1.0)),
@@ -734,6 +764,17 @@ VALUE_MISTAKES = {
         Mistake("every joint one freedom", "a universal joint leaves 2 freedoms and a spherical "
                 "joint 3, not 1", lambda ms: [mobility.grubler(space, n, "R" * len(j))
                                               for space, n, j in ms]),
+    ],
+    "tricycle_trace": [
+        Mistake("wheelbase left out", "the turn rate is the front wheel's sideways speed over "
+                "its distance from the rear axle", lambda t: _exercises().tricycle_pose(
+                    *t, velocity=lambda v, a, L: np.array([v * np.cos(a), v * np.sin(a)]))),
+        Mistake("degrees", "the heading in radians, as every angle in code",
+                lambda t: _exercises().tricycle_pose(*t) * [1.0, 1.0, 180 / np.pi]),
+        Mistake("heading not applied", "after the turn the tricycle drives along its new heading, "
+                "not along the world's x axis", lambda t: _trace_without_heading(*t)),
+        Mistake("front wheel tracked", "the pose is the rear axle's middle, not the front wheel's "
+                "position", lambda t: _front_wheel(_exercises().tricycle_pose(*t), t[1])),
     ],
     "holonomic": [
         Mistake("every velocity constraint non-holonomic", "a constraint on velocities is "

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from solutions import arm2r, diffdrive, frames, rotations, transforms
+from solutions import arm2r, diffdrive, frames, rotations, steered, transforms
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -68,6 +68,9 @@ class Question:
     per_case: object = None
     """``per_case(*args, **kwargs)``: comparison entries that depend on a case's inputs (IK,
     graded by the FK residual, needs the target and the links); None for most questions."""
+    module: object = None
+    """The reference module of its functions, where it is not the assignment's (the tricycle of
+    the odometry assignment is :mod:`solutions.steered`, not :mod:`solutions.diffdrive`)."""
     asks: str = "transcribe"
     """What the question asks of the student (one of :data:`ASKS`): to *transcribe* a formula the
     book prints, to *apply* the book's method to something it has not worked, or to *reason*
@@ -167,6 +170,15 @@ class Assignment:
         """The graded functions, in order (what ``cases.GRADED`` lists)."""
         return [f for q in self.questions if q.kind == "function" for f in q.names]
 
+    def reference(self, function):
+        """The reference implementation of the graded ``function``.
+
+        >>> ASSIGNMENTS["arm2r"].reference("fk_2r").__module__
+        'solutions.arm2r'
+        """
+        q = self.question_of(function)
+        return getattr(q.module or self.module, function)
+
 
 ASSIGNMENTS = {a.name: a for a in (
     Assignment("frames", "02-frames", frames, (
@@ -221,6 +233,9 @@ ASSIGNMENTS = {a.name: a for a in (
         values("circle_wheels", ["circle_wheels", "circle_wheels_cw"], "_circle_wheels"),
         function("odometry_from_ticks", "_odometry_from_ticks", HEADING),
         function("calibrate_drive", "_calibrate_drive", item_ndim=0),
+        function("tricycle_velocity", "_tricycle_velocity", components=("v", "omega"),
+                 module=steered, asks="apply"),
+        values("tricycle_trace", ["tricycle_trace"], "_tricycle_trace"),
     )),
 )}
 """The assignments by name, in chapter order, each with its questions."""

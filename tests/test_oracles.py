@@ -17,7 +17,8 @@ Oracle functions used:
 - roboticstoolbox: ``models.DH.Planar2`` (``.links[i].a``, ``.fkine``, ``.jacob0``) against
   fk_2r / fk_2r_chain / jacobian_2r; ``models.DH.Planar3`` (``.fkine``) against fk_3r and, through
   it, ik_3r; ``mobile.DiffSteer(W=d)`` (``.deriv(x, u, limits=False)``)
-  against body_velocity / body_to_inertial.
+  against body_velocity / body_to_inertial; ``mobile.Bicycle(L=...)`` (``.deriv``) against
+  car_velocity.
 """
 
 # Every oracle is pinned in requirements.txt and installs here, so they are plain imports, not
@@ -35,6 +36,7 @@ from scipy.spatial.transform import RigidTransform, Rotation
 
 from solutions.arm2r import fk_2r, fk_2r_chain, fk_3r, ik_3r, jacobian_2r
 from solutions.diffdrive import EPUCK, body_to_inertial, body_velocity
+from solutions.steered import car_velocity
 from solutions.rotations import (invert_rotation, is_rotation, rot2d, rotx, roty, rotz, rpy,
                                  rpy_angles)
 from solutions.transforms import compose_transforms, homogeneous, invert_transform, transform_point
@@ -321,3 +323,12 @@ def test_rpy_angles_at_gimbal_lock_give_the_same_matrix(pitch):
         got = rpy_angles(R)
         assert got[0] == 0.0 and abs(got[1] - pitch) < 1e-7
         np.testing.assert_allclose(rpy(*got), R, rtol=0, atol=1e-9)
+
+
+@settings(max_examples=40)
+@given(v=st.floats(-3, 3), alpha=st.floats(-1.4, 1.4), theta=angles, L=st.floats(0.2, 4))
+def test_car_vs_bicycle(v, alpha, theta, L):
+    v_body, omega = car_velocity(v, alpha, L)
+    want = rtb_mobile.Bicycle(L=L).deriv(np.r_[0.0, 0.0, theta], [v, alpha], limits=False)
+    np.testing.assert_allclose([v_body * np.cos(theta), v_body * np.sin(theta), omega], want,
+                               rtol=0, atol=1e-12)
