@@ -283,6 +283,23 @@ def _invert_transform(c):
     c.add("errors", reflection, note="a reflection (det = -1) is not a rotation: refuse it too")
 
 
+SCARA = (0.4, 0.3, 0.5)
+"""Links a1, a2 and shoulder height h (m) of the SCARA arm of fk_scara."""
+
+
+def _fk_scara(c):
+    c.add(PUBLIC, 0.0, 0.0, 0.0, 0.0, *SCARA, note="stretched along x_0, the quill up")
+    c.add(PUBLIC, 0.3, 0.5, 0.1, 0.2, *SCARA)
+    c.add(PUBLIC, np.array([0.0, 0.3]), np.array([np.pi / 2, 0.5]), np.array([0.05, 0.1]),
+          np.array([0.0, 0.2]), *SCARA, note="arrays of N configurations give N transforms")
+    c.add(PUBLIC, 0.3, 0.5, 0.1, 0.2, 0.4, -0.3, 0.5, points=0.5,
+          note="a link length must be positive: raise ValueError")
+    for q1, q2, q4 in c.angles((3, 3)):
+        c.add("random", float(q1), float(q2), float(c.rng.uniform(0, 0.3)), float(q4), *SCARA)
+    c.add("edge", 2.5, 2.9, 0.45, -3.0, 0.25, 0.45, 0.2, note="the quill below the base frame")
+    c.add("batch", *c.angles((2, 3)), c.rng.uniform(0, 0.3, 3), c.angles(3), *SCARA, points=0.5)
+
+
 # ----------------------------------------------------------------------------- arm2r
 
 L1, L2 = 1.0, 0.6

@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from solutions import arm2r, diffdrive, frames, mobility, rotations, steered, transforms
+from solutions import arm2r, diffdrive, frames, mobility, rotations, scara, steered, transforms
 
 
 @dataclass(frozen=True)
@@ -160,6 +160,22 @@ def _trace_without_heading(segments, L):
 
 def _front_wheel(pose, L):
     return np.array([pose[0] + L * np.cos(pose[2]), pose[1] + L * np.sin(pose[2]), pose[2]])
+
+
+def _scara_q2_absolute(q1, q2, d3, q4, a1, a2, h):
+    """fk_scara with link 2 (and the tool) turned by q2 from x_0, not by q1 + q2."""
+    T = scara.fk_scara(q1, q2, d3, q4, a1, a2, h).copy()
+    q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+    T[..., 0, 3] = a1 * np.cos(q1) + a2 * np.cos(q2)
+    T[..., 1, 3] = a1 * np.sin(q1) + a2 * np.sin(q2)
+    T[..., :3, :3] = rotations.rotz(q2 + np.asarray(q4, float))
+    return T
+
+
+def _rotation_block_transposed(T):
+    T = np.array(T, float)
+    T[..., :3, :3] = np.swapaxes(T[..., :3, :3], -1, -2)
+    return T
 
 
 def _homogeneous_row(R, p):
@@ -442,6 +458,23 @@ MISTAKES = {
               Mistake("atan2 arguments swapped (q2)", "np.arctan2 takes the sine first: the "
                       "angle of (c2, s2) is np.arctan2(s2, c2)",
                       _ik_q2(lambda q2: np.arctan2(np.cos(q2), np.sin(q2))))],
+    "fk_scara": [
+        Mistake("quill sign", "the quill moves the tool DOWN, against z_0: its travel lowers the "
+                "tool", lambda q1, q2, d3, q4, *a: scara.fk_scara(
+                    q1, q2, -np.asarray(d3, float), q4, *a)),
+        Mistake("tool turn left out", "the last joint turns the tool about the quill: the tool's "
+                "axes turn with it", lambda q1, q2, d3, q4, *a: scara.fk_scara(
+                    q1, q2, d3, 0 * np.asarray(q4, float), *a)),
+        Mistake("link 2 along q2", "a joint turns everything after it: link 2 points along the "
+                "sum of the joint angles before it, not q2 alone",
+                lambda q1, q2, d3, q4, a1, a2, h: _scara_q2_absolute(q1, q2, d3, q4, a1, a2, h)),
+        Mistake("shoulder height left out", "the shoulder sits h above the base frame's origin: "
+                "the chain starts with that lift", lambda *a: scara.fk_scara(*a[:6], 0.0)),
+        Mistake("transpose", "the rotation block is transposed: its COLUMNS are the tool's axes "
+                "written in {0}", lambda *a: _rotation_block_transposed(scara.fk_scara(*a))),
+        Mistake("degrees", DEGREES_HINT, lambda q1, q2, d3, q4, *a: scara.fk_scara(
+            np.radians(q1), np.radians(q2), d3, np.radians(q4), *a)),
+    ],
     "fk_3r": [
         Mistake("joint angles as link directions", "a joint turns everything after it, so a "
                 "link's direction is not its own joint angle alone (the 2R chain's rule, one "

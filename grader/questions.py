@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from solutions import arm2r, diffdrive, frames, rotations, steered, transforms
+from solutions import arm2r, diffdrive, frames, rotations, scara, steered, transforms
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -205,6 +205,7 @@ ASSIGNMENTS = {a.name: a for a in (
         function("camera_to_world", "_camera_to_world"),
         function("world_to_camera", "_world_to_camera"),
         values("origins", ["origin_B_in_A", "origin_A_in_B"], "_origins"),
+        function("fk_scara", "_fk_scara", item_ndim=2, module=scara, asks="apply"),
     )),
     Assignment("arm2r", "05-arm2r", arm2r, (
         function("fk_2r", "_fk_2r", HEADING, components=("px", "py", "theta")),

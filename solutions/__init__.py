@@ -11,6 +11,6 @@ Conventions (see the package modules, one per lecture part):
   axis N. Bad input raises ``ValueError``/``TypeError`` naming the argument.
 """
 
-from . import arm2r, diffdrive, frames, mobility, rotations, steered, transforms
+from . import arm2r, diffdrive, frames, mobility, rotations, scara, steered, transforms
 
-__all__ = ["mobility", "frames", "rotations", "transforms", "arm2r", "diffdrive", "steered"]
+__all__ = ["mobility", "frames", "rotations", "transforms", "arm2r", "scara", "diffdrive", "steered"]

@@ -12,7 +12,7 @@ parallelogram's).
 
 import numpy as np
 
-__all__ = ["FREEDOMS", "grubler"]
+__all__ = ["grubler"]
 
 FREEDOMS = {"R": 1, "P": 1, "U": 2, "C": 2, "S": 3}
 """Freedoms of a joint: revolute, prismatic, universal, cylindrical, spherical."""
@@ -29,7 +29,7 @@ def grubler(space, bodies, joints):
     >>> grubler("planar", 3, "RRR")   # a triangle: a structure
     0
     """
-    if space not in SPACE:
+    if not isinstance(space, str) or space not in SPACE:
         raise ValueError(f"space must be 'planar' or 'spatial'; got {space!r}")
     if isinstance(bodies, bool) or not isinstance(bodies, (int, np.integer)) or bodies < 1:
         raise ValueError(f"bodies must be a whole number >= 1 (the ground included); got {bodies!r}")

@@ -130,6 +130,7 @@ def rpy_angles(R: npt.ArrayLike, lock_tol: float = 1e-9) -> np.ndarray:
     >>> rpy_angles(rpy(0.1, np.pi / 2, 0.3)).round(12)   # only yaw - roll = 0.2 is determined
     array([0.        , 1.57079633, 0.2       ])
     """
+    lock_tol = positive_scalar("lock_tol", lock_tol)
     R = require_rotation("R", R)
     if R.shape[-1] != 3:
         raise ValueError(f"R must have shape (..., 3, 3); got shape {R.shape}")

@@ -99,6 +99,15 @@ VALID = {
     "straight_ticks": lambda rng: rng.integers(1, 4000, 2),
     "spin_ticks": lambda rng: np.array([-1, 1]) * rng.integers(1, 4000),
     "distance": lambda rng: float(rng.uniform(0.01, 20.0)),
+    **dict.fromkeys(["q3", "q4", "d3", "h", "v_rear", "v_front"], _real),
+    **dict.fromkeys(["l3", "a1", "a2", "L"], _positive),
+    "alpha": lambda rng: rng.uniform(-1.5, 1.5, [(), (3,)][rng.integers(2)]),
+    "lock_tol": lambda rng: float(10.0 ** rng.uniform(-12, -3)),
+    "space": lambda rng: ["planar", "spatial"][rng.integers(2)],
+    "bodies": lambda rng: int(rng.integers(1, 20)),
+    "joints": lambda rng: "".join(rng.choice(list("RPUCS"), rng.integers(0, 12))),
+    "twists": lambda rng: rng.uniform(-2, 2, (int(rng.integers(1, 5)), 2)),
+    "durations": lambda rng: rng.uniform(0, 2, int(rng.integers(1, 5))),
 }
 # The radius and the centre of a turn have no finite value when the wheels turn alike (straight
 # ahead: +-inf, standing still: NaN): documented, and allowed there only.
@@ -268,7 +277,8 @@ def test_every_module_is_fuzzed():
             assert callable(obj) == ((short, name) in fuzzed)
             if not callable(obj):  # constants: EPUCK, METHODS
                 _assert_clean(obj if name != "METHODS" else [len(obj)], lambda: f"{short}.{name}")
-    assert {m for m, _ in fuzzed} == {"frames", "rotations", "transforms", "arm2r", "diffdrive"}
+    assert {m for m, _ in fuzzed} == {"frames", "rotations", "transforms", "arm2r", "diffdrive",
+                                      "mobility", "scara", "steered"}
     assert len(fuzzed) >= 30
 
 

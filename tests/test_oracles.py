@@ -9,7 +9,7 @@ Oracle functions used:
   orthonormalises its input. Oracle objects are built from angles and translations only.
 - spatialmath: ``SO2(theta)``, ``SE2(x, y, theta)`` (``.A``, ``.inv()``, ``*``, ``* point``),
   ``SO3.Rx/Ry/Rz``, ``SO3.RPY(..., order="zyx")``, ``SE3.Rt(R, t, check=False)``, ``SE3.inv()``,
-  ``SE3 * SE3``, ``SE3 * point``.
+  ``SE3 * SE3``, ``SE3 * point``; ``SE3.Tz``, ``SE3.Tx``, ``SE3.Rz`` chained for fk_scara.
 - pytransform3d: ``rotations.active_matrix_from_angle``,
   ``rotations.matrix_from_euler`` (extrinsic x, y, z), ``rotations.check_matrix``,
   ``transformations.transform_from``, ``transformations.invert_transform``,
@@ -36,6 +36,7 @@ from scipy.spatial.transform import RigidTransform, Rotation
 
 from solutions.arm2r import fk_2r, fk_2r_chain, fk_3r, ik_3r, jacobian_2r
 from solutions.diffdrive import EPUCK, body_to_inertial, body_velocity
+from solutions.scara import fk_scara
 from solutions.steered import car_velocity
 from solutions.rotations import (invert_rotation, is_rotation, rot2d, rotx, roty, rotz, rpy,
                                  rpy_angles)
@@ -332,3 +333,12 @@ def test_car_vs_bicycle(v, alpha, theta, L):
     want = rtb_mobile.Bicycle(L=L).deriv(np.r_[0.0, 0.0, theta], [v, alpha], limits=False)
     np.testing.assert_allclose([v_body * np.cos(theta), v_body * np.sin(theta), omega], want,
                                rtol=0, atol=1e-12)
+
+
+@settings(max_examples=40)
+@given(q1=angles, q2=angles, d3=st.floats(0, 0.4), q4=angles, a1=st.floats(0.1, 1),
+       a2=st.floats(0.1, 1), h=st.floats(-1, 1))
+def test_scara_vs_spatialmath_chain(q1, q2, d3, q4, a1, a2, h):
+    chain = (sm.SE3.Tz(h) * sm.SE3.Rz(q1) * sm.SE3.Tx(a1) * sm.SE3.Rz(q2) * sm.SE3.Tx(a2)
+             * sm.SE3.Tz(-d3) * sm.SE3.Rz(q4))
+    np.testing.assert_allclose(fk_scara(q1, q2, d3, q4, a1, a2, h), chain.A, **TOL)
