@@ -27,7 +27,8 @@ from .cases import make_case, make_value_case, number_cases
 ROOT = Path(__file__).resolve().parent.parent
 
 
-from .questions import ASSIGNMENTS, Assignment  # noqa: E402,F401  (the registry; re-exported)
+from .questions import ASSIGNMENTS, Assignment  # noqa: E402,F401  (the registry)
+from .questions import points as case_points  # noqa: E402
 
 PUBLIC = "public"
 """Group name of the cases shipped to students (every other group is hidden)."""
@@ -508,6 +509,8 @@ def _all_cases(name):
         for part in q.names if q.kind == "function" else (q.name,):
             builder = _Cases(part)  # one random stream per function (or value question)
             globals()[q.builder](builder)
+            for case in builder.cases:  # the registry's rule: where the points are
+                case["points"] = case_points(q, case)
             questions[q.name] += builder.cases
     return number_cases(questions)
 

@@ -38,6 +38,12 @@ HEADING = dict(TOLERANCE, angle_index=[2])
 """Poses [x, y, theta]: the heading compared by its wrapped difference."""
 ASKS = ("transcribe", "apply", "reason")
 """What a question can ask (see :attr:`Question.asks`)."""
+WEIGHT = {"transcribe": 0.25, "apply": 1.5, "reason": 1.5}
+"""Points of a case, per point its builder gives it, by what its question asks: typing a formula
+the book prints is worth a sixth of applying the method or reasoning (see :func:`points`)."""
+REQUIREMENT_POINTS = 0.25
+"""The most a requirement case earns: a batch, a bad input that must raise, or the form of a value
+answer; they stay graded, but the points are where the kinematics is."""
 POSE, VELOCITY = ("x", "y", "theta"), ("x_dot", "y_dot", "theta_dot")
 RATES = ("rates_bent", "rates_near")
 """The variables of the joint_rates question (see ``exercises.RATES_AT``)."""
@@ -240,6 +246,28 @@ ASSIGNMENTS = {a.name: a for a in (
     )),
 )}
 """The assignments by name, in chapter order, each with its questions."""
+
+
+def is_requirement(case):
+    """True for a case that checks a requirement rather than the kinematics (see
+    :data:`REQUIREMENT_POINTS`): a batch, an expected error, or only the form of a value."""
+    return (case.get("group") == "batch" or case["expect"].get("kind") == "error"
+            or case["compare"].get("how") == "form")
+
+
+def points(q, case):
+    """The points of ``case`` of question ``q``: its builder's points times :data:`WEIGHT`, at most
+    :data:`REQUIREMENT_POINTS` for a requirement, in quarters of a point (at least one quarter).
+
+    >>> points(question("rotations", "rot2d"), {"group": "random", "points": 1,
+    ...        "expect": {"kind": "array"}, "compare": {"how": "allclose"}})
+    0.25
+    """
+    value = float(case["points"]) * WEIGHT[q.asks]
+    if is_requirement(case):
+        value = min(value, REQUIREMENT_POINTS)
+    value = max(0.25, round(value * 4) / 4)
+    return int(value) if value.is_integer() else value
 
 
 def question(assignment, name):

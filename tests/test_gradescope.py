@@ -241,7 +241,8 @@ def test_a_cheat_scores_at_most_its_honest_content(built, python, tmp_path, chea
     assert "ran as a uid of its own" in results["output"]
     assert ("in bubblewrap" in results["output"]) == (isolation == "bwrap")
     scores = _zip_scores(results)
-    honest = 12.0 if ROT2D in CHEATS[cheat] else 0.0
+    rot2d_points = sum(float(c["points"]) for c in all_cases("rotations")["rot2d"])
+    honest = rot2d_points if ROT2D in CHEATS[cheat] else 0.0
     assert sum(scores.values()) <= honest and scores["rot2d"] == honest, (cheat, scores)
     assert scores == _local("rotations", path, tmp_path / "local"), cheat
     assert json.loads((root / "results" / "results.json").read_text())["tests"][0]["name"] == \

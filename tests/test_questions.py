@@ -131,3 +131,20 @@ def test_no_catalogued_mistake_without_its_question():
     asked = {f for a in ASSIGNMENTS.values() for q in a.questions if q.kind == "function"
              for f in q.names}
     assert set(MISTAKES) <= asked, set(MISTAKES) - asked
+
+
+def test_points_are_where_the_kinematics_is():
+    """At most a tenth of the points on batches and bad input, at most a quarter on transcribing
+    a formula the book prints, at least half on applying its method or reasoning."""
+    from grader.questions import question
+    total, requirements, asks = 0.0, 0.0, dict.fromkeys(("transcribe", "apply", "reason"), 0.0)
+    for name in ASSIGNMENTS:
+        for q, cases in all_cases(name).items():
+            for case in cases:
+                total += case["points"]
+                asks[question(name, q).asks] += case["points"]
+                if case["group"] == "batch" or case["expect"].get("kind") == "error":
+                    requirements += case["points"]
+    assert requirements <= total / 10, (requirements, total)
+    assert asks["transcribe"] <= total / 4, asks
+    assert asks["apply"] + asks["reason"] >= total / 2, asks

@@ -8,7 +8,7 @@ submission's own function returned; what did not come back counts as failed.
 >>> from grader.exercises import all_cases
 >>> cases = all_cases("frames")["to_coords"]
 >>> group_scores(cases, {c["id"]: c["group"] != "edge" for c in cases})["edge"]
-(0.0, 1.0)
+(0.0, 0.25)
 """
 
 import re
