@@ -13,6 +13,7 @@ import re
 import zipfile
 
 import nbformat
+import numpy as np
 import pytest
 
 import solutions
@@ -58,7 +59,8 @@ def reference_body_lines():
     """Lines of the bodies of every function in the ``solutions`` package."""
     out = set()
     for module in (solutions.frames, solutions.rotations, solutions.transforms,
-                   solutions.arm2r, solutions.diffdrive):  # not _validate: input checks only
+                   solutions.arm2r, solutions.diffdrive, solutions.mobility, solutions.scara,
+                   solutions.steered):  # not _validate: input checks only
         for _, func in inspect.getmembers(module, inspect.isfunction):
             if func.__module__ == module.__name__:
                 src = inspect.getsource(func)
@@ -95,6 +97,40 @@ def _first_float(data):
             if found is not None:
                 return found
     return None
+
+
+def _number_forms(values):
+    """A list of numbers as a student would type it: ``[0.0974, -0.131]`` to 3 and 4 significant
+    digits, whole numbers as ints (``[1, 1, 2]``), with and without the brackets' spaces."""
+    out = set()
+    for digits in (3, 4):
+        items = [f"{v:.{digits}g}" if not float(v).is_integer() else str(int(v)) for v in values]
+        out |= {"[" + ", ".join(items) + "]", "[" + ",".join(items) + "]"}
+    return out
+
+
+def value_answer_forms():
+    """Every hidden answer of a value question that a file could give away, in the forms a student
+    writes it: a set of two or more letters, a list of two or more numbers, a matrix. (A single
+    number or letter, 7 or "C", is too common a text to search for; its question's prompt shows
+    the data, never the answer.)"""
+    from kinlab.checks import decode
+    out = set()
+    for name in ASSIGNMENTS:
+        for cases in all_cases(name).values():
+            for case in cases:
+                if case.get("kind") != "value" or not case["hidden"]:
+                    continue
+                want = decode(case["expect"])
+                if isinstance(want, list) and len(want) >= 2:
+                    out |= {"{" + ", ".join(f"{q}{w}{q}" for w in want) + "}" for q in "'\""}
+                elif hasattr(want, "ndim") and want.ndim == 1 and want.size >= 2:
+                    out |= _number_forms(want)
+                elif hasattr(want, "ndim") and want.ndim == 2:
+                    rows = [sorted(_number_forms(row), key=len) for row in np.round(want, 6) + 0.0]
+                    out |= {"[" + ", ".join(r[0] for r in rows) + "]",   # [[0,-1,0], ...]
+                            "[" + ", ".join(r[1] for r in rows) + "]"}   # [[0, -1, 0], ...]
+    return out
 
 
 def _texts(path):
@@ -165,6 +201,16 @@ def test_the_detector_finds_a_planted_leak_in_a_notebook_a_zip_and_highlighted_h
     (tmp_path / "leaky.html").write_text(f"<pre>{tokens}</pre>")
     found = _leaks(sorted(tmp_path.iterdir()), {line, secret})
     assert len(found) == 3, found
+
+
+def test_no_hidden_value_answer_in_public_outputs(public, tmp_path):
+    """No student file, exercise view or page of the site holds the answer of a value question
+    that the hidden tests check, as a student would write it (the detector finds one planted)."""
+    forms = value_answer_forms()
+    assert len(forms) > 20 and "[1, 1, 2, 3, 6]" in forms, sorted(forms)[:5]
+    (tmp_path / "planted.html").write_text("<p>mobility = [1, 1, 2, 3, 6]</p>")
+    assert _leaks([tmp_path / "planted.html"], forms)
+    assert not _leaks(public, forms)
 
 
 def test_no_solution_line_in_public_outputs(public):
