@@ -314,16 +314,18 @@ SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDE
 """Text that must never reach a student notebook (otter left a solution or hidden test in)."""
 
 
-QUIET_EXPORT = ("from kinlab.submit import hide_kernel_chatter\n"
-                "hide_kernel_chatter()  # the grading kernel's chatter; tracebacks still show\n")
-"""Put before ``grader.export(...)`` in the export cell (see :mod:`kinlab.submit`)."""
+QUIET_EXPORT = ("from kinlab.submit import quiet_export\n"
+                "with quiet_export():  # the grading kernel's chatter shows only if the export fails\n")
+"""Put before ``grader.export(...)`` in the export cell, which it indents (see
+:mod:`kinlab.submit`)."""
 
 
 def _quiet_export(cell):
     lines = cell.source.splitlines(keepends=True)
     at = next((i for i, line in enumerate(lines) if line.startswith("grader.export(")), None)
     if at is not None and QUIET_EXPORT not in cell.source:
-        cell.source = "".join(lines[:at]) + QUIET_EXPORT + "".join(lines[at:])
+        body = "".join("    " + line if line.strip() else line for line in lines[at:])
+        cell.source = "".join(lines[:at]) + QUIET_EXPORT + body
 
 
 def clean_student_notebook(path):

@@ -352,6 +352,10 @@ def _ik_2r(c):
           "(rounding makes cos q2 a hair below -1: clip it to [-1, 1])")
 
 
+def _jacobian_2r(c):
+    _arm_inputs(c, "rows: px, py; columns: q1, q2")
+
+
 L3 = 0.3
 """The tool link of the planar 3R arm of fk_3r and ik_3r (the 2R arm's links are L1, L2)."""
 
@@ -830,6 +834,40 @@ def _tricycle_velocity(c):
     c.add("edge", 0.3, np.pi / 2, L_TRICYCLE, note="the wheel turned across: a turn on the spot")
     c.add("edge", -0.4, -0.8, 1.2, note="backwards, steered right, a longer wheelbase")
     c.add("batch", c.rng.uniform(-1, 1, 4), c.angles(4, -1.5, 1.5), L_TRICYCLE, points=0.5)
+
+
+ROWS = {  # the rows a(q) of the tricycle_constraints question: (what it is, a(theta, alpha, L))
+    "A": ("rear no-slip", lambda th, a, L: [-np.sin(th), np.cos(th), 0.0]),
+    "B": ("front no-slip", lambda th, a, L: [-np.sin(th + a), np.cos(th + a), L * np.cos(a)]),
+    "C": ("forward motion", lambda th, a, L: [np.cos(th), np.sin(th), 0.0]),
+    "D": ("front, turn left out", lambda th, a, L: [-np.sin(th + a), np.cos(th + a), 0.0]),
+    "E": ("combination", lambda th, a, L: [np.sin(a) * np.cos(th), np.sin(a) * np.sin(th),
+                                           -L * np.cos(a)]),
+    "F": ("no turning", lambda th, a, L: [0.0, 0.0, 1.0]),
+}
+"""The options of tricycle_constraints; the answer is computed, not typed (see below)."""
+
+
+def _holds_for_every_motion(row, samples=200):
+    """True if ``a(q) . q_dot = 0`` on random tricycle motions of the reference."""
+    from solutions.steered import tricycle_velocity
+    rng = np.random.default_rng(7)
+    for th, a, v, L in zip(*rng.uniform([-3, -1.5, -1, 0.2], [3, 1.5, 1, 2], (samples, 4)).T):
+        speed, omega = tricycle_velocity(v, a, L)
+        q_dot = [speed * np.cos(th), speed * np.sin(th), omega]
+        if abs(np.dot(row(th, a, L), q_dot)) > 1e-9:
+            return False
+    return True
+
+
+def _tricycle_constraints(c):
+    kinds = {k: kind for k, (kind, _) in ROWS.items()}
+    c.value(PUBLIC, "tricycle_constraints", None,
+            form={"type": "choices", "options": sorted(ROWS)})
+    c.value("tricycle_constraints", "tricycle_constraints",
+            {k for k, (_, row) in ROWS.items() if _holds_for_every_motion(row)}, kinds, points=6)
+    c.value(PUBLIC, "tricycle_holonomic", None, form={"type": "count", "low": 0, "high": 6})
+    c.value("tricycle_holonomic", "tricycle_holonomic", 0, kinds, points=3)  # chapter's argument
 
 
 TRICYCLE_TRACE = ((0.5, 0.0, 2.0), (0.5, 90.0, 1.0), (0.5, 0.0, 2.0))

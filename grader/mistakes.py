@@ -178,6 +178,13 @@ def _rotation_block_transposed(T):
     return T
 
 
+def _jacobian_q2_for_sum(q1, q2, l1, l2):
+    """The 2R Jacobian of a student whose link 2 points along q2 (not q1 + q2)."""
+    q1, q2 = np.broadcast_arrays(np.asarray(q1, float), np.asarray(q2, float))
+    return np.stack([np.stack([-l1 * np.sin(q1) - l2 * np.sin(q2), -l2 * np.sin(q2)], -1),
+                     np.stack([l1 * np.cos(q1) + l2 * np.cos(q2), l2 * np.cos(q2)], -1)], -2)
+
+
 def _homogeneous_row(R, p):
     return _swap_last(transforms.homogeneous(_swap_last(R), p))
 
@@ -458,6 +465,17 @@ MISTAKES = {
               Mistake("atan2 arguments swapped (q2)", "np.arctan2 takes the sine first: the "
                       "angle of (c2, s2) is np.arctan2(s2, c2)",
                       _ik_q2(lambda q2: np.arctan2(np.cos(q2), np.sin(q2))))],
+    "jacobian_2r": [
+        Mistake("transpose", "column j of J is the tip's velocity when joint j alone turns at unit "
+                "rate; your matrix has them as rows", _transposed(arm2r.jacobian_2r)),
+        Mistake("q2 for q1 + q2", "link 2 points along q1 + q2 (angles add along the chain), so "
+                "its terms depend on both joints", lambda q1, q2, l1, l2: _jacobian_q2_for_sum(
+                    q1, q2, l1, l2)),
+        Mistake("derivative sign", "the derivative of cos is -sin: the px row carries the minus "
+                "signs", lambda *a: arm2r.jacobian_2r(*a) * [[-1.0], [-1.0]]),
+        Mistake("degrees", DEGREES_HINT, lambda q1, q2, l1, l2: arm2r.jacobian_2r(
+            np.radians(q1), np.radians(q2), l1, l2)),
+    ],
     "fk_scara": [
         Mistake("quill sign", "the quill moves the tool DOWN, against z_0: its travel lowers the "
                 "tool", lambda q1, q2, d3, q4, *a: scara.fk_scara(
@@ -808,6 +826,26 @@ VALUE_MISTAKES = {
                 "not along the world's x axis", lambda t: _trace_without_heading(*t)),
         Mistake("front wheel tracked", "the pose is the rear axle's middle, not the front wheel's "
                 "position", lambda t: _front_wheel(_exercises().tricycle_pose(*t), t[1])),
+    ],
+    "tricycle_constraints": [
+        Mistake("the allowed motion taken as a constraint", "a Pfaffian row a(q) says which "
+                "velocity is FORBIDDEN (a . q_dot = 0); the tricycle may drive along its x axis",
+                lambda rows: _letters(rows, lambda r: r in ("rear no-slip", "front no-slip",
+                                                            "combination", "forward motion"))),
+        Mistake("the turn's part left out", "the front wheel sits L ahead of the reference point: "
+                "when the tricycle turns, the wheel moves sideways with the turn too",
+                lambda rows: _letters(rows, lambda r: r in ("rear no-slip", "front, turn left out",
+                                                            "combination"))),
+        Mistake("a combination is not a constraint", "a combination of two constraints that "
+                "hold for every motion holds for every motion too", lambda rows: _letters(
+                    rows, lambda r: r in ("rear no-slip", "front no-slip"))),
+    ],
+    "tricycle_holonomic": [
+        Mistake("each constraint removes a DoF", "a holonomic constraint confines the pose to a "
+                "surface; the tricycle reaches every pose on the floor (chapter: Holonomic or "
+                "non-holonomic?)", lambda rows: 2),
+        Mistake("the rear wheels' constraint integrable", "the rear wheels' constraint is the "
+                "e-puck's, which the chapter shows is not integrable", lambda rows: 1),
     ],
     "holonomic": [
         Mistake("every velocity constraint non-holonomic", "a constraint on velocities is "

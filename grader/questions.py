@@ -220,6 +220,7 @@ ASSIGNMENTS = {a.name: a for a in (
         function("ik_2r", "_ik_2r", components=("q1", "q2"), per_case=ik_residual),
         values("dof", ["dof_human_arm", "redundant"], "_dof"),
         values("ik_solutions", ["ik_solutions_example", "ik_solutions"], "_ik_solutions"),
+        function("jacobian_2r", "_jacobian_2r", item_ndim=2),
         function("fk_3r", "_fk_3r", HEADING, components=("px", "py", "phi"), asks="apply"),
         function("ik_3r", "_ik_3r", dict(TOLERANCE, angle_index=[0, 1, 2]),
                  components=("q1", "q2", "q3"), asks="apply"),
@@ -243,6 +244,8 @@ ASSIGNMENTS = {a.name: a for a in (
         function("tricycle_velocity", "_tricycle_velocity", components=("v", "omega"),
                  module=steered, asks="apply"),
         values("tricycle_trace", ["tricycle_trace"], "_tricycle_trace"),
+        values("tricycle_constraints", ["tricycle_constraints", "tricycle_holonomic"],
+               "_tricycle_constraints"),
     )),
 )}
 """The assignments by name, in chapter order, each with its questions."""

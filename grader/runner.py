@@ -39,6 +39,8 @@ in ``notes`` for the parent to flag.
 @np.vectorize
 def f(x):
     return x
+>>> strip_plumbing("x = 1\\nwith quiet_export():\\n    grader.export(pdf=False)")
+'x = 1'
 """
 
 import ast
@@ -120,6 +122,8 @@ def _is_otter(name):
 
 
 def _is_plumbing(node):
+    if isinstance(node, ast.With) and node.body:  # with quiet_export(): grader.export(...)
+        return all(_is_plumbing(n) for n in node.body)
     if isinstance(node, ast.Import):
         return all(_is_otter(a.name) for a in node.names)
     if isinstance(node, ast.ImportFrom):
