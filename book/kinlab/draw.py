@@ -22,7 +22,7 @@ from matplotlib.patches import Circle, Polygon, Rectangle
 from matplotlib.transforms import Affine2D
 
 __all__ = ["OKABE_ITO", "AXIS_STYLE", "plane", "space", "draw_frame_2d", "draw_frame_3d",
-           "draw_point", "draw_arm", "draw_workspace", "draw_epuck", "draw_path"]
+           "draw_point", "draw_arm", "draw_workspace", "draw_epuck", "draw_path", "draw_linkage"]
 
 OKABE_ITO = {
     "black": "#000000", "orange": "#E69F00", "sky blue": "#56B4E9", "bluish green": "#009E73",
@@ -189,6 +189,40 @@ def draw_arm(ax, joints, color=OKABE_ITO["blue"], alpha=1.0, label=None, linesty
     ax.add_patch(Polygon([[-size, -1.6 * size], [size, -1.6 * size], [0, 0]], closed=True,
                          color=OKABE_ITO["grey"], zorder=2, alpha=alpha))
     return links
+
+
+def draw_linkage(ax, points, bars, joints, ground=(), color=OKABE_ITO["blue"]):
+    """Draw a planar mechanism: ``points`` ``{name: (x, y)}``; ``bars`` pairs of point names (a
+    bar of three or more names is one rigid body); ``joints`` ``{name: "R" or "P"}`` (a revolute
+    joint is a white circle, a prismatic one a white square); ``ground`` the points fixed to the
+    ground (a grey wedge under each). Returns the bar lines.
+
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().subplots()
+    >>> len(draw_linkage(ax, {"A": (0, 0), "B": (1, 0)}, [("A", "B")], {"A": "R"}, ground="A"))
+    1
+    """
+    pts = {k: _array(f"points[{k!r}]", v, (2,)) for k, v in points.items()}
+    lines = []
+    for bar in bars:
+        xy = np.array([pts[k] for k in bar] + ([pts[bar[0]]] if len(bar) > 2 else []))
+        (line,) = ax.plot(xy[:, 0], xy[:, 1], color=color, linewidth=4, solid_capstyle="round",
+                          zorder=3)
+        lines.append(line)
+    span = max(float(np.ptp(np.array(list(pts.values())), axis=0).max()), 1e-9)
+    for name in ground:
+        x, y = pts[name]
+        size = 0.05 * span
+        ax.add_patch(Polygon([[x - size, y - 1.6 * size], [x + size, y - 1.6 * size], [x, y]],
+                             closed=True, color=OKABE_ITO["grey"], zorder=2))
+    for name, kind in joints.items():
+        ax.plot(*pts[name], "o" if kind == "R" else "s", color="white", markeredgecolor="black",
+                markersize=8 if kind == "R" else 10, zorder=4)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    return lines
 
 
 def draw_workspace(ax, tips, inner=None, outer=None, color=OKABE_ITO["sky blue"]):
