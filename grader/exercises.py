@@ -973,6 +973,12 @@ def _chain_cases(c, point_of):
           note="N points as rows (N, 3) give N points")
     c.add("errors", T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],
           note="the rotation block of T_RC must be a rotation (a reflection is refused)")
+    c.add(PUBLIC, T_WR_EX, np.diag([1.0, 1.0, 2.0, 1.0]), [0.1, 0.0, 0.0],
+          note="a scaled block is no rotation either, though its det is +2: ValueError")
+    sheared = np.eye(4)
+    sheared[0, 1] = 0.3
+    c.add("errors", T_WR_EX, sheared, [0.1, 0.0, 0.0],
+          note="the rotation block of T_RC must be a rotation (a sheared block is refused)")
 
 
 def _camera_to_world(c):
@@ -1032,6 +1038,10 @@ def _calibrate_drive(c):
     c.add("edge", (4000, 4000), 0.5, (-4000, 4000), 10.0, 4000, note="4000 steps per revolution")
     c.add("errors", (1000, 1000), 0.13, (1000, -1000), 5.0,
           note="spin_ticks and angle turn opposite ways: raise ValueError")
+    c.add("errors", (1000, 1000), 0.13, (0, 0), 1.0,
+          note="a spin of no steps measures nothing: raise ValueError")
+    c.add(PUBLIC, (1000, 1000), 0.13, (-1000, 1000), 0.0,
+          note="a spin by no angle measures nothing: raise ValueError")
 
 
 # ----------------------------------------------------------------------------- views of the registry
