@@ -576,29 +576,13 @@ def _R_AB_drawn(c):
 TOLERANCE_HAND = {"how": "allclose", "rtol": 1e-3, "atol": 1e-6}
 """Answers a student may compute by hand: three significant digits."""
 
-SEQUENCE = (("moving", "x", 90.0), ("moving", "z", 180.0), ("fixed", "y", 90.0))
-"""The turns of the sequence question, in order: (axes, axis, degrees), starting from {S}."""
-
-
-def sequence_matrix(steps, kinds=None):
-    """The orientation after ``steps`` (see :data:`SEQUENCE`): a turn about a fixed axis
-    premultiplies, one about the moving axis postmultiplies; ``kinds`` replaces each step's
-    "fixed" or "moving" (for the mistakes).
-
-    >>> sequence_matrix(SEQUENCE).round(12).tolist()[2]
-    [1.0, 0.0, 0.0]
-    """
-    turn = {"x": R_.rotx, "y": R_.roty, "z": R_.rotz}
-    R = np.eye(3)
-    for (_, axis, degrees), kind in zip(steps, kinds or [s[0] for s in steps]):
-        step = turn[axis](np.radians(degrees))
-        R = step @ R if kind == "fixed" else R @ step
-    return R
+SEQUENCE = (("moving", "x", np.pi / 2), ("moving", "z", np.pi), ("fixed", "y", np.pi / 2))
+"""The turns of the sequence question, in order: (axes, axis, angle), starting from {S}."""
 
 
 def _sequence(c):
     c.value(PUBLIC, "R_sequence", None, form={"type": "matrix", "shape": [3, 3]})
-    c.value("R_sequence", "R_sequence", sequence_matrix(SEQUENCE), SEQUENCE, points=8,
+    c.value("R_sequence", "R_sequence", R_.turn_sequence(SEQUENCE), SEQUENCE, points=8,
             compare=dict(TOLERANCE_HAND))
 
 
@@ -870,28 +854,16 @@ def _tricycle_constraints(c):
     c.value("tricycle_holonomic", "tricycle_holonomic", 0, kinds, points=3)  # chapter's argument
 
 
-TRICYCLE_TRACE = ((0.5, 0.0, 2.0), (0.5, 90.0, 1.0), (0.5, 0.0, 2.0))
+TRICYCLE_TRACE = ((0.5, 0.0, 2.0), (0.5, np.pi / 2, 1.0), (0.5, 0.0, 2.0))
 TRICYCLE_L = 0.5
-"""The tricycle_trace question: (front wheel speed m/s, steering angle in degrees, seconds) per
+"""The tricycle_trace question: (front wheel speed m/s, steering angle rad, seconds) per
 segment, from the pose (0, 0, 0), wheelbase 0.5 m."""
-
-
-def tricycle_pose(segments, L, velocity=None):
-    """The pose after ``segments`` (see :data:`TRICYCLE_TRACE`), from (0, 0, 0), with the
-    reference ``tricycle_velocity`` or a wrong ``velocity(v, alpha, L)``.
-
-    >>> tricycle_pose(TRICYCLE_TRACE, TRICYCLE_L).round(4).tolist()
-    [1.5403, 0.8415, 1.0]
-    """
-    from solutions import steered
-    velocity = velocity or steered.tricycle_velocity
-    twists = [velocity(v, np.radians(a), L) for v, a, _ in segments]
-    return steered.drive_segments([0.0, 0.0, 0.0], twists, [t for *_, t in segments])[-1]
 
 
 def _tricycle_trace(c):
     c.value(PUBLIC, "tricycle_trace", None, form={"type": "numbers", "length": 3})
-    c.value("tricycle_trace", "tricycle_trace", tricycle_pose(TRICYCLE_TRACE, TRICYCLE_L),
+    from solutions.steered import tricycle_trace
+    c.value("tricycle_trace", "tricycle_trace", tricycle_trace(TRICYCLE_TRACE, TRICYCLE_L)[-1],
             (TRICYCLE_TRACE, TRICYCLE_L), points=8, compare=dict(TOLERANCE_HAND, angle_index=[2]))
 
 

@@ -123,20 +123,15 @@ def _ik_3r_variant(px, py, phi, l1, l2, l3, elbow="down", wrist=-1.0, q3_is_phi=
 
 # ----------------------------------------------------------------------------- rotation sequences
 
-def _exercises():
-    from . import exercises  # the question's own data and rule (exercises imports this module)
-    return exercises
-
-
 def _sequence_as(steps, kind, swap=False):
     """The sequence with every turn taken about ``kind`` axes, or with fixed and moving swapped."""
     flip = {"fixed": "moving", "moving": "fixed"}
-    kinds = [flip[s[0]] if swap else kind for s in steps]
-    return _exercises().sequence_matrix(steps, kinds)
+    return rotations.turn_sequence([(flip[k] if swap else kind, axis, angle)
+                                    for k, axis, angle in steps])
 
 
 def _sequence_in_degrees(steps):
-    return _exercises().sequence_matrix([(k, a, np.degrees(d)) for k, a, d in steps])
+    return rotations.turn_sequence([(k, axis, np.degrees(a)) for k, axis, a in steps])
 
 
 def _rpy_by_atan(R):
@@ -152,10 +147,15 @@ def _rear_driven(v, alpha, L):
         return np.stack(np.broadcast_arrays(v, v * np.tan(alpha) / L), axis=-1)
 
 
+def _trace_end(segments, L):
+    """Where the tricycle of a trace ends (with the wheelbase ``L``: 1 leaves it out)."""
+    return steered.tricycle_trace(segments, L)[-1]
+
+
 def _trace_without_heading(segments, L):
     """The tricycle trace with every leg along the world's x axis (the heading still summed)."""
-    pose = _exercises().tricycle_pose(segments, L)
-    return np.array([sum(v * np.cos(np.radians(a)) * t for v, a, t in segments), 0.0, pose[2]])
+    return np.array([sum(v * np.cos(a) * t for v, a, t in segments), 0.0,
+                     _trace_end(segments, L)[2]])
 
 
 def _front_wheel(pose, L):
@@ -692,7 +692,7 @@ VALUE_MISTAKES = {
                 "multiplies from depends on whose axis it is", lambda steps: _sequence_as(
                     steps, None, swap=True)),
         Mistake("transpose", "your matrix is the transpose: the COLUMNS of ^S_B R are the body's "
-                "axes written in {S}", lambda steps: _exercises().sequence_matrix(steps).T),
+                "axes written in {S}", lambda steps: rotations.turn_sequence(steps).T),
         Mistake("degrees", "the angles went into the rotation functions in degrees; they take "
                 "radians", lambda steps: _sequence_in_degrees(steps)),
     ],
@@ -818,14 +818,13 @@ VALUE_MISTAKES = {
     ],
     "tricycle_trace": [
         Mistake("wheelbase left out", "the turn rate is the front wheel's sideways speed over "
-                "its distance from the rear axle", lambda t: _exercises().tricycle_pose(
-                    *t, velocity=lambda v, a, L: np.array([v * np.cos(a), v * np.sin(a)]))),
+                "its distance from the rear axle", lambda t: _trace_end(t[0], 1.0)),
         Mistake("degrees", "the heading in radians, as every angle in code",
-                lambda t: _exercises().tricycle_pose(*t) * [1.0, 1.0, 180 / np.pi]),
+                lambda t: _trace_end(*t) * [1.0, 1.0, 180 / np.pi]),
         Mistake("heading not applied", "after the turn the tricycle drives along its new heading, "
                 "not along the world's x axis", lambda t: _trace_without_heading(*t)),
         Mistake("front wheel tracked", "the pose is the rear axle's middle, not the front wheel's "
-                "position", lambda t: _front_wheel(_exercises().tricycle_pose(*t), t[1])),
+                "position", lambda t: _front_wheel(_trace_end(*t), t[1])),
     ],
     "tricycle_constraints": [
         Mistake("the allowed motion taken as a constraint", "a Pfaffian row a(q) says which "

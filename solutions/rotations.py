@@ -10,7 +10,7 @@ import numpy.typing as npt
 from ._blocks import blockwise
 from ._validate import broadcast, finite_result, positive_scalar, real_array, square_matrices
 
-__all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rpy_angles", "rotation_from_axes", "is_rotation",
+__all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rpy_angles", "turn_sequence", "rotation_from_axes", "is_rotation",
            "require_rotation", "compose", "invert_rotation", "skew", "rodrigues", "axis_angle"]
 
 
@@ -142,6 +142,33 @@ def rpy_angles(R: npt.ArrayLike, lock_tol: float = 1e-9) -> np.ndarray:
     yaw = np.where(locked, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
                    np.arctan2(R[..., 1, 0], R[..., 0, 0]))
     return np.stack([roll, pitch, yaw], axis=-1)
+
+
+def turn_sequence(steps) -> np.ndarray:
+    """The orientation of a body that starts aligned with the reference frame and turns by each
+    step ``(axes, axis, angle)`` in order: ``axes`` is ``"fixed"`` (a turn about the reference
+    frame's axis premultiplies) or ``"moving"`` (about the body's own axis: postmultiplies),
+    ``axis`` one of ``"x"``, ``"y"``, ``"z"``, ``angle`` in radians.
+
+    >>> turn_sequence([("moving", "x", np.pi / 2), ("fixed", "z", np.pi / 2)]).round(12)[:, 0]
+    array([0., 1., 0.])
+    """
+    turn = {"x": rotx, "y": roty, "z": rotz}
+    if isinstance(steps, (str, bytes, dict)) or not hasattr(steps, "__iter__"):
+        raise TypeError(f"steps must be a list of (axes, axis, angle); got {type(steps).__name__}")
+    R = np.eye(3)
+    for k, step in enumerate(steps):
+        if not isinstance(step, (tuple, list)) or len(step) != 3:
+            raise ValueError(f"steps[{k}] must be (axes, axis, angle); got {step!r:.60}")
+        axes, axis, angle = step
+        if axes not in ("fixed", "moving") or axis not in turn:
+            raise ValueError(f"steps[{k}]: axes must be 'fixed' or 'moving' and axis 'x', 'y' or "
+                             f"'z'; got {axes!r:.20}, {axis!r:.20}")
+        if np.ndim(angle) != 0:
+            raise ValueError(f"steps[{k}]: the angle must be one number; got {angle!r:.60}")
+        K = turn[axis](angle)
+        R = K @ R if axes == "fixed" else R @ K
+    return R
 
 
 def rotation_from_axes(axes_A: npt.ArrayLike, axes_B: npt.ArrayLike) -> np.ndarray:

@@ -10,9 +10,9 @@ velocity ``[v, omega]`` (forward speed, turn rate) then follows from one wheel's
 import numpy as np
 import numpy.typing as npt
 
-from ._validate import broadcast, finite_result, positive_array, real_array
+from ._validate import broadcast, finite_result, positive_array, positive_scalar, real_array
 
-__all__ = ["car_velocity", "tricycle_velocity", "drive_segments"]
+__all__ = ["car_velocity", "tricycle_velocity", "drive_segments", "tricycle_trace"]
 
 
 def car_velocity(v_rear: npt.ArrayLike, alpha: npt.ArrayLike, L: npt.ArrayLike) -> np.ndarray:
@@ -54,6 +54,8 @@ def drive_segments(pose0: npt.ArrayLike, twists: npt.ArrayLike,
            [2.        , 0.        , 1.57079633]])
     """
     pose = real_array("pose0", pose0, tail=(3,)).copy()
+    if pose.shape != (3,):
+        raise ValueError(f"pose0 must be one pose [x, y, theta]; got shape {pose.shape}")
     twists = real_array("twists", twists, tail=(2,))
     durations = real_array("durations", durations)
     if twists.ndim != 2 or durations.shape != twists.shape[:1] or np.any(durations < 0):
@@ -67,3 +69,22 @@ def drive_segments(pose0: npt.ArrayLike, twists: npt.ArrayLike,
         pose = pose + [chord * np.cos(heading), chord * np.sin(heading), dtheta]
         out.append(pose)
     return finite_result("drive_segments", np.array(out))
+
+
+def tricycle_trace(segments: npt.ArrayLike, L: npt.ArrayLike,
+                   pose0: npt.ArrayLike = (0.0, 0.0, 0.0)) -> np.ndarray:
+    """Poses of a tricycle (:func:`tricycle_velocity`) after each segment ``[v_front, alpha,
+    duration]`` of constant front-wheel speed (m/s) and steering angle (rad); shape (n, 3).
+
+    >>> tricycle_trace([[0.5, 0.0, 2.0], [0.5, np.pi / 2, 1.0]], 0.5)[-1].round(12)
+    array([1., 0., 1.])
+    """
+    segments = real_array("segments", segments, tail=(3,))
+    if segments.ndim != 2:
+        raise ValueError(f"segments must have shape (n, 3); got {segments.shape}")
+    L = positive_scalar("L", L)
+    try:
+        twists = tricycle_velocity(segments[:, 0], segments[:, 1], L)
+        return drive_segments(pose0, twists, segments[:, 2])
+    except ValueError as err:  # durations < 0, pose0's shape, an overflow: name this function
+        raise ValueError(f"tricycle_trace: {err}") from None

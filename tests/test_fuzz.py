@@ -108,6 +108,9 @@ VALID = {
     "joints": lambda rng: "".join(rng.choice(list("RPUCS"), rng.integers(0, 12))),
     "twists": lambda rng: rng.uniform(-2, 2, (int(rng.integers(1, 5)), 2)),
     "durations": lambda rng: rng.uniform(0, 2, int(rng.integers(1, 5))),
+    "steps": lambda rng: [(["fixed", "moving"][rng.integers(2)], "xyz"[rng.integers(3)],
+                           float(rng.uniform(-4, 4))) for _ in range(rng.integers(0, 5))],
+    "segments": lambda rng: rng.uniform([-1, -1.5, 0], [1, 1.5, 2], (int(rng.integers(1, 5)), 3)),
 }
 # The radius and the centre of a turn have no finite value when the wheels turn alike (straight
 # ahead: +-inf, standing still: NaN): documented, and allowed there only.
@@ -237,7 +240,10 @@ def _scaled(param, value, rng):
     (for a transform: its translation only, so that it stays a valid transform)."""
     if isinstance(value, (bool, str)):
         return value
-    arr = np.array(value, dtype=float)
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):  # not numbers (the steps of turn_sequence): left as they are
+        return value
     part = arr[..., :-1, -1] if param in ("T", "Ts", "T_WR", "T_RC") else arr
     top = np.abs(part).max(initial=0.0)
     if top:
