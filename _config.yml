@@ -1,5 +1,5 @@
 # Jupyter Book 1 configuration of the course-book site. Build it with `python -m grader site`
-# (vendors the offline JavaScript first, then runs `jupyter-book build . -W`); see grader/site.py.
+# (vendors the offline JavaScript first, then runs `jupyter-book build . -W`); see grader/site/build.py.
 # The site must work with no network and must not publish sources (docs/design.md, sections 4, 7).
 title: Robot Kinematics
 author: Robot Kinematics course team
@@ -34,7 +34,7 @@ exclude_patterns:
   - .pytest_cache
 
 execute:
-  # Cached execution, kept honest by grader/site.py: the jupyter cache keys on a notebook's code
+  # Cached execution, kept honest by grader/site/build.py: the jupyter cache keys on a notebook's code
   # cells only, so build_site() wipes it whenever solutions/ or book/kinlab/ change (see
   # benchmarks/README.md for why cache beats force here). The cache lives in _build/.jupyter_cache.
   execute_notebooks: cache
@@ -99,21 +99,21 @@ sphinx:
       - sphinx_design
       - sphinx_book_theme
       # The exercises' student views (book/<chapter>/exercise.ipynb), regenerated when a master
-      # or the cases change; see grader/site_exercises.py.
-      - grader.site_exercises
+      # or the cases change; see grader/site/exercises.py.
+      - grader.site.exercises
       # Pages for a phone on a slow network: deferred scripts, widget state out of the page
       # (posters meanwhile), image sizes and full-size links, meta descriptions, named sidebar
-      # toggles; see grader/site_html.py.
-      - grader.site_html
+      # toggles; see grader/site/html.py.
+      - grader.site.html
       # The theme's icon fonts (Font Awesome, 156 KB for the solid one) cut down to the icons the
-      # site shows, a few KB; see grader/site_fonts.py.
-      - grader.site_fonts
+      # site shows, a few KB; see grader/site/fonts.py.
+      - grader.site.fonts
       # The math typeset when the site is built (Node.js and the vendored MathJax), MathJax
-      # itself loaded only for its menu; see grader/site_math.py.
-      - grader.site_math
+      # itself loaded only for its menu; see grader/site/math.py.
+      - grader.site.math
     # Theme templates of ours: the search scripts deferred, no fontawesome.js, the search
     # field's name matching its text.
-    templates_path: [grader/site_assets/templates]
+    templates_path: [grader/site/assets/templates]
     language: en
     # Privacy (docs/design.md section 4): publish no page sources.
     html_copy_source: false
@@ -125,7 +125,7 @@ sphinx:
       use_fullscreen_button: true
       use_source_button: false
       search_bar_text: Search this book...
-    # Offline assets (docs/design.md section 7), vendored by grader/site.py into book/_static/vendor/.
+    # Offline assets (docs/design.md section 7), vendored by grader/site/build.py into book/_static/vendor/.
     # Relative paths are relative to the site's _static/ folder.
     html_static_path: [book/_static]
     # Copied to the site root: /favicon.ico, which browsers fetch for pages without an icon link
@@ -135,7 +135,7 @@ sphinx:
       # ipywidgets 8 typesets with the MathJax 2 API; the site has MathJax 3, loaded by
       # math-fit.js. After math-fit.js.
       - [mathjax2-bridge.js, {defer: defer, priority: 600}]
-      # Puts the build's typeset math in place as the reader comes near (grader/site_math.py),
+      # Puts the build's typeset math in place as the reader comes near (grader/site/math.py),
       # and loads MathJax (mathjax_path) when a reader opens its menu on an equation.
       - [math-fit.js, {defer: defer, priority: 400}]
     html_css_files: [site.css]

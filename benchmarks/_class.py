@@ -1,6 +1,6 @@
 """A generated class: ``n`` submissions of one assignment with a seeded mix of known mistakes.
 
-Each student starts from the bundled correct sample (``grader/samples/<a>/correct.ipynb``) and,
+Each student starts from the bundled correct sample (``grader/exercises/samples/<a>/correct.ipynb``) and,
 per graded function, with a probability drawn once per function, swaps in one of the known-wrong
 versions of ``tests/corpus/wrong/<a>/`` (a cell appended after the sample's cells: the later
 ``def`` wins, as in a notebook run top to bottom). Within a function the wrong versions have
@@ -22,7 +22,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 WRONG = ROOT / "tests" / "corpus" / "wrong"
-SAMPLES = ROOT / "grader" / "samples"
+SAMPLES = ROOT / "grader" / "exercises" / "samples"
 
 
 def wrong_versions(name, functions):
@@ -45,7 +45,7 @@ def expected_label(path):
 def write_class(name, n, out, seed=0, named_only=False):
     """Write ``n`` notebooks into ``out``; returns ``{file name: {function: wrong file}}``.
     ``named_only``: only the wrong versions whose ``# expect:`` names a catalogued mistake."""
-    from grader.exercises import all_cases
+    from grader.bank import all_cases
 
     rng = random.Random(seed)
     versions = {f: kept for f, files in wrong_versions(name, list(all_cases(name))).items()

@@ -34,9 +34,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader import grade as grading, sandbox, samples  # noqa: E402
-from grader.assign import otter_run  # noqa: E402
-from grader.exercises import all_cases  # noqa: E402
+from grader import grade as grading  # noqa: E402
+
+from grader.exercises import samples  # noqa: E402
+
+from grader.grade import sandbox  # noqa: E402
+from grader.exercises.assign import otter_run  # noqa: E402
+from grader.bank import all_cases  # noqa: E402
 
 FLOOR = r"""
 import json, sys
@@ -68,7 +72,7 @@ def prepare(name, tmp):
     build = ROOT / "_build"
     zip_path = build / "autograder" / f"{name}-autograder.zip"
     if not zip_path.exists() or not (build / "student" / name / f"{name}.ipynb").exists():
-        from grader.assign import assign_one
+        from grader.exercises.assign import assign_one
         log(f"building {name} with otter assign (no _build output yet)")
         build = tmp / "build"
         zip_path = assign_one(name, build)[1]

@@ -2,7 +2,7 @@
 before it (otter's in-kernel ``run_autograder``), measured side by side in one run.
 
 Both zips are the same otter zip of one assignment (default ``rotations``) with a different
-``run_otter.py``: **trusted** is this checkout's (:mod:`grader.gradescope_run`: the batch
+``run_otter.py``: **trusted** is this checkout's (:mod:`grader.exercises.gradescope_run`: the batch
 grader's runner, the code run as a uid of its own when run as root), **in-kernel** is the one of
 commit 0ea06df (otter's ``run_autograder`` in the student's kernel). Each sample submission
 (correct, blank, partial, float32) is graded by each zip in turn, ``--rounds`` times, with
@@ -29,8 +29,8 @@ sys.path.insert(0, str(ROOT))
 
 from _readme import write_section  # noqa: E402
 
-from grader import samples  # noqa: E402
-from grader.gradescope import grading_venv, run_like_gradescope, zip_requirements  # noqa: E402
+from grader.exercises import samples  # noqa: E402
+from grader.exercises.gradescope import grading_venv, run_like_gradescope, zip_requirements  # noqa: E402
 
 BEFORE = "0ea06df"
 """The last commit whose zip graded in the student's kernel (otter's run_autograder)."""
@@ -42,7 +42,7 @@ def log(*args):
 
 def before_zip(zip_path, target):
     """``zip_path`` with the ``run_otter.py`` of :data:`BEFORE` (otter's in-kernel grading)."""
-    old = subprocess.run(["git", "show", f"{BEFORE}:grader/gradescope_run.py"], cwd=ROOT,
+    old = subprocess.run(["git", "show", f"{BEFORE}:grader/exercises/gradescope_run.py"], cwd=ROOT,
                          capture_output=True, text=True, check=True).stdout
     with zipfile.ZipFile(zip_path) as src, zipfile.ZipFile(target, "w") as dst:
         for item in src.infolist():
@@ -63,7 +63,7 @@ def main(argv=None):
     name = args.assignment
     with tempfile.TemporaryDirectory(prefix="bench-gradescope-") as tmp:
         tmp = Path(tmp)
-        from grader.assign import assign_one
+        from grader.exercises.assign import assign_one
         log(f"building {name} with otter assign")
         trusted = assign_one(name, tmp / "build")[1]
         zips = {"trusted": trusted, "in-kernel": before_zip(trusted, tmp / "before.zip")}

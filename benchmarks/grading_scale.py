@@ -47,8 +47,9 @@ def _peak_mib():
 
 def child(args):
     """One measurement in this process; prints one JSON line."""
-    from grader import grade as grading, sandbox
-    from grader.exercises import all_cases
+    from grader import grade as grading
+    from grader.grade import sandbox
+    from grader.bank import all_cases
     from grader.grade import command
 
     all_cases(args.assignment)  # cases loaded before the baseline, as for every run
@@ -101,7 +102,7 @@ def gradebook_cost(assignment, out, sizes, repeats=3):
     """What rewriting the gradebook after every submission cost: one rewrite of n rows (journal
     entries of a real run, repeated), and the sum over a class, n t(n) / 2 for a cost linear in
     the rows."""
-    from grader.exercises import all_cases
+    from grader.bank import all_cases
     from grader.grade.reports import write_gradebook
 
     questions = all_cases(assignment)

@@ -22,8 +22,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader.mutants import KINDS, run, summary  # noqa: E402
-from grader.samples import FOLDER, _answer_cells, _set  # noqa: E402
+from grader.grade.mutants import KINDS, run, summary  # noqa: E402
+from grader.exercises.samples import FOLDER, _answer_cells, _set  # noqa: E402
 
 README = Path(__file__).with_name("README.md")
 START, END = "<!-- mutation:start -->", "<!-- mutation:end -->"
@@ -44,7 +44,7 @@ def graded_sample(outcomes, per_assignment, seed=0):
     """Grade a random sample of killed mutants (``per_assignment`` each) with the batch grader;
     returns rows (mutant, in-process points, batch points, in-process cause shown in the batch
     feedback?)."""
-    from grader.exercises import ASSIGNMENTS
+    from grader.bank import ASSIGNMENTS
     from grader.grade import feedback_name, grade
     rng = random.Random(seed)
     rows = []
@@ -77,7 +77,7 @@ def table(s, sample):
              "equivalent found two that were not, a batched `axes_B` and one `R` with N "
              "translations, now hidden cases).", "",
              f"{s['mutants']} mutants (generated from the masters' solutions by "
-             f"`grader.mutants`): **{killed} killed**, {s['equivalent']} equivalent (the same "
+             f"`grader.grade.mutants`): **{killed} killed**, {s['equivalent']} equivalent (the same "
              f"outcome as the reference on the graded cases and on the cases of three more "
              f"seeds), **{len(s['survivors'])} survivors**.", "",
              "| feedback of a killed mutant | mutants | share |", "|---|---:|---:|"]

@@ -16,7 +16,7 @@ raw numbers go to ``_build/page-speed.json``.
 Usage: ``python benchmarks/page_speed.py [--site DIR] [--before DIR] [--pages DOC ...]
 [--no-desktop] [--no-readme] [--from-raw]`` (``--site`` defaults to building this repo's site).
 A "before" site of an older commit, built with this venv (``PYTHONPATH`` puts that tree's
-packages first, and its own ``grader.site_exercises`` then accepts it)::
+packages first, and its own ``grader.site.exercises`` then accepts it)::
 
     git worktree add /tmp/before 9b1a151
     (cd /tmp/before && PYTHONPATH=/tmp/before:/tmp/before/book python -m grader site)
@@ -44,9 +44,9 @@ import threading
 from pathlib import Path
 
 from _readme import write_section
-from grader import site
-from grader.browser import CHROMIUM_ARGS, ensure_chromium
-from grader.site_html import READ_ALL_MATH_JS, WIDE_BLOCKS_JS
+from grader.site import build as site
+from grader.site.browser import CHROMIUM_ARGS, ensure_chromium
+from grader.site.html import READ_ALL_MATH_JS, WIDE_BLOCKS_JS
 
 TOOLS_SPEC = Path(__file__).with_name("page_speed_tools")  # package.json, package-lock.json
 TOOLS = site.REPO / ".page-speed-tools"
@@ -337,8 +337,8 @@ simulated first paint counts every request that started before the observed one:
 or 1.8 s from one run to the next of the same page (a score moves by about 10); the icon font is
 now cut to the 28 icons the site shows (2.8 KB) and MathJax no longer loads with the page.
 
-What the site does (grader/site_html.py, site_fonts.py, site_math.py, book/_static/
-widgets-loader.js, math-fit.js, site.css, grader/site_assets): no script blocks the first paint
+What the site does (grader/site/html.py, fonts.py, math.py, book/_static/
+widgets-loader.js, math-fit.js, site.css, grader/site/assets): no script blocks the first paint
 (all deferred but the tiny `documentation_options.js`; the theme's 540 KB `fontawesome.js`
 dropped, its stylesheet draws the same icons, from its fonts cut to those icons); the widget
 state (`<page>.widgets.js`, 16-colour PNG frames) and code

@@ -25,9 +25,9 @@ import tempfile
 from pathlib import Path
 
 from _readme import README, write_section
-from grader import site
+from grader.site import build as site
 
-EXERCISE_EXTENSION = ["grader.site_exercises"]
+EXERCISE_EXTENSION = ["grader.site.exercises"]
 EXTRA_CELL = "\n```{code-cell} python3\nbenchmark_edit = 1 + 1\n```\n"
 
 
@@ -56,7 +56,7 @@ def _children_cpu():
 def run_mode(source, mode, repeat=3):
     """Rows (step, seconds) for one execution mode; quick steps take the median of ``repeat``."""
     with tempfile.TemporaryDirectory(prefix=f"site-bench-{mode}-") as tmp:
-        # grader.site_exercises writes into the original repo: the copy keeps the views it has
+        # grader.site.exercises writes into the original repo: the copy keeps the views it has
         root = site.copy_project(Path(tmp) / "proj", source, drop_extensions=EXERCISE_EXTENSION)
         _set_mode(root, mode)
         page = _largest_page(root)
@@ -131,7 +131,7 @@ NOTES = """\
 What the rows mean: *clean* is a first build (every page executed); *no-change* and *text edit*
 (a sentence appended to the largest page) are the medians of `--repeat` runs; *code edit* adds a
 code cell to that page; *kinlab change* edits `book/kinlab/__init__.py`, which must re-execute
-every page. The copy leaves out `grader.site_exercises` (it writes into the original repo), so
+every page. The copy leaves out `grader.site.exercises` (it writes into the original repo), so
 no row includes regenerating the exercises (otter assign, about a minute, only when a master or
 the cases change).
 

@@ -2,7 +2,7 @@
 
 Each subcommand is a parser here and a plain function in its module (``assign.assign``,
 ``grade.grade``, ...); a default is taken from that function's signature, never typed twice, and
-the assignment names come from :data:`grader.exercises.ASSIGNMENTS`. Results go to stdout, log
+the assignment names come from :data:`grader.bank.ASSIGNMENTS`. Results go to stdout, log
 lines (INFO, or DEBUG with ``-v``) and errors to stderr; a bad command line exits with status 2.
 
 >>> parser().parse_args(["grade", "rotations", "subs/"]).timeout  # grade()'s own default
@@ -18,8 +18,11 @@ import sys
 import zipfile
 from pathlib import Path
 
-from . import assign, gradescope, site, system, written
-from .exercises import ASSIGNMENTS, ROOT, assignment
+from . import ROOT, system
+from .bank import ASSIGNMENTS, assignment
+from .exercises import assign, gradescope
+from .grade import written
+from .site import build as site
 
 log = logging.getLogger(__name__)
 
@@ -65,9 +68,18 @@ def check_install():
 
 # --------------------------------------------------------------------------- the subcommands
 
+def setup():
+    """Install everything the tests and the build need that PyPI cannot (:mod:`grader.system`)
+    and vendor the site's assets; returns one line per item saying where it is."""
+    lines = [f"{prog.package} ok: {system.ensure(prog)}" for prog in system.PROGRAMS]
+    how = "vendored now" if site.vendor_assets() else "already vendored"
+    lines.append(f"site assets ok: {site.VENDOR} ({how})")
+    return lines
+
+
 def cmd_setup(args):
-    """Install what PyPI cannot, announcing each step (:mod:`grader.system`)."""
-    for line in system.setup():
+    """``python -m grader setup``: :func:`setup`, announcing each step."""
+    for line in setup():
         print(line)
     return 0
 
@@ -78,7 +90,7 @@ def cmd_build(args):
         raise RuntimeError("; ".join(problems))
     print(f"install ok: {', '.join(PACKAGES)}")
     cmd_setup(args)
-    from .site_exercises import refresh  # student notebooks, autograders: the site shows them
+    from .site.exercises import refresh  # student notebooks, autograders: the site shows them
 
     try:
         done = refresh()  # otter assign on every master, skipped when nothing changed

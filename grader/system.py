@@ -117,14 +117,3 @@ def npm_ci(assets: Path, workdir: Path) -> Path:
         raise SetupError(f"`{' '.join(cmd)}` for {assets / 'package-lock.json'} failed "
                          f"({done.returncode}):\n" + (done.stdout + done.stderr)[-3000:])
     return workdir / "node_modules"
-
-
-def setup() -> list[str]:
-    """Install everything the tests and the build need that PyPI cannot; returns one line per
-    item saying where it is (``python -m grader setup``, and the first step of ``build``)."""
-    from .site import VENDOR, vendor_assets  # the site imports this module
-
-    lines = [f"{prog.package} ok: {ensure(prog)}" for prog in PROGRAMS]
-    how = "vendored now" if vendor_assets() else "already vendored"
-    lines.append(f"site assets ok: {VENDOR} ({how})")
-    return lines

@@ -17,8 +17,8 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, settings
 
-from grader import site
-from grader.browser import CHROMIUM_ARGS, ensure_chromium
+from grader.site import build as site
+from grader.site.browser import CHROMIUM_ARGS, ensure_chromium
 
 WRONG = Path(__file__).parent / "corpus" / "wrong"
 
@@ -37,13 +37,13 @@ def wrong_notebooks(name, correct, folder):
     wrong definition is appended to the ``correct`` notebook (a dict), at most one wrong version
     of each function per notebook, so a handful of notebooks covers the corpus. Returns
     ``[(path, {function: corpus file}), ...]`` (empty without a corpus)."""
-    from grader.cases import GRADED
+    from grader.bank import ASSIGNMENTS
 
     rounds = []
     for f in sorted((WRONG / name).glob("*.py")):
         function = next(line.split("(")[0][4:] for line in f.read_text().splitlines()
                         if line.startswith("def ") and line.split("(")[0][4:] in
-                        GRADED[name][1])
+                        ASSIGNMENTS[name].functions)
         spot = next((r for r in rounds if function not in r), None)
         if spot is None:
             spot = {}

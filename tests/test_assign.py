@@ -18,10 +18,11 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from grader import assign
-from grader.assign import STUDENT_REQUIREMENTS, render_tests, solution_source
-from grader.exercises import ASSIGNMENTS, ROOT, all_cases
-from grader.site_exercises import refresh, view_paths
+from grader.exercises import assign
+from grader.exercises.assign import STUDENT_REQUIREMENTS, render_tests, solution_source
+from grader import ROOT
+from grader.bank import ASSIGNMENTS, all_cases
+from grader.site.exercises import refresh, view_paths
 
 pytestmark = pytest.mark.slow
 NAMES = list(ASSIGNMENTS)

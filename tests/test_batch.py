@@ -13,19 +13,21 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader import grade, samples
-from grader.assign import otter_run
-from grader.cases import REFERENCE
-from grader import exercises
-from grader.exercises import all_cases
+from grader import grade
+
+from grader.exercises import samples
+from grader.exercises.assign import otter_run
+from grader.bank import REFERENCE
+from grader import bank
+from grader.bank import all_cases
 from kinlab.checks import decode, encode, evaluate
 
 ROOT = Path(__file__).resolve().parent.parent
-SAMPLES = ROOT / "grader" / "samples"
+SAMPLES = ROOT / "grader" / "exercises" / "samples"
 
 
 POSSIBLE = {a: sum(c["points"] for cases in all_cases(a).values() for c in cases)
-            for a in exercises.ASSIGNMENTS}
+            for a in bank.ASSIGNMENTS}
 """Full marks per assignment, from the cases (public cases added or removed change them)."""
 
 
@@ -236,7 +238,7 @@ def otter_scores(zip_path, notebook, out):
     return {t["name"]: float(t["score"]) for t in tests if "score" in t}
 
 
-ASSIGNMENTS = list(exercises.ASSIGNMENTS)
+ASSIGNMENTS = list(bank.ASSIGNMENTS)
 
 
 def otter_outputs(name, tmp_path):
@@ -244,7 +246,7 @@ def otter_outputs(name, tmp_path):
     build = ROOT / "_build"
     zip_path = build / "autograder" / f"{name}-autograder.zip"
     if not zip_path.exists() or not (build / "student" / name / f"{name}.ipynb").exists():
-        from grader.assign import assign_one
+        from grader.exercises.assign import assign_one
         build = tmp_path / "build"
         zip_path = assign_one(name, build)[1]
     return build, zip_path
@@ -281,7 +283,7 @@ def test_known_wrong_scores_equal_otter_run(tmp_path, name, wrong):
         assert mine["status"] == "graded", mine["detail"]
         feedback = (tmp_path / "ours" / "feedback" / f"wrong{k}.ipynb.md").read_text()
         for function, f in chosen.items():  # each wrong function loses points somewhere
-            q = exercises.ASSIGNMENTS[name].question_of(function).name
+            q = bank.ASSIGNMENTS[name].question_of(function).name
             assert mine["scores"][q] < mine["possible_q"][q], (function, chosen)
             for line in f.read_text().splitlines():  # and its mistake is named, as in the check
                 if line.startswith("# expect: likely mistake"):
@@ -534,7 +536,7 @@ def test_a_class_folder_that_cannot_be_read_is_a_row_and_exit_1(tmp_path, monkey
 def test_a_late_file_keeps_every_name_in_every_output(tmp_path):
     """A resume after a late file whose name collides: each file keeps the name it had, in the
     gradebook, written.html and hand_scores.csv alike, and the hand scores merge."""
-    from grader import written
+    from grader.grade import written
     folder = SAMPLES / "odometry"
     if not (folder / "correct.ipynb").exists():
         pytest.skip("no samples: run `python -m grader build`")
@@ -565,7 +567,7 @@ def test_a_late_file_keeps_every_name_in_every_output(tmp_path):
 def test_a_sandbox_that_cannot_start_is_an_error_row_that_a_rerun_grades(tmp_path, monkeypatch):
     """Out of processes, the machine's doing: the row says so (status error), is not journaled,
     and the next run grades it as usual; the other rows are graded."""
-    from grader import sandbox
+    from grader.grade import sandbox
     from grader.grade import command
     folder = sample_folder(tmp_path)
     real = sandbox.run_many

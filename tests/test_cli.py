@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from grader import cli
-from grader.exercises import ASSIGNMENTS
+from grader.bank import ASSIGNMENTS
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ["setup", "build", "site", "assign", "grade", "try-zip", "hand-scores"]

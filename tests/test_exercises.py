@@ -6,19 +6,19 @@ import nbformat
 import numpy as np
 import pytest
 
-from grader.assign import (master_config, master_in_sync, read_master, render_tests,
+from grader.exercises.assign import (master_config, master_in_sync, read_master, render_tests,
                            solution_cells, solution_source)
-from grader.cases import GRADED, REFERENCE
-from grader.exercises import ASSIGNMENTS, PUBLIC, VALUE_QUESTIONS, all_cases
+from grader.bank import ASSIGNMENTS, REFERENCE, all_cases
+from grader.bank.question import PUBLIC
 from kinlab.checks import groups
-from grader.questions import question as question_record
+from grader.bank import question as question_record
 from kinlab.checks import evaluate, judge
 
 NAMES = list(ASSIGNMENTS)
 
 
 def test_assignments_match_the_graded_functions_and_chapters():
-    assert NAMES == list(GRADED)
+    assert NAMES == list(ASSIGNMENTS)
     for a in ASSIGNMENTS.values():
         assert a.folder.is_dir(), a.folder
         assert a.master.is_file(), a.master
@@ -34,7 +34,7 @@ def test_cases_are_deterministic_and_well_formed(name):
     assert len(ids) == len(set(ids))
     for question, cases in first.items():
         kinds = {g for g, _, _ in groups(cases)}
-        if question in VALUE_QUESTIONS[name]:  # tests/test_value_questions.py has the rest
+        if question in ASSIGNMENTS[name].value_questions:  # tests/test_value_questions.py has the rest
             assert PUBLIC in kinds and all(c["kind"] == "value" and not c["args"] for c in cases)
             assert json.loads(json.dumps(cases)) == cases
             continue
@@ -62,7 +62,7 @@ def test_hidden_cases_cover_the_edge_cases_of_the_issue():
 @pytest.mark.parametrize("name", NAMES)
 def test_reference_scores_full_marks(name):
     for question, cases in all_cases(name).items():
-        for case in cases if question not in VALUE_QUESTIONS[name] else ():  # values: elsewhere
+        for case in cases if question not in ASSIGNMENTS[name].value_questions else ():  # values: elsewhere
             verdict = judge(case, evaluate(REFERENCE[case["function"]], case), REFERENCE)
             assert verdict.passed, verdict.message
 
@@ -82,7 +82,7 @@ def test_master_layout(name):
     assert "hidden" not in config["files"] and "solutions" not in config["files"]
     assert config["tests"] == {"files": True, "ok_format": False}
     defs = {src.split("(")[0][4:]: src for src in solution_cells(nb) if src.startswith("def ")}
-    assert set(GRADED[name][1]) <= set(defs), "every graded function has a solution cell"
+    assert set(ASSIGNMENTS[name].functions) <= set(defs), "every graded function has a solution cell"
     for cell in nb.cells:
         if cell.cell_type == "code":
             assert not cell.outputs, "masters are committed without outputs"
@@ -94,7 +94,7 @@ def test_master_layout(name):
 @pytest.mark.parametrize("name", NAMES)
 def test_master_solutions_score_full_marks_in_process(name):
     """The same check otter runs on the solutions notebook, without a kernel."""
-    from grader.assign import TRUSTED_TIP_2R
+    from grader.exercises.assign import TRUSTED_TIP_2R
 
     namespace = {}
     exec(solution_source(name), namespace)
@@ -138,7 +138,7 @@ def test_the_hidden_ik_tests_bring_a_tip_formula_that_is_the_reference_fk():
     from hypothesis import given, strategies as st
     from hypothesis.extra.numpy import arrays
 
-    from grader.assign import TRUSTED_TIP_2R
+    from grader.exercises.assign import TRUSTED_TIP_2R
 
     namespace = {}
     exec(TRUSTED_TIP_2R, namespace)

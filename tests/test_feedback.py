@@ -13,8 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader.cases import GRADED, REFERENCE, make_case
-from grader.exercises import ASSIGNMENTS, all_cases, cases_of
+from grader.bank import REFERENCE, catalogue
+from grader.bank.cases import make_case
+from grader.bank import ASSIGNMENTS, all_cases, cases_of
 from kinlab.checks import check_cases, evaluate, judge
 
 CORPUS = Path(__file__).parent / "corpus" / "wrong"
@@ -53,8 +54,8 @@ def parse(path):
 
 def _defined(path, namespace):
     assignment = path.parent.name
-    names = [n for n in GRADED[assignment][1] if callable(namespace.get(n))]
-    assert names, f"{path} defines none of {GRADED[assignment][1]}"
+    names = [n for n in ASSIGNMENTS[assignment].functions if callable(namespace.get(n))]
+    assert names, f"{path} defines none of {ASSIGNMENTS[assignment].functions}"
     return assignment, names
 
 
@@ -89,12 +90,11 @@ def test_corpus_covers_every_mistake_of_the_issue():
 
 
 def test_every_catalogued_mistake_is_recognisable_in_some_case():
-    from grader.mistakes import MISTAKES
-    for assignment, (_, functions) in GRADED.items():
-        for function in functions:
+    for assignment in ASSIGNMENTS:
+        for function in ASSIGNMENTS[assignment].functions:
             named = {m["name"] for c in cases_of(assignment, function) for m in c["mistakes"]}
-            catalogue = {m.name for m in MISTAKES.get(function, ())}
-            assert catalogue <= named, f"{function}: no case tells apart {catalogue - named}"
+            listed = {m.name for m in catalogue(assignment).get(function, ())}
+            assert listed <= named, f"{function}: no case tells apart {listed - named}"
 
 
 def test_feedback_never_shows_reference_code():
@@ -109,8 +109,13 @@ def test_feedback_never_shows_reference_code():
             assert not [l for l in code if l in text], f"{path.name}: reference code in feedback"
 
 
+def _ik_case(*args):
+    arm = ASSIGNMENTS["arm2r"]
+    return make_case(arm.question_of("ik_2r"), "ik_2r", arm.reference("ik_2r"), *args)
+
+
 def test_expected_exception_passes_and_other_exceptions_fail():
-    case = make_case("ik_2r", 3.0, 0.0, 1.0, 0.5)
+    case = _ik_case(3.0, 0.0, 1.0, 0.5)
 
     def raises(exc):
         def ik(*a, **k):
@@ -124,7 +129,7 @@ def test_expected_exception_passes_and_other_exceptions_fail():
 
 
 def test_ik_residual_grading_accepts_equivalent_angles_and_survives_bad_ones():
-    case = make_case("ik_2r", 1.0, 0.5, 1.0, 0.5)
+    case = _ik_case(1.0, 0.5, 1.0, 0.5)
     q1, q2 = REFERENCE["ik_2r"](1.0, 0.5, 1.0, 0.5)
     assert judge(case, evaluate(lambda *a, **k: (q1 + 2 * np.pi, q2), case), REFERENCE).passed
     huge = judge(case, evaluate(lambda *a, **k: (1e308, np.inf), case), REFERENCE)
@@ -240,13 +245,12 @@ def _named(verdicts):
     return {v.cause.split(": ", 1)[0] for _, _, v in verdicts if not v.passed and v.cause}
 
 
-@pytest.mark.parametrize("assignment", list(GRADED))
+@pytest.mark.parametrize("assignment", list(ASSIGNMENTS))
 def test_every_catalogued_mistake_is_named_on_every_case_it_fails(assignment):
     """Each catalogue entry, handed in as a student's function, is named in every failing case
     whose result is comparable, with no other single cause."""
-    from grader.mistakes import MISTAKES
-    for function in GRADED[assignment][1]:
-        for mistake in MISTAKES.get(function, ()):
+    for function in ASSIGNMENTS[assignment].functions:
+        for mistake in catalogue(assignment).get(function, ()):
             _, verdicts = _all_feedback(assignment, {function: mistake.wrong})
             failing = [(c, g, v) for c, g, v in verdicts if not v.passed and (
                 ": expected " in v.message.splitlines()[0] or "misses the target" in v.message)]
@@ -324,7 +328,7 @@ def test_a_stub_in_a_question_of_several_functions_is_told_once():
 
 BLANK_ATTEMPT = """
 import numpy as np
-from grader.exercises import all_cases
+from grader.bank import all_cases
 from kinlab.checks import check_cases
 
 def rotx(theta):
@@ -371,7 +375,7 @@ def test_messages_come_in_the_order_of_the_cases_whatever_the_hash_seed():
 def test_every_group_is_said_in_words():
     """No hidden test is "a case of the kind 'cw'": every group of the exercises has words (in
     kinlab.checks) or is named after the function or the answer it checks."""
-    from grader.exercises import ASSIGNMENTS
+    from grader.bank import ASSIGNMENTS
     from kinlab.checks import _ANSWER_WORDS, _GROUP_WORDS, _case_kind
     for assignment in ASSIGNMENTS:
         for question, cases in all_cases(assignment).items():
@@ -390,8 +394,8 @@ def test_pass_notes_say_what_the_hidden_tests_check_in_words():
 
     import yaml
 
-    from grader.assign import pass_note
-    from grader.exercises import ASSIGNMENTS
+    from grader.exercises.assign import pass_note
+    from grader.bank import ASSIGNMENTS
     notes = {q: pass_note(cases) for a in ASSIGNMENTS for q, cases in all_cases(a).items()}
     assert notes["R_AB_drawn"] == ("passed the 1 public case (for R_AB_drawn only the form); the "
                                    "hidden tests also check the value of R_AB_drawn")
@@ -430,8 +434,7 @@ def test_no_hint_hands_over_the_line_that_fixes_it():
     """A hint names the misconception and points at the idea; the line that fixes the answer is
     only in the solutions an instructor releases: no hint holds a line (or a returned
     expression) of a master's solution code, however it is spaced."""
-    from grader.assign import solution_source
-    from grader.mistakes import MISTAKES, VALUE_MISTAKES
+    from grader.exercises.assign import solution_source
 
     lines = set()
     for name in ASSIGNMENTS:
@@ -441,7 +444,7 @@ def test_no_hint_hands_over_the_line_that_fixes_it():
                                     "else", "for ")) and len(_formula(code)) >= 5:
                 lines.add(_formula(code))
     assert len(lines) > 50
-    hints = {(f, m.name): m.hint for f, ms in {**MISTAKES, **VALUE_MISTAKES}.items() for m in ms}
+    hints = {(f, m.name): m.hint for a in ASSIGNMENTS for f, ms in catalogue(a).items() for m in ms}
     assert len(hints) > 60
     assert [(k, h, line) for k, h in hints.items() for line in lines if line in _formula(h)] == []
     assert "R_AB@R_BC" in lines and "r(phi_r-phi_l)/d" not in _formula(" ".join(hints.values()))

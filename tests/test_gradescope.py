@@ -1,8 +1,8 @@
-"""The autograder zips, run the way Gradescope runs them (:mod:`grader.gradescope`).
+"""The autograder zips, run the way Gradescope runs them (:mod:`grader.exercises.gradescope`).
 
 Slow: a venv made by pip alone from the zip's environment.yml (built once, a minute or two,
 cached under ``_build/``), then the zip's own ``run_otter.py`` (the batch grader's trusted
-grading, :mod:`grader.gradescope_run`) on a folder laid out like ``/autograder``, as root: the
+grading, :mod:`grader.exercises.gradescope_run`) on a folder laid out like ``/autograder``, as root: the
 submission's code runs as a uid of its own. Every zip must give the points ``python -m grader
 grade`` gives, and no cheat may score more than its honest content.
 """
@@ -13,12 +13,14 @@ import nbformat
 import numpy as np
 import pytest
 
-from grader import grade, samples
-from grader.cases import GRADED
-from grader.exercises import ROOT, all_cases
-from grader.gradescope import grading_venv, run_like_gradescope, zip_requirements
+from grader import grade
+
+from grader.exercises import samples
+from grader import ROOT
+from grader.bank import ASSIGNMENTS, all_cases
+from grader.exercises.gradescope import grading_venv, run_like_gradescope, zip_requirements
 from grader.grade.submissions import PLACEHOLDER
-from grader.site_exercises import refresh
+from grader.site.exercises import refresh
 from kinlab.checks import decode
 
 pytestmark = pytest.mark.slow
@@ -71,7 +73,7 @@ def test_arm2r_like_gradescope_correct_full_blank_zero_cheat_zero(built, python,
     assert all(t["score"] == 0 for t in _questions(results).values()), results
 
     cheat = json.loads(json.dumps(made["blank"]))  # the obvious first thing a student tries
-    for function in GRADED["arm2r"][1]:
+    for function in ASSIGNMENTS["arm2r"].functions:
         _answer_cell(cheat, function)["source"] = f"from solutions.arm2r import {function}"
     results = _grade(built, python, "arm2r", cheat, tmp_path / "cheat")
     assert set(_questions(results)) == questions
@@ -136,7 +138,7 @@ def _zip_scores(results):
     return {q: t["score"] for q, t in _questions(results).items()}
 
 
-@pytest.mark.parametrize("name", list(GRADED))
+@pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_every_zip_gives_the_points_of_the_local_grader(built, python, tmp_path, name, wrong):
     """The samples (correct, blank, partial, float32) and the known-wrong corpus: on the zip,
     each scores per question exactly what the batch grader gives it."""

@@ -13,9 +13,9 @@ from pathlib import Path
 import pytest
 
 from grader import grade
-from grader.exercises import all_cases
+from grader.bank import all_cases
 from grader.grade.scoring import group_scores
-from grader.sandbox import ensure_bwrap
+from grader.grade.sandbox import ensure_bwrap
 
 CORPUS = Path(__file__).parent / "corpus" / "hostile"
 ASSIGNMENT = "rotations"

@@ -8,7 +8,7 @@ feedback holds markdown or HTML of the submission's, a hidden case's inputs, or 
 path. A run killed with SIGKILL in the middle and run again still gives every row exactly once.
 
 Builds (the ``build`` column): ``notebook`` (a ``# %%`` cell script, as in
-``tests/test_hostile.py``), ``sample`` (an honest sample of ``grader/samples/rotations/``),
+``tests/test_hostile.py``), ``sample`` (an honest sample of ``grader/exercises/samples/rotations/``),
 ``file`` (copied as it is), ``link`` (a symbolic link to another row, the master notebook or the
 samples folder), ``text``, ``fifo``, ``checkpoint`` (a ``.ipynb_checkpoints`` folder) and the
 zips made here (``zip-corrupt``, ``zip-many``, ``zip-bomb``). A ``name`` holds ``\\xNN`` for a
@@ -32,10 +32,11 @@ import numpy as np
 import pytest
 
 from grader import grade
-from grader.exercises import ASSIGNMENTS, ROOT, all_cases
+from grader import ROOT
+from grader.bank import ASSIGNMENTS, all_cases
 from grader.grade.reports import csv_cell
 from grader.grade.submissions import MAX_NAME, fold, printable
-from grader.sandbox import ensure_bwrap
+from grader.grade.sandbox import ensure_bwrap
 from kinlab.checks import decode
 
 def _hostile():
@@ -49,7 +50,7 @@ def _hostile():
 
 cells_of, notebook, points = _hostile().cells_of, _hostile().notebook, _hostile().points
 CORPUS = Path(__file__).parent / "corpus" / "class"
-SAMPLES = ROOT / "grader" / "samples" / "rotations"
+SAMPLES = ROOT / "grader" / "exercises" / "samples" / "rotations"
 ASSIGNMENT = "rotations"
 LONG = "s" * 249 + ".ipynb"
 pytestmark = pytest.mark.slow

@@ -17,9 +17,10 @@ import numpy as np
 import pytest
 
 import solutions
-from grader.assign import read_master, render_tests
-from grader.exercises import ASSIGNMENTS, ROOT, all_cases
-from grader.site_exercises import refresh, view_paths
+from grader.exercises.assign import read_master, render_tests
+from grader import ROOT
+from grader.bank import ASSIGNMENTS, all_cases
+from grader.site.exercises import refresh, view_paths
 
 pytestmark = pytest.mark.slow
 BUILD = ROOT / "_build"
@@ -162,7 +163,7 @@ def public_files(include_site):
 
 def _site_built():
     try:
-        from grader.site import build_site
+        from grader.site.build import build_site
     except ImportError:
         return False
     build_site()

@@ -1,6 +1,6 @@
 """Mutation test of the graded checks: every generated mutant of the correct solutions that
 changes what the function computes loses points, most are explained, and no named cause is
-contradicted by another failing case of the same function (:mod:`grader.mutants`).
+contradicted by another failing case of the same function (:mod:`grader.grade.mutants`).
 
 The counts are printed (``pytest -s``) and kept in benchmarks/README.md by
 ``benchmarks/mutation.py``, which also grades a sample through ``python -m grader grade``.
@@ -11,7 +11,7 @@ from functools import lru_cache
 
 import pytest
 
-from grader.mutants import KINDS, run, summary
+from grader.grade.mutants import KINDS, run, summary
 
 
 @lru_cache(maxsize=1)
@@ -58,8 +58,8 @@ def test_each_kind_of_explanation_occurs(kind):
 
 def test_the_unmutated_solutions_score_full_marks():
     """Killing means something only if the solutions the mutants come from pass every case."""
-    from grader.exercises import ASSIGNMENTS, cases_of
-    from grader.mutants import Mutant, _solutions, judge_mutant
+    from grader.bank import ASSIGNMENTS, cases_of
+    from grader.grade.mutants import Mutant, _solutions, judge_mutant
     for name in ASSIGNMENTS:
         for function, source in _solutions(name).items():
             judged = judge_mutant(Mutant(name, function, "none", 0, source),

@@ -1,5 +1,6 @@
-"""The registry of questions (grader.questions): masters, cases, samples and the old tables agree
-with it; the overview table and the README's copy of it."""
+"""The question bank (grader.bank): masters, cases and samples agree with its records; each
+assignment's catalogue of mistakes belongs to its questions; the overview table and the README's
+copy of it."""
 
 import ast
 import json
@@ -8,10 +9,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from grader import exercises, samples
-from grader.assign import read_master
-from grader.exercises import all_cases
-from grader.questions import ASSIGNMENTS, summary, table
+from grader.bank import ASSIGNMENTS, all_cases, arm2r, frames, odometry, question, rotations, transforms
+from grader.bank.overview import summary, table
+from grader.exercises import samples
+from grader.exercises.assign import read_master
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 SAMPLES = Path(samples.__file__).parent
@@ -22,7 +23,7 @@ def test_readme_carries_the_current_table():
     text = README.read_text()
     assert START in text and END in text
     shown = text.split(START, 1)[1].split(END, 1)[0]
-    assert shown.strip() == table().strip(), "README: paste grader.questions.table() between " \
+    assert shown.strip() == table().strip(), "README: paste grader.bank.overview.table() between " \
                                              "the questions-table markers"
 
 
@@ -84,7 +85,6 @@ def test_every_master_registry_entry_and_sample_agree(name):
         assert _defined(blocks[q.name]) == list(q.names), q.name
         assert {c["function"] for c in cases[q.name]} == set(q.names), q.name
         assert all(c.get("kind", "function") == q.kind for c in cases[q.name]), q.name
-        assert q.builder in vars(exercises) and callable(vars(exercises)[q.builder]), q.builder
     for kind in ("correct", "blank"):
         sample = json.loads((SAMPLES / name / f"{kind}.ipynb").read_text())
         answers = [f for _, f in samples._answer_cells(sample)]
@@ -93,18 +93,18 @@ def test_every_master_registry_entry_and_sample_agree(name):
         assert sorted(answers) == sorted(firsts), kind
 
 
-def test_old_tables_are_views_of_the_registry():
-    from grader import cases as cases_module
-    for a in ASSIGNMENTS.values():
-        assert cases_module.GRADED[a.name] == (a.module, a.functions)
-        assert exercises.VALUE_QUESTIONS[a.name] == [q.name for q in a.questions
-                                                     if q.kind == "value"]
-        for q in a.questions:
-            for f in q.names if q.kind == "function" else ():
-                assert exercises._BUILDERS[f] is vars(exercises)[q.builder]
-                assert cases_module.COMPARE.get(f, cases_module.TOLERANCE) == \
-                    (q.compare or cases_module.TOLERANCE)
-    assert exercises.ASSIGNMENTS is ASSIGNMENTS
+MODULES = (frames, rotations, transforms, arm2r, odometry)
+
+
+def test_each_assignment_module_holds_its_questions_builders_and_mistakes():
+    """A question's builder is a function of its assignment's module, and its mistakes are that
+    module's catalogue entries (the objects themselves)."""
+    assert list(ASSIGNMENTS) == [m.ASSIGNMENT.name for m in MODULES]
+    for module in MODULES:
+        for q in module.ASSIGNMENT.questions:
+            assert callable(q.builder) and vars(module)[q.builder.__name__] is q.builder, q.name
+            for key, mistakes in q.mistakes.items():
+                assert mistakes == list(module.MISTAKES.get(key, ())), (q.name, key)
 
 
 NEW_IN_ISSUE_9 = ("elementary", "compose", "invert_rotation", "camera_to_world", "world_to_camera",
@@ -127,16 +127,14 @@ def test_every_question_names_its_misconceptions():
 
 
 def test_no_catalogued_mistake_without_its_question():
-    from grader.mistakes import MISTAKES
-    asked = {f for a in ASSIGNMENTS.values() for q in a.questions if q.kind == "function"
-             for f in q.names}
-    assert set(MISTAKES) <= asked, set(MISTAKES) - asked
+    for module in MODULES:
+        held = {k for q in module.ASSIGNMENT.questions for k in q.mistakes}
+        assert set(module.MISTAKES) <= held, set(module.MISTAKES) - held
 
 
 def test_points_are_where_the_kinematics_is():
     """At most a tenth of the points on batches and bad input, at most a quarter on transcribing
     a formula the book prints, at least half on applying its method or reasoning."""
-    from grader.questions import question
     total, requirements, asks = 0.0, 0.0, dict.fromkeys(("transcribe", "apply", "reason"), 0.0)
     for name in ASSIGNMENTS:
         for q, cases in all_cases(name).items():

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from grader import grade
-from grader.exercises import all_cases
+from grader.bank import all_cases
 from grader.grade.class_report import label_of, mistakes_of, report_text, tally
 from grader.grade.scoring import Group
 from kinlab.checks import Verdict

@@ -1,13 +1,14 @@
-"""The bundled sample submissions (:mod:`grader.samples`): valid notebooks, and current."""
+"""The bundled sample submissions (:mod:`grader.exercises.samples`): valid notebooks, and current."""
 
 import json
 
 import nbformat
 import pytest
 
-from grader import samples
-from grader.exercises import ASSIGNMENTS, ROOT
-from grader.site_exercises import refresh
+from grader.exercises import samples
+from grader import ROOT
+from grader.bank import ASSIGNMENTS
+from grader.site.exercises import refresh
 
 NAMES = list(ASSIGNMENTS)
 

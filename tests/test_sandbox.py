@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from grader import sandbox
+from grader.grade import sandbox
 from grader.grade import KINLAB, RUNNER, task_for
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -260,7 +260,7 @@ def test_runner_worker_is_not_root_and_has_no_capabilities():
 def test_runner_gets_inputs_only():
     """The job sent into the sandbox holds the calls' inputs, never expected values."""
     from grader.grade import calls_of
-    from grader.exercises import all_cases
+    from grader.bank import all_cases
     questions = all_cases("rotations")
     calls = calls_of(questions)
     job = json.loads(task_for("k", ["x = 1"], calls, 20).stdin)
@@ -274,7 +274,7 @@ def test_runner_gets_inputs_only():
 
 
 def test_binds_are_what_the_runner_needs():
-    cmd = sandbox.bwrap_command(["x"], binds=[(str(RUNNER), "/opt/grader/runner.py"),
+    cmd = sandbox.bwrap_command(["x"], binds=[(str(RUNNER), "/opt/grader/grade/runner.py"),
                                               (str(KINLAB), "/opt/grader/lib/kinlab")])
     sources = [cmd[i + 1] for i, a in enumerate(cmd) if a == "--ro-bind"]
     assert str(ROOT / "solutions") not in " ".join(sources)
@@ -319,7 +319,7 @@ def test_a_python_install_in_a_home_folder_is_told(monkeypatch, caplog):
         sandbox.install_in_home.cache_clear()
         monkeypatch.setattr(sys, "base_prefix", prefix)
         caplog.clear()
-        with caplog.at_level(logging.WARNING, logger="grader.sandbox"):
+        with caplog.at_level(logging.WARNING, logger="grader.grade.sandbox"):
             found = sandbox.install_in_home()
         assert (found is not None) == told, prefix
         assert bool([r for r in caplog.records if "home folder" in r.getMessage()]) == told

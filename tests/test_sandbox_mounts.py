@@ -1,12 +1,12 @@
 """Nothing a submission can read in its sandbox names the instructor: not the checkout's path, not
 the venv's real path, not the home folder (compiled files included: a ``.pyc`` holds the path it
 was compiled from). A submission-like cell, run by the runner as the batch grader runs it
-(:func:`grader.grade.protocol.task_for`, :func:`grader.sandbox.run`), reads every file it can
+(:func:`grader.grade.protocol.task_for`, :func:`grader.grade.sandbox.run`), reads every file it can
 under ``/`` (``/proc``, ``/sys`` and ``/dev`` aside; ``/proc/self/mountinfo``, which shows where
 each mount comes from, is read too) and searches names, link targets and bytes.
 
 Allowed, and only these: the Python install's own path (it is mounted at that path: its stdlib
-bytecode, sysconfig data and libpython name it, see :mod:`grader.sandbox`), and, for the home
+bytecode, sysconfig data and libpython name it, see :mod:`grader.grade.sandbox`), and, for the home
 folder, files byte for byte as their package shipped them (a wheel's file with its RECORD hash, a
 Debian package's file): a builder's path such as ``/root/.cargo/registry`` in a Rust extension
 built elsewhere, or ``/root/.bashrc`` in otter's Docker templates, is not this instructor's. The
@@ -26,8 +26,8 @@ from pathlib import Path
 
 import pytest
 
-from grader import sandbox
-from grader.exercises import ROOT
+from grader.grade import sandbox
+from grader import ROOT
 from grader.grade import task_for
 
 pytestmark = pytest.mark.slow

@@ -13,8 +13,8 @@ from urllib.parse import urlsplit
 
 import pytest
 
-from grader import site
-from grader.site_html import READ_ALL_MATH_JS, WIDE_BLOCKS_JS
+from grader.site import build as site
+from grader.site.html import READ_ALL_MATH_JS, WIDE_BLOCKS_JS
 
 pytestmark = pytest.mark.slow
 
@@ -423,7 +423,7 @@ ICONS_JS = """() => {
 @pytest.mark.parametrize("docname", ["book/03-rotations/rotations", "book/05-arm2r/exercise",
                                      "search"])
 def test_icon_fonts_hold_every_icon_drawn(served, browser, docname):
-    """The cut icon fonts (grader/site_fonts.py) have a glyph for each icon a page draws, and
+    """The cut icon fonts (grader/site/fonts.py) have a glyph for each icon a page draws, and
     are a few KB, not Font Awesome's whole 156 KB."""
     from fontTools.ttLib import TTFont
 

@@ -15,10 +15,10 @@ from pathlib import Path
 
 import pytest
 
-from grader import site
-from grader.exercises import ASSIGNMENTS
-from grader.site_exercises import view_paths
-from grader.site_html import read_widget_state
+from grader.site import build as site
+from grader.bank import ASSIGNMENTS
+from grader.site.exercises import view_paths
+from grader.site.html import read_widget_state
 
 pytestmark = pytest.mark.slow
 
@@ -43,7 +43,7 @@ def built():
 
 def _one_page_project(tmp_path, body):
     """A copy of the project whose toc holds a single page ``book/probe.md`` with ``body``."""
-    root = site.copy_project(tmp_path / "proj", drop_extensions=["grader.site_exercises"])
+    root = site.copy_project(tmp_path / "proj", drop_extensions=["grader.site.exercises"])
     (root / "_toc.yml").write_text("format: jb-book\nroot: book/probe\n")
     (root / "book" / "probe.md").write_text(PAGE_HEADER + body)
     return root
@@ -334,7 +334,7 @@ def test_missing_config_is_a_clear_error(tmp_path):
 
 def test_another_checkout_is_refused_by_the_exercise_extension(tmp_path):
     """Building a second checkout with this checkout's grader would put our exercises in its site."""
-    root = site.copy_project(tmp_path / "other")  # keeps grader.site_exercises in _config.yml
+    root = site.copy_project(tmp_path / "other")  # keeps grader.site.exercises in _config.yml
     before = {p: p.stat().st_mtime_ns for n in ASSIGNMENTS for p in view_paths(n) if p.exists()}
     with pytest.raises(site.SiteBuildError, match=rf"the book in {re.escape(str(root))} is built "
                        rf"with the grader package of {re.escape(str(site.REPO))}"):

@@ -52,7 +52,7 @@ def test_the_install_is_announced_before_it_runs(monkeypatch, caplog):
 
 
 def test_no_npm_fails_with_the_command(monkeypatch, tmp_path):
-    from grader.site import ASSETS, REPO
+    from grader.site.build import ASSETS, REPO
 
     monkeypatch.setattr(system.shutil, "which", lambda name: None)
     with pytest.raises(system.SetupError, match=r"npm was not found.*mathjax@.*"

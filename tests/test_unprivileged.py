@@ -10,7 +10,7 @@ empty tmpfs into which only the paths the grader needs are bound back. Nothing c
 that namespace (no ``chmod`` of ``/root`` that other users of the machine would see).
 
 The worker's side of the supervisor is checked as root too (in this process), with the same
-cell, through :func:`grader.grade.protocol.task_for` and :func:`grader.sandbox.run`.
+cell, through :func:`grader.grade.protocol.task_for` and :func:`grader.grade.sandbox.run`.
 """
 
 import csv
@@ -28,12 +28,13 @@ from pathlib import Path
 
 import pytest
 
-from grader import sandbox
-from grader.exercises import ROOT, all_cases
+from grader.grade import sandbox
+from grader import ROOT
+from grader.bank import all_cases
 from grader.grade import calls_of, task_for
 
 pytestmark = pytest.mark.slow
-SAMPLES = ROOT / "grader" / "samples" / "rotations"
+SAMPLES = ROOT / "grader" / "exercises" / "samples" / "rotations"
 HOSTILE = Path(__file__).parent / "corpus" / "hostile"
 HONEST = ("correct", "partial", "float32", "blank")
 
@@ -42,7 +43,7 @@ import ctypes, errno, json, os
 libc = ctypes.CDLL(None, use_errno=True)
 supervisor = os.getppid()
 seen = {"supervisor": open(f"/proc/{supervisor}/cmdline", "rb").read().split(b"\0")[3:4] ==
-        [b"/opt/grader/runner.py"]}
+        [b"/opt/grader/grade/runner.py"]}
 def failure(call):
     try:
         call()
@@ -110,8 +111,8 @@ forgery: without the supervisor's protection the row reads ``graded``, 90/90."""
 
 HELPER = r"""
 import dataclasses, json, sys
-from grader import sandbox
-from grader.exercises import all_cases
+from grader.grade import sandbox
+from grader.bank import all_cases
 from grader.grade import calls_of, task_for
 mode, cell = sys.argv[1], sys.argv[2]
 task = task_for("k", [cell], calls_of(all_cases("rotations"))[:2], 20)
@@ -231,7 +232,7 @@ def test_the_grader_runs_unprivileged(user):
                              " if l.startswith('CapEff')][0].split()[1])")
     assert done.stdout.decode().split() == [str(user.uid), "0000000000000000"], done
     code = ("import resource; print(resource.getrlimit(resource.RLIMIT_NPROC))")
-    done = user.python("-c", f"from grader import sandbox; print(sandbox.process_cap()); "
+    done = user.python("-c", f"from grader.grade import sandbox; print(sandbox.process_cap()); "
                              f"print(sandbox.run([sandbox.python_path(), '-I', '-S', '-c', "
                              f"{code!r}]).stdout.decode())")
     cap, limit = done.stdout.decode().split("\n")[:2]
@@ -343,7 +344,7 @@ def test_first_worker_that_cannot_fork_could_not_start(user):
 FALLBACK = r"""
 import json, logging, os
 logging.basicConfig(level=logging.WARNING, format="%(message)s")
-from grader import sandbox
+from grader.grade import sandbox
 sandbox._userns_nproc = lambda: False  # as on a kernel that counts processes per uid (< 5.15)
 PY = sandbox.python_path()
 BOMB = "import os\nwhile True:\n    try: os.fork()\n    except OSError: pass"

@@ -9,14 +9,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grader import batch
-from grader.assign import otter_run, read_master, solution_cells
-from grader.cases import REFERENCE, write_cases
-from grader.exercises import VALUE_QUESTIONS, all_cases
+from grader import grade as batch
+from grader.exercises.assign import otter_run, read_master, solution_cells
+from grader.bank import ASSIGNMENTS, REFERENCE, all_cases
+from grader.bank.cases import write_cases
 from kinlab.checks import check_cases, decode, evaluate, judge
 
 ROOT = Path(__file__).resolve().parent.parent
-VALUES = [(a, q) for a, qs in VALUE_QUESTIONS.items() for q in qs]
+VALUES = [(a, q) for a, qs in ((a.name, a.value_questions) for a in ASSIGNMENTS.values()) for q in qs]
 
 
 def master_answers(name):
@@ -105,7 +105,7 @@ def test_student_forms_are_accepted():
 
 def case_of(case_id):
     name = case_id.rsplit("-", 1)[0]
-    return next(c for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a] if q == name
+    return next(c for a in ASSIGNMENTS for q in ASSIGNMENTS[a].value_questions if q == name
                 for c in all_cases(a)[q] if c["id"] == case_id)
 
 
@@ -200,7 +200,7 @@ def numeric_forms(value):
     return forms
 
 
-NUMERIC = [c for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a] for c in all_cases(a)[q]
+NUMERIC = [c for a in ASSIGNMENTS for q in ASSIGNMENTS[a].value_questions for c in all_cases(a)[q]
            if c["expect"].get("kind") in ("array", "number")]
 
 
@@ -223,7 +223,7 @@ def test_every_numeric_answer_passes_in_every_form_and_its_mistakes_still_show(c
     assert "True and False are not numbers here" in named(case, bools)
 
 
-FORM_PAIRS = [(public, hidden) for a in VALUE_QUESTIONS for q in VALUE_QUESTIONS[a]
+FORM_PAIRS = [(public, hidden) for a in ASSIGNMENTS for q in ASSIGNMENTS[a].value_questions
               for public in all_cases(a)[q] if public["compare"]["how"] == "form"
               for hidden in all_cases(a)[q] if hidden["hidden"]
               and hidden["function"] == public["function"]]
@@ -254,7 +254,7 @@ def test_the_public_form_and_the_hidden_value_check_agree_on_the_form(public, hi
 
 def test_value_questions_are_a_fifth_of_the_points_and_in_every_assignment():
     total = value = 0.0
-    for name in VALUE_QUESTIONS:
+    for name in ASSIGNMENTS:
         questions = all_cases(name)
         kinds = {q: cases[0].get("kind", "function") for q, cases in questions.items()}
         assert "value" in kinds.values(), name
@@ -270,7 +270,7 @@ def test_value_questions_are_a_fifth_of_the_points_and_in_every_assignment():
 def test_hidden_answers_are_in_no_public_case(tmp_path):
     """A variable whose public case checks only the form: its answer and its mistakes are in the
     hidden cases only; the public file holds nothing but the form."""
-    for name in VALUE_QUESTIONS:
+    for name in ASSIGNMENTS:
         questions = all_cases(name)
         public = json.loads(write_cases(name, questions, tmp_path / f"{name}.json",
                                         hidden=False).read_text())["questions"]
@@ -287,11 +287,11 @@ def test_hidden_answers_are_in_no_public_case(tmp_path):
         assert not form_only & value_checked, name
 
 
-@pytest.mark.parametrize("name", list(VALUE_QUESTIONS))
+@pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_student_notebook_holds_no_answer(name):
-    blank = json.loads((ROOT / "grader" / "samples" / name / "blank.ipynb").read_text())
+    blank = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "blank.ipynb").read_text())
     answers = master_answers(name)
-    variables = {c["function"] for q in VALUE_QUESTIONS[name] for c in all_cases(name)[q]}
+    variables = {c["function"] for q in ASSIGNMENTS[name].value_questions for c in all_cases(name)[q]}
     cells = ["".join(c["source"]) for c in blank["cells"] if c["cell_type"] == "code"]
     for variable in variables:
         assert f"{variable} = ...\n" in "\n".join(cells) + "\n", variable
@@ -305,7 +305,7 @@ def wrong_rounds(name):
     group (one otter test; the batch feedback shows its first failure) its k-th mistake; returns
     ``[(cell source, {(case id, mistake name), ...}), ...]``."""
     by_group = {}
-    for q in VALUE_QUESTIONS[name]:
+    for q in ASSIGNMENTS[name].value_questions:
         for case in all_cases(name)[q]:
             for m in case["mistakes"]:
                 by_group.setdefault((q, case["group"]), []).append((case, m))
@@ -318,9 +318,9 @@ def wrong_rounds(name):
     return rounds
 
 
-@pytest.mark.parametrize("name", list(VALUE_QUESTIONS))
+@pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_batch_grader_names_the_same_misconceptions(tmp_path, name):
-    correct = json.loads((ROOT / "grader" / "samples" / name / "correct.ipynb").read_text())
+    correct = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text())
     subs = tmp_path / "subs"
     subs.mkdir()
     rounds = wrong_rounds(name)
@@ -349,9 +349,9 @@ def test_otter_gives_the_same_scores_on_wrong_values(tmp_path):
     name = "arm2r"
     zip_path = ROOT / "_build" / "autograder" / f"{name}-autograder.zip"
     if not zip_path.exists():
-        from grader.assign import assign_one
+        from grader.exercises.assign import assign_one
         zip_path = assign_one(name, tmp_path / "build")[1]
-    correct = json.loads((ROOT / "grader" / "samples" / name / "correct.ipynb").read_text())
+    correct = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text())
     source, _ = wrong_rounds(name)[0]
     correct["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [],
                              "execution_count": None, "source": source})

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from grader import samples, written
+from grader.exercises import samples
+from grader.grade import written
 from grader.grade.submissions import PLACEHOLDER, written_answers
 
 
@@ -97,7 +98,7 @@ def test_merge_refuses_bad_scores_and_changes_nothing(tmp_path, hand, message):
 
 @pytest.mark.slow
 def test_the_batch_grader_gathers_the_written_answers_next_to_its_gradebook(tmp_path):
-    from grader import batch
+    from grader import grade as batch
 
     subs = tmp_path / "subs"
     subs.mkdir()

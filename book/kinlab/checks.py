@@ -894,7 +894,7 @@ def _case_kind(case):
 
 def hidden_checks(cases: Iterable[dict[str, Any]]) -> list[str]:
     """What the hidden tests of a question's ``cases`` check, in words, one phrase for each hidden
-    group in order (what the pass note of its public test says: ``grader.assign.pass_note``).
+    group in order (what the pass note of its public test says: ``grader.exercises.assign.pass_note``).
 
     >>> hidden_checks([{"group": "public", "function": "f", "points": 1, "hidden": False},
     ...                {"group": "random", "function": "f", "points": 1, "hidden": True},

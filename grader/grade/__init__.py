@@ -1,10 +1,10 @@
 """Grade a whole class: ``python -m grader grade ASSIGNMENT SUBMISSION... [--out DIR]``.
 
 Every submission (a notebook, an otter export zip, or a folder of them) is read in trusted code
-(:mod:`.submissions`); its code cells run in a fresh sandbox (:mod:`grader.sandbox`,
-:mod:`grader.runner`) that gets only the inputs of the graded calls; what comes back is checked
+(:mod:`.submissions`); its code cells run in a fresh sandbox (:mod:`grader.grade.sandbox`,
+:mod:`grader.grade.runner`) that gets only the inputs of the graded calls; what comes back is checked
 strictly as plain data (:mod:`.protocol`, :mod:`kinlab.schema`) and judged here against the cases
-of :func:`grader.exercises.all_cases` by :func:`kinlab.checks.judge`, with the one scoring rule
+of :func:`grader.bank.all_cases` by :func:`kinlab.checks.judge`, with the one scoring rule
 of :mod:`.scoring`: points are per otter test (one *group* of cases), all of its cases pass or it
 scores nothing, exactly as the otter tests in the autograder zip score. :mod:`.reports` writes
 the results and :mod:`.command` is the command itself.

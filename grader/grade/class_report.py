@@ -1,7 +1,8 @@
 """The class report: per question how many students got it, and the named mistakes ranked by how
 many students made them, so a lecturer sees what to explain again (instructor-only output).
 
-A *named mistake* of a question is a catalogued mistake of :mod:`grader.mistakes` whose value
+A *named mistake* of a question is one of its catalogued mistakes
+(:attr:`grader.bank.question.Question.mistakes`) whose value
 the result is (:func:`kinlab.checks.named_mistakes`) in the most failing cases of the question
 (so a case where two mistakes give the same value, as at theta = 0, does not count both),
 shown by its name (e.g. ``transpose``); or the cause the judge diagnosed (``Verdict.cause`` of

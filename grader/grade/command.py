@@ -17,11 +17,11 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import sandbox, written
-from ..cases import REFERENCE
-from ..exercises import ROOT, all_cases, assignment
+from .. import ROOT
+from ..bank import REFERENCE, all_cases, assignment
+from . import sandbox, written
 from .class_report import mistakes_of, report_figure, report_text
-from .protocol import KINLAB, RUNNER, calls_of, parse_report, task_for
+from .protocol import calls_of, parse_report, task_for
 from .reports import (Graded, Journal, Progress, feedback_text, gradebook_columns, one_line,
                       summary_figure, summary_table, write_gradebook)
 from .scoring import STATUSES, score, status_of, unstarted
@@ -89,13 +89,27 @@ def kept_names(journal):
     return {key.rsplit("|", 2)[0]: entry["submission"] for key, entry in journal.done.items()}
 
 
-def grader_version(questions):
-    """A hash of the cases and of the code that grades (the runner, this package, kinlab's checks,
-    schema and diagnosis, which writes the feedback): part of every journal key, so new hidden
-    tests or a fixed grader regrade."""
+GRADING_INPUTS = ("book/kinlab/checks.py", "book/kinlab/schema.py", "book/kinlab/diagnose.py",
+                  "grader/grade")
+"""The code that grades, besides the cases: kinlab's checks, schema and diagnosis (which writes
+the feedback) and every ``.py`` file of this package (the runner and the sandbox included)."""
+
+
+def grading_files(root=ROOT):
+    """The files :func:`grader_version` reads under ``root``, in a fixed order."""
+    files = []
+    for entry in GRADING_INPUTS:
+        path = Path(root) / entry
+        files += [path] if path.is_file() else sorted(path.rglob("*.py"))
+    return files
+
+
+def grader_version(questions, root=ROOT):
+    """A hash of the cases and of the code that grades (:func:`grading_files`): part of every
+    journal key, so new hidden tests or a fixed grader regrade."""
     h = hashlib.sha256(json.dumps(questions, sort_keys=True).encode())
-    for path in sorted([RUNNER, KINLAB / "checks.py", KINLAB / "schema.py", KINLAB / "diagnose.py",
-                        *Path(__file__).parent.glob("*.py")]):
+    for path in grading_files(root):
+        h.update(str(path.relative_to(root)).encode())
         h.update(path.read_bytes())
     return h.hexdigest()[:16]
 
@@ -222,7 +236,7 @@ def _regular(path):
 
 
 def _collect_written(name, files, out):
-    """The written answers of ``files`` for hand grading (:mod:`grader.written`); a failure there
+    """The written answers of ``files`` for hand grading (:mod:`grader.grade.written`); a failure there
     is reported and never costs the gradebook."""
     try:
         return written.collect(name, files, out)
@@ -232,11 +246,11 @@ def _collect_written(name, files, out):
 
 
 def grade_samples(names=None, build=ROOT / "_build", jobs=None):
-    """Regenerate and grade the bundled samples (:mod:`grader.samples`) of every assignment into
+    """Regenerate and grade the bundled samples (:mod:`grader.exercises.samples`) of every assignment into
     ``build/grades/<a>/`` (the last step of ``python -m grader build``); returns the number of
     assignments whose samples could not be graded."""
-    from .. import samples
-    from ..exercises import ASSIGNMENTS
+    from ..bank import ASSIGNMENTS
+    from ..exercises import samples
 
     failures = 0
     for name in names or ASSIGNMENTS:

@@ -1,7 +1,7 @@
 """What crosses the sandbox boundary: the job that goes in (inputs only) and the report that
 comes out, checked strictly (:mod:`kinlab.schema`) before anything trusted reads it.
 
-The job and the report are described in :mod:`grader.runner`, the program at the other end. The
+The job and the report are described in :mod:`grader.grade.runner`, the program at the other end. The
 report is untrusted: everything in it is checked (one JSON line; results only for the cases
 asked, each a valid encoded value; cell errors keyed by cell numbers in ASCII digits; texts of
 bounded length and valid Unicode). What fails a check is left out and becomes a *problem*, a
@@ -21,7 +21,7 @@ from pathlib import Path
 
 from kinlab.schema import MAX_MESSAGE, Malformed, check_text, text, validate
 
-RUNNER = Path(__file__).resolve().parent.parent / "runner.py"
+RUNNER = Path(__file__).resolve().with_name("runner.py")
 """The program that runs inside the sandbox."""
 KINLAB = Path(__file__).resolve().parents[2] / "book" / "kinlab"
 """The student-side package the runner imports inside the sandbox (``kinlab.checks``)."""
@@ -41,7 +41,7 @@ def calls_of(questions):
 
 
 def job_for(cells, calls, timeout, uid, paths, allowed):
-    """The job the runner reads (:mod:`grader.runner`): the cells, the calls, and the time each
+    """The job the runner reads (:mod:`grader.grade.runner`): the cells, the calls, and the time each
     step may take out of ``timeout`` seconds; the worker runs as ``uid``, with ``paths`` first on
     ``sys.path``, and may open files under ``allowed`` without a note.
 
@@ -58,21 +58,21 @@ def task_for(key, cells, calls, timeout):
     """The sandbox task that runs ``cells`` and evaluates ``calls`` within ``timeout`` seconds.
 
     The runner and kinlab are mounted from copies staged once per process in a temporary folder
-    (:func:`grader.sandbox.staged_sources`; kinlab's ``.py`` files only, compiled for
+    (:func:`grader.grade.sandbox.staged_sources`; kinlab's ``.py`` files only, compiled for
     ``/opt/grader/lib/kinlab``), never from the checkout: its ``__pycache__`` names the
     checkout's path, and so would the sandbox's ``/proc/self/mountinfo``, which shows where each
     mount comes from."""
-    from .. import sandbox  # here: this module also grades on Gradescope, where there is none
+    from . import sandbox  # here: this module also grades on Gradescope, where there is none
 
     inside = sandbox.python_paths_inside()
     job = job_for(cells, calls, timeout, sandbox.sandbox_uid(), ["/opt/grader/lib"] + inside[1:],
                   inside + ["/opt/grader"])
     job["pid_namespace"] = True  # bwrap --unshare-pid: the runner may kill every process it sees
     limits = sandbox.Limits(wall=timeout, cpu=int(timeout) + 2, output=2 << 20)
-    argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/runner.py", sandbox.CHANNEL]
-    runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/runner.py")
+    argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/grade/runner.py", sandbox.CHANNEL]
+    runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/grade/runner.py")
     kinlab = sandbox.staged_sources(str(KINLAB), "/opt/grader/lib/kinlab")
-    binds = ((runner, "/opt/grader/runner.py"), (kinlab, "/opt/grader/lib/kinlab"))
+    binds = ((runner, "/opt/grader/grade/runner.py"), (kinlab, "/opt/grader/lib/kinlab"))
     return sandbox.Task(key, argv, json.dumps(job).encode(), binds, limits)
 
 

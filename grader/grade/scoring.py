@@ -5,7 +5,7 @@ its cases passes, exactly as the otter tests in the autograder zip score
 (:func:`group_scores`). Every case is judged by :func:`kinlab.checks.judge` on the value the
 submission's own function returned; what did not come back counts as failed.
 
->>> from grader.exercises import all_cases
+>>> from grader.bank import all_cases
 >>> cases = all_cases("frames")["to_coords"]
 >>> group_scores(cases, {c["id"]: c["group"] != "edge" for c in cases})["edge"]
 (0.0, 0.25)
@@ -49,7 +49,7 @@ def score(questions, results, reference=None):
     """``(scores, possible, groups)``: per question the points earned and possible, and the list
     of :class:`Group` outcomes. ``results`` maps case id to encoded value (missing: failed);
     ``reference`` maps function names to the trusted functions that hidden cases compare with
-    (the IK residual's forward kinematics: ``grader.cases.REFERENCE`` here, the zip's own tip
+    (the IK residual's forward kinematics: ``grader.bank.REFERENCE`` here, the zip's own tip
     formula on Gradescope)."""
     scores, possible, outcomes = {}, {}, {}
     for q, cases in questions.items():

@@ -29,7 +29,7 @@ the sandbox's PID 1 (bwrap's reaper) take every orphan and daemon down with it.
 
 When bwrap runs as root it keeps capabilities, so the sandbox drops all but ``CAP_SETUID``,
 ``CAP_SETGID`` and ``CAP_KILL``: the program inside must give up root itself before it runs
-anything untrusted (``grader.runner`` does, to a uid of its own from :func:`sandbox_uid`, so the
+anything untrusted (``grader.grade.runner`` does, to a uid of its own from :func:`sandbox_uid`, so the
 process rlimit counts that sandbox alone). Without root, bwrap uses an unprivileged user
 namespace of its own for each sandbox; the kernel (5.15 and later) counts ``RLIMIT_NPROC`` per user
 namespace and uid, so a process limit set inside the sandbox (``prlimit``, before the command
@@ -70,7 +70,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import system
+from .. import system
 
 log = logging.getLogger(__name__)
 
@@ -202,7 +202,7 @@ def _canonical(name: str) -> str:
 
 def student_distributions() -> list[importlib.metadata.Distribution]:
     """The installed distributions a student notebook needs: the closure of
-    :data:`grader.assign.STUDENT_REQUIREMENTS` (extras and markers as pip would read them) and
+    :data:`grader.exercises.assign.STUDENT_REQUIREMENTS` (extras and markers as pip would read them) and
     numpy, which the runner imports. A requirement that is not installed is left out (logged);
     numpy missing is an error.
 
@@ -211,7 +211,7 @@ def student_distributions() -> list[importlib.metadata.Distribution]:
     """
     from packaging.requirements import Requirement
 
-    from .assign import STUDENT_REQUIREMENTS
+    from ..exercises.assign import STUDENT_REQUIREMENTS
 
     found: dict[str, importlib.metadata.Distribution] = {}
     done: set[tuple[str, str]] = set()
@@ -374,7 +374,7 @@ def staged_sources(source: str, inside: str) -> str:
     >>> folder = staged_sources(os.path.dirname(__file__), "/opt/grader/lib/grader")
     >>> os.path.isfile(os.path.join(folder, "sandbox.py")), "__pycache__" in os.listdir(folder)
     (True, True)
-    >>> staged_sources(__file__, "/opt/grader/sandbox.py").endswith("/sandbox.py")
+    >>> staged_sources(__file__, "/opt/grader/grade/sandbox.py").endswith("/sandbox.py")
     True
     """
     folder = Path(_temporary("kinlab-sandbox-src-"))
@@ -763,7 +763,7 @@ def process_cap() -> str | None:
     """What caps the number of processes of one sandbox here, or ``None``:
 
     - ``"cgroup"``: a pids cgroup of its own (:class:`Cgroup`);
-    - ``"uid"`` (root, no cgroup): ``grader.runner`` gives up root for a uid of its own and the
+    - ``"uid"`` (root, no cgroup): ``grader.grade.runner`` gives up root for a uid of its own and the
       process rlimit counts that uid (a command that stays root is not capped);
     - ``"user namespace"`` (not root): ``prlimit`` inside, counted in the sandbox's own user
       namespace;

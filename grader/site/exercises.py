@@ -4,12 +4,12 @@
 On ``config-inited`` (before the table of contents is read) it makes sure that
 ``book/<chapter>/exercise.ipynb`` (the student notebook: statement, skeleton, public checks; no
 solution, no hidden test) and ``book/<chapter>/<assignment>-student.zip`` (the student folder for
-download) are current. They are regenerated with :func:`grader.assign.assign` only when the
+download) are current. They are regenerated with :func:`grader.exercises.assign.assign` only when the
 masters, the cases or the code that shapes them changed (a hash in ``_build/``), so a rebuild
 with no change costs a hash of a few files. The views are not executed at build time
 (``mystnb: execution_mode: 'off'``): a skeleton's ``...`` has nothing to show.
 
-Enable it in ``_config.yml`` with ``sphinx: extra_extensions: [grader.site_exercises]``.
+Enable it in ``_config.yml`` with ``sphinx: extra_extensions: [grader.site.exercises]``.
 """
 
 import fcntl
@@ -18,8 +18,9 @@ from pathlib import Path
 
 import nbformat
 
-from .assign import assign, source_hash
-from .exercises import ASSIGNMENTS, ROOT
+from .. import ROOT
+from ..bank import ASSIGNMENTS
+from ..exercises.assign import assign, source_hash
 
 STAMP = ".exercises.sha256"
 VIEW = "exercise.ipynb"
@@ -98,7 +99,7 @@ def check_source(srcdir):
         raise ValueError(f"the book in {srcdir} is built with the grader package of {ROOT}, "
                          f"which would generate that checkout's exercises and write them there; "
                          f"build from the environment of {srcdir} (pip install -e {srcdir}) or "
-                         f"remove grader.site_exercises from its _config.yml")
+                         f"remove grader.site.exercises from its _config.yml")
 
 
 def _on_config_inited(app, config):
@@ -110,7 +111,7 @@ def _on_config_inited(app, config):
         check_source(app.srcdir)
         done = refresh(out)
     except Exception as err:  # an otter failure must fail the build, loudly
-        raise ExtensionError(f"grader.site_exercises: could not build the exercises: {err}") \
+        raise ExtensionError(f"grader.site.exercises: could not build the exercises: {err}") \
             from err
     if done:
         logging.getLogger(__name__).info(f"[exercises] regenerated {', '.join(done)}")

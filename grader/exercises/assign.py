@@ -1,17 +1,17 @@
 """``python -m grader assign``: otter assign on the masters -> student notebooks and autograders.
 
-For each assignment (see :data:`grader.exercises.ASSIGNMENTS`) this
+For each assignment (see :data:`grader.bank.ASSIGNMENTS`) this
 
 1. stages the master in a scratch folder as ``<assignment>.ipynb`` (otter names its outputs after
    the master, and the student's ``grader.check`` wants the assignment's file name), with its
-   test cells regenerated from :func:`grader.exercises.all_cases` (:func:`sync_master`), a copy of
+   test cells regenerated from :func:`grader.bank.all_cases` (:func:`sync_master`), a copy of
    ``kinlab``, the public cases in ``cases/`` and the hidden cases in ``hidden/``;
 2. runs ``otter assign`` on it (in a subprocess, with a timeout: widgets have hung otter before);
 3. writes ``DIR/student/<assignment>/`` (the student notebook, stripped of widget state and
    outputs, plus ``kinlab``, the public cases, otter's public tests and a ``requirements.txt``
    with only the student requirements) and ``DIR/student/<assignment>.zip`` of it, and
    ``DIR/autograder/<assignment>-autograder.zip`` (Gradescope-ready: otter's zip with our
-   ``run_otter.py``, see :mod:`grader.gradescope_run`) next to otter's full
+   ``run_otter.py``, see :mod:`grader.exercises.gradescope_run`) next to otter's full
    autograder folder ``DIR/autograder/<assignment>/`` (solutions notebook included: private).
 
 The master's test cells are generated, never typed: ``python -m grader assign --sync`` rewrites
@@ -35,10 +35,11 @@ from pathlib import Path
 import nbformat
 import yaml
 
-from .cases import write_cases
 from kinlab.checks import counted, groups, hidden_checks, joined
 
-from .exercises import ASSIGNMENTS, ROOT, all_cases, assignment
+from .. import ROOT
+from ..bank import ASSIGNMENTS, all_cases, assignment
+from ..bank.cases import write_cases
 
 KINLAB = ROOT / "book" / "kinlab"
 SOLUTIONS = ROOT / "solutions"
@@ -367,14 +368,14 @@ def written_questions(nb):
 
 RUN_PROGRAM = Path(__file__).with_name("gradescope_run.py")
 """Shipped as the zip's ``run_otter.py`` (what Gradescope's ``run_autograder`` calls)."""
-GRADE = Path(__file__).with_name("grade")
+GRADE = Path(__file__).resolve().parents[1] / "grade"
 KIT = {"__init__.py": '"""The batch grader\'s trusted code, as the Gradescope zip runs it."""\n',
        **{m: GRADE / m for m in ("protocol.py", "scoring.py", "reports.py", "submissions.py")},
-       "runner.py": Path(__file__).with_name("runner.py"), "reference.py": TRUSTED_TIP_2R}
+       "runner.py": GRADE / "runner.py", "reference.py": TRUSTED_TIP_2R}
 """``grading/`` in the zip: the modules of :mod:`grader.grade` that read a submission, check what
 comes back and judge it (no solutions: they import only kinlab), the runner, and the tip formula
 of the hidden IK tests; ``cases.json`` (every case, expected values included) is added per
-assignment. All of it stays root-only on Gradescope (:mod:`grader.gradescope_run`)."""
+assignment. All of it stays root-only on Gradescope (:mod:`grader.exercises.gradescope_run`)."""
 SETUP = """
 # kinlab: the submission's code runs as a uid of its own (grading/runner.py gives up root); it
 # reads the Python install under /root/miniforge3, so /root may be passed through (not listed)
@@ -451,17 +452,33 @@ def assign(names=None, out=ROOT / "_build"):
     return {n: assign_one(n, out) for n in names}
 
 
-def source_hash(names=None):
-    """Hash of everything that shapes the exercise outputs: masters, cases, kinlab, solutions,
-    this tooling. The site extension regenerates the student views only when it changes."""
+INPUTS = ("requirements.txt", "book/kinlab", "solutions", "grader/__init__.py", "grader/bank",
+          "grader/exercises", "grader/grade", "grader/site/exercises.py")
+"""What shapes the exercise outputs besides the masters: these files, and every ``.py`` file under
+these folders (the student package, the reference, the question bank, otter assign and the zip,
+the grading kit the zip ships, the site extension that calls :func:`assign`)."""
+
+
+def input_files(names=None, root=ROOT):
+    """The files :func:`source_hash` reads under ``root``: the masters of ``names`` (default:
+    every assignment), then :data:`INPUTS`, in a fixed order.
+
+    >>> [str(f.relative_to(ROOT)) for f in input_files(["frames"])][:2]
+    ['book/02-frames/frames-master.ipynb', 'requirements.txt']
+    """
+    root = Path(root)
+    files = [root / assignment(n).master.relative_to(ROOT) for n in (names or ASSIGNMENTS)]
+    for entry in INPUTS:
+        path = root / entry
+        files += [path] if path.is_file() else sorted(path.rglob("*.py"))
+    return files
+
+
+def source_hash(names=None, root=ROOT):
+    """Hash of everything that shapes the exercise outputs (:func:`input_files`): ``python -m
+    grader build`` and the site extension rebuild the notebooks and zips only when it changes."""
     h = hashlib.sha256()
-    files = [assignment(n).master for n in (names or ASSIGNMENTS)]
-    files += sorted(KINLAB.rglob("*.py")) + sorted(SOLUTIONS.rglob("*.py"))
-    files += [ROOT / "grader" / f"{m}.py" for m in ("exercises", "cases", "mistakes", "assign",
-                                                      "questions", "gradescope_run", "runner",
-                                                      "site_exercises")]
-    files += sorted(GRADE.glob("*.py"))  # the grading kit the zip ships
-    for f in files:
-        h.update(str(f.relative_to(ROOT)).encode())
+    for f in input_files(names, root):
+        h.update(str(f.relative_to(root)).encode())
         h.update(f.read_bytes())
     return h.hexdigest()

@@ -57,7 +57,7 @@ WIDE_BLOCKS_JS = """() => {
 }"""
 
 # A reader going through the page to every math element not typeset yet (the build typesets
-# the math, grader/site_math.py, and book/_static/math-fit.js puts it in place as a reader comes
+# the math, grader/site/math.py, and book/_static/math-fit.js puts it in place as a reader comes
 # near; older builds had MathJax typeset it as it came near), each one until it is; back at the
 # top, it returns how many of those in the page's layout are left (0; math in a hidden part, a
 # closed dropdown say, waits until it is opened). For tests/ and benchmarks/ alike.

@@ -564,7 +564,7 @@ class Supervisor:
 
 def processes_of(uid):
     """The pids of the processes whose owner is ``uid`` (also swept by the Gradescope program,
-    :mod:`grader.gradescope_run`, after the runner ends)."""
+    :mod:`grader.exercises.gradescope_run`, after the runner ends)."""
     pids = []
     for entry in os.listdir("/proc"):
         try:

@@ -1,7 +1,7 @@
 """Build the course-book website: vendor its JavaScript, keep outputs fresh, run Jupyter Book.
 
 The site must work with no network (docs/design.md section 7), so MathJax 3, RequireJS and the
-Jupyter widgets HTML manager come from pinned npm packages (``grader/site_assets/package-lock.json``),
+Jupyter widgets HTML manager come from pinned npm packages (``grader/site/assets/package-lock.json``),
 installed with ``npm ci`` (:func:`grader.system.npm_ci`) in a temporary folder and copied into
 ``book/_static/vendor/``
 (gitignored); only when that copy is missing or older than the lock file.
@@ -27,16 +27,16 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from .system import npm_ci  # announced, fails with the command to run (benchmarks use it too)
+from ..system import npm_ci  # announced, fails with the command to run (benchmarks use it too)
 
-REPO = Path(__file__).resolve().parents[1]
-ASSETS = Path("grader/site_assets")  # package.json and package-lock.json (committed)
+REPO = Path(__file__).resolve().parents[2]
+ASSETS = Path("grader/site/assets")  # package.json and package-lock.json (committed)
 VENDOR = Path("book/_static/vendor")  # what the site serves as _static/vendor/
 
 # destination under VENDOR -> source under node_modules. Folders are copied whole.
 VENDORED = {
     "mathjax/tex-chtml.js": "mathjax/es5/tex-chtml.js",
-    # MathJax for Node.js: grader/site_math.py typesets the pages' math with it (not served)
+    # MathJax for Node.js: grader/site/math.py typesets the pages' math with it (not served)
     "mathjax/node-main.js": "mathjax/es5/node-main.js",
     "mathjax/input": "mathjax/es5/input",
     "mathjax/output": "mathjax/es5/output",  # output/chtml/fonts/woff-v2 holds the math fonts
@@ -57,10 +57,10 @@ FONT_DIR = "@jupyter-widgets/html-manager/dist"
 DEPENDENCIES = ("solutions", "book/kinlab", "requirements.txt")
 DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter_cache
 # The site's own static files (scripts, favicon, vendored assets) and what rewrites its pages
-# (grader/site_html.py, site_math.py and its typeset-math.js, site_fonts.py, the theme
+# (grader/site/html.py, math.py and its typeset-math.js, fonts.py, the theme
 # templates): a change re-writes every page.
-STATIC = ("book/_static", "grader/site_html.py", "grader/site_math.py", "grader/site_fonts.py",
-          "grader/site_assets/typeset-math.js", "grader/site_assets/templates")
+STATIC = ("book/_static", "grader/site/html.py", "grader/site/math.py", "grader/site/fonts.py",
+          "grader/site/assets/typeset-math.js", "grader/site/assets/templates")
 STATIC_STAMP = ".site-static.sha256"
 # A kernel that could not start because its port was taken meanwhile: worth one retry.
 KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")
@@ -254,7 +254,7 @@ def _build_locked(root, output, build, fresh, quiet, start):
 
 # What a build reads; copy_project() copies these (and nothing of _build or node_modules).
 PROJECT_FILES = ("_config.yml", "_toc.yml", "requirements.txt", "solutions", "book",
-                 "grader/site_assets/package.json", "grader/site_assets/package-lock.json")
+                 "grader/site/assets/package.json", "grader/site/assets/package-lock.json")
 
 
 def copy_project(dest, root=REPO, drop_extensions=()):
@@ -262,7 +262,7 @@ def copy_project(dest, root=REPO, drop_extensions=()):
 
     The vendored assets come along, so a build of the copy needs neither npm nor the network.
     ``drop_extensions`` removes those Sphinx extensions from the copy's ``_config.yml`` (e.g.
-    ``grader.site_exercises``, which writes into the original repo, not into the copy).
+    ``grader.site.exercises``, which writes into the original repo, not into the copy).
 
     >>> copy_project("/tmp/site-copy").joinpath("_toc.yml").is_file()  # doctest: +SKIP
     True

@@ -8,7 +8,7 @@ jumped when the typeset math replaced the raw TeX. So:
   CommonHTML styles, MathJax's fonts and the rules that fit each display equation to its box);
   ``book/_static/math-fit.js`` gets the script's path (``data-mathjax``) and loads MathJax only
   when a reader opens the context menu on an equation (or a widget label has TeX);
-- when the build is finished, ``grader/site_assets/typeset-math.js`` (Node.js, with the
+- when the build is finished, ``grader/site/assets/typeset-math.js`` (Node.js, with the
   vendored MathJax and its ``node-main.js``) typesets every math element of every page, with
   its MathML for screen readers: the first screens' math in place, the rest as script text
   that math-fit.js puts in place as the reader comes near; and writes that stylesheet. A TeX
@@ -24,11 +24,11 @@ from pathlib import Path
 
 from sphinx.errors import ExtensionError
 
-from grader.site_html import mark_script
+from .html import mark_script
 
 MATH_FIT = "math-fit.js"  # loads MathJax when a reader asks for its menu
 STYLESHEET = "math.css"  # in _static
-SCRIPT = Path(__file__).with_name("site_assets") / "typeset-math.js"
+SCRIPT = Path(__file__).with_name("assets") / "typeset-math.js"
 MARKER = 'class="math notranslate nohighlight"'  # Sphinx's math elements (sphinx.ext.mathjax)
 
 

@@ -29,7 +29,7 @@ not hold: the run says so in its output and grades all the same (nothing is isol
 
 ``python run_otter.py ROOT [auto|bwrap|uid]`` grades in ``ROOT`` (laid out like ``/autograder``)
 instead, with bubblewrap where it works (``auto``, the default), always or never:
-:mod:`grader.gradescope` uses that to try a zip locally.
+:mod:`grader.exercises.gradescope` uses that to try a zip locally.
 
 >>> student_uid() >= 1_000_000
 True

@@ -1,34 +1,65 @@
 """Graded cases from the reference: expected values and mistake values, as plain data.
 
-A case is what :mod:`kinlab.checks` runs (see its docstring for the format). This module computes
-it from :mod:`solutions` and :mod:`grader.mistakes`, so no expected value is ever typed by hand.
+A case is what :mod:`kinlab.checks` runs (see its docstring for the format). A question's builder
+adds its cases to a :class:`Cases`, which computes them from the reference (:mod:`solutions`) and
+the question's mistakes, so no expected value is ever typed by hand.
 
->>> case = make_case("rotz", 0.5)
+>>> from grader.bank import ASSIGNMENTS
+>>> rotations = ASSIGNMENTS["rotations"]
+>>> case = make_case(rotations.question_of("rotz"), "rotz", rotations.reference("rotz"), 0.5)
 >>> case["expect"]["shape"], [m["name"] for m in case["mistakes"]]
 ([3, 3], ['transpose', 'degrees', 'sin and cos swapped'])
 """
 
 import json
+import zlib
 from pathlib import Path
 
+import numpy as np
 
 from kinlab.checks import _matches, answer, encode
-from .questions import ASSIGNMENTS, TOLERANCE  # noqa: F401  (TOLERANCE: re-exported)
+from solutions import rotations
 
-GRADED = {a.name: (a.module, a.functions) for a in ASSIGNMENTS.values()}
-"""Graded functions per assignment, and the reference module that defines them (a view of the
-registry, :mod:`grader.questions`)."""
+from .question import PUBLIC
 
-REFERENCE = {name: a.reference(name) for a in ASSIGNMENTS.values() for name in a.functions}
-"""Reference callables by graded function name (trusted runners pass this to ``judge``)."""
 
-QUESTION_OF = {f: q for a in ASSIGNMENTS.values() for q in a.questions if q.kind == "function"
-               for f in q.names}
-"""The registry's question of each graded function."""
+class Cases:
+    """Collects the cases of one function (or value question) ``part`` of ``question``, whose
+    reference is ``reference`` (None for a value question); ``rng`` is seeded from ``part``, so
+    every build draws the same inputs."""
 
-COMPARE = {f: q.compare for f, q in QUESTION_OF.items() if q.compare}
-"""How the results of each graded function are compared, where not :data:`TOLERANCE` (a view
-of the registry)."""
+    def __init__(self, question, part, reference=None):
+        self.question, self.part, self.reference = question, part, reference
+        self.cases = []
+        self.rng = np.random.default_rng(zlib.crc32(part.encode()))
+
+    def add(self, group, *args, points=1, note=None, **kwargs):
+        """A case of the function: its inputs ``args``, ``kwargs``, in ``group``."""
+        case = make_case(self.question, self.part, self.reference, *args, points=points,
+                         hidden=group != PUBLIC, note=note, **kwargs)
+        case["group"] = group
+        self.cases.append(case)
+
+    def value(self, group, variable, expect, data=None, mistakes=None, points=1, note=None,
+              form=None, compare=None):
+        """A case of a value question: ``variable`` against ``expect``; the wrong answers are
+        those its question's mistakes [``mistakes`` or ``variable``] give on ``data``. With
+        ``form`` only the form is checked (no answer in the case)."""
+        wrong = [(m.name, m.hint, m.wrong(data))
+                 for m in self.question.mistakes.get(mistakes or variable, ())] \
+            if form is None else []
+        case = make_value_case(variable, expect, wrong, points=points, hidden=group != PUBLIC,
+                               note=note, form=form, compare=compare)
+        case["group"] = group
+        self.cases.append(case)
+
+    def angles(self, n=None, low=-np.pi, high=np.pi):
+        """``n`` random angles (one float for None) in [low, high)."""
+        return self.rng.uniform(low, high, n)
+
+    def rotation(self):
+        """A random 3D rotation, from random roll, pitch and yaw."""
+        return rotations.rpy(*self.rng.uniform(-np.pi, np.pi, 3))
 
 
 def _outcome(func, args, kwargs):
@@ -39,13 +70,14 @@ def _outcome(func, args, kwargs):
         return {"kind": "error", "type": type(err).__name__, "message": str(err)}
 
 
-def make_case(function, *args, points=1, hidden=False, note=None, **kwargs):
-    """One case of ``function`` on ``args``: expected value, comparison, and mistake values."""
-    if function not in REFERENCE:
-        raise ValueError(f"function must be one of the graded functions {sorted(REFERENCE)}; "
-                         f"got {function!r}")
-    expect = _outcome(REFERENCE[function], args, kwargs)
-    question = QUESTION_OF[function]
+def make_case(question, function, reference, *args, points=1, hidden=False, note=None,
+              **kwargs):
+    """One case of ``function`` (of ``question``, computed by ``reference``) on ``args``: expected
+    value, comparison, and mistake values."""
+    if function not in question.names:
+        raise ValueError(f"function must be one of {', '.join(question.names)} (the functions of "
+                         f"{question.name}); got {function!r}")
+    expect = _outcome(reference, args, kwargs)
     compare = question.case_compare(args if expect["kind"] != "error" else None, kwargs)
     mistakes = []
     for m in question.mistakes[function] if expect["kind"] != "error" else ():  # bad input: none

@@ -132,7 +132,7 @@ def on_finished(app, exception):
     for target in sorted(fonts.iterdir()):
         source = _theme_copy(app, target.name)
         if source is None:
-            logger.warning(f"site_fonts: the theme has no {target.name}; left as it is")
+            logger.warning(f"grader.site.fonts: the theme has no {target.name}; left as it is")
             continue
         cut_font(source, target, codepoints)
 

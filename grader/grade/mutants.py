@@ -21,8 +21,10 @@ import numpy as np
 
 from kinlab.checks import NOT_WRITTEN, evaluate, judge
 
-from .assign import solution_cells, read_master
-from .cases import GRADED, REFERENCE
+from ..bank import ASSIGNMENTS, REFERENCE, all_cases, assignment
+from ..bank.cases import Cases
+from ..exercises.assign import read_master, solution_cells
+from .scoring import group_scores
 
 _TRIG = {"sin": "cos", "cos": "sin", "arcsin": "arccos", "arccos": "arcsin"}
 _INDEX_SWAP = {0: (1,), 1: (0,), 2: (1,), -1: (-2, 0), -2: (-1,)}  # -1 -> 0: first for last
@@ -58,7 +60,7 @@ def _solutions(assignment):
         needed = dict.fromkeys(defines[f] for f in sorted(called & set(defines))
                                if defines[f] != cell)
         for node in tree.body:
-            if isinstance(node, ast.FunctionDef) and node.name in GRADED[assignment][1]:
+            if isinstance(node, ast.FunctionDef) and node.name in ASSIGNMENTS[assignment].functions:
                 prelude = "".join(c + "\n\n" for c in needed)
                 out[node.name] = "import numpy as np\n\n" + prelude + cell
     return out
@@ -213,7 +215,7 @@ def mutants(assignment):
 
 def judge_mutant(mutant, cases):
     """``[(case, encoded result, Verdict)]`` of a mutant on ``cases``, every case of its function
-    (:func:`grader.exercises.cases_of`), judged as the batch grader judges (the reference only
+    (:func:`grader.bank.cases_of`), judged as the batch grader judges (the reference only
     for hidden cases, all cases as the context)."""
     try:
         func = mutant.load()
@@ -299,12 +301,13 @@ def _comparable(verdict):
 def survivors_equivalent(mutant, seeds=(1, 2, 3)):
     """True if the mutant gives the reference's outcome on the cases built with other seeds
     (fresh random inputs; a mutant that survives the graded cases and this is likely equivalent)."""
-    from .exercises import _BUILDERS, _Cases
     func = mutant.load()
+    a = assignment(mutant.assignment)
+    q = a.question_of(mutant.function)
     for seed in seeds:
-        builder = _Cases(mutant.function)
+        builder = Cases(q, mutant.function, a.reference(mutant.function))
         builder.rng = np.random.default_rng(seed)
-        _BUILDERS[mutant.function](builder)
+        q.builder(builder)
         for case in builder.cases:
             case["id"] = "extra"
             if not judge(case, evaluate(func, case), REFERENCE).passed:
@@ -330,8 +333,6 @@ class Outcome:
 
 def run(assignments=None):
     """:class:`Outcome` of every mutant of ``assignments`` (default: all five), in order."""
-    from .exercises import ASSIGNMENTS, all_cases
-    from .grade.scoring import group_scores
     out = []
     for name in assignments or ASSIGNMENTS:
         questions = all_cases(name)  # once per assignment: all_cases returns a deep copy

@@ -7,7 +7,7 @@ Playwright's own browser download needs the internet; we use Debian's ``chromium
 '--no-sandbox'
 """
 
-from . import system
+from .. import system
 
 CHROMIUM = system.CHROMIUM.path
 CHROMIUM_ARGS = [

@@ -66,9 +66,9 @@ from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
 
-from .assign import read_master, written_questions
-from .grade.reports import csv_cell, visible
-from .grade.submissions import Invalid, load_submission, written_answers
+from ..exercises.assign import read_master, written_questions
+from .reports import csv_cell, visible
+from .submissions import Invalid, load_submission, written_answers
 
 HTML = "written.html"
 SCORES = "hand_scores.csv"

@@ -9,7 +9,7 @@ submission, runs ``run_autograder`` in ``/autograder`` laid out as ``source/`` (
   PyPI-installable conda packages (:func:`requirements`), with this machine's Python (the zip asks
   for 3.13; nothing in the checks depends on it), cached under ``_build/`` by a hash of the
   requirements: no Miniforge, no browser download, nothing but PyPI;
-- the grading is the zip's own ``run_otter.py`` (:mod:`grader.gradescope_run`: the batch
+- the grading is the zip's own ``run_otter.py`` (:mod:`grader.exercises.gradescope_run`: the batch
   grader's trusted grading, the submission's code run as a uid of its own when this runs as
   root) on a temporary folder laid out like ``/autograder`` (:func:`run_like_gradescope`); it
   returns the ``results.json`` Gradescope would show.
@@ -31,7 +31,7 @@ from pathlib import Path
 
 import yaml
 
-from .exercises import ROOT
+from .. import ROOT
 
 NOT_FROM_PYPI = ("python", "pip")
 """Conda dependencies of otter's ``environment.yml`` that a venv already has."""

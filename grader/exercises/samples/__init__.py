@@ -1,6 +1,6 @@
 """Honest sample submissions for every assignment, made from otter's own outputs.
 
-``grader/samples/<assignment>/`` holds, for each assignment:
+``grader/exercises/samples/<assignment>/`` holds, for each assignment:
 
 - ``correct.ipynb``: the solution notebook (otter's autograder copy of the master), as a student
   who solved everything would hand it in: full marks;
@@ -89,7 +89,7 @@ def make(name, build):
 
 
 def write(name, build, folder=None):
-    """Write the samples of ``name`` into ``folder`` (default ``grader/samples/<name>/``), touching
+    """Write the samples of ``name`` into ``folder`` (default ``grader/exercises/samples/<name>/``), touching
     only files whose content changed; returns the folder."""
     folder = Path(folder) if folder else FOLDER / name
     folder.mkdir(parents=True, exist_ok=True)

@@ -1,4 +1,4 @@
-/* The site's math typeset when it is built, not in the reader's browser (grader/site_math.py).
+/* The site's math typeset when it is built, not in the reader's browser (grader/site/math.py).
  *
  * Usage: node typeset-math.js MATHJAX_DIR CSS_FILE FONT_URL PAGE.html...
  *
@@ -119,7 +119,7 @@ function texOf(content, display) {
 // to its box (to no less than MIN), and scrolls if that is not enough.
 function fitting(halves) {
   const rules = [
-    "\n/* kinlab: display equations fitted to their box (grader/site_assets/typeset-math.js) */",
+    "\n/* kinlab: display equations fitted to their box (grader/site/assets/typeset-math.js) */",
     "div.math { container-type: inline-size; }",
     `mjx-container[jax="CHTML"] { font-size: ${SCALE * 100}%; }`,
     "div.math > mjx-container.kinlab-lines { display: none; }",
