@@ -1,6 +1,6 @@
 /* The site's math near the view put in place; MathJax's menu when a reader asks for it.
  *
- * The math is typeset when the site is built (grader/site_math.py): that of the first screens
+ * The math is typeset when the site is built (grader/site/math.py): that of the first screens
  * in the page; further down each math element keeps its TeX and carries its typeset math as
  * text (<script type="text/html" class="kinlab-math">), which the browser neither styles nor
  * lays out. This script puts that in place of the TeX: at once for the math in the view, then

@@ -1,9 +1,9 @@
-/* Bridge the MathJax 2 call of ipywidgets 8 to the MathJax 3 of the site, see grader/site.py.
+/* Bridge the MathJax 2 call of ipywidgets 8 to the MathJax 3 of the site, see grader/site/build.py.
  *
  * ipywidgets typesets widget labels with `MathJax.Hub.Queue(["Typeset", MathJax.Hub, element])`,
  * a MathJax 2 API; MathJax 3 has no `Hub`, so every widget with a description would throw.
  * This adds a small `Hub` to the page's MathJax configuration. The page's own math is typeset
- * when the site is built and MathJax is not loaded (grader/site_math.py): a label with TeX in
+ * when the site is built and MathJax is not loaded (grader/site/math.py): a label with TeX in
  * it (`$`, `\(`, `\[`) gets MathJax from math-fit.js (window.kinlabMathJax) and is typeset;
  * one without is left as it is. On a page without math (no MathJax) it does nothing.
  */

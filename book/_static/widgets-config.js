@@ -1,4 +1,4 @@
-/* Serve the Jupyter widgets HTML manager from this site (no CDN), see grader/site.py.
+/* Serve the Jupyter widgets HTML manager from this site (no CDN), see grader/site/build.py.
  *
  * embed-amd.js defines the AMD modules "@jupyter-widgets/html-manager" and
  * "@jupyter-widgets/html-manager/dist/libembed-amd"; each finds its font files (Font Awesome

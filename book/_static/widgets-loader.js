@@ -1,7 +1,7 @@
 /* Load a page's Jupyter widgets when a reader nears them, and make their controls speak.
  *
  * The widget code (RequireJS, widgets-config.js and the html-manager's embed-amd.js, 3.6 MB) and
- * the widget state (<page>.widgets.js, written by grader/site_html.py: the frames of every
+ * the widget state (<page>.widgets.js, written by grader/site/html.py: the frames of every
  * figure) are loaded only when a widget comes within 200 px of the viewport, when a reader
  * follows the "Skip to the interactive figure" link, or before printing. Until then each widget
  * shows its first picture (a poster, removed when the widget has rendered). Everything comes
