@@ -262,12 +262,19 @@ def configure_logging(verbose=False):
         logging.getLogger(noisy).setLevel(logging.WARNING)
 
 
+NEEDS_BOOK = ("build", "site", "assign")
+"""The subcommands that build from the chapters and masters under ``ROOT / "book"``."""
+
+
 def main(argv=None):
     """Run the command line; returns the exit status (2 for a bad command line)."""
     p = parser()
     args = p.parse_args(argv)
     configure_logging(getattr(args, "verbose", False))
     try:
+        if args.command in NEEDS_BOOK and not (ROOT / "book").is_dir():
+            raise UsageError(f"{ROOT} holds no book/: run `python -m grader {args.command}` in a "
+                             "checkout of the course-book (an installed grader has no chapters)")
         return args.func(args)
     except UsageError as err:
         p.exit(2, f"{p.prog} {args.command}: error: {err}\n")

@@ -46,7 +46,7 @@ class Question:
     names: tuple
     builder: Callable
     """``builder(cases)`` adds the question's cases to a :class:`grader.bank.cases.Cases`."""
-    compare: dict = None
+    compare: dict | None = None
     item_ndim: int = 1
     """Axes of one result (the rest are batch axes): a matrix 2, a vector or pose 1, a number 0;
     the diagnosis (:mod:`kinlab.diagnose`) names entries and permutations over these axes."""
@@ -54,7 +54,7 @@ class Question:
     """Names of a result's entries along its last axis (``px, py, theta``), for the feedback."""
     rows: tuple = ()
     """Names of the rows of a result with two item axes (``base, elbow, tip``)."""
-    steps: str = None
+    steps: str | None = None
     """Results made of steps: ``"pose + step"`` (the new pose is the input pose plus a step) or
     ``"cumulative"`` (a path is the start pose plus the sum of its steps); the diagnosis then also
     looks for what is wrong with the steps."""
