@@ -274,7 +274,7 @@ def test_runner_gets_inputs_only():
 
 
 def test_binds_are_what_the_runner_needs():
-    cmd = sandbox.bwrap_command(["x"], binds=[(str(RUNNER), "/opt/grader/grade/runner.py"),
+    cmd = sandbox.bwrap_command(["x"], binds=[(str(RUNNER), "/opt/grader/runner.py"),
                                               (str(KINLAB), "/opt/grader/lib/kinlab")])
     sources = [cmd[i + 1] for i, a in enumerate(cmd) if a == "--ro-bind"]
     assert str(ROOT / "solutions") not in " ".join(sources)

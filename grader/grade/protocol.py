@@ -69,10 +69,10 @@ def task_for(key, cells, calls, timeout):
                   inside + ["/opt/grader"])
     job["pid_namespace"] = True  # bwrap --unshare-pid: the runner may kill every process it sees
     limits = sandbox.Limits(wall=timeout, cpu=int(timeout) + 2, output=2 << 20)
-    argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/grade/runner.py", sandbox.CHANNEL]
-    runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/grade/runner.py")
+    argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/runner.py", sandbox.CHANNEL]
+    runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/runner.py")
     kinlab = sandbox.staged_sources(str(KINLAB), "/opt/grader/lib/kinlab")
-    binds = ((runner, "/opt/grader/grade/runner.py"), (kinlab, "/opt/grader/lib/kinlab"))
+    binds = ((runner, "/opt/grader/runner.py"), (kinlab, "/opt/grader/lib/kinlab"))
     return sandbox.Task(key, argv, json.dumps(job).encode(), binds, limits)
 
 

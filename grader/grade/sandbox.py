@@ -374,7 +374,7 @@ def staged_sources(source: str, inside: str) -> str:
     >>> folder = staged_sources(os.path.dirname(__file__), "/opt/grader/lib/grader")
     >>> os.path.isfile(os.path.join(folder, "sandbox.py")), "__pycache__" in os.listdir(folder)
     (True, True)
-    >>> staged_sources(__file__, "/opt/grader/grade/sandbox.py").endswith("/sandbox.py")
+    >>> staged_sources(__file__, "/opt/grader/sandbox.py").endswith("/sandbox.py")
     True
     """
     folder = Path(_temporary("kinlab-sandbox-src-"))
