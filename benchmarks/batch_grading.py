@@ -39,6 +39,7 @@ from grader import grade as grading  # noqa: E402
 from grader.exercises import samples  # noqa: E402
 
 from grader.grade import sandbox  # noqa: E402
+from grader.grade.limits import Limits  # noqa: E402
 from grader.exercises.assign import otter_run  # noqa: E402
 from grader.bank import all_cases  # noqa: E402
 
@@ -158,7 +159,7 @@ def breakdown(name, files, reps):
     inside = []
     outcomes = []
     for _ in range(reps):
-        task = grading.task_for("k", cells, calls, 60)
+        task = grading.task_for("k", cells, calls, Limits.grading(60))
         start = time.perf_counter()
         [(_, outcome)] = list(sandbox.run_many([task], 1))
         outcomes.append(time.perf_counter() - start)

@@ -74,7 +74,7 @@ def test_layout_of_student_and_autograder_outputs(built, name):
                        *(f"grading/{m}" for m in assign.KIT), "grading/cases.json"}
     assert not [m for m, t in text.items() if re.search(r"(import|from) solutions\b", t)]
     assert text["run_otter.py"] == assign.RUN_PROGRAM.read_text()
-    assert text["grading/runner.py"] == (assign.GRADE.parent / "runner.py").read_text()
+    assert text["grading/runner.py"] == (assign.GRADE / "runner.py").read_text()
     assert json.loads(text["grading/cases.json"]) == json.loads(json.dumps(
         {"assignment": name, "questions": all_cases(name)}))
     assert text["setup.sh"].endswith(assign.SETUP)

@@ -354,7 +354,7 @@ def test_zip_caps(tmp_path):
     many = tmp_path / "many.zip"
     with zipfile.ZipFile(many, "w") as zf:
         zf.writestr("rotations.ipynb", nb(["x = 1"]))
-        for i in range(grade.submissions.MAX_ZIP_ENTRIES):
+        for i in range(grade.submissions.CAPS.zip_entries):
             zf.writestr(f"f{i}", b"")
     with pytest.raises(grade.Invalid, match="more than 1000 entries"):
         grade.read_submission(many, "rotations")

@@ -35,7 +35,7 @@ from grader import grade
 from grader import ROOT
 from grader.bank import ASSIGNMENTS, all_cases
 from grader.grade.reports import csv_cell
-from grader.grade.submissions import MAX_NAME, fold, printable
+from grader.grade.submissions import CAPS, fold, printable
 from grader.grade.sandbox import ensure_bwrap
 from kinlab.checks import decode
 
@@ -171,7 +171,7 @@ def test_every_file_has_exactly_one_row(graded):
     assert len(rows) == len(plan) == len(run.entries)
     names = [r["submission"] for r in rows]
     assert len({fold(n) for n in names}) == len(names)  # unique under case folding and NFC
-    assert all(len(n) <= MAX_NAME and n.isprintable() for n in names), names
+    assert all(len(n) <= CAPS.name and n.isprintable() for n in names), names
     by_file = {r["file"].rsplit("/", 1)[-1]: r["submission"] for r in rows}
     assert by_file["Jos\u00e9.ipynb"] != by_file["Jose\u0301.ipynb"].replace("e\u0301", "\u00e9")
 

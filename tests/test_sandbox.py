@@ -11,6 +11,7 @@ import pytest
 
 from grader.grade import sandbox
 from grader.grade import KINLAB, RUNNER, task_for
+from grader.grade.limits import Limits
 
 ROOT = Path(__file__).resolve().parent.parent
 PY = sandbox.python_path()
@@ -243,7 +244,7 @@ def test_fork_bomb_is_contained():
 
 
 def run_job(cells, calls=()):
-    task = task_for("k", cells, list(calls), timeout=20)
+    task = task_for("k", cells, list(calls), Limits.grading(20))
     [(_, out)] = list(sandbox.run_many([task], 1))
     return out, json.loads(out.channel)
 
@@ -263,7 +264,7 @@ def test_runner_gets_inputs_only():
     from grader.bank import all_cases
     questions = all_cases("rotations")
     calls = calls_of(questions)
-    job = json.loads(task_for("k", ["x = 1"], calls, 20).stdin)
+    job = json.loads(task_for("k", ["x = 1"], calls, Limits.grading(20)).stdin)
     text = json.dumps(job)
     assert all(set(c) - {"kind"} == {"id", "function", "args", "kwargs", "hidden"}
                for c in job["calls"])

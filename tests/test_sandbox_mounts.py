@@ -29,6 +29,7 @@ import pytest
 from grader.grade import sandbox
 from grader import ROOT
 from grader.grade import task_for
+from grader.grade.limits import Limits
 
 pytestmark = pytest.mark.slow
 
@@ -126,7 +127,7 @@ def test_nothing_readable_names_the_instructor():
     needles, prefixes, home = _needles()
     allowed = [os.path.realpath(sys.base_prefix)]
     task = task_for("scan", [SCAN.format(needles=needles, prefixes=prefixes, allowed=allowed)],
-                    [], 20)
+                    [], Limits.grading(20))
     job = json.loads(task.stdin)
     job.update(cell_timeout=800, budget=850)  # the whole file system, not one cell's 20 s
     task = replace(task, stdin=json.dumps(job).encode(),
@@ -151,7 +152,7 @@ def test_staged_bytecode_names_inside_paths_only():
     assert str(site).encode() not in numpy_pyc and str(ROOT).encode() not in numpy_pyc
     assert not list(site.glob("*.pth")) and not list(site.glob("__editable__*"))
     assert not list(site.glob("*.dist-info/direct_url.json"))
-    kinlab = Path(task_for("k", [], [], 20).binds[1][0])
+    kinlab = Path(task_for("k", [], [], Limits.grading(20)).binds[1][0])
     pyc = next((kinlab / "__pycache__").glob("checks.cpython-*.pyc")).read_bytes()
     assert b"/opt/grader/lib/kinlab/checks.py" in pyc and str(ROOT).encode() not in pyc
     assert sorted(p.name for p in kinlab.glob("*.py")) == \

@@ -32,6 +32,7 @@ from grader.grade import sandbox
 from grader import ROOT
 from grader.bank import all_cases
 from grader.grade import calls_of, task_for
+from grader.grade.limits import Limits
 
 pytestmark = pytest.mark.slow
 SAMPLES = ROOT / "grader" / "exercises" / "samples" / "rotations"
@@ -114,8 +115,9 @@ import dataclasses, json, sys
 from grader.grade import sandbox
 from grader.bank import all_cases
 from grader.grade import calls_of, task_for
+from grader.grade.limits import Limits
 mode, cell = sys.argv[1], sys.argv[2]
-task = task_for("k", [cell], calls_of(all_cases("rotations"))[:2], 20)
+task = task_for("k", [cell], calls_of(all_cases("rotations"))[:2], Limits.grading(20))
 if mode == "no-fork":  # room for bwrap's init and the supervisor, none for a worker
     task = dataclasses.replace(task, limits=dataclasses.replace(task.limits, processes=1))
 outcome = sandbox.run(task.argv, task.stdin, binds=task.binds, limits=task.limits)
@@ -127,7 +129,7 @@ print(json.dumps({"uid": __import__("os").getuid(), "cap": sandbox.process_cap()
 
 def _run_cell(cell):
     """``cell`` run by the runner in a sandbox as the batch grader runs it (this process's uid)."""
-    task = task_for("k", [cell], calls_of(all_cases("rotations"))[:2], 20)
+    task = task_for("k", [cell], calls_of(all_cases("rotations"))[:2], Limits.grading(20))
     outcome = sandbox.run(task.argv, task.stdin, binds=task.binds, limits=task.limits)
     return outcome.stdout.decode(errors="replace"), outcome.channel.decode(errors="replace")
 

@@ -370,7 +370,8 @@ RUN_PROGRAM = Path(__file__).with_name("gradescope_run.py")
 """Shipped as the zip's ``run_otter.py`` (what Gradescope's ``run_autograder`` calls)."""
 GRADE = Path(__file__).resolve().parents[1] / "grade"
 KIT = {"__init__.py": '"""The batch grader\'s trusted code, as the Gradescope zip runs it."""\n',
-       **{m: GRADE / m for m in ("protocol.py", "scoring.py", "reports.py", "submissions.py")},
+       **{m: GRADE / m for m in ("limits.py", "protocol.py", "scoring.py", "reports.py",
+                                          "submissions.py")},
        "runner.py": GRADE / "runner.py", "reference.py": TRUSTED_TIP_2R}
 """``grading/`` in the zip: the modules of :mod:`grader.grade` that read a submission, check what
 comes back and judge it (no solutions: they import only kinlab), the runner, and the tip formula

@@ -52,14 +52,17 @@ WRITTEN = "written.json"
 """The written questions of the assignment, ``[{"name": ..., "points": ...}, ...]``."""
 KIT = "grading"
 """The folder of the zip that holds the grading code, the runner and ``cases.json``."""
-TIMEOUT = 60.0
-"""Seconds the submission may take in all, as in ``python -m grader grade``."""
 MAX_ANSWER = 20_000
 """Characters of one written answer kept in results.json (the rest is cut, and says so)."""
-LIMITS = {resource.RLIMIT_AS: 1 << 30, resource.RLIMIT_FSIZE: 16 << 20,
-          resource.RLIMIT_NOFILE: 64, resource.RLIMIT_CORE: 0, resource.RLIMIT_NPROC: 64}
-"""rlimits of the runner and its workers (CPU time is set from the timeout). The process limit
-counts the processes of the worker's own uid, which nothing else in the container uses."""
+
+
+def rlimits(limits):
+    """The rlimits of the runner and its workers, from the grading kit's
+    :class:`~grader.grade.limits.Limits` (CPU time is set from its wall time). The process limit
+    counts the processes of the worker's own uid, which nothing else in the container uses."""
+    return {resource.RLIMIT_AS: limits.memory, resource.RLIMIT_FSIZE: limits.file_size,
+            resource.RLIMIT_NOFILE: limits.open_files, resource.RLIMIT_CORE: 0,
+            resource.RLIMIT_NPROC: limits.uid_processes}
 
 
 def student_uid():
@@ -86,10 +89,10 @@ def lock(*folders):
             os.chmod(folder, 0o700)
 
 
-def _limit(cpu):
+def _limit(limits):
     def apply():
-        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
-        for res, value in LIMITS.items():
+        resource.setrlimit(resource.RLIMIT_CPU, (limits.cpu, limits.cpu + 1))
+        for res, value in rlimits(limits).items():
             if res != resource.RLIMIT_NPROC or os.geteuid() == 0:  # else: every process of ours
                 resource.setrlimit(res, (value, value))
     return apply
@@ -121,9 +124,10 @@ def bwrap_prefix(hide, binds):
     return [*cmd, "--"] if probe.returncode == 0 else None
 
 
-def run_runner(runner, job, timeout, work, prefix=()):
+def run_runner(runner, job, limits, work, prefix=()):
     """Run ``runner`` (the batch grader's runner) on ``job`` as a child process in the folder
-    ``work``, under ``prefix`` (:func:`bwrap_prefix`) if given; returns an :class:`Outcome`.
+    ``work`` within ``limits``, under ``prefix`` (:func:`bwrap_prefix`) if given; returns an
+    :class:`Outcome`.
     Its report goes to a file in a folder of root's alone, which the worker (another uid, and
     without the file's descriptor) cannot open."""
     channel = tempfile.mkdtemp(prefix="kinlab-channel-")
@@ -132,8 +136,7 @@ def run_runner(runner, job, timeout, work, prefix=()):
     start = time.monotonic()
     proc = subprocess.Popen([*prefix, sys.executable, "-I", "-S", str(runner), str(fd)], cwd=work,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            pass_fds=(fd,), start_new_session=True, preexec_fn=_limit(
-                                int(timeout) + 2),
+                            pass_fds=(fd,), start_new_session=True, preexec_fn=_limit(limits),
                             env={"HOME": work, "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8",
                                  "MPLBACKEND": "Agg", "MPLCONFIGDIR": work,
                                  "PYTHONDONTWRITEBYTECODE": "1", "OPENBLAS_NUM_THREADS": "1",
@@ -141,7 +144,7 @@ def run_runner(runner, job, timeout, work, prefix=()):
     os.close(fd)
     ended = "exited"
     try:
-        out, err = proc.communicate(json.dumps(job).encode(), timeout=timeout)
+        out, err = proc.communicate(json.dumps(job).encode(), timeout=limits.wall)
     except subprocess.TimeoutExpired:
         ended = "timeout"
         os.killpg(proc.pid, signal.SIGKILL)
@@ -194,6 +197,9 @@ def grade(source, submission, lib, isolation="auto"):
     notebook read (``None`` if it could not be). ``lib`` holds copies of kinlab and the runner
     that the worker may read; ``isolation`` is one of :data:`ISOLATIONS`."""
     from grading import protocol, reference, reports, scoring, submissions
+    from grading.limits import Limits
+
+    limits = Limits.grading()  # as python -m grader grade's default
 
     kit = json.loads((source / KIT / "cases.json").read_text(encoding="utf-8"))
     name, questions = kit["assignment"], kit["questions"]
@@ -207,7 +213,7 @@ def grade(source, submission, lib, isolation="auto"):
     else:
         calls = protocol.calls_of(questions)
         paths = [str(lib)] + [p for p in sys.path if p.endswith("-packages")]
-        job = protocol.job_for(cells, calls, TIMEOUT, student_uid() if os.geteuid() == 0 else
+        job = protocol.job_for(cells, calls, limits, student_uid() if os.geteuid() == 0 else
                                os.geteuid(), paths, [sys.prefix, str(lib), *paths])
         work = tempfile.mkdtemp(prefix="kinlab-work-")  # the worker's own, and empty
         if os.geteuid() == 0:
@@ -217,9 +223,9 @@ def grade(source, submission, lib, isolation="auto"):
         if prefix is None and isolation == "bwrap":
             raise RuntimeError("bubblewrap was asked for, but it is missing or refused here")
         job["pid_namespace"] = prefix is not None
-        outcome = run_runner(lib / "runner.py", job, TIMEOUT, work, prefix or ())
+        outcome = run_runner(lib / "runner.py", job, limits, work, prefix or ())
         shutil.rmtree(work, ignore_errors=True)
-        report, problems = protocol.parse_report(outcome.channel, calls)
+        report, problems = protocol.parse_report(outcome.channel, calls, limits)
         status, reasons = scoring.status_of(outcome, report, problems)
         scores, possible, outcomes = scoring.score(questions, report["results"] if report else {},
                                                    {"fk_2r": reference.tip_2r})

@@ -21,6 +21,7 @@ from .. import ROOT
 from ..bank import REFERENCE, all_cases, assignment
 from . import sandbox, written
 from .class_report import mistakes_of, report_figure, report_text
+from .limits import Limits
 from .protocol import calls_of, parse_report, task_for
 from .reports import (Graded, Journal, Progress, feedback_text, gradebook_columns, one_line,
                       summary_figure, summary_table, write_gradebook)
@@ -140,8 +141,9 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     """Grade ``submissions`` (files or folders) of assignment ``name`` into ``out``; returns a
     :class:`Run`. Raises ``ValueError`` only for bad arguments, never for a bad submission."""
     assignment(name)
-    if not timeout > 0:
+    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
         raise ValueError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    limits = Limits.grading(timeout)
     if jobs is not None and not (isinstance(jobs, int) and jobs >= 1):
         raise ValueError(f"jobs must be a whole number of sandboxes, at least 1; got {jobs!r}")
     try:
@@ -198,7 +200,7 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
     def tasks():  # read lazily: a file is read when a sandbox is free for it
         for f in todo:
             try:
-                task = task_for(f, read_submission(f, name), calls, timeout)
+                task = task_for(f, read_submission(f, name), calls, limits)
             except Invalid as err:
                 finish(f, row(f, "invalid", str(err)))
                 continue

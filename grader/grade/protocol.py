@@ -21,12 +21,12 @@ from pathlib import Path
 
 from kinlab.schema import MAX_MESSAGE, Malformed, check_text, text, validate
 
+from .limits import Limits
+
 RUNNER = Path(__file__).resolve().with_name("runner.py")
 """The program that runs inside the sandbox."""
 KINLAB = Path(__file__).resolve().parents[2] / "book" / "kinlab"
 """The student-side package the runner imports inside the sandbox (``kinlab.checks``)."""
-MAX_CELL_ERRORS = 500
-MAX_NOTES = 50
 _CELL = re.compile(r"[0-9]{1,6}")
 
 
@@ -40,22 +40,21 @@ def calls_of(questions):
     return sorted(calls, key=lambda call: bool(call.get("hidden")))
 
 
-def job_for(cells, calls, timeout, uid, paths, allowed):
-    """The job the runner reads (:mod:`grader.grade.runner`): the cells, the calls, and the time each
-    step may take out of ``timeout`` seconds; the worker runs as ``uid``, with ``paths`` first on
-    ``sys.path``, and may open files under ``allowed`` without a note.
+def job_for(cells, calls, limits, uid, paths, allowed):
+    """The job the runner reads (:mod:`grader.grade.runner`): the cells, the calls, and the
+    runner's share of ``limits`` (a :class:`~grader.grade.limits.Limits`: the time each step may
+    take...); the worker runs as ``uid``, with ``paths`` first on ``sys.path``, and may open
+    files under ``allowed`` without a note.
 
-    >>> job_for(["x = 1"], [], 60, 1234567, [], [])["call_timeout"]
+    >>> job_for(["x = 1"], [], Limits.grading(60), 1234567, [], [])["call_timeout"]
     5.0
     """
     return {"uid": uid, "paths": list(paths), "allowed": list(allowed), "cells": cells,
-            "calls": calls, "cell_timeout": min(20.0, timeout / 2),
-            "call_timeout": min(5.0, timeout / 4), "budget": max(0.5, timeout * 0.9 - 0.5),
-            "output": 1 << 20}
+            "calls": calls, **limits.job()}
 
 
-def task_for(key, cells, calls, timeout):
-    """The sandbox task that runs ``cells`` and evaluates ``calls`` within ``timeout`` seconds.
+def task_for(key, cells, calls, limits):
+    """The sandbox task that runs ``cells`` and evaluates ``calls`` within ``limits``.
 
     The runner and kinlab are mounted from copies staged once per process in a temporary folder
     (:func:`grader.grade.sandbox.staged_sources`; kinlab's ``.py`` files only, compiled for
@@ -65,10 +64,9 @@ def task_for(key, cells, calls, timeout):
     from . import sandbox  # here: this module also grades on Gradescope, where there is none
 
     inside = sandbox.python_paths_inside()
-    job = job_for(cells, calls, timeout, sandbox.sandbox_uid(), ["/opt/grader/lib"] + inside[1:],
+    job = job_for(cells, calls, limits, sandbox.sandbox_uid(), ["/opt/grader/lib"] + inside[1:],
                   inside + ["/opt/grader"])
     job["pid_namespace"] = True  # bwrap --unshare-pid: the runner may kill every process it sees
-    limits = sandbox.Limits(wall=timeout, cpu=int(timeout) + 2, output=2 << 20)
     argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/runner.py", sandbox.CHANNEL]
     runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/runner.py")
     kinlab = sandbox.staged_sources(str(KINLAB), "/opt/grader/lib/kinlab")
@@ -80,7 +78,7 @@ def _reject_constant(name):
     raise Malformed(f"{name} is not plain JSON")
 
 
-def _texts(value, what, problems, limit=MAX_NOTES):
+def _texts(value, what, problems, limit):
     """The list of short texts ``value``; what is not one is left out and noted in ``problems``."""
     if type(value) is not list:
         problems.append(f"the report's {what} are not a list of texts")
@@ -94,13 +92,15 @@ def _texts(value, what, problems, limit=MAX_NOTES):
     return out
 
 
-def parse_report(channel, calls):
-    """The sandbox's report, checked strictly; returns ``(report, problems)``.
+def parse_report(channel, calls, limits=None):
+    """The sandbox's report, checked strictly, within ``limits`` (default: :class:`~grader.grade.
+    limits.Limits`'s); returns ``(report, problems)``.
 
     ``report`` has ``results`` (id -> validated encoded value; only ids of ``calls``), and
     ``cell_errors`` (cell number -> text), ``timeouts``, ``crashes``, ``notes``; ``None`` if
     nothing readable came back. ``problems`` lists what was wrong (each one a reason to flag).
     """
+    limits = limits or Limits()
     problems = []
     lines = channel.split(b"\n")
     if lines and lines[-1] == b"":
@@ -125,13 +125,14 @@ def parse_report(channel, calls):
     elif not all(type(k) is str and _CELL.fullmatch(k) for k in errors):
         problems.append("cell errors are not keyed by cell numbers")
     else:
-        for k, v in list(errors.items())[:MAX_CELL_ERRORS]:
+        for k, v in list(errors.items())[:limits.cell_errors]:
             try:
                 cell_errors[k] = check_text(v, MAX_MESSAGE + 100, "a cell error")
             except Malformed as err:
                 problems.append(str(err))
     report = {"cell_errors": cell_errors, "results": {},
-              **{k: _texts(raw.get(k, []), k, problems) for k in ("timeouts", "crashes", "notes")}}
+              **{k: _texts(raw.get(k, []), k, problems, limits.notes)
+                 for k in ("timeouts", "crashes", "notes")}}
     if raw.get("could_not_start") is not None:
         try:
             report["could_not_start"] = check_text(raw["could_not_start"], 200, "a start failure")

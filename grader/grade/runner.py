@@ -6,7 +6,8 @@ library, numpy and :mod:`kinlab.checks`. It reads one JSON job from stdin::
     {"uid": 1234567, "paths": ["/opt/grader/lib", ...], "cells": ["import numpy as np", ...],
      "calls": [{"id": "rotz-1", "function": "rotz", "args": [...], "kwargs": {}}, ...],
      (a call with "kind": "value" names a variable: its value is encoded, not called)
-     "cell_timeout": 20, "call_timeout": 5, "budget": 50, "output": 1048576}
+     "cell_timeout": 20, "call_timeout": 5, "budget": 50, "output": 1048576,
+     "output_kept": 16384, "message": 33554432, "restarts": 12}
 
 (inputs only: expected values and mistakes never enter the sandbox) and writes ONE JSON line to
 the file descriptor ``CHANNEL_FD``::
@@ -54,9 +55,7 @@ import sys
 import time
 
 MAX_JOB = 64 << 20
-MAX_MESSAGE = 32 << 20
-WORKER_OUTPUT_KEEP = 16 << 10
-MAX_RESTARTS = 12
+"""Bytes of the job read from stdin (its own limits, grader.grade.limits.Limits.job, come inside)."""
 WITHHELD = ("an error (its message is not shown: the cell ran again after hidden cases had run, "
             "so it could tell their inputs)")
 NOTE_WITHHELD = "sent a note while hidden cases ran (its text is withheld: it could tell their inputs)"
@@ -348,7 +347,7 @@ class Supervisor:
                           if i not in self.skip_cells] + [("call", c["id"]) for c in todo]
             if not self._one_worker(todo, evaluate):
                 break
-            if self.restarts >= MAX_RESTARTS:
+            if self.restarts >= self.job["restarts"]:
                 self.crashes.append(f"gave up after {self.restarts} restarts")
                 break
             self.restarts += 1
@@ -422,7 +421,7 @@ class Supervisor:
                 if not data:
                     open_fds.discard(fd)
                 elif fd == out_r:
-                    kept = max(0, WORKER_OUTPUT_KEEP - self.output)
+                    kept = max(0, self.job["output_kept"] - self.output)
                     if kept:
                         os.write(1, data[:kept])
                     self.output += len(data)
@@ -434,7 +433,7 @@ class Supervisor:
                         open_fds.clear()
                 else:
                     buf += data
-                    if len(buf) > MAX_MESSAGE:
+                    if len(buf) > self.job["message"]:
                         self.note("the worker sent an oversized message")
                         open_fds.clear()
                     while b"\n" in buf and not ended:

@@ -71,6 +71,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import system
+from .limits import Limits
 
 log = logging.getLogger(__name__)
 
@@ -80,33 +81,6 @@ CHANNEL = "{channel}"
 sandbox writes its report there (a pipe that is neither stdout nor stderr)."""
 KEEP_OUTPUT = 64 * 1024
 """Bytes of stdout and of stderr kept for the report (reading goes on up to ``Limits.output``)."""
-
-
-@dataclass(frozen=True)
-class Limits:
-    """Resource limits of one sandbox run (seconds, bytes, counts).
-
-    >>> Limits(wall=10).cpu
-    60
-    """
-
-    wall: float = 60.0
-    cpu: int = 60
-    memory: int = 1 << 30
-    processes: int = 32
-    file_size: int = 16 << 20
-    open_files: int = 64
-    tmpfs: int = 64 << 20
-    output: int = 1 << 20
-    channel: int = 16 << 20
-    cpus: float = 1.0
-
-    def __post_init__(self):
-        for name in ("wall", "cpu", "memory", "processes", "file_size", "open_files", "tmpfs",
-                     "output", "channel", "cpus"):
-            value = getattr(self, name)
-            if not isinstance(value, (int, float)) or not value > 0:
-                raise ValueError(f"Limits.{name} must be a positive number, got {value!r}")
 
 
 @dataclass

@@ -29,16 +29,12 @@ import unicodedata
 import zipfile
 from pathlib import Path
 
-MAX_NOTEBOOK = 16 << 20
-"""Largest notebook read (bytes), loose or inside a zip."""
-MAX_ZIP = 64 << 20
-"""Largest zip file read (bytes)."""
-MAX_ZIP_ENTRIES = 1000
-"""Most entries an otter export zip may hold (it holds a handful)."""
-MAX_UNZIPPED = 256 << 20
-"""Largest total uncompressed size the entries of a zip may declare (bytes)."""
-MAX_NAME = 100
-"""Longest row name; longer ones are cut and get a hash of the whole name."""
+from .limits import Limits
+
+CAPS = Limits()
+"""What reading a submission may take (:class:`~grader.grade.limits.Limits`: the largest notebook
+read, loose or in a zip; the largest zip, its most entries (an otter export holds a handful) and
+its total uncompressed size; the longest row name, beyond which a name is cut and gets a hash)."""
 
 
 class Invalid(Exception):
@@ -124,7 +120,7 @@ def _digest(text, n=10):
 
 
 def _short(text):
-    return text if len(text) <= MAX_NAME else f"{text[:MAX_NAME - 12]}~{_digest(text)}"
+    return text if len(text) <= CAPS.name else f"{text[:CAPS.name - 12]}~{_digest(text)}"
 
 
 def fold(name):
@@ -144,7 +140,7 @@ def _parents_differ(group, parts):
 
 
 def row_names(files, kept=None):
-    """``{file: name}``: unique under :func:`fold`, printable, at most :data:`MAX_NAME`
+    """``{file: name}``: unique under :func:`fold`, printable, at most :data:`CAPS.name`
     characters each. ``kept`` (``{file: name}``, from the journal of an earlier run) keeps the
     names files had before, so a file has one name in every output and every resume.
 
@@ -175,7 +171,7 @@ def row_names(files, kept=None):
     for f in free:
         name = _short(printable(names[f]))
         if fold(name) in taken:  # alike in every folder, or only by case: the path's hash
-            name = _short(f"{name[:MAX_NAME - 12]}~{_digest(os.path.abspath(f))}")
+            name = _short(f"{name[:CAPS.name - 12]}~{_digest(os.path.abspath(f))}")
         taken.add(fold(name))
         out[f] = name
     return {f: out[f] for f in files}
@@ -242,8 +238,8 @@ def parse_notebook(data, name):
     with a one-line reason for anything that is not such a notebook."""
     if not data.strip():
         raise Invalid("the file is empty")
-    if len(data) > MAX_NOTEBOOK:
-        raise Invalid(f"the notebook is larger than {MAX_NOTEBOOK >> 20} MB")
+    if len(data) > CAPS.notebook:
+        raise Invalid(f"the notebook is larger than {CAPS.notebook >> 20} MB")
     try:
         nb = json.loads(data.decode("utf-8"))
     except UnicodeDecodeError:
@@ -311,8 +307,8 @@ def _zip_directory(f, size):
     entries, directory = struct.unpack("<HI", tail[at + 10:at + 16])
     if entries == 0xFFFF or directory == 0xFFFFFFFF:
         raise Invalid("a ZIP64 archive: far too big for an otter export")
-    if entries > MAX_ZIP_ENTRIES or directory > MAX_ZIP_ENTRIES * 400:
-        raise Invalid(f"the zip holds more than {MAX_ZIP_ENTRIES} entries (an otter export holds "
+    if entries > CAPS.zip_entries or directory > CAPS.zip_entries * 400:
+        raise Invalid(f"the zip holds more than {CAPS.zip_entries} entries (an otter export holds "
                       f"a few)")
     f.seek(0)
 
@@ -325,16 +321,16 @@ def read_zip(f, size, name):
 
 def _zip_notebook(f, size, name):
     """The bytes of ``<name>.ipynb`` inside an otter export zip, within the caps."""
-    if size > MAX_ZIP:
-        raise Invalid(f"the zip is larger than {MAX_ZIP >> 20} MB")
+    if size > CAPS.zip:
+        raise Invalid(f"the zip is larger than {CAPS.zip >> 20} MB")
     _zip_directory(f, size)
     try:
         with zipfile.ZipFile(f) as zf:
             infos = zf.infolist()
-            if len(infos) > MAX_ZIP_ENTRIES:
-                raise Invalid(f"the zip holds more than {MAX_ZIP_ENTRIES} entries")
-            if sum(i.file_size for i in infos) > MAX_UNZIPPED:
-                raise Invalid(f"the zip unpacks to more than {MAX_UNZIPPED >> 20} MB")
+            if len(infos) > CAPS.zip_entries:
+                raise Invalid(f"the zip holds more than {CAPS.zip_entries} entries")
+            if sum(i.file_size for i in infos) > CAPS.unzipped:
+                raise Invalid(f"the zip unpacks to more than {CAPS.unzipped >> 20} MB")
             notebooks = [i for i in infos if i.filename.lower().endswith(".ipynb")
                          and "/" not in i.filename and not i.filename.startswith(".")]
             if len(notebooks) != 1:
@@ -344,10 +340,10 @@ def _zip_notebook(f, size, name):
             if info.filename != f"{name}.ipynb":
                 raise Invalid(f"the zip's notebook is {printable(repr(info.filename)[:60])}, "
                               f"expected '{name}.ipynb' (another assignment, or renamed?)")
-            if info.file_size > MAX_NOTEBOOK:
-                raise Invalid(f"the notebook in the zip is larger than {MAX_NOTEBOOK >> 20} MB")
+            if info.file_size > CAPS.notebook:
+                raise Invalid(f"the notebook in the zip is larger than {CAPS.notebook >> 20} MB")
             with zf.open(info) as member:
-                data = member.read(MAX_NOTEBOOK + 1)
+                data = member.read(CAPS.notebook + 1)
     except Invalid:
         raise
     except Exception as err:  # noqa: BLE001 - zipfile, zlib, bz2 and lzma raise many kinds
@@ -407,7 +403,7 @@ def load_submission(path, name):
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode):
             raise Invalid("not a regular file")
-        data = _zip_notebook(f, st.st_size, name) if kind == "zip" else f.read(MAX_NOTEBOOK + 1)
+        data = _zip_notebook(f, st.st_size, name) if kind == "zip" else f.read(CAPS.notebook + 1)
     return parse_notebook(data, name)
 
 
@@ -456,4 +452,4 @@ def written_answers(nb, questions):
 __all__ = ["Invalid", "find_submissions", "row_names", "feedback_name", "printable", "file_hash",
            "error_text",
            "parse_notebook", "code_cells", "read_notebook", "read_zip", "read_submission",
-           "load_submission", "kind_of", "MAX_NOTEBOOK", "PLACEHOLDER", "written_answers"]
+           "load_submission", "kind_of", "CAPS", "PLACEHOLDER", "written_answers"]
