@@ -86,6 +86,30 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     assert any("{download}" in c.source for c in view.cells) and download.is_file()
 
 
+HARNESS = ("Error at line", "check_group", "cases/", "hidden/", ".json", "AssertionError",
+           "Traceback", "the line above")
+"""What otter's own rendering of a failed check shows and the student must not see."""
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_grader_check_shows_the_feedback_alone(built, name, tmp_path, monkeypatch):
+    """``grader.check`` in the student's folder, on a wrong answer to every question: the text
+    is the feedback alone, no harness line, test or case file, with its quotes kept."""
+    import otter
+    student = tmp_path / name
+    shutil.copytree(built / "student" / name, student)
+    monkeypatch.chdir(student)
+    notebook = otter.Notebook(f"{name}.ipynb")
+    for question, cases in all_cases(name).items():
+        env = {c["function"]: (lambda *a, **k: 0.0) if c.get("kind") != "value" else "ACD"
+               for c in cases}
+        shown = repr(notebook.check(question, global_env=env))
+        assert "❌" in shown and "your " in shown, (question, shown)
+        assert not [h for h in HARNESS if h in shown], (question, shown)
+        if any(c.get("kind") == "value" for c in cases):
+            assert "'ACD'" in shown, (question, shown)
+
+
 def _replace_definitions(nb, definitions):
     """Replace the cell that defines each function in ``definitions`` with the given source."""
     for cell in nb.cells:

@@ -335,8 +335,9 @@ def test_feedback_names_never_collide():
 
 def test_gradebook_cells_are_never_formulas(tmp_path):
     entries = [{"submission": s, "total": 0, "possible": 1, "status": "flagged", "detail": d,
-                "file": s} for s, d in (("=cmd|' /C calc'!A0", "+1"), ("@SUM(A1)", "-2"),
-                                        ("\tx", "\rx"), ("ok", "fine"))]
+                "file": s, "scores": {}} for s, d in (("=cmd|' /C calc'!A0", "+1"),
+                                                      ("@SUM(A1)", "-2"), ("\tx", "\rx"),
+                                                      ("ok", "fine"))]
     grade.write_gradebook(tmp_path / "g.csv", [], entries)
     cells = [c for row in csv.reader(open(tmp_path / "g.csv")) for c in row]
     assert not [c for c in cells if c[:1] in ("=", "+", "-", "@", "\t", "\r")]
@@ -390,7 +391,7 @@ def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, 
     cause, journaled; every other row is graded as usual."""
     folder = sample_folder(tmp_path)
     from grader.grade import command
-    real_read, real_assess = command.read_submission, command.assess
+    real_read, real_assess = command.load_submission, command.assess
 
     def read(path, name):
         if Path(path).name == "blank.ipynb":
@@ -402,7 +403,7 @@ def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, 
             raise KeyError("a bug")
         return real_assess(name, *args)
 
-    monkeypatch.setattr(command, "read_submission", read)
+    monkeypatch.setattr(command, "load_submission", read)
     monkeypatch.setattr(command, "assess", assess)
     run = grade.grade("rotations", [folder], tmp_path / "o", jobs=2, progress=False,
                       summary=False)

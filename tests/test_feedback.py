@@ -422,7 +422,7 @@ def test_counts_agree_with_their_nouns():
     assert _case_kind(one).startswith("a batch of 1 input:")
     rotz = [c for c in cases_of("rotations", "rotz") if not c["hidden"]][:1]
     text = _feedback({"rotz": lambda theta: np.eye(3)}, rotz)
-    assert text.startswith("your rotz fails 1 of 1 case (the line above")
+    assert text.startswith("your rotz fails 1 of 1 case:\n")
 
 
 def _formula(text):
@@ -450,11 +450,40 @@ def test_no_hint_hands_over_the_line_that_fixes_it():
     assert "R_AB@R_BC" in lines and "r(phi_r-phi_l)/d" not in _formula(" ".join(hints.values()))
 
 
-def test_otter_keeps_the_closing_quote_of_a_message():
-    """otter prints ``str(e).strip("'")``: a message that ends with a quoted answer (``got 'ACD'``)
-    would lose its quote, so every message ends on a newline, which the strip leaves alone."""
+def test_a_message_keeps_its_closing_quote():
+    """A message that ends with a quoted answer (``got 'ACD'``) ends with its quote: the text is
+    shown as it is (otter's own rendering stripped quotes from both ends)."""
     case = next(c for c in all_cases("frames")["right_handed"] if not c["hidden"])
-    for answer in ("ACD", {"A"}, None):
-        with pytest.raises(AssertionError) as err:
-            check_cases({"right_handed": answer}, [case])
-        assert str(err.value).endswith("\n") and str(err.value).strip("'") == str(err.value)
+    with pytest.raises(AssertionError) as err:
+        check_cases({"right_handed": "ACD"}, [case])
+    assert type(err.value).__name__ == "Feedback" and "'ACD'" in str(err.value)
+
+
+README = Path(__file__).resolve().parent.parent / "README.md"
+README_EXAMPLES = ("frames/to_coords_no_transpose.py", "rotations/roty_sign.py",
+                   "rotations/compose_wrong_order.py", "transforms/camera_wrong_order.py",
+                   "arm2r/fk_sin_cos_swapped.py", "odometry/step_end_heading.py",
+                   "odometry/wheel_speeds_rim_speeds.py")
+"""Corpus files whose public-case feedback the README shows, in this order."""
+START, END = "<!-- feedback examples -->\n```\n", "```\n<!-- end of feedback examples -->"
+
+
+def feedback_examples():
+    """The README's feedback examples: what ``grader.check`` says to each of
+    :data:`README_EXAMPLES` (their public cases), one block after another."""
+    blocks = []
+    for rel in README_EXAMPLES:
+        path = CORPUS / rel
+        _, _, namespace = parse(path)
+        assignment, names = _defined(path, namespace)
+        public = [c for n in names for c in cases_of(assignment, n) if not c["hidden"]]
+        blocks.append(_feedback(namespace, public).rstrip())
+    return "\n\n".join(blocks) + "\n"
+
+
+def test_readme_shows_the_current_feedback():
+    text = README.read_text()
+    assert START in text and END in text
+    shown = text.split(START, 1)[1].split(END, 1)[0]
+    assert shown == feedback_examples(), "README: paste tests/test_feedback.py's " \
+        "feedback_examples() between the feedback-examples markers"

@@ -45,18 +45,18 @@ def test_collect_escapes_answers_and_keeps_scores_already_entered(tmp_path):
     (subs / "ann.ipynb").write_text(json.dumps(_with_answer("odometry", "<script>alert(1)</script>")))
     (subs / "bob.ipynb").write_text("{not json")
     out = tmp_path / "grades"
-    page = written.collect("odometry", {"ann.ipynb": subs / "ann.ipynb",
-                                     "bob.ipynb": subs / "bob.ipynb"}, out).read_text()
+    page = written.collect("odometry", _read("odometry", {"ann.ipynb": subs / "ann.ipynb",
+                                                         "bob.ipynb": subs / "bob.ipynb"}), out).read_text()
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in page and "<script>" not in page
     assert "bob.ipynb" in page and "could not be read" in page
     assert _rows(out / written.SCORES) == [{"submission": "ann.ipynb", "nonholonomic": ""},
                                            {"submission": "bob.ipynb", "nonholonomic": ""}]
     (out / written.SCORES).write_text("submission,nonholonomic\nann.ipynb,2\nbob.ipynb,0.5\n")
     (subs / "cat.ipynb").write_text(json.dumps(_with_answer("odometry", "seven")))
-    written.collect("odometry", {n: subs / n for n in ("ann.ipynb", "bob.ipynb", "cat.ipynb")},
-                    out)
+    written.collect("odometry", _read("odometry", {n: subs / n for n in ("ann.ipynb", "bob.ipynb",
+                                                                     "cat.ipynb")}), out)
     assert [r["nonholonomic"] for r in _rows(out / written.SCORES)] == ["2", "0.5", ""]
-    assert written.collect("rotations", {"x.ipynb": subs / "ann.ipynb"}, out / "r") is None
+    assert written.collect("rotations", _read("rotations", {"x.ipynb": subs / "ann.ipynb"}), out / "r") is None
 
 
 GRADEBOOK = ("submission,fk_2r,ik_2r,total,possible,status,detail\n"
@@ -132,8 +132,8 @@ def test_written_answers_are_read_with_the_graders_refusals(tmp_path):
     assert set(written.read_answers(honest, name, questions)) == set(questions)
     for path, reason in ((many, "more than 1000 entries"), (link, "symbolic link"),
                          (other, "assignment 'arm2r'")):
-        with pytest.raises(ValueError, match=reason):
-            written.read_answers(path, name, questions)
+        said = written.read_answers(path, name, questions)
+        assert said.startswith("(the written answers could not be read: ") and reason in said
 
 
 # --------------------------------------------------------------------------- as Excel saves it
@@ -142,6 +142,11 @@ BOOK = ("submission,fk_2r,total,possible,status,detail\n"
         "ann.ipynb,12,12,12,ok,\n"
         "bob.ipynb,10,10,12,ok,\n"
         "cat.ipynb,0,0,12,ok,\n")
+
+
+def _read(name, files):
+    """The written answers of ``files`` (``{row name: path}``), as the batch grader reads them."""
+    return {n: written.read_answers(path, name, written.points(name)) for n, path in files.items()}
 
 
 def _subs(tmp_path, names=("ann.ipynb", "bob.ipynb", "cat.ipynb")):
@@ -161,7 +166,7 @@ def test_a_german_excel_file_merges_and_collect_keeps_its_names_and_format(tmp_p
     next ``grade`` run adds a row in the same format, every name still with its score."""
     out = tmp_path / "grades"
     subs = _subs(tmp_path)
-    written.collect("odometry", {n: subs[n] for n in ("ann.ipynb", "bob.ipynb")}, out)
+    written.collect("odometry", _read("odometry", {n: subs[n] for n in ("ann.ipynb", "bob.ipynb")}), out)
     (out / "gradebook.csv").write_text(BOOK)
     excel = "\ufeffsubmission;nonholonomic\r\nann.ipynb;1,5\r\nbob.ipynb;2\r\n".encode()
     (out / written.SCORES).write_bytes(excel)
@@ -170,9 +175,9 @@ def test_a_german_excel_file_merges_and_collect_keeps_its_names_and_format(tmp_p
     assert _book(out / "gradebook.csv") == {"ann.ipynb": ("1.5", "13.5", "14"),
                                             "bob.ipynb": ("2", "12", "14"),
                                             "cat.ipynb": ("", "0", "14")}
-    written.collect("odometry", {n: subs[n] for n in ("ann.ipynb", "bob.ipynb")}, out)
+    written.collect("odometry", _read("odometry", {n: subs[n] for n in ("ann.ipynb", "bob.ipynb")}), out)
     assert (out / written.SCORES).read_bytes() == excel  # nothing new: not touched
-    written.collect("odometry", subs, out)
+    written.collect("odometry", _read("odometry", subs), out)
     assert (out / written.SCORES).read_bytes() == excel + b"cat.ipynb;\r\n"
     (out / written.SCORES).write_bytes(excel + b"cat.ipynb;0,25\r\n")
     assert written.merge(out / "gradebook.csv", out / written.SCORES,
@@ -194,7 +199,7 @@ def test_hand_scores_are_read_as_spreadsheets_save_them(tmp_path, data):
     (tmp_path / written.SCORES).write_bytes(data)
     written.merge(tmp_path / "gradebook.csv", tmp_path / written.SCORES, {"nonholonomic": 2})
     assert _book(tmp_path / "gradebook.csv")["ann.ipynb"] == ("1.5", "13.5", "14")
-    written.collect("odometry", _subs(tmp_path, ["bob.ipynb"]), tmp_path)
+    written.collect("odometry", _read("odometry", _subs(tmp_path, ["bob.ipynb"])), tmp_path)
     table = written.read_scores(tmp_path / written.SCORES)
     assert [row for _, row in table.rows][0]["submission"] == "ann.ipynb"
     assert [row["submission"] for _, row in table.rows] == ["ann.ipynb", "bob.ipynb"]
@@ -226,7 +231,7 @@ def test_an_unreadable_hand_scores_file_is_refused_and_never_rewritten(tmp_path,
                       {"nonholonomic": 2})
     assert (tmp_path / "gradebook.csv").read_text() == BOOK
     with pytest.raises(ValueError, match=f"{written.SCORES}.*{message}"):
-        written.collect("odometry", _subs(tmp_path), tmp_path)
+        written.collect("odometry", _read("odometry", _subs(tmp_path)), tmp_path)
     assert (tmp_path / written.SCORES).read_bytes() == data
     assert "answer of cat.ipynb" in (tmp_path / written.HTML).read_text()
 
@@ -234,7 +239,7 @@ def test_an_unreadable_hand_scores_file_is_refused_and_never_rewritten(tmp_path,
 def test_a_hand_scores_file_that_cannot_be_opened_is_left_alone(tmp_path):
     (tmp_path / written.SCORES).mkdir()
     with pytest.raises(ValueError, match=f"{written.SCORES}: cannot be read"):
-        written.collect("odometry", _subs(tmp_path), tmp_path)
+        written.collect("odometry", _read("odometry", _subs(tmp_path)), tmp_path)
     assert (tmp_path / written.SCORES).is_dir()
 
 
@@ -295,7 +300,7 @@ def test_the_page_shows_every_character_of_answers_and_names(tmp_path):
     subs = tmp_path / "subs"
     subs.mkdir()
     (subs / "ann.ipynb").write_text(json.dumps(_with_answer("odometry", answer)))
-    page = written.collect("odometry", {"a\x1b[31mnn\u202e.ipynb": subs / "ann.ipynb"},
+    page = written.collect("odometry", _read("odometry", {"a\x1b[31mnn\u202e.ipynb": subs / "ann.ipynb"}),
                            tmp_path / "out").read_text(encoding="utf-8")
     for raw, shown in [("\x07", "\\x07"), ("\x1b", "\\x1b[2J"), ("\x9b", "\\x9b31m"),
                        ("\x7f", "\\x7f"), ("\u202e", "\\u202egnp.exe"), ("\u2066", "\\u2066"),
@@ -313,7 +318,7 @@ def test_the_page_gives_the_hand_scores_command_that_runs_as_written(tmp_path, m
     root = Path(written.__file__).resolve().parents[1]
     out = tmp_path / "my grades, 'odometry'"
     monkeypatch.chdir(tmp_path)  # a relative out folder is given as an absolute one
-    page = written.collect("odometry", _subs(tmp_path, ["ann.ipynb"]),
+    page = written.collect("odometry", _read("odometry", _subs(tmp_path, ["ann.ipynb"])),
                            out.relative_to(tmp_path)).read_text()
     [code] = re.findall(r"<code class='command'>(.*?)</code>", page)
     argv = shlex.split(html.unescape(code))

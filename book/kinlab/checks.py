@@ -40,6 +40,7 @@ import json
 import linecache
 import math
 import os
+import sys
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -1078,10 +1079,34 @@ def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
     if failures:
         head = "; ".join(f"your {f} fails {k} of {counted(total[f], 'case')}"
                          for f, k in failed.items() if f not in stubs)
-        # otter prints the test line that raised just above this text: say what that was; it
-        # strips quotes from both ends of the text (str(e).strip("'")): end on a newline
-        raise AssertionError((head + " (the line above is the test that ran):\n" if head else "")
-                             + _once(failures) + "\n")
+        raise Feedback((head + ":\n" if head else "") + _once(failures))
+
+
+class Feedback(AssertionError):
+    """The failures of a check, as the student reads them: in ``grader.check``'s output otter
+    shows this text alone (see :func:`_otter_shows_feedback_alone`), not its harness line."""
+
+
+def _otter_shows_feedback_alone():
+    """Make otter's exception-based tests show a :class:`Feedback` as its text alone.
+
+    otter (7.0) prints a failed test as ``Error at line N in test q:``, the test file's line that
+    raised (``check_group(..., 'cases/a.json', ...)``) and ``AssertionError: `` before the text,
+    whose closing quote it strips; it has no option to leave them out. Its test module is loaded
+    before it runs a test, so the first check installs this rendering in the student's kernel;
+    any other exception keeps otter's own message. Presentation only: nothing graded changes.
+    """
+    otter_tests = sys.modules.get("otter.test_files.exception_test")
+    cls = getattr(otter_tests, "ExceptionTestFile", None)
+    original = getattr(cls, "_generate_error_message", None)
+    if original is None or getattr(original, "kinlab", False):
+        return
+
+    def message(self, excp, context=0):
+        return str(excp) if isinstance(excp, Feedback) else original(self, excp, context)
+
+    message.kinlab = True  # type: ignore[attr-defined]
+    cls._generate_error_message = message  # type: ignore[union-attr]
 
 
 def _once(messages):
@@ -1106,6 +1131,7 @@ def check_group(namespace: Mapping[str, object], path: str | os.PathLike[str], q
     ``AssertionError`` lists every failing case of the group. The question's other cases in the
     file are run too, so that a named cause explains all of them.
     """
+    _otter_shows_feedback_alone()
     every = load_cases(path)["questions"].get(question, ())
     cases = [c for c in every if c.get("group") == group]
     if not cases:

@@ -26,8 +26,8 @@ from .protocol import calls_of, parse_report, task_for
 from .reports import (Graded, Journal, Progress, feedback_text, gradebook_columns, one_line,
                       summary_figure, summary_table, write_gradebook)
 from .scoring import STATUSES, score, status_of, unstarted
-from .submissions import (Invalid, error_text, feedback_name, file_hash, find_submissions,
-                          printable, read_submission, row_names)
+from .submissions import (Invalid, code_cells, error_text, feedback_name, file_hash,
+                          find_submissions, load_submission, printable, row_names)
 
 log = logging.getLogger(__name__)
 
@@ -139,97 +139,137 @@ nothing."""
 
 def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, summary=True):
     """Grade ``submissions`` (files or folders) of assignment ``name`` into ``out``; returns a
-    :class:`Run`. Raises ``ValueError`` only for bad arguments, never for a bad submission."""
+    :class:`Run`. Raises ``ValueError`` only for bad arguments, never for a bad submission.
+
+    Each file's way: read it (:meth:`Grading.read`, the sandbox task, or its row if it cannot be
+    read), run it in a sandbox (:func:`~grader.grade.sandbox.run_many`, as sandboxes free up),
+    judge what came back (:meth:`Grading.judge`), write its feedback and journal its row
+    (:meth:`Grading.record`); every step inside the boundary of that one submission."""
     assignment(name)
     if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
         raise ValueError(f"timeout must be a positive number of seconds, got {timeout!r}")
-    limits = Limits.grading(timeout)
     if jobs is not None and not (isinstance(jobs, int) and jobs >= 1):
         raise ValueError(f"jobs must be a whole number of sandboxes, at least 1; got {jobs!r}")
     try:
         files = find_submissions(submissions)  # first: a typo writes nothing
     except FileNotFoundError as err:
         raise ValueError(str(err)) from None
-    out = Path(out) if out else ROOT / "_build" / "grades" / name
-    questions = all_cases(name)
-    check_out(out, questions, written.points(name))
-    (out / "feedback").mkdir(parents=True, exist_ok=True)
-    calls = calls_of(questions)
-    journal = Journal(out / "journal.jsonl")
-    kept = kept_names(journal)
-    names = row_names(files, {f: kept[os.path.abspath(f)] for f in files
-                              if os.path.abspath(f) in kept})
-    start = time.monotonic()
-    version = grader_version(questions)
-    keys = {}
-    for f in files:
-        sha = file_hash(f)
-        keys[f] = (f"{os.path.abspath(f)}|{sha}|{version}", sha)
-    todo = [f for f in files if keys[f][0] not in journal.done]
-    bar = Progress(len(files), f"grading {name}") if progress else None
-    for _ in range(len(files) - len(todo)):
-        if bar:
-            bar.update("done before", ran=False)
-    retry = {}  # rows not journaled: the grader could not start them, a rerun grades them
+    grading = Grading(name, files, Path(out) if out else ROOT / "_build" / "grades" / name,
+                      Limits.grading(timeout), progress)
+    try:
+        for f, outcome in sandbox.run_many(grading.tasks(), jobs):
+            grading.record(f, grading.judge(f, outcome))
+    finally:
+        grading.journal.close()
+    return grading.finish(summary)
 
-    def current():
-        return [journal.done.get(keys[f][0]) or retry[f] for f in files
-                if keys[f][0] in journal.done or f in retry]
 
-    written_at = [time.monotonic()]
+class Grading:
+    """One ``grade`` run of assignment ``name`` over ``files`` into ``out``: the cases, the journal
+    (what is done already), each file's row name and journal key, and what is collected as the
+    files go through (:func:`grade` drives it)."""
 
-    def finish(f, graded):
+    def __init__(self, name, files, out, limits, progress):
+        self.name, self.files, self.out, self.limits = name, files, out, limits
+        self.questions = all_cases(name)
+        self.asked = written.points(name)  # the written questions, whose answers are hand graded
+        check_out(out, self.questions, self.asked)
+        (out / "feedback").mkdir(parents=True, exist_ok=True)
+        self.calls = calls_of(self.questions)
+        self.journal = Journal(out / "journal.jsonl")
+        kept = kept_names(self.journal)
+        self.names = row_names(files, {f: kept[os.path.abspath(f)] for f in files
+                                       if os.path.abspath(f) in kept})
+        self.start = time.monotonic()
+        version = grader_version(self.questions)
+        self.keys = {}
+        for f in files:
+            sha = file_hash(f)
+            self.keys[f] = (f"{os.path.abspath(f)}|{sha}|{version}", sha)
+        self.todo = [f for f in files if self.keys[f][0] not in self.journal.done]
+        self.bar = Progress(len(files), f"grading {name}") if progress else None
+        for _ in range(len(files) - len(self.todo)):
+            if self.bar:
+                self.bar.update("done before", ran=False)
+        self.retry = {}  # rows not journaled: the grader could not start them, a rerun grades them
+        self.answers = {}  # the written answers of each file read now (journaled with its row)
+        self.written_at = time.monotonic()
+
+    def row(self, f, status, detail):
+        """The row of a file that was not run (``invalid`` or ``error``)."""
+        return not_graded(self.names[f], f, self.keys[f][1], self.questions, status, detail)
+
+    def read(self, f):
+        """The sandbox task of file ``f``, its written answers kept; ``None`` (its row recorded)
+        if it cannot be read."""
         try:
-            (out / "feedback" / feedback_name(graded.name)).write_text(graded.feedback,
-                                                                        encoding="utf-8")
+            nb = load_submission(f, self.name)
+            self.answers[f] = written.answers_of(nb, self.asked) if self.asked else None
+            return task_for(f, code_cells(nb), self.calls, self.limits)
+        except Invalid as err:
+            self.answers[f] = written.unreadable(err)
+            self.record(f, self.row(f, "invalid", str(err)))
+        except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
+            self.answers[f] = written.unreadable("the grader failed in reading the file")
+            self.record(f, self.row(f, "error", _grader_error("reading", err)))
+        return None
+
+    def tasks(self):
+        """The tasks of the files still to grade, each read when a sandbox is free for it."""
+        for f in self.todo:
+            task = self.read(f)
+            if task is not None:
+                yield task
+
+    def judge(self, f, outcome):
+        """The row of file ``f`` from its sandbox ``outcome``."""
+        try:
+            return assess(self.names[f], f, self.keys[f][1], self.questions, self.calls,
+                          outcome, outcome.wall)
+        except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
+            return self.row(f, "error", _grader_error("judging", err))
+
+    def record(self, f, graded):
+        """Write the feedback of file ``f`` and journal its row (the gradebook, live, now and then)."""
+        graded.written = self.answers.pop(f, None)
+        try:
+            (self.out / "feedback" / feedback_name(graded.name)).write_text(graded.feedback,
+                                                                             encoding="utf-8")
         except (OSError, ValueError) as err:
             graded.status, graded.detail = "error", one_line(_grader_error("writing", err))
         if not graded.retry:
-            journal.add(keys[f][0], graded)
+            self.journal.add(self.keys[f][0], graded)
         else:
-            retry[f] = journal.entry(keys[f][0], graded)
-        if time.monotonic() - written_at[0] >= LIVE_GRADEBOOK:
-            write_gradebook(out / "gradebook.csv", questions, current())
-            written_at[0] = time.monotonic()
-        if bar:
-            bar.update(graded.status)
+            self.retry[f] = self.journal.entry(self.keys[f][0], graded)
+        if time.monotonic() - self.written_at >= LIVE_GRADEBOOK:
+            write_gradebook(self.out / "gradebook.csv", self.questions, self.entries())
+            self.written_at = time.monotonic()
+        if self.bar:
+            self.bar.update(graded.status)
 
-    def row(f, status, detail):
-        return not_graded(names[f], f, keys[f][1], questions, status, detail)
+    def entries(self):
+        """The rows recorded so far, in file order."""
+        return [self.journal.done.get(self.keys[f][0]) or self.retry[f] for f in self.files
+                if self.keys[f][0] in self.journal.done or f in self.retry]
 
-    def tasks():  # read lazily: a file is read when a sandbox is free for it
-        for f in todo:
-            try:
-                task = task_for(f, read_submission(f, name), calls, limits)
-            except Invalid as err:
-                finish(f, row(f, "invalid", str(err)))
-                continue
-            except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
-                finish(f, row(f, "error", _grader_error("reading", err)))
-                continue
-            yield task
-
-    try:
-        for f, outcome in sandbox.run_many(tasks(), jobs):
-            try:
-                graded = assess(names[f], f, keys[f][1], questions, calls, outcome, outcome.wall)
-            except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
-                graded = row(f, "error", _grader_error("judging", err))
-            finish(f, graded)
-    finally:
-        journal.close()
-    entries = current()
-    write_gradebook(out / "gradebook.csv", questions, entries)
-    page = _collect_written(name, {names[f]: f for f in files if _regular(f)}, out)
-    run = Run(out, entries, len(todo), len(files) - len(todo), time.monotonic() - start)
-    run.written = page
-    run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
-    if summary and entries:
-        run.summary = summary_table(questions, entries) + "\n" + report_text(questions, entries)
-        (out / "summary.txt").write_text(run.summary, encoding="utf-8")
-        summary_figure(out / "summary.png", name, questions, entries)
-        report_figure(out / "class_report.png", name, questions, entries)
-    return run
+    def finish(self, summary):
+        """Write the gradebook, the written answers' page and the summaries; the :class:`Run`."""
+        entries = self.entries()
+        write_gradebook(self.out / "gradebook.csv", self.questions, entries)
+        rows = {f: self.journal.done.get(self.keys[f][0]) or self.retry.get(f) for f in self.files}
+        page = _collect_written(self.name, {self.names[f]: rows[f]["written"] for f in self.files
+                                            if _regular(f) and rows[f]}, self.out) \
+            if self.asked else None
+        run = Run(self.out, entries, len(self.todo), len(self.files) - len(self.todo),
+                  time.monotonic() - self.start, written=page)
+        run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
+        if summary and entries:
+            run.summary = summary_table(self.questions, entries) + "\n" + \
+                report_text(self.questions, entries)
+            (self.out / "summary.txt").write_text(run.summary, encoding="utf-8")
+            summary_figure(self.out / "summary.png", self.name, self.questions, entries)
+            report_figure(self.out / "class_report.png", self.name, self.questions, entries)
+        return run
 
 
 def _regular(path):
@@ -237,11 +277,11 @@ def _regular(path):
     return not os.path.islink(path) and os.path.isfile(path)
 
 
-def _collect_written(name, files, out):
-    """The written answers of ``files`` for hand grading (:mod:`grader.grade.written`); a failure there
-    is reported and never costs the gradebook."""
+def _collect_written(name, answers, out):
+    """The page of the written ``answers`` for hand grading (:mod:`grader.grade.written`); a
+    failure there is reported and never costs the gradebook."""
     try:
-        return written.collect(name, files, out)
+        return written.collect(name, answers, out)
     except Exception as err:  # noqa: BLE001 - hand-grading pages are extra: the grades stand
         log.error("written answers of %s not collected: %s", name, _grader_error("collecting", err))
         return None

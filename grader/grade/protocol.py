@@ -18,6 +18,7 @@ reason to flag the submission.
 import json
 import re
 from pathlib import Path
+from typing import NotRequired, TypedDict
 
 from kinlab.schema import MAX_MESSAGE, Malformed, check_text, text, validate
 
@@ -74,6 +75,20 @@ def task_for(key, cells, calls, limits):
     return sandbox.Task(key, argv, json.dumps(job).encode(), binds, limits)
 
 
+class Report(TypedDict):
+    """A sandbox's report once checked (:func:`parse_report`): only what passed the checks."""
+
+    results: dict[str, dict]
+    """Case id -> the encoded value the submission's function returned (ids of the calls only)."""
+    cell_errors: dict[str, str]
+    """Cell number (ASCII digits) -> the error text of a cell that raised."""
+    timeouts: list[str]
+    crashes: list[str]
+    notes: list[str]
+    """What the runner saw the submission do to itself (patched modules, reads...): flags."""
+    could_not_start: NotRequired[str]
+
+
 def _reject_constant(name):
     raise Malformed(f"{name} is not plain JSON")
 
@@ -92,7 +107,7 @@ def _texts(value, what, problems, limit):
     return out
 
 
-def parse_report(channel, calls, limits=None):
+def parse_report(channel, calls, limits=None) -> tuple[Report | None, list[str]]:
     """The sandbox's report, checked strictly, within ``limits`` (default: :class:`~grader.grade.
     limits.Limits`'s); returns ``(report, problems)``.
 
@@ -101,7 +116,7 @@ def parse_report(channel, calls, limits=None):
     nothing readable came back. ``problems`` lists what was wrong (each one a reason to flag).
     """
     limits = limits or Limits()
-    problems = []
+    problems: list[str] = []
     lines = channel.split(b"\n")
     if lines and lines[-1] == b"":
         lines.pop()
@@ -130,9 +145,10 @@ def parse_report(channel, calls, limits=None):
                 cell_errors[k] = check_text(v, MAX_MESSAGE + 100, "a cell error")
             except Malformed as err:
                 problems.append(str(err))
-    report = {"cell_errors": cell_errors, "results": {},
-              **{k: _texts(raw.get(k, []), k, problems, limits.notes)
-                 for k in ("timeouts", "crashes", "notes")}}
+    report = Report(cell_errors=cell_errors, results={},
+                    timeouts=_texts(raw.get("timeouts", []), "timeouts", problems, limits.notes),
+                    crashes=_texts(raw.get("crashes", []), "crashes", problems, limits.notes),
+                    notes=_texts(raw.get("notes", []), "notes", problems, limits.notes))
     if raw.get("could_not_start") is not None:
         try:
             report["could_not_start"] = check_text(raw["could_not_start"], 200, "a start failure")

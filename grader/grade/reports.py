@@ -27,6 +27,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TypedDict
 
 from kinlab.checks import hidden_feedback
 from kinlab.schema import text as schema_text
@@ -82,6 +83,9 @@ class Graded:
     retry: bool = False
     """The grader could not run it (no sandbox could start): shown, never journaled, so the next
     run grades it."""
+    written: dict | str | None = None
+    """Its written answers ``{question: answer}`` (or why they could not be read), taken from the
+    notebook read for grading; ``None`` where the assignment has no written question."""
 
     @property
     def total(self):
@@ -162,8 +166,35 @@ def question_lines(groups):
 
 # --------------------------------------------------------------------------- journal, gradebook
 
+class Entry(TypedDict):
+    """One finished submission as the journal keeps it, one JSON line: what the gradebook, the
+    summaries, the class report and the written answers' page are written from."""
+
+    key: str
+    """``<absolute path>|<content sha256>|<grader version>``: a rerun skips what it finds."""
+    submission: str
+    """The row's name (unique, printable; kept across resumes)."""
+    total: float
+    possible: float
+    status: str
+    detail: str
+    file: str
+    path: str
+    scores: dict[str, float]
+    """Points per question."""
+    possible_q: dict[str, float]
+    """Points possible per question."""
+    sha256: str
+    seconds: float
+    mistakes: dict[str, dict[str, str]]
+    written: dict[str, str] | str | None
+
+
+ENTRY_KEYS = frozenset(Entry.__annotations__)
+
+
 class Journal:
-    """Append-only record of finished submissions, one fsync'd JSON line each."""
+    """Append-only record of finished submissions, one fsync'd JSON line each (:class:`Entry`)."""
 
     def __init__(self, path):
         self.path = Path(path)
@@ -172,20 +203,25 @@ class Journal:
             for line in self.path.read_bytes().splitlines():
                 try:
                     entry = json.loads(line)
+                    if not isinstance(entry, dict) or not ENTRY_KEYS <= set(entry):
+                        continue  # a line cut short by a kill, or of another grader
                     self.done[entry["key"]] = entry
-                except (ValueError, KeyError, TypeError):
-                    continue  # a line cut short by a kill
+                except (ValueError, TypeError):
+                    continue
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         if self.path.stat().st_size and not self.path.read_bytes().endswith(b"\n"):
             os.write(self._fd, b"\n")  # end a torn line so the next entry starts clean
 
     @staticmethod
-    def entry(key, graded):
+    def entry(key, graded) -> "Entry":
         """The journal entry of one finished submission (what the gradebook is written from)."""
-        return {"key": key, **graded.row(), "scores": graded.scores,
-                "possible_q": graded.possible, "path": graded.path, "sha256": graded.sha256,
-                "seconds": round(graded.seconds, 3), "mistakes": graded.mistakes}
+        return Entry(key=key, submission=graded.name, total=num(graded.total),
+                     possible=num(sum(graded.possible.values())), status=graded.status,
+                     detail=graded.detail, file=graded.path, path=graded.path,
+                     scores=graded.scores, possible_q=graded.possible, sha256=graded.sha256,
+                     seconds=round(graded.seconds, 3), mistakes=graded.mistakes,
+                     written=graded.written)
 
     def add(self, key, graded):
         entry = self.entry(key, graded)
@@ -224,7 +260,10 @@ def write_gradebook(path, questions, entries):
     w = csv.DictWriter(buf, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
     for e in entries:
-        w.writerow({c: csv_cell(e.get(c, "")) for c in cols})
+        row = {**{q: num(e["scores"].get(q, 0.0)) for q in questions}, "submission": e["submission"],
+               "total": e["total"], "possible": e["possible"], "status": e["status"],
+               "detail": e["detail"], "file": e["file"]}
+        w.writerow({c: csv_cell(row.get(c, "")) for c in cols})
     tmp = Path(path).with_suffix(".csv.tmp")
     tmp.write_text(buf.getvalue(), encoding="utf-8")
     os.replace(tmp, path)

@@ -90,18 +90,32 @@ def points(name):
     return {w["name"]: w["points"] for w in written_questions(read_master(name))}
 
 
-def read_answers(path, name, questions):
-    """``{question: answer}`` of one submission (a notebook or otter export zip), read as the
-    batch grader reads it (:func:`grader.grade.submissions.load_submission`: the same refusals
-    and caps); raises ``ValueError`` saying why they cannot be read."""
-    try:
-        nb = load_submission(path, name)
-    except Invalid as err:
-        raise ValueError(str(err)) from None
+def answers_of(nb, questions):
+    """``{question: answer}`` of a submission's parsed notebook ``nb`` for the written
+    ``questions``, or the text saying why they cannot be read (what the page shows instead).
+
+    >>> answers_of({"cells": []}, ["dof"])[:58]
+    '(the written answers could not be read: the notebook has 0'
+    """
     try:
         return written_answers(nb, list(questions))
-    except (KeyError, AttributeError, TypeError, RecursionError) as err:
-        raise ValueError(f"cannot read the written answers: {str(err)[:200]}") from None
+    except (ValueError, KeyError, AttributeError, TypeError, RecursionError) as err:
+        return unreadable(str(err)[:200])
+
+
+def unreadable(reason):
+    """What the page shows for a submission whose written answers cannot be read."""
+    return f"(the written answers could not be read: {reason})"
+
+
+def read_answers(path, name, questions):
+    """``{question: answer}`` of one submission file (a notebook or otter export zip), read as
+    the batch grader reads it (:func:`grader.grade.submissions.load_submission`: the same
+    refusals and caps), or the text saying why they cannot be read."""
+    try:
+        return answers_of(load_submission(path, name), questions)
+    except Invalid as err:
+        return unreadable(err)
 
 
 # --------------------------------------------------------------------------- written.html
@@ -140,19 +154,10 @@ def _page(name, questions, answers, out):
     return "\n".join(parts) + "\n"
 
 
-def _answers(name, submissions, questions):
-    answers = {}
-    for sub, path in submissions.items():
-        try:
-            answers[sub] = read_answers(path, name, questions)
-        except ValueError as err:
-            answers[sub] = f"(the written answers could not be read: {err})"
-    return answers
-
-
-def collect(name, submissions, out):
-    """Write ``out/written.html`` and ``out/hand_scores.csv`` for ``submissions``
-    (``{gradebook name: path}``); returns the HTML path (``None``: no written questions).
+def collect(name, answers, out):
+    """Write ``out/written.html`` and ``out/hand_scores.csv`` for the written ``answers`` of the
+    submissions (``{gradebook name: {question: answer}``, or the text of why they could not be
+    read: see :func:`answers_of`); returns the HTML path (``None``: no written questions).
     Raises ``ValueError`` naming the file and the reason, and leaves it as it is, if an existing
     ``hand_scores.csv`` cannot be read."""
     questions = points(name)
@@ -160,10 +165,12 @@ def collect(name, submissions, out):
         return None
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    page = _page(name, questions, _answers(name, submissions, questions), out)
+    answers = {sub: got if got is not None else unreadable("they were not read")
+               for sub, got in answers.items()}
+    page = _page(name, questions, answers, out)
     (out / HTML).write_text(page, encoding="utf-8")
     # names as the gradebook writes them (a leading = + - @ quoted), so that merge finds them
-    _add_rows(out / SCORES, questions, [csv_cell(s) for s in submissions])
+    _add_rows(out / SCORES, questions, [csv_cell(s) for s in answers])
     return out / HTML
 
 
