@@ -397,16 +397,20 @@ def test_pass_notes_say_what_the_hidden_tests_check_in_words():
     from grader.exercises.assign import pass_note
     from grader.bank import ASSIGNMENTS
     notes = {q: pass_note(cases) for a in ASSIGNMENTS for q, cases in all_cases(a).items()}
-    assert notes["R_AB_drawn"] == ("passed the 1 public case (for R_AB_drawn only the form); the "
-                                   "hidden tests also check the value of R_AB_drawn")
-    assert notes["circle_wheels"] == ("passed the 2 public cases (for circle_wheels_cw only the "
-                                      "form); the hidden tests also check the value of "
-                                      "circle_wheels_cw (the clockwise circle)")
+    assert notes["R_AB_drawn"] == ("the value is not checked here, only its form (R_AB_drawn); "
+                                   "the hidden tests also check the value of R_AB_drawn")
+    assert notes["circle_wheels"] == ("the value of circle_wheels_cw is not checked here, only its "
+                                      "form; passed the 2 public cases; the hidden tests also "
+                                      "check the value of circle_wheels_cw (the clockwise circle)")
+    assert notes["axis_angle_of"].startswith("the values are not checked here, only their form")
+    for q, cases in ((q, c) for a in ASSIGNMENTS for q, c in all_cases(a).items()):
+        if any(c["compare"].get("how") == "form" for c in cases if not c["hidden"]):
+            assert notes[q].startswith("the value"), notes[q]  # the first words say so
     assert notes["mobile_dof"].endswith("the hidden tests also check the values of dof_epuck and "
                                         "controls_epuck (the e-puck) and the values of dof_car "
                                         "and controls_car (the car)")
     assert notes["odometry_step"].endswith("bad input (ValueError) and method='midpoint'")
-    assert notes["right_handed"] == "passed the 1 public case"
+    assert notes["right_handed"] == "passed the public case"
     for question, note in notes.items():
         assert yaml.safe_load(f"success_message: {note}") == {"success_message": note}, question
         assert not re.search(r"\b1 (points|cases|public cases)\b|also check (value|cw|targets|"

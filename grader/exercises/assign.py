@@ -79,15 +79,24 @@ def pass_note(cases):
     'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and
     bad input (ValueError)'
     >>> pass_note(all_cases("odometry")["circle_wheels"])  # doctest: +NORMALIZE_WHITESPACE
-    'passed the 2 public cases (for circle_wheels_cw only the form); the hidden tests also check
-    the value of circle_wheels_cw (the clockwise circle)'
+    'the value of circle_wheels_cw is not checked here, only its form; passed the 2 public cases;
+    the hidden tests also check the value of circle_wheels_cw (the clockwise circle)'
+    >>> pass_note(all_cases("rotations")["R_AB_drawn"])  # doctest: +NORMALIZE_WHITESPACE
+    'the value is not checked here, only its form (R_AB_drawn); the hidden tests also check the
+    value of R_AB_drawn'
     """
     public = [c for c in cases if not c["hidden"]]
-    text = f"passed the {counted(len(public), 'public case')}"
+    text = "passed the public case" if len(public) == 1 else \
+        f"passed the {counted(len(public), 'public case')}"
     form_only = list(dict.fromkeys(c["function"] for c in public
                                    if c.get("compare", {}).get("how") == "form"))
-    if form_only:
-        text += f" (for {joined(form_only)} only the form)"
+    if form_only and all(c.get("compare", {}).get("how") == "form" for c in public):
+        text = ("the values are not checked here, only their form" if len(form_only) > 1 else
+                "the value is not checked here, only its form") + f" ({joined(form_only)})"
+    elif form_only:  # the first words say so: a green check must not read as a right answer
+        value = "values" if len(form_only) > 1 else "value"
+        text = f"the {value} of {joined(form_only)} {'are' if len(form_only) > 1 else 'is'} " \
+               f"not checked here, only {'their' if len(form_only) > 1 else 'its'} form; {text}"
     checks = hidden_checks(cases)
     return f"{text}; the hidden tests also check {joined(checks)}" if checks else text
 
