@@ -7,6 +7,7 @@ stale-output and notebook-error tests build a one-page copy of the project in a 
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -335,9 +336,12 @@ def test_missing_config_is_a_clear_error(tmp_path):
 def test_another_checkout_is_refused_by_the_exercise_extension(tmp_path):
     """Building a second checkout with this checkout's grader would put our exercises in its site."""
     root = site.copy_project(tmp_path / "other")  # keeps grader.site.exercises in _config.yml
+    shutil.rmtree(root / "grader")  # a book without a grader of its own: this one's is imported
     before = {p: p.stat().st_mtime_ns for n in ASSIGNMENTS for p in view_paths(n) if p.exists()}
-    with pytest.raises(site.SiteBuildError, match=rf"the book in {re.escape(str(root))} is built "
-                       rf"with the grader package of {re.escape(str(site.REPO))}"):
-        site.build_site(root)
+    done = subprocess.run([str(Path(sys.executable).with_name("jupyter-book")), "build", str(root),
+                           "-W", "-q"], cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode != 0
+    assert f"the book in {root} is built with the grader package of {site.REPO}" in \
+        done.stdout + done.stderr, (done.stdout + done.stderr)[-2000:]
     after = {p: p.stat().st_mtime_ns for p in before}
     assert after == before, "the exercises of this checkout were rewritten"

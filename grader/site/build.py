@@ -253,8 +253,10 @@ def _build_locked(root, output, build, fresh, quiet, start):
 
 
 # What a build reads; copy_project() copies these (and nothing of _build or node_modules).
-PROJECT_FILES = ("_config.yml", "_toc.yml", "requirements.txt", "solutions", "book",
-                 "grader/site/assets/package.json", "grader/site/assets/package-lock.json")
+PROJECT_FILES = ("_config.yml", "_toc.yml", "requirements.txt", "solutions", "book", "grader")
+"""The grader package comes whole: a copy builds with its own extensions, templates and assets
+(a ``grader/`` folder holding only the assets would be a namespace package on the build's
+``PYTHONPATH``, in front of the installed one)."""
 
 
 def copy_project(dest, root=REPO, drop_extensions=()):
