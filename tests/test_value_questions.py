@@ -67,22 +67,53 @@ def test_every_misconception_is_named(name, question):
 
 
 @pytest.mark.parametrize("name, question", VALUES)
-def test_each_single_wrong_option_or_count_names_its_misconception(name, question):
-    """Not just the misconception's whole answer: one wrong option (or one wrong count) that it
-    produces is enough to name it."""
+def test_a_misconception_is_named_only_where_it_explains_the_whole_answer(name, question):
+    """An answer wrong in some of the places a misconception is wrong (one of the options it
+    adds or leaves out, one of its counts) does not name it: the feedback says which options or
+    entries are wrong instead, an option chosen told apart from one left out. The misconception's
+    whole answer with one more, unrelated error names it still."""
+    checked = 0
     for case in all_cases(name)[question]:
         want = decode(case["expect"]) if case["compare"]["how"] != "form" else None
         for mistake in case["mistakes"]:
             wrong = decode(mistake["value"])
             if isinstance(want, list):
-                for option in set(wrong) ^ set(want):
-                    answer = set(want) ^ {option}
-                    assert f"({mistake['name']})" in named(case, answer), (case["id"], option)
+                footprint = set(wrong) ^ set(want)
+                parts = [{option} for option in footprint] if len(footprint) > 1 else []
+                others = [o for o in "ABCDEFGH" if o not in footprint][:1]
+                plus = set(wrong) ^ set(others) if others else None
             elif isinstance(want, np.ndarray) and want.ndim == 1:
-                for k in np.flatnonzero(~np.isclose(wrong, want)):
-                    answer = want.copy()
-                    answer[k] = wrong[k]
-                    assert f"({mistake['name']})" in named(case, answer), (case["id"], k)
+                footprint = np.flatnonzero(~np.isclose(wrong, want))
+                parts = [[k] for k in footprint] if len(footprint) > 1 else []
+                rest = [k for k in range(want.size) if k not in footprint][:1]
+                plus = None
+                if rest:
+                    plus = np.array(wrong, float)
+                    plus[rest[0]] += 7.0
+            else:
+                continue
+            for part in parts:
+                answer = set(want) ^ part if isinstance(want, list) else want.copy()
+                if not isinstance(want, list):
+                    answer[part[0]] = wrong[part[0]]
+                text = named(case, answer)
+                assert f"({mistake['name']})" not in text, (case["id"], part, text)
+                assert any(w in text for w in ("chosen but not right", "right but not chosen",
+                                                "wrong: entr", "likely mistake (")), \
+                    (case["id"], part, text)  # where it is wrong, or a mistake that fits it all
+                checked += 1
+            if plus is not None:
+                assert f"({mistake['name']})" in named(case, plus), (case["id"], "plus one")
+    if question in ("right_handed", "ik_solutions", "redundant", "singular", "holonomic"):
+        assert checked, question
+
+
+def test_a_missing_option_is_told_apart_from_an_extra_one():
+    case = next(c for c in all_cases("frames")["right_handed"] if not c["hidden"])
+    want = set(decode(case["expect"]))
+    missing, extra = sorted(want)[0], next(o for o in "ABCDEFG" if o not in want)
+    text = named(case, (want - {missing}) | {extra})
+    assert f"chosen but not right: {extra}" in text and f"right but not chosen: {missing}" in text
 
 
 def test_student_forms_are_accepted():
@@ -136,7 +167,7 @@ def test_numpy_integers_are_counts_and_a_bool_is_not():
     assert told("mobile_dof-5", np.float64(3.0))[0] and told("mobile_dof-5", np.array(3))[0]
     assert told("ik_solutions-1", [np.int64(2), np.int64(1), np.int64(0)])[0]
     passed, message = told("mobile_dof-5", np.int64(2))  # the motors counted
-    assert not passed and "likely mistake (inputs counted)" in message
+    assert not passed and "likely mistake (ways to drive it counted)" in message
     assert told("mobile_dof-1", True) == (False, "dof_epuck: should be a whole number from 0 to "
                                                  "20; you gave True: True and False are not "
                                                  "numbers here")

@@ -600,8 +600,12 @@ def _structure_problem(got, want):
         elif g.ndim and g.shape[1:] == w.shape:
             hint = (" (an extra leading axis: one input gives one result; check how you build "
                     "the batch shape)")
+        elif g.shape == w.shape[::-1] and w.ndim > 2:
+            hint = (" (every axis in reverse order: `.T` of a batch reverses all its axes, not "
+                    "the last two of each item)")
         elif g.shape == w.shape[::-1]:
-            hint = " (rows and columns swapped?)"
+            hint = (" (every axis in reverse order: the batch axis must come first, each result "
+                    "along the last axis)")
         return f"returned shape {tuple(g.shape)}, expected shape {tuple(w.shape)}{hint}"
     if g.dtype != bool and np.isnan(g).any() and not np.isnan(w.astype(float)).any():
         return f"the result contains NaN: {_describe(got)}"
@@ -705,28 +709,55 @@ def _shows(got, wrong, want, compare):
     """True if the answer ``got`` shows the mistake whose answer is ``wrong`` (value questions).
 
     It does if it is that answer, or, for a set of options or a list of numbers, if it is wrong
-    in at least one place in the same way as ``wrong`` (an option that only this misconception
-    adds or leaves out, a count that only it gives): every wrong option names the misconceptions
-    that produce it, and an answer with two mistakes names both.
+    in every place where ``wrong`` is, in the same way (each option this misconception adds or
+    leaves out, each count it gives), whatever else it gets wrong: so an answer with two mistakes
+    names both, and a misconception is never named for an answer it explains only in part.
 
     >>> want, wrong = encode(answer({"A", "C"})), encode(answer({"A", "B", "C", "D"}))
-    >>> _shows(encode(answer({"A", "B"})), wrong, want, {"how": "exact"})
+    >>> _shows(encode(answer({"A", "B", "D"})), wrong, want, {"how": "exact"})
     True
-    >>> _shows(encode(answer({"A"})), wrong, want, {"how": "exact"})
+    >>> _shows(encode(answer({"A", "B"})), wrong, want, {"how": "exact"})  # B, but not D
     False
     """
     if _matches(got, wrong, compare):
         return True
     if want.get("kind") == "list" and got.get("kind") == "list" and got.get("items") is not None:
         g, m, w = ({item.get("value") for item in d["items"]} for d in (got, wrong, want))
-        return bool((g ^ w) & (m ^ w))
+        return bool(m ^ w) and (m ^ w) <= (g ^ w)
     g, m, w = _as_numeric(got), _as_numeric(wrong), _as_numeric(want)
     if g is None or m is None or w is None or not g.shape == m.shape == w.shape or \
             w.dtype == bool or g.dtype == bool or w.ndim != 1:
         return False
     tol = {"rtol": compare.get("rtol", 0.0), "atol": compare.get("atol", 0.0)}
     g, m, w = (x.astype(float) for x in (g, m, w))
-    return bool((~np.isclose(m, w, **tol) & np.isclose(g, m, **tol)).any())
+    footprint = ~np.isclose(m, w, **tol)
+    return bool(footprint.any() and np.isclose(g, m, **tol)[footprint].all())
+
+
+def _wrong_parts(got, want, compare):
+    """Where a set of options or a list of numbers differs from the answer, in words (an option
+    chosen that is not right, told apart from one left out), or None for another kind.
+
+    >>> _wrong_parts(encode(answer({"A", "D"})), encode(answer({"A", "B"})), {"how": "exact"})
+    'chosen but not right: D; right but not chosen: B'
+    >>> _wrong_parts(encode(answer([2, 1, 0])), encode(answer([2, 2, 0])), {"how": "exact"})
+    'wrong: entry 1 (counted from 0); the others are right'
+    """
+    if want.get("kind") == "list" and got.get("kind") == "list" and got.get("items") is not None:
+        g, w = ({str(item.get("value")) for item in d["items"]} for d in (got, want))
+        parts = [f"{what}: {', '.join(sorted(items))}" for what, items in
+                 (("chosen but not right", g - w), ("right but not chosen", w - g)) if items]
+        return "; ".join(parts) or None
+    g, w = _as_numeric(got), _as_numeric(want)
+    if g is None or w is None or g.shape != w.shape or w.ndim != 1 or w.size < 2 or \
+            w.dtype == bool or g.dtype == bool:
+        return None
+    tol = {"rtol": compare.get("rtol", 0.0), "atol": compare.get("atol", 0.0)}
+    wrong = [int(i) for i in np.flatnonzero(~np.isclose(g.astype(float), w.astype(float), **tol))]
+    if not wrong or len(wrong) == w.size:  # all wrong: nothing to tell apart
+        return None
+    entries = "entry" if len(wrong) == 1 else "entries"
+    return f"wrong: {entries} {', '.join(map(str, wrong))} (counted from 0); the others are right"
 
 
 def _judge_value(case, got, points, call, compare):
@@ -751,6 +782,9 @@ def _judge_value(case, got, points, call, compare):
     named = named_mistakes(case, got)
     lines = [f"{call}: {problem or f'{_shown(got)} is not the answer'}"]
     lines += [f"  likely mistake ({m['name']}): {m['hint']}" for m in named]
+    parts = _wrong_parts(got, want, compare) if problem is None and not named else None
+    if parts:  # no misconception explains it all: say where it is wrong
+        lines.append(f"  {parts}")
     if case.get("note") and not named:
         lines.append(f"  note: {case['note']}")
     cause = "; ".join(f"{m['name']}: {m['hint']}" for m in named) or None

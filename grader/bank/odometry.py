@@ -198,8 +198,8 @@ def _wheel_speeds_by(swapped=False, **rule):
 
 
 WHEEL_SPEED_MISTAKES = [
-    Mistake("half axle", "d is the full distance between the two wheels; how far is each wheel "
-            "from the centre the robot turns about?", _wheel_speeds_by(axle=2.0)),
+    Mistake("whole axle for each wheel", "d is the full distance between the two wheels; how "
+            "far is each wheel from the centre the robot turns about?", _wheel_speeds_by(axle=2.0)),
     Mistake("wheels swapped", "turning left (counter-clockwise) needs the RIGHT wheel "
             "faster; for clockwise the left one", _wheel_speeds_by(swapped=True)),
     Mistake("not divided by r", "these are the rims' speeds in m/s: the wheel speed is "
@@ -351,8 +351,9 @@ MISTAKES = {
                 lambda options: set(options)),
     ],
     "dof_pose": [
-        Mistake("inputs counted", "count the numbers that say where the robot is on the floor "
-                "(x, y and heading), not its motors", lambda data: 2),
+        Mistake("ways to drive it counted", "count the numbers that say where the robot is on "
+                "the floor (x, y and heading), not the ways it can be driven (its motors, or the "
+                "directions it can move in at once)", lambda data: 2),
         Mistake("pose in space", "on the floor a rigid body has 3 DoF (x, y, heading), not the "
                 "6 of a body in space", lambda data: 6),
     ],
