@@ -62,7 +62,7 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     nbformat.validate(nb)
     nbformat.validate(nbformat.read(built / "autograder" / name / f"{name}.ipynb", as_version=4))
     export = [c.source for c in nb.cells if "grader.export(" in c.source]
-    assert len(export) == 1 and assign.QUIET_EXPORT in export[0]
+    assert len(export) == 1 and "run_tests" not in export[0]  # a second, not ten: no grading
     with zipfile.ZipFile(built / "autograder" / f"{name}-autograder.zip") as zf:
         members = set(zf.namelist())
         text = {m: zf.read(m).decode() for m in members}

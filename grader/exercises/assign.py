@@ -324,23 +324,9 @@ SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDE
 """Text that must never reach a student notebook (otter left a solution or hidden test in)."""
 
 
-QUIET_EXPORT = ("from kinlab.submit import quiet_export\n"
-                "with quiet_export():  # the grading kernel's chatter shows only if the export fails\n")
-"""Put before ``grader.export(...)`` in the export cell, which it indents (see
-:mod:`kinlab.submit`)."""
-
-
-def _quiet_export(cell):
-    lines = cell.source.splitlines(keepends=True)
-    at = next((i for i, line in enumerate(lines) if line.startswith("grader.export(")), None)
-    if at is not None and QUIET_EXPORT not in cell.source:
-        body = "".join("    " + line if line.strip() else line for line in lines[at:])
-        cell.source = "".join(lines[:at]) + QUIET_EXPORT + body
-
-
 def clean_student_notebook(path):
-    """Strip widget state, outputs and execution counts from a student notebook, in place, and
-    quiet its export cell; refuse (``RuntimeError``) a notebook that still holds a solution or
+    """Strip widget state, outputs and execution counts from a student notebook, in place;
+    refuse (``RuntimeError``) a notebook that still holds a solution or
     hidden-test marker."""
     nb = nbformat.read(path, as_version=4)
     text = nbformat.writes(nb)
@@ -354,7 +340,6 @@ def clean_student_notebook(path):
         cell.metadata.pop("widgets", None)
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
-            _quiet_export(cell)
     nbformat.validate(nb)
     nbformat.write(nb, path)
     return nb

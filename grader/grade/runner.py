@@ -121,7 +121,7 @@ def _is_otter(name):
 
 
 def _is_plumbing(node):
-    if isinstance(node, ast.With) and node.body:  # with quiet_export(): grader.export(...)
+    if isinstance(node, ast.With) and node.body:  # a with block of plumbing alone
         return all(_is_plumbing(n) for n in node.body)
     if isinstance(node, ast.Import):
         return all(_is_otter(a.name) for a in node.names)
