@@ -29,7 +29,7 @@ ISSUE_MISTAKES = {
     "q2 where q1 + q2 belongs": "likely mistake (q2 for q1 + q2)",
     "a missing l1/l2": "likely mistake (link lengths missing)",
     "swapped l1/l2": "likely mistake (l1 and l2 swapped)",
-    "body velocity not rotated into the inertial frame": "rotated into the inertial frame",
+    "body velocity not rotated into the inertial frame": "needs it in the inertial frame",
     "the rotation applied with -theta": "likely mistake (rotated by -theta)",
     "half the axle length": "likely mistake (half axle)",
     "double the axle length": "likely mistake (double axle)",
@@ -491,3 +491,14 @@ def test_readme_shows_the_current_feedback():
     shown = text.split(START, 1)[1].split(END, 1)[0]
     assert shown == feedback_examples(), "README: paste tests/test_feedback.py's " \
         "feedback_examples() between the feedback-examples markers"
+
+
+def test_no_hint_prints_a_formula():
+    """A hint names the misconception and points at the idea; a formula (terms joined by an
+    operator, a transpose, a matrix product) is the line that fixes the answer, which only the
+    solutions an instructor releases hold. Code names in backticks (`*`, `@`) are words here."""
+    formula = re.compile(r"\S \+ \S|\S - \S|\S \* \S|\S / \S|@|\^T")
+    found = [(a, k, m.name, m.hint) for a in ASSIGNMENTS for k, ms in catalogue(a).items()
+             for m in ms if formula.search(re.sub(r"`[^`]*`", "", m.hint))]
+    assert found == [], found
+    assert formula.search("px = l1 cos q1 + l2 cos(q1 + q2)") and formula.search("-R^T p")

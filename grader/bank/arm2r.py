@@ -135,11 +135,11 @@ MISTAKES = {
                 "counter-clockwise (check the signs in front of the sines)",
                 lambda q1, q2, l1, l2: arm2r.fk_2r(-np.asarray(q1, float), -np.asarray(q2, float),
                                                    l1, l2)),
-        Mistake("link lengths missing", "the link lengths are missing: px = l1 cos q1 + "
-                "l2 cos(q1 + q2), not cos q1 + cos(q1 + q2)",
+        Mistake("link lengths missing", "the link lengths are missing: each link "
+                "moves the tip by its length along its direction, not by 1",
                 lambda q1, q2, l1, l2: arm2r.fk_2r(q1, q2, 1.0, 1.0)),
-        Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2 (angles add along the "
-                "chain), not q2", _fk_q2_for_sum),
+        Mistake("q2 for q1 + q2", "a joint turns everything after it: the second link's "
+                "direction counts both joints' angles", _fk_q2_for_sum),
         Mistake("theta = q2", "the tip's orientation is the second link's direction, which "
                 "turns with both joints", _fk_theta_q2),
         Mistake("l1 and l2 swapped", "l1 is the first link (from the base), l2 the second",
@@ -154,7 +154,7 @@ MISTAKES = {
                 lambda *a: _swap_xy(arm2r.fk_2r(*a))),
     ],
     "joint_positions_2r": [
-        Mistake("q2 for q1 + q2", "the second link's direction is q1 + q2, not q2",
+        Mistake("q2 for q1 + q2", "a joint turns everything after it: the second link's direction counts both joints",
                 _joints_q2_for_sum),
         Mistake("l1 and l2 swapped", "l1 is the first link (from the base), l2 the second",
                 lambda q1, q2, l1, l2: arm2r.joint_positions_2r(q1, q2, l2, l1)),
@@ -172,14 +172,14 @@ MISTAKES = {
               Mistake("degrees", "the joint angles came back in degrees; return radians (do not "
                       "call np.degrees/np.rad2deg)", lambda *a, **k: tuple(
                           np.degrees(q) for q in arm2r.ik_2r(*a, **k))),
-              Mistake("atan for atan2", "np.arctan(py / px) loses the quadrant (it is off by pi "
-                      "when px < 0): use np.arctan2(py, px)", _ik_q1(lambda py, px: np.arctan(
+              Mistake("atan for atan2", "np.arctan of a ratio loses the quadrant (it is off by pi "
+                      "when px < 0): numpy's two-argument arctangent keeps it", _ik_q1(lambda py, px: np.arctan(
                           py / px))),
               Mistake("atan2 arguments swapped", "np.arctan2 takes (y, x): the direction of the "
                       "target is np.arctan2(py, px), not np.arctan2(px, py)",
                       _ik_q1(lambda py, px: np.arctan2(px, py))),
-              Mistake("atan for atan2 (q2)", "np.arctan(s2 / c2) loses the quadrant of q2 (off "
-                      "by pi when cos q2 < 0): use np.arctan2(s2, c2)",
+              Mistake("atan for atan2 (q2)", "np.arctan of a ratio loses the quadrant of q2 (off "
+                      "by pi when cos q2 < 0): numpy's two-argument arctangent keeps it",
                       _ik_q2(lambda q2: np.arctan(np.tan(q2)))),
               Mistake("atan2 arguments swapped (q2)", "np.arctan2 takes the sine first: the "
                       "angle of (c2, s2) is np.arctan2(s2, c2)",
@@ -187,8 +187,8 @@ MISTAKES = {
     "jacobian_2r": [
         Mistake("transpose", "column j of J is the tip's velocity when joint j alone turns at unit "
                 "rate; your matrix has them as rows", transposed(arm2r.jacobian_2r)),
-        Mistake("q2 for q1 + q2", "link 2 points along q1 + q2 (angles add along the chain), so "
-                "its terms depend on both joints", lambda q1, q2, l1, l2: _jacobian_q2_for_sum(
+        Mistake("q2 for q1 + q2", "a joint turns everything after it: link 2's direction "
+                "counts both joints' angles, so its terms depend on both", lambda q1, q2, l1, l2: _jacobian_q2_for_sum(
                     q1, q2, l1, l2)),
         Mistake("derivative sign", "the derivative of cos is -sin: the px row carries the minus "
                 "signs", lambda *a: arm2r.jacobian_2r(*a) * [[-1.0], [-1.0]]),
@@ -244,11 +244,12 @@ MISTAKES = {
         Mistake("boundary counted as two", "on a circle of the workspace's edge the two elbow "
                 "branches coincide (q2 = 0 or pi): one solution, not two",
                 lambda t: _ik_count_rule(*t, boundary=2)),
-        Mistake("boundary out of reach", "a target exactly at distance l1 + l2 or |l1 - l2| "
-                "is reachable (|cos q2| = 1): one solution, not none",
+        Mistake("boundary out of reach", "a target exactly on the outer or the inner circle "
+                "of the workspace is reachable, with the arm stretched or folded: one solution, "
+                "not none",
                 lambda t: _ik_count_rule(*t, boundary=0)),
-        Mistake("inner circle forgotten", "the workspace is a ring: a target closer than "
-                "|l1 - l2| to the base is out of reach too",
+        Mistake("inner circle forgotten", "the workspace is a ring: a target too close to the "
+                "base is out of reach too",
                 lambda t: _ik_count_rule(*t, inner=False)),
     ],
     "singular": [

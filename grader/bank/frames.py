@@ -25,10 +25,10 @@ def _axes_defects(M):
 
 MISTAKES = {
     "from_coords": [Mistake("rows as basis", "you combined the rows of B; the basis vectors are "
-                            "its columns (p = B @ c)", lambda B, c: frames.from_coords(swap_last(
-                                np.asarray(B, float)), c))],
-    "to_coords": [Mistake("no transpose", "coordinates are projections on the basis vectors: "
-                          "c = B.T @ p (for an orthonormal basis the inverse is the transpose)",
+                            "its columns: which axis does each coordinate scale?",
+                            lambda B, c: frames.from_coords(swap_last(np.asarray(B, float)), c))],
+    "to_coords": [Mistake("no transpose", "coordinates undo from_coords: each one is the "
+                          "projection of p on one basis vector (what undoes an orthonormal B?)",
                           lambda B, p: frames.from_coords(B, p))],
     "right_handed": [
         Mistake("left-handed frames accepted", "a frame whose axes are orthonormal but with "

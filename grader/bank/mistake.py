@@ -38,7 +38,7 @@ def transposed(ref):
 
 DEGREES_HINT = ("the angle was treated as degrees; all angles in code are radians (do not call "
                 "np.radians/np.deg2rad on them)")
-SIN_COS_HINT = ("sin and cos are swapped: the result is the value at pi/2 - theta; the cosine "
+SIN_COS_HINT = ("sin and cos are swapped: at angle 0 a rotation is the identity, so the cosine "
                 "goes on the diagonal (x uses cos, y uses sin)")
 
 

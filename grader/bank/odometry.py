@@ -108,20 +108,20 @@ def _odometry_mistakes(variant, each):
         Mistake("heading at the end of the step", f"{each} step moved along the heading it ends "
                 "with; Euler uses the heading at the START of the step (theta before adding "
                 "dtheta)", variant(heading="end")),
-        Mistake("sin and cos swapped", "dx and dy are swapped: dx = ds cos(heading), "
-                "dy = ds sin(heading)", variant(swap_xy=True)),
-        Mistake("missing 1/2", "the distance of a step is ds = r (dphi_l + dphi_r) / 2: the "
-                "factor 1/2 is missing", variant(ds_factor=2.0)),
-        Mistake("r left out of the turn", "the heading change is dtheta = r (dphi_r - dphi_l) / d: "
-                "the wheel radius r is missing", variant(r_in_turn=False)),
+        Mistake("sin and cos swapped", "dx and dy are swapped: at heading 0 the robot moves "
+                "along x", variant(swap_xy=True)),
+        Mistake("missing 1/2", "the centre travels the MEAN of the two wheels' "
+                "distances, not their sum", variant(ds_factor=2.0)),
+        Mistake("r left out of the turn", "the turn comes from the difference of the "
+                "distances the rims travel (in m): the wheel radius r is missing", variant(r_in_turn=False)),
         Mistake("exact, heading at the start", "method='exact' moves along the chord at the "
-                "heading halfway through the turn, theta + dtheta/2, not theta",
+                "heading halfway through the turn, not the heading it starts with",
                 variant(heading="chord at start")),
         Mistake("exact, heading at the end", "method='exact' moves along the chord at the "
-                "heading halfway through the turn, theta + dtheta/2, not theta + dtheta",
+                "heading halfway through the turn, not the heading it ends with",
                 variant(heading="chord at end")),
-        Mistake("np.sinc is normalised", "np.sinc(x) is sin(pi x) / (pi x): the chord factor "
-                "sin(u) / u for u = dtheta/2 is np.sinc(dtheta / (2 pi))",
+        Mistake("np.sinc is normalised", "np.sinc is the normalised sinc, with pi inside its sine: "
+                "check what you pass it against the chord factor of the chapter",
                 variant(heading="sinc unnormalised")),
     ]
 
@@ -163,9 +163,9 @@ def _axle_mistakes(ref):
                 "wheels, do not halve it", lambda *a, **k: _call_axle(ref, 0.5, list(a), k)),
         Mistake("double axle", "theta_dot is half the expected value: divide by d, the full axle "
                 "length, not by 2 d", lambda *a, **k: _call_axle(ref, 2.0, list(a), k)),
-        Mistake("turn sign", "the turn has the wrong sign: theta_dot = r (phi_dot_r - phi_dot_l) "
-                "/ d, right wheel minus left, so a faster right wheel turns left (the wheels "
-                "swapped, or the difference taken the other way round)", _swap_wheels(ref)),
+        Mistake("turn sign", "the turn has the wrong sign: a faster right wheel turns the robot "
+                "left, counter-clockwise (the wheels swapped, or the difference taken the other "
+                "way round)", _swap_wheels(ref)),
     ]
 
 
@@ -259,10 +259,10 @@ def _method_mistakes(ref):
     """The mistakes of the method asked for, shared by odometry_step and integrate_odometry."""
     return [
         Mistake("euler for midpoint", "this is the Euler update; method='midpoint' moves along "
-                "the heading halfway through the step, theta + dtheta/2",
+                "the heading halfway through the step",
                 _as_method(ref, "midpoint", "euler")),
         Mistake("midpoint for exact", "this is the midpoint rule; method='exact' follows the "
-                "arc: its chord is shorter than ds, by the factor sinc(dtheta/2)",
+                "arc: its chord is shorter than the distance travelled along it",
                 _as_method(ref, "exact", "midpoint")),
     ]
 
@@ -281,24 +281,24 @@ MISTAKES = {
                 lambda v, a, L: steered.tricycle_velocity(v, np.radians(a), L)),
     ],
     "body_velocity": _axle_mistakes(diffdrive.body_velocity) + [
-        Mistake("missing 1/2", "x_dot = r (phi_dot_l + phi_dot_r) / 2, the mean of the two wheel "
-                "speeds: the factor 1/2 is missing", _body_velocity_scaled(2.0, 1.0)),
-        Mistake("r left out of the turn", "theta_dot = r (phi_dot_r - phi_dot_l) / d: the wheel "
-                "radius r is missing", _body_velocity_scaled(1.0, None)),
+        Mistake("missing 1/2", "the centre moves at the MEAN of the two wheels' rim speeds, not at "
+                "their sum", _body_velocity_scaled(2.0, 1.0)),
+        Mistake("r left out of the turn", "the turn comes from the difference of the rims' "
+                "speeds (in m/s): the wheel radius r is missing", _body_velocity_scaled(1.0, None)),
     ],
     "body_to_inertial": [
-        Mistake("not rotated", "the body velocity must be rotated into the inertial frame: "
-                "rotz(theta) @ xi_R", _not_rotated),
-        Mistake("rotated by -theta", "you rotated by -theta (the transpose of rotz(theta)); "
-                "the inertial velocity is rotz(theta) @ xi_R",
+        Mistake("not rotated", "the body velocity is written in the robot's axes; the "
+                "answer needs it in the inertial frame's, turned by the heading", _not_rotated),
+        Mistake("rotated by -theta", "you turned by -theta: the robot's axes are turned by "
+                "+theta from the inertial ones, and so is what is written in them",
                 lambda xi_R, theta: diffdrive.body_to_inertial(xi_R, -np.asarray(theta, float))),
         Mistake("sin and cos swapped", SIN_COS_HINT, lambda xi_R, theta: diffdrive.body_to_inertial(
             xi_R, np.pi / 2 - np.asarray(theta, float))),
     ],
     "odometry_step": _axle_mistakes(diffdrive.odometry_step)
     + _odometry_mistakes(_step_variant, "the") + [
-        Mistake("euler for exact", "this is the Euler update; method='exact' follows the arc: "
-                "heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
+        Mistake("euler for exact", "this is the Euler update; method='exact' follows the arc "
+                "of the step, whose chord is shorter and turned by half the step's turn",
                 _euler_for_exact(diffdrive.odometry_step)),
     ] + _method_mistakes(diffdrive.odometry_step),
     "integrate_odometry": _axle_mistakes(diffdrive.integrate_odometry)
@@ -308,7 +308,7 @@ MISTAKES = {
                 diffdrive.integrate_odometry(dl, dr, r, d, [0.0, 0.0, np.asarray(pose0, float)[2]],
                                              method)),
         Mistake("euler for exact", "these are Euler steps; method='exact' (the default) follows "
-                "the arc: heading theta + dtheta/2 and chord ds * sinc(dtheta/2)",
+                "the arc of each step, whose chord is shorter and turned by half its turn",
                 _euler_for_exact(diffdrive.integrate_odometry)),
     ] + _method_mistakes(diffdrive.integrate_odometry),
     "tricycle_trace": [
@@ -343,8 +343,9 @@ MISTAKES = {
     ],
     "holonomic": [
         Mistake("every velocity constraint non-holonomic", "a constraint on velocities is "
-                "holonomic when it integrates to one on positions: x_dot = r phi_dot gives "
-                "x = r phi + const", lambda options: letters(options, lambda o: o == "position")),
+                "holonomic when it integrates to one on positions (a wheel rolling on a rail: "
+                "where it is follows from how far it turned)",
+                lambda options: letters(options, lambda o: o == "position")),
         Mistake("reachable means holonomic", "reaching every pose (turn, drive, turn) does not "
                 "make a constraint holonomic: the e-puck and the car still cannot move sideways, "
                 "and where they end depends on the path",
@@ -364,18 +365,18 @@ MISTAKES = {
     ],
     "circle_wheels": [Mistake(m.name, m.hint, lambda c, m=m: np.asarray(m.wrong(*c)).tolist())
                       for m in WHEEL_SPEED_MISTAKES] + [
-        Mistake("omega = v R", "on a circle of radius R at speed v the turn rate is omega = "
-                "v / R", lambda c: _wheel_rule(c[0], c[0] * c[0] / c[1] if c[1] else 0.0,
+        Mistake("omega = v R", "on a circle the turn rate is the speed over the radius: "
+                "a wider circle turns slower", lambda c: _wheel_rule(c[0], c[0] * c[0] / c[1] if c[1] else 0.0,
                                                *c[2:])),
     ],
     "odometry_from_ticks": [
         Mistake("steps as radians", "encoder readings count steps, not radians: how many steps "
                 "make one turn of the wheel, and how many radians is a turn?",
                 _ticks_wrong(scale=1000.0)),
-        Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
-                "for radians", _ticks_wrong(scale=1.0)),
+        Mistake("revolutions as radians", "steps over steps per revolution counts "
+                "revolutions; how many radians is one?", _ticks_wrong(scale=1.0)),
         Mistake("euler for midpoint", "this is the Euler update; the midpoint rule moves along the "
-                "heading halfway through each step, theta + dtheta/2", _ticks_wrong(method="euler")),
+                "heading halfway through each step", _ticks_wrong(method="euler")),
     ],
     "wheel_speeds": WHEEL_SPEED_MISTAKES,
     "calibrate_drive": [
@@ -384,8 +385,8 @@ MISTAKES = {
         Mistake("half axle", "your d is half the one the chapter uses: d is the full distance "
                 "between the wheels, and in a spin each wheel is d/2 from the centre",
                 _calibrate_wrong(axle_factor=0.5)),
-        Mistake("revolutions as radians", "steps / steps_per_rev is in revolutions; times 2 pi "
-                "for the wheel angle in radians", _calibrate_wrong(angle_scale=1.0)),
+        Mistake("revolutions as radians", "steps over steps per revolution counts "
+                "revolutions; the wheel angle is in radians", _calibrate_wrong(angle_scale=1.0)),
     ],
 }
 """The catalogue of this assignment: wrong versions of its functions, wrong answers to its

@@ -81,8 +81,8 @@ MISTAKES = {
     "is_rotation": [Mistake("determinant not checked", "an improper rotation (det R = -1: a "
                             "reflection, maybe combined with a rotation) has orthonormal columns "
                             "too: also check det R = +1", _orthogonal_only)],
-    "rotation_from_axes": [Mistake("transpose", "you built R_BA (B_i . A_j); R_AB[i, j] = A_i . B_j: "
-                                   "columns are B's axes expressed in A",
+    "rotation_from_axes": [Mistake("transpose", "you built R_BA: the columns of R_AB "
+                                   "are B's axes, written in A",
                                    lambda A, B: rotations.rotation_from_axes(B, A))],
     "R_AB_drawn": [
         Mistake("transpose", "you wrote B's axes as the rows: the COLUMNS of R_AB are B's axes "
@@ -134,13 +134,14 @@ MISTAKES = {
     "angle_R3": [
         Mistake("degrees", "the angle in radians, as everywhere in code",
                 lambda R: np.degrees(rotations.axis_angle(R)[1])),
-        Mistake("trace without the 1", "the trace of a rotation is 1 + 2 cos(angle): the 1 is the "
-                "axis itself, which stays put", lambda R: float(np.arccos(np.clip(
+        Mistake("trace without the 1", "the trace of a rotation also counts its axis, "
+                "which stays put whatever the angle", lambda R: float(np.arccos(np.clip(
                     np.trace(R) / 2, -1, 1)))),
     ],
     "axis_R3": [
-        Mistake("axis sign flipped", "the antisymmetric part is (R - R^T) / 2, not (R^T - R) / 2: "
-                "the axis came out reversed", lambda R: -rotations.axis_angle(R)[0]),
+        Mistake("axis sign flipped", "the antisymmetric part was taken the other way round: "
+                "the axis came out reversed (check it against the turn's sense)",
+                lambda R: -rotations.axis_angle(R)[0]),
         Mistake("axis not normalised", "the antisymmetric part gives sin(angle) times the axis: "
                 "divide by its length to get a unit axis",
                 lambda R: np.sin(rotations.axis_angle(R)[1]) * rotations.axis_angle(R)[0]),

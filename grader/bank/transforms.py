@@ -72,14 +72,17 @@ _inverse = transforms.invert_transform
 MISTAKES = {
     "homogeneous": [Mistake("translation in the last row", "the translation p goes in the last "
                             "column; the last row is [0, 0, 0, 1]", _homogeneous_row)],
-    "transform_point": [Mistake("translation missing", "you rotated the point but did not add the "
-                                "translation: Q_A = R Q_B + p", _transform_no_translation)],
+    "transform_point": [Mistake("translation missing", "you rotated the point but did not move it: the "
+                                "origin of B is not at A's origin", _transform_no_translation)],
     "invert_transform": [
-        Mistake("transposed the whole matrix", "only the rotation block is transposed; the "
-                "translation of the inverse is -R^T p", lambda T: swap_last(np.asarray(T, float))),
-        Mistake("translation not rotated", "the translation of the inverse is -R^T p, not -p",
+        Mistake("transposed the whole matrix", "only the rotation block of the inverse is the "
+                "transpose; its translation says where A's origin is, seen from B",
+                lambda T: swap_last(np.asarray(T, float))),
+        Mistake("translation not rotated", "-p is written in A's axes; the inverse needs "
+                "it in B's",
                 _invert_minus_p),
-        Mistake("translation sign", "the translation of the inverse is -R^T p (note the minus)",
+        Mistake("translation sign", "the inverse goes back: its translation points "
+                "from B's origin to A's, not the other way",
                 _invert_plus),
     ],
     "fk_scara": [
@@ -100,17 +103,18 @@ MISTAKES = {
             np.radians(q1), np.radians(q2), d3, np.radians(q4), *a)),
     ],
     "origin_B_in_A": [
-        Mistake("inverse taken", "the origin of B, written in A, is the translation p of T_AB "
-                "itself: T_AB @ [0, 0, 0, 1]; no inverse is needed",
+        Mistake("inverse taken", "T_AB already maps B coordinates to A ones: "
+                "B's origin is the point 0 of B; no inverse is needed",
                 lambda T: transforms.invert_transform(T)[:3, 3]),
     ],
     "origin_A_in_B": [
-        Mistake("translation not rotated", "the origin of A in B is -R^T p: the vector -p is "
-                "written in A's axes and must be rotated into B's", lambda T: _invert_minus_p(T)[:3, 3]),
-        Mistake("translation sign", "the origin of A in B is -R^T p (note the minus)",
+        Mistake("translation not rotated", "the vector from B's origin to A's is written "
+                "in A's axes; the answer needs it in B's", lambda T: _invert_minus_p(T)[:3, 3]),
+        Mistake("translation sign", "A's origin seen from B points from B to A, "
+                "the opposite of p",
                 lambda T: _invert_plus(T)[:3, 3]),
-        Mistake("rotated by R instead of R^T", "-R p rotates the wrong way: from B to A you "
-                "rotate by R^T (the inverse of R)",
+        Mistake("rotated by R instead of R^T", "R maps B's axes into A's; the answer goes "
+                "the other way, from A to B",
                 lambda T: -np.asarray(T, float)[:3, :3] @ np.asarray(T, float)[:3, 3]),
     ],
     "camera_to_world": [

@@ -1,6 +1,6 @@
 # fk_2r that points the second link along q2 instead of q1 + q2.
 # expect: likely mistake (q2 for q1 + q2)
-# expect: angles add along the chain
+# expect: a joint turns everything after it
 import numpy as np
 
 

@@ -1,6 +1,6 @@
 # body_to_inertial that returns the body velocity as it is, not rotated into the inertial frame.
 # expect: likely mistake (not rotated)
-# expect: rotated into the inertial frame
+# expect: the answer needs it in the inertial frame
 import numpy as np
 
 

@@ -1,6 +1,6 @@
 # body_to_inertial with sin and cos swapped (once called "not rotated": right at theta = pi/2 only).
 # expect: likely mistake (sin and cos swapped)
-# expect: the value at pi/2 - theta
+# expect: the cosine goes on the diagonal
 import numpy as np
 
 
