@@ -105,7 +105,9 @@ def bwrap_prefix(hide, binds):
     """The bubblewrap command that the runner is started under, or ``None`` where bubblewrap is
     missing or the container refuses it namespaces. The system is seen read-only, ``/tmp`` and
     the folders of ``hide`` are empty, ``binds`` (``(path, writable)``) are bound back at their own
-    paths; no network, a PID namespace of its own (the runner may kill every process it sees)."""
+    paths (the Python install among them: a venv under ``/tmp``, as in a checkout there, would
+    vanish under the empty ``/tmp``); no network, a PID namespace of its own (the runner may kill
+    every process it sees)."""
     bwrap = shutil.which("bwrap")
     if bwrap is None:
         return None
@@ -218,8 +220,10 @@ def grade(source, submission, lib, isolation="auto"):
         work = tempfile.mkdtemp(prefix="kinlab-work-")  # the worker's own, and empty
         if os.geteuid() == 0:
             os.chown(work, job["uid"], job["uid"])
+        python = [(folder, False) for folder in dict.fromkeys(
+            os.path.realpath(f) for f in (sys.prefix, sys.base_prefix))]  # seen again if hidden
         prefix = None if isolation == "uid" else bwrap_prefix(
-            [source.parent], [(lib, False), (work, True)])
+            [source.parent], [(lib, False), (work, True), *python])
         if prefix is None and isolation == "bwrap":
             raise RuntimeError("bubblewrap was asked for, but it is missing or refused here")
         job["pid_namespace"] = prefix is not None
