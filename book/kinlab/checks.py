@@ -47,14 +47,13 @@ from typing import Any
 
 import numpy as np
 
-from .diagnose import as_array, diagnose, difference, within
+from .diagnose import TOLERANCE, as_array, diagnose, difference, within
 from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_MESSAGE, MAX_NDIM, MAX_TEXT, error, text
 
 __all__ = ["encode", "decode", "answer", "form_problem", "evaluate", "judge", "check",
            "check_cases", "check_group", "hidden_feedback", "load_cases", "by_function", "Verdict",
            "MAX_ITEMS", "counted", "joined", "hidden_checks"]
 
-_DEFAULT_TOL = 1e-9
 
 
 # --------------------------------------------------------------------------- plain data
@@ -621,7 +620,7 @@ def _ik_residual_ok(case, got, reference):
     pose = reference["fk_2r"](q[0], q[1], c["l1"], c["l2"])
     target = np.asarray(c["target"], dtype=float)
     residual = float(np.max(np.abs(np.asarray(pose)[..., :2] - target)))
-    ok = residual <= c.get("atol", _DEFAULT_TOL) * (1 + c["l1"] + c["l2"])
+    ok = residual <= c.get("atol", TOLERANCE) * (1 + c["l1"] + c["l2"])
     sign = np.sign(np.sin(np.asarray(q[1], dtype=float)))
     want = 1 if c.get("elbow", "down") == "down" else -1
     branch_ok = bool(np.all((sign == want) | (np.abs(np.sin(q[1])) < 1e-6)))

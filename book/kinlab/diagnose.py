@@ -29,9 +29,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Diagnosis", "diagnose", "as_array", "component_names", "within", "difference"]
+__all__ = ["Diagnosis", "diagnose", "as_array", "component_names", "within", "difference",
+           "TOLERANCE"]
 
-_DEFAULT_TOL = 1e-9
+TOLERANCE = 1e-9
+"""The relative and absolute tolerance of a comparison that names none: the one home of it (the
+question bank's default comparison, ``grader.bank.question.TOLERANCE``, is made of it)."""
 
 _SCALES = [(2.0, "twice the expected value (an extra factor 2, or a missing 1/2)"),
            (0.5, "half the expected value (a missing factor 2, or an extra 1/2)"),
@@ -63,8 +66,8 @@ def within(got, want, compare):
     >>> within(np.array([1.0, np.pi]), np.array([1.0 + 1e-12, -np.pi]), {"angles": True})
     array([ True,  True])
     """
-    rtol = compare.get("rtol", _DEFAULT_TOL)
-    atol = compare.get("atol", _DEFAULT_TOL)
+    rtol = compare.get("rtol", TOLERANCE)
+    atol = compare.get("atol", TOLERANCE)
     with np.errstate(invalid="ignore"):
         return (np.abs(difference(got, want, compare))
                 <= atol + rtol * np.abs(np.asarray(want, dtype=float)))

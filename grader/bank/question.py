@@ -15,10 +15,12 @@ its mistakes and, for a function, how its results are compared and named.
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from kinlab.diagnose import TOLERANCE as _TOL
+
 from .. import ROOT
 
-TOLERANCE = {"how": "allclose", "rtol": 1e-9, "atol": 1e-9}
-"""The comparison of every function question that names none."""
+TOLERANCE = {"how": "allclose", "rtol": _TOL, "atol": _TOL}
+"""The comparison of every function question that names none (kinlab's default tolerance)."""
 HEADING = dict(TOLERANCE, angle_index=[2])
 """Poses [x, y, theta]: the heading compared by its wrapped difference."""
 ASKS = ("transcribe", "apply", "reason")
