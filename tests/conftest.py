@@ -91,9 +91,27 @@ def our_processes():
 
 
 @pytest.fixture(scope="session")
-def served():
-    """Build the site once (-W), serve its HTML on 127.0.0.1; yields the base URL."""
-    built = site.build_site(site.REPO)
+def build_dir(tmp_path_factory):
+    """The session's build folder, what ``_build/`` is to ``python -m grader build`` (the student
+    folders, autograders, the site, venv caches): tests build here, never into the checkout's
+    ``_build/``, so two test runs on one machine cannot meet. ``KINLAB_TEST_BUILD`` names a folder
+    to reuse across runs instead (a faster loop while editing; CI never sets it)."""
+    reuse = os.environ.get("KINLAB_TEST_BUILD")
+    path = Path(reuse).resolve() if reuse else tmp_path_factory.mktemp("project") / "_build"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+@pytest.fixture(scope="session")
+def site_built(build_dir):
+    """The real site, built once per session into ``build_dir`` (``build_site``, -W)."""
+    return site.build_site(site.REPO, output=build_dir.parent)
+
+
+@pytest.fixture(scope="session")
+def served(site_built):
+    """The session's site, served on 127.0.0.1; yields the base URL."""
+    built = site_built
     handler = functools.partial(_QuietHandler, directory=str(built.html))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     thread = threading.Thread(target=server.serve_forever, daemon=True)

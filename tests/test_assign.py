@@ -20,7 +20,6 @@ import pytest
 
 from grader.exercises import assign
 from grader.exercises.assign import STUDENT_REQUIREMENTS, render_tests, solution_source
-from grader import ROOT
 from grader.bank import ASSIGNMENTS, all_cases
 from grader.site.exercises import refresh, view_paths
 
@@ -28,15 +27,14 @@ pytestmark = pytest.mark.slow
 NAMES = list(ASSIGNMENTS)
 QUESTIONS = {name: list(all_cases(name)) for name in NAMES}
 """The graded questions of each assignment (functions and values), as otter names its tests."""
-BUILD = ROOT / "_build"
 CORPUS = Path(__file__).parent / "corpus" / "wrong"
 
 
 @pytest.fixture(scope="module")
-def built():
-    """The student folders and autograders under _build/ (regenerated only if stale)."""
-    refresh(BUILD)
-    return BUILD
+def built(build_dir):
+    """The student folders and autograders of the session's build (regenerated if stale)."""
+    refresh(build_dir)
+    return build_dir
 
 
 def otter_run(zip_path, notebook, out):
@@ -160,10 +158,10 @@ def test_otter_scores_solutions_full_blank_zero_and_wrong_less(built, name, tmp_
 
 # ----------------------------------------------------------------------------- fresh venv
 
-def student_venv():
-    """A venv with only the student requirements, cached under _build/ by their hash."""
+def student_venv(build):
+    """A venv with only the student requirements, cached in the build folder by their hash."""
     req = "\n".join(STUDENT_REQUIREMENTS) + "\n"
-    venv = BUILD / f".student-venv-{hashlib.sha256(req.encode()).hexdigest()[:12]}"
+    venv = build / f".student-venv-{hashlib.sha256(req.encode()).hexdigest()[:12]}"
     python = venv / "bin" / "python"
     if not (venv / ".complete").is_file():
         subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
@@ -206,7 +204,7 @@ print("EXPORT_ERR", json.dumps([o["text"] for c in export for o in c.outputs if 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_student_notebook_runs_in_a_fresh_venv_with_only_its_requirements(built, name, tmp_path):
-    python = student_venv()
+    python = student_venv(built)
     work = tmp_path / name
     shutil.copytree(built / "student" / name, work)
     (tmp_path / "solutions.py").write_text(solution_source(name))

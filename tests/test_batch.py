@@ -17,6 +17,7 @@ from grader import grade
 
 from grader.exercises import samples
 from grader.exercises.assign import otter_run
+from grader.site.exercises import refresh
 from grader.bank import REFERENCE
 from grader import bank
 from grader.bank import all_cases
@@ -241,22 +242,17 @@ def otter_scores(zip_path, notebook, out):
 ASSIGNMENTS = list(bank.ASSIGNMENTS)
 
 
-def otter_outputs(name, tmp_path):
-    """(build folder, autograder zip) of ``name``: ``_build`` if assigned, else built here."""
-    build = ROOT / "_build"
-    zip_path = build / "autograder" / f"{name}-autograder.zip"
-    if not zip_path.exists() or not (build / "student" / name / f"{name}.ipynb").exists():
-        from grader.exercises.assign import assign_one
-        build = tmp_path / "build"
-        zip_path = assign_one(name, build)[1]
-    return build, zip_path
+def otter_outputs(name, build):
+    """(build folder, autograder zip) of ``name``, from the session's build (made if stale)."""
+    refresh(build)
+    return build, build / "autograder" / f"{name}-autograder.zip"
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ASSIGNMENTS)
-def test_scores_equal_otter_run(tmp_path, name):
+def test_scores_equal_otter_run(tmp_path, name, build_dir):
     """Correct, blank, partial and float32 samples: our per-question scores are otter's own."""
-    build, zip_path = otter_outputs(name, tmp_path)
+    build, zip_path = otter_outputs(name, build_dir)
     folder = samples.write(name, build, tmp_path / "samples")
     run = grade.grade(name, [folder], tmp_path / "ours", jobs=2, progress=False, summary=False)
     ours = {Path(e["submission"]).stem: e["scores"] for e in run.entries}
@@ -267,10 +263,10 @@ def test_scores_equal_otter_run(tmp_path, name):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ASSIGNMENTS)
-def test_known_wrong_scores_equal_otter_run(tmp_path, name, wrong):
+def test_known_wrong_scores_equal_otter_run(tmp_path, name, wrong, build_dir):
     """The known-wrong corpus (``tests/corpus/wrong/<a>/``, as notebooks: ``wrong`` of
     conftest.py): our per-question scores must be otter's own."""
-    build, zip_path = otter_outputs(name, tmp_path)
+    build, zip_path = otter_outputs(name, build_dir)
     made = wrong(name, samples.make(name, build)["correct"], tmp_path / "subs")
     if not made:
         pytest.skip(f"no known-wrong corpus for {name}")

@@ -16,7 +16,6 @@ import pytest
 from grader import grade
 
 from grader.exercises import samples
-from grader import ROOT
 from grader.bank import ASSIGNMENTS, all_cases
 from grader.exercises.gradescope import grading_venv, run_like_gradescope, zip_requirements
 from grader.grade.submissions import PLACEHOLDER
@@ -24,18 +23,18 @@ from grader.site.exercises import refresh
 from kinlab.checks import decode
 
 pytestmark = pytest.mark.slow
-BUILD = ROOT / "_build"
 
 
 @pytest.fixture(scope="module")
-def built():
-    refresh(BUILD)
-    return BUILD
+def built(build_dir):
+    refresh(build_dir)
+    return build_dir
 
 
 @pytest.fixture(scope="module")
 def python(built):
-    return grading_venv(zip_requirements(built / "autograder" / "arm2r-autograder.zip"))
+    return grading_venv(zip_requirements(built / "autograder" / "arm2r-autograder.zip"),
+                        cache=built)
 
 
 def _write(nb, folder, name):

@@ -18,12 +18,10 @@ import pytest
 
 import solutions
 from grader.exercises.assign import read_master, render_tests
-from grader import ROOT
 from grader.bank import ASSIGNMENTS, all_cases
 from grader.site.exercises import refresh, view_paths
 
 pytestmark = pytest.mark.slow
-BUILD = ROOT / "_build"
 MIN_CODE = 22  # shorter lines (``return T``, ``c, s = ...``) are too generic to be evidence
 
 
@@ -152,28 +150,19 @@ def _texts(path):
     yield str(path), text
 
 
-def public_files(include_site):
-    files = [p for p in (BUILD / "student").rglob("*") if p.is_file()]
+def public_files(build, include_site):
+    files = [p for p in (build / "student").rglob("*") if p.is_file()]
     for name in ASSIGNMENTS:
         files += list(view_paths(name))
     if include_site:
-        files += [p for p in (BUILD / "html").rglob("*") if p.is_file()]
+        files += [p for p in (build / "html").rglob("*") if p.is_file()]
     return files
 
 
-def _site_built():
-    try:
-        from grader.site.build import build_site
-    except ImportError:
-        return False
-    build_site()
-    return True
-
-
 @pytest.fixture(scope="module")
-def public():
-    refresh(BUILD)
-    return public_files(include_site=_site_built())
+def public(build_dir, site_built):
+    refresh(build_dir)
+    return public_files(build_dir, include_site=True)
 
 
 def _leaks(files, needles):
@@ -226,15 +215,13 @@ def test_no_hidden_test_in_public_outputs(public):
     assert not _leaks(public, hidden_markers())
 
 
-def test_the_site_shows_the_exercises_and_offers_the_download(public):
-    html_files = {p.name for p in public if p.suffix == ".html"}
-    if not html_files:
-        pytest.skip("grader.site.build_site is not available: only the student folders tested")
+def test_the_site_shows_the_exercises_and_offers_the_download(public, site_built):
+    assert {p.name for p in public if p.suffix == ".html"}
     for a in ASSIGNMENTS.values():
-        page = BUILD / "html" / "book" / a.chapter / "exercise.html"
+        page = site_built.html / "book" / a.chapter / "exercise.html"
         text = page.read_text()
         assert f"{a.name}-student.zip" in text and "grader.check" in text
-        assert list((BUILD / "html" / "_downloads").rglob(f"{a.name}-student.zip"))
+        assert list((site_built.html / "_downloads").rglob(f"{a.name}-student.zip"))
 
 
 def test_student_notebook_metadata_holds_nothing_private(public):

@@ -6,7 +6,6 @@ import nbformat
 import pytest
 
 from grader.exercises import samples
-from grader import ROOT
 from grader.bank import ASSIGNMENTS
 from grader.site.exercises import refresh
 
@@ -22,8 +21,8 @@ def test_committed_samples_are_valid_notebooks(name):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", NAMES)
-def test_committed_samples_are_those_made_from_the_current_build(name):
-    build = ROOT / "_build"
+def test_committed_samples_are_those_made_from_the_current_build(name, build_dir):
+    build = build_dir
     refresh(build)
     for kind, nb in samples.make(name, build).items():
         nbformat.validate(nbformat.from_dict(nb))

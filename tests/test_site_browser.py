@@ -4,9 +4,10 @@ Checks per page: math is typeset by MathJax as a reader comes to it (no raw TeX 
 the first screen waiting), every widget renders once a
 reader scrolls to it, moving each widget control changes the widget's figure, no request fails
 or leaves 127.0.0.1, no console error. Saves a full-page screenshot of every page to
-``_build/screenshots/``. On a phone (390 x 844): no display equation or code block is wider than
-its box, and the widgets of the heaviest page work from the keyboard alone (a skip link, named
-sliders that speak their value, a visible focus ring, the picture changing).
+``screenshots/`` of the session's build folder (``KINLAB_TEST_BUILD`` keeps it). On a phone
+(390 x 844): no display equation or code block is wider than its box, and the widgets of the
+heaviest page work from the keyboard alone (a skip link, named sliders that speak their value,
+a visible focus ring, the picture changing).
 """
 
 from urllib.parse import urlsplit
@@ -22,7 +23,6 @@ ROOT = site.REPO
 TOC = site.toc_pages(ROOT)
 PAGES = TOC + ["index", "genindex", "search"]
 REDIRECTS = {"index": TOC[0]}  # sphinx-external-toc writes index.html as a redirect to the root
-SCREENSHOTS = ROOT / "_build" / "screenshots"
 PHONE = {"width": 390, "height": 844}
 VIEW = 'script[type="application/vnd.jupyter.widget-view+json"]'
 # A widget's box in the page (the view script's parent); the widget code loads when one is near.
@@ -144,7 +144,7 @@ def _move(page, control):
 
 
 @pytest.mark.parametrize("docname", PAGES)
-def test_page_in_browser(served, browser, docname):
+def test_page_in_browser(served, browser, docname, site_built):
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     watch = _Watch(page, served)
     try:
@@ -173,8 +173,9 @@ def test_page_in_browser(served, browser, docname):
                 f"...{text[max(0, text.find(raw) - 60):text.find(raw) + 60]}..."
         assert "$" not in text, f"a '$' left in the text: ...{text[text.find('$') - 60:][:120]}..."
 
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / (docname.replace("/", "__") + ".png")),
+        shots = site_built.html.parent / "screenshots"
+        shots.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(shots / (docname.replace("/", "__") + ".png")),
                         full_page=True)
 
         widgets = page.locator(".widget-subarea")
@@ -326,9 +327,8 @@ def test_page_fits_a_phone(served, browser, docname):
         page.close()
 
 
-def _heaviest_widget_page():
+def _heaviest_widget_page(html):
     """The docname whose widget state weighs most (the most frames)."""
-    html = ROOT / "_build" / "html"
     states = sorted(html.rglob("*.widgets.js"), key=lambda p: p.stat().st_size)
     assert states, "no page of the built site has widgets"
     return states[-1].relative_to(html).as_posix().removesuffix(".widgets.js")
@@ -343,9 +343,9 @@ FOCUSED_JS = """() => {
 }"""
 
 
-def test_heaviest_widgets_work_by_keyboard(served, browser):
+def test_heaviest_widgets_work_by_keyboard(served, browser, site_built):
     """Tab to the skip link, Enter, then each slider by Tab and arrow keys changes the picture."""
-    docname = _heaviest_widget_page()
+    docname = _heaviest_widget_page(site_built.html)
     page = browser.new_page(viewport=PHONE)
     watch = _Watch(page, served)
     try:
@@ -422,7 +422,7 @@ ICONS_JS = """() => {
 
 @pytest.mark.parametrize("docname", ["book/03-rotations/rotations", "book/05-arm2r/exercise",
                                      "search"])
-def test_icon_fonts_hold_every_icon_drawn(served, browser, docname):
+def test_icon_fonts_hold_every_icon_drawn(served, browser, docname, site_built):
     """The cut icon fonts (grader/site/fonts.py) have a glyph for each icon a page draws, and
     are a few KB, not Font Awesome's whole 156 KB."""
     from fontTools.ttLib import TTFont
@@ -434,7 +434,7 @@ def test_icon_fonts_hold_every_icon_drawn(served, browser, docname):
     finally:
         page.close()
     assert len({d["code"] for d in drawn}) >= 5, f"too few icons found to test: {drawn}"
-    html = ROOT / "_build" / "html"
+    html = site_built.html
     cmaps = {}
     for d in drawn:
         assert d["url"], f"no @font-face serves the font of {d}"

@@ -37,9 +37,9 @@ kernelspec:
 
 
 @pytest.fixture(scope="session")
-def built():
-    """The real site, built once per session with ``build_site`` (-W)."""
-    return site.build_site()
+def built(site_built):
+    """The real site, built once per session with ``build_site`` (-W), in the session's build."""
+    return site_built
 
 
 def _one_page_project(tmp_path, body):

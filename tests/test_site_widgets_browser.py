@@ -3,7 +3,8 @@ moved, the picture changed each time, and no request failed or left 127.0.0.1.
 
 Reuses the site build, server, browser and helpers of ``test_site_browser`` (which checks every
 page and widget generically); this module names the widgets and checks what each shows.
-Screenshots of each widget at the start and after each move go to ``_build/screenshots/widgets/``.
+Screenshots of each widget at the start and after each move go to ``screenshots/widgets/`` of
+the session's build folder (``KINLAB_TEST_BUILD`` to keep them).
 """
 
 import importlib.util
@@ -25,9 +26,8 @@ def _shared_module(name="test_site_browser"):
 
 
 _shared = _shared_module()
-CONTROLS, SCREENSHOTS, _figure_shot, _load_widgets, _move, _Watch = (
-    _shared.CONTROLS, _shared.SCREENSHOTS, _shared._figure_shot, _shared._load_widgets,
-    _shared._move, _shared._Watch)
+CONTROLS, _figure_shot, _load_widgets, _move, _Watch = (
+    _shared.CONTROLS, _shared._figure_shot, _shared._load_widgets, _shared._move, _shared._Watch)
 
 pytestmark = pytest.mark.slow
 
@@ -44,7 +44,7 @@ SHOWN_ALT_JS = """w => Array.from(w.querySelectorAll('img')).filter(im => im.off
 
 
 @pytest.mark.parametrize("name, docname, alt, n_controls", WIDGETS, ids=[w[0] for w in WIDGETS])
-def test_widget_changes_when_driven(served, browser, name, docname, alt, n_controls):
+def test_widget_changes_when_driven(served, browser, name, docname, alt, n_controls, site_built):
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     watch = _Watch(page, served)
     try:
@@ -57,7 +57,7 @@ def test_widget_changes_when_driven(served, browser, name, docname, alt, n_contr
         widget.scroll_into_view_if_needed()
         controls = widget.locator(CONTROLS)
         assert controls.count() == n_controls
-        folder = SCREENSHOTS / "widgets"
+        folder = site_built.html.parent / "screenshots" / "widgets"
         folder.mkdir(parents=True, exist_ok=True)
         shown = [widget.evaluate(SHOWN_ALT_JS)]
         assert len(shown[0]) == 1 and shown[0][0].startswith(alt), shown[0]

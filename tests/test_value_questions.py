@@ -375,13 +375,12 @@ def test_batch_grader_names_the_same_misconceptions(tmp_path, name):
 
 
 @pytest.mark.slow
-def test_otter_gives_the_same_scores_on_wrong_values(tmp_path):
+def test_otter_gives_the_same_scores_on_wrong_values(tmp_path, build_dir):
     """otter's own grading of a notebook with wrong values agrees with the batch grader."""
+    from grader.site.exercises import refresh
     name = "arm2r"
-    zip_path = ROOT / "_build" / "autograder" / f"{name}-autograder.zip"
-    if not zip_path.exists():
-        from grader.exercises.assign import assign_one
-        zip_path = assign_one(name, tmp_path / "build")[1]
+    refresh(build_dir)
+    zip_path = build_dir / "autograder" / f"{name}-autograder.zip"
     correct = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text())
     source, _ = wrong_rounds(name)[0]
     correct["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [],
