@@ -74,6 +74,9 @@ def test_a_room_imports_only_the_rooms_above_it(room):
     assert not [(a, b) for a, bs in GRAPH.items() for b in bs if b == "grader.cli"
                 and a != "grader.__main__"]
     assert not [b for b in GRAPH["grader.system"] if b != "grader"], GRAPH["grader.system"]
+    # local grading has its own trusted side: it never imports the Gradescope zip's run script
+    assert not [a for a, bs in GRAPH.items() if _room(a) == "grade" and
+                "grader.exercises.gradescope_run" in bs]
 
 
 def test_no_import_circles():
