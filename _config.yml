@@ -105,6 +105,9 @@ sphinx:
       # (posters meanwhile), image sizes and full-size links, meta descriptions, named sidebar
       # toggles; see grader/site_html.py.
       - grader.site_html
+      # Pages with a 3D view a reader can turn (book/kinlab/view3d.py) load frames3d.js, which
+      # loads the vendored three.js when a view comes near; see grader/site_3d.py.
+      - grader.site_3d
       # The theme's icon fonts (Font Awesome, 156 KB for the solid one) cut down to the icons the
       # site shows, a few KB; see grader/site_fonts.py.
       - grader.site_fonts

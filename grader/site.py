@@ -48,7 +48,14 @@ VENDORED = {
     "requirejs/require.js": "requirejs/require.js",
     "html-manager/embed-amd.js": "@jupyter-widgets/html-manager/dist/embed-amd.js",
     "html-manager/LICENSE.txt": "@jupyter-widgets/html-manager/dist/embed.js.LICENSE.txt",
+    # three.js for the 3D views (book/_static/frames3d.js): the WebGL build and OrbitControls
+    "three/three.module.min.js": "three/build/three.module.min.js",
+    "three/three.core.min.js": "three/build/three.core.min.js",
+    "three/OrbitControls.js": "three/examples/jsm/controls/OrbitControls.js",
+    "three/LICENSE": "three/LICENSE",
 }
+# Vendored files whose bare module imports must name the vendored file (no import map needed).
+REWRITES = {"three/OrbitControls.js": ("} from 'three';", "} from './three.module.min.js';")}
 # The html-manager's icon fonts, found next to its module URL (see book/_static/widgets-config.js).
 FONT_SUFFIXES = (".woff2", ".woff", ".ttf", ".eot", ".svg")
 FONT_DIR = "@jupyter-widgets/html-manager/dist"
@@ -60,7 +67,7 @@ DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter
 # (grader/site_html.py, site_math.py and its typeset-math.js, site_fonts.py, the theme
 # templates): a change re-writes every page.
 STATIC = ("book/_static", "grader/site_html.py", "grader/site_math.py", "grader/site_fonts.py",
-          "grader/site_assets/typeset-math.js", "grader/site_assets/templates")
+          "grader/site_assets/typeset-math.js", "grader/site_assets/templates", "grader/site_3d.py")
 STATIC_STAMP = ".site-static.sha256"
 # A kernel that could not start because its port was taken meanwhile: worth one retry.
 KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")
@@ -124,7 +131,8 @@ def vendor_assets(root=REPO, force=False):
     if not lock.is_file():
         raise SiteBuildError(f"{lock} is missing: the site's JavaScript must be pinned there")
     spec = {"lock": hashlib.sha256(lock.read_bytes()).hexdigest(), "files": VENDORED,
-            "fonts": [FONT_DIR, list(FONT_SUFFIXES)]}
+            "fonts": [FONT_DIR, list(FONT_SUFFIXES)],
+            "rewrites": {dst: list(change) for dst, change in REWRITES.items()}}
     stamp = vendor / ".stamp.json"
     if (not force and stamp.is_file() and json.loads(stamp.read_text()) == spec
             and all((vendor / dst).exists() for dst in VENDORED)):
@@ -144,6 +152,11 @@ def vendor_assets(root=REPO, force=False):
             _copy(modules / src, staging / dst)
         for font in fonts:
             _copy(font, staging / "html-manager" / font.name)
+        for dst, (old, new) in REWRITES.items():
+            text = (staging / dst).read_text(encoding="utf-8")
+            if old not in text:
+                raise SiteBuildError(f"{dst}: {old!r} not found; check the pinned version")
+            (staging / dst).write_text(text.replace(old, new), encoding="utf-8")
     (staging / ".stamp.json").write_text(json.dumps(spec, indent=1) + "\n")
     shutil.rmtree(vendor, ignore_errors=True)
     staging.rename(vendor)

@@ -55,11 +55,15 @@ MATH_STATE_JS = """async () => {
 
 # Control elements a reader moves, in the widget's DOM (ipywidgets 8).
 CONTROLS = ".noUi-handle, select, .widget-toggle-buttons, .widget-checkbox input"
-# A widget's figure: the visible images (Image frames in a Stack), SVGs and canvases.
+# A widget's figure: the visible images (Image frames in a Stack), SVGs and canvases, or the 3D
+# view the widget drives.
 FIGURE_BOX_JS = """(root) => {
   const controls = Array.from(root.querySelectorAll('.widget-slider, .widget-dropdown, '
       + '.widget-toggle-buttons, .widget-checkbox, .widget-readout, .widget-label'));
-  const boxes = Array.from(root.querySelectorAll('img, svg, canvas'))
+  // a widget that drives a 3D view (book/_static/frames3d.js) shows its figure there
+  const view = root.closest('.kinlab-3d-driven');
+  const boxes = Array.from((view || root).querySelectorAll(view ? '.kinlab-3d-view canvas'
+                                                                : 'img, svg, canvas'))
     .filter(e => !controls.some(c => c.contains(e)))
     .map(e => e.getBoundingClientRect())
     .filter(r => r.width > 4 && r.height > 4);

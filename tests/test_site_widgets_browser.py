@@ -39,8 +39,11 @@ WIDGETS = [
     ("icc", "book/06-odometry/odometry", "E-puck seen from above facing right", 2),
     ("drift", "book/06-odometry/odometry", "End points of many runs of the same straight drive", 2),
 ]
-SHOWN_ALT_JS = """w => Array.from(w.querySelectorAll('img')).filter(im => im.offsetParent !== null)
-                         .map(im => im.getAttribute('alt'))"""
+# The picture shown (a widget driving a 3D view keeps it, hidden, for print: its Stack holds the
+# selected picture only)
+SHOWN_ALT_JS = """w => Array.from(w.querySelectorAll('img'))
+    .filter(im => im.offsetParent !== null || im.closest('.kinlab-3d-driven'))
+    .map(im => im.getAttribute('alt'))"""
 
 
 @pytest.mark.parametrize("name, docname, alt, n_controls", WIDGETS, ids=[w[0] for w in WIDGETS])
