@@ -102,8 +102,9 @@
     var n = data.states[0].panels.length;
     var cols = data.cols || n;
     var rows = Math.ceil(n / cols);
+    var titles = null;
     if (data.titles.length) {
-      var titles = document.createElement("div");
+      titles = document.createElement("div");
       titles.className = "kinlab-3d-titles";
       titles.setAttribute("aria-hidden", "true");
       titles.style.gridTemplateColumns = "repeat(" + cols + ", 1fr)";
@@ -270,7 +271,7 @@
       group.add(dot);
       if (item.name) {
         label(group, item.name, "", pal.point, 1, p.clone().add(
-          new T.Vector3(0, 0, 0.16 * extent)));
+          new T.Vector3(0, 0, 0.2 * extent)));
       }
     }
 
@@ -290,12 +291,12 @@
       group.add(l);
     }
 
-    function grid(scene, pal) {  // the x-y plane through the centre, faint: up from down
+    function grid(scene, pal) {  // faint: up from down
       var g = new T.GridHelper(2 * extent, 4, pal.grid, pal.grid);
       g.material.transparent = true;
       g.material.opacity = 0.7;
       g.rotation.x = Math.PI / 2;
-      g.position.copy(centre);
+      g.position.set(centre.x, centre.y, 0);  // the x-y plane of the reference frame
       g.userData.disposable = true;
       scene.add(g);
     }
@@ -337,9 +338,32 @@
     // --- drawing on demand ---------------------------------------------------------------
     var width = 0, height = 0, queued = false;
 
+    // Panels without row labels reflow on a narrow screen: fewer side by side (a divisor of
+    // their number, each at least 170 px wide), each 0.6 as high as wide.
+    var reflow = n > 1 && !(data.rows && data.rows.length);
+    var cols0 = cols;
+
     function resize() {
       var r = view.getBoundingClientRect();
       width = Math.max(1, Math.round(r.width));
+      if (reflow) {
+        var c = cols0;
+        while (c > 1 && (width / c < 170 || n % c !== 0)) {
+          c--;
+        }
+        if (c !== cols) {
+          cols = c;
+          rows = Math.ceil(n / cols);
+          var ratio = c === cols0 ? sizeFrom[0] + " / " + sizeFrom[1]
+            : cols + " / " + (rows * 0.6).toFixed(3);
+          view.style.aspectRatio = ratio;
+          if (titles) {
+            titles.style.gridTemplateColumns = "repeat(" + cols + ", 1fr)";
+            titles.style.gridTemplateRows = "repeat(" + rows + ", 1fr)";
+          }
+          r = view.getBoundingClientRect();
+        }
+      }
       height = Math.max(1, Math.round(r.height));
       renderer.setSize(width, height, false);
       var aspect = (width / cols) / (height / rows);
