@@ -179,8 +179,8 @@ def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname):
             page.evaluate(f"window.scrollTo(0, {y})")
             page.wait_for_timeout(100)
         views = page.locator(".kinlab-3d-view")
-        page.wait_for_function(f"n => document.querySelectorAll('.kinlab-3d-view[data-camera]')"
-                               f".length >= n", arg=PAGES[docname], timeout=20000)
+        page.wait_for_function("n => document.querySelectorAll('.kinlab-3d-view[data-camera]')"
+                               ".length >= n", arg=PAGES[docname], timeout=20000)
         assert page.locator(SOURCE).count() == views.count() == PAGES[docname]
         assert watch.requested("three.module.min.js")
         for i in range(views.count()):
