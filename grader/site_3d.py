@@ -5,7 +5,8 @@ class="kinlab-3d">`` beside its picture; ``book/_static/frames3d.js`` turns it i
 reader can orbit (three.js, loaded only when the figure comes near the view). Only the pages
 that have one get the script, deferred like every other (``grader.site_html``).
 
->>> needs_view_script('<script type="application/json" class="kinlab-3d">{}</script>')
+>>> needs_view_script('<script type="application/json" class="kinlab-3d" data-poster="f">{}'
+...                   '</script>')
 True
 >>> needs_view_script('<p>class="kinlab-3d"</p>')
 False

@@ -27,8 +27,8 @@ def test_follow_ships_the_reference_matrices_in_control_order():
     assert len(data["states"]) == len(combos) == len(box.alts)
     for state, (axis, a), alt in zip(data["states"], combos, box.alts):
         pale, strong = state["panels"][0]
-        assert np.allclose(_R(pale), np.eye(3)) and pale["alpha"] == 0.4
-        assert np.allclose(_R(strong), funcs[axis](a), atol=1e-4)
+        assert np.allclose(_R(pale), np.eye(3)) and pale["alpha"] == 0.4 and "o" not in pale
+        assert np.allclose(_R(strong), funcs[axis](a), atol=1e-3)
         assert state["text"] == alt and f"axis = {axis}" in alt
 
 
@@ -37,23 +37,23 @@ def test_rpy_panels_end_in_rpy_on_both_rows():
         panels = view3d.rpy_panels(rotx, roty, rotz, compose, *angles)
         assert len(panels) == 6
         for last in (panels[2], panels[5]):
-            assert np.allclose(_R(last[1]), rpy(*angles), atol=1e-4)
+            assert np.allclose(_R(last[1]), rpy(*angles), atol=1e-3)
         turn = np.array(panels[4][2]["b"]) - np.array(panels[4][2]["a"])  # about the new y'
-        assert np.allclose(turn / np.linalg.norm(turn), rotz(angles[2])[:, 1], atol=1e-4)
+        assert np.allclose(turn / np.linalg.norm(turn), rotz(angles[2])[:, 1], atol=1e-3)
 
 
 def test_a_transform_gives_its_rotation_and_origin():
     T = np.eye(4)
     T[:3, :3], T[:3, 3] = rotz(np.pi / 2), [1, 2, 0]
     f = view3d.frame(T, "B")
-    assert np.allclose(_R(f), rotz(np.pi / 2), atol=1e-4) and f["o"] == [1.0, 2.0, 0.0]
+    assert np.allclose(_R(f), rotz(np.pi / 2), atol=1e-3) and f["o"] == [1.0, 2.0, 0.0]
 
 
 def test_json_is_plain_numbers_safe_in_a_script():
     v = view3d.view3d([view3d.point([-0.0, 1 / 3, 2], "</script>")], "label", "text", "fig")
     html = v._repr_html_()
     assert html.count("</script>") == 1 and html.endswith("</script>")
-    assert json.loads(v.to_json())["states"][0]["panels"][0][0]["p"] == [0.0, 0.3333, 2.0]
+    assert json.loads(v.to_json())["states"][0]["panels"][0][0]["p"] == [0.0, 0.333, 2.0]
 
 
 @pytest.mark.parametrize("bad, match", [

@@ -69,6 +69,18 @@
   function View(source, lib) {
     var T = lib.T;
     var data = JSON.parse(source.textContent);
+    data.states.forEach(function (st) {  // the defaults view3d.py leaves out
+      st.panels.forEach(function (items) {
+        items.forEach(function (it) {
+          if (it.kind === "frame") {
+            it.o = it.o || [0, 0, 0];
+            it.name = it.name || "";
+            it.scale = it.scale === undefined ? 1 : it.scale;
+            it.alpha = it.alpha === undefined ? 1 : it.alpha;
+          }
+        });
+      });
+    });
     var cell = source.closest(".cell_output") || source.parentElement;
     var output = source.closest(".output") || source;
     var driven = data.controls.length > 0;
@@ -519,12 +531,7 @@
       });
     }, {rootMargin: "200px 0px 200px 0px"});
     sources.forEach(function (s) {
-      var poster = null;
-      try {
-        poster = JSON.parse(s.textContent).poster;
-      } catch (e) {
-        return;
-      }
+      var poster = s.dataset.poster;  // the JSON is read only when the figure comes near
       var target = (poster && document.getElementById(poster))
         || s.closest(".cell_output") || s.parentElement;
       target.kinlabSource = s;

@@ -21,6 +21,7 @@ keeps its camera.
 True
 """
 
+import html
 import itertools
 import json
 
@@ -28,7 +29,7 @@ import numpy as np
 
 __all__ = ["frame", "point", "line", "View3D", "view3d", "follow", "rpy_panels"]
 
-DIGITS = 4  # numbers in the JSON: 4 decimals are well below a pixel of any view
+DIGITS = 3  # numbers in the JSON: 3 decimals, a tenth of a pixel in a 300 px view
 
 
 def _numbers(name, value, shape):
@@ -43,16 +44,20 @@ def frame(R, name="", origin=(0.0, 0.0, 0.0), scale=1.0, alpha=1.0):
     """A frame: its axes are the columns of the 3x3 rotation ``R``, drawn from ``origin``.
 
     ``R`` goes row by row into the JSON (9 numbers). ``alpha`` below 1 draws it pale, as the
-    pictures draw a reference frame.
+    pictures draw a reference frame. Fields at their defaults are left out.
 
-    >>> frame(np.eye(3), "S", scale=0.8)["scale"]
-    0.8
+    >>> frame(np.eye(3), "S", scale=0.8)
+    {'kind': 'frame', 'R': [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], 'name': 'S', 'scale': 0.8}
     """
     R = np.asarray(R, dtype=float)
     if R.shape == (4, 4):  # a homogeneous transform: its rotation and its origin
         R, origin = R[:3, :3], R[:3, 3]
-    return {"kind": "frame", "R": _numbers("R", R, (3, 3)), "o": _numbers("origin", origin, (3,)),
+    item = {"kind": "frame", "R": _numbers("R", R, (3, 3)), "o": _numbers("origin", origin, (3,)),
             "name": str(name), "scale": float(scale), "alpha": float(alpha)}
+    for key, default in (("o", [0.0] * 3), ("name", ""), ("scale", 1.0), ("alpha", 1.0)):
+        if item[key] == default:  # left out: frames3d.js knows the defaults
+            del item[key]
+    return item
 
 
 def point(p, name="", dot=True):
@@ -88,6 +93,29 @@ def _panels(scene):
     return [list(panel) for panel in scene]
 
 
+def _middle(states):
+    """The middle of the box around everything the states draw (axes with their labels).
+
+    >>> _middle([[[frame(np.eye(3))]]])
+    array([0.585, 0.585, 0.585])
+    """
+    pts = []
+    for panels in states:
+        for items in panels:
+            for item in items:
+                if item["kind"] == "frame":
+                    o, R = np.array(item.get("o", [0.0] * 3)), np.array(item["R"]).reshape(3, 3)
+                    pts += [o] + [o + 1.17 * item.get("scale", 1.0) * R[:, j] for j in range(3)]
+                elif item["kind"] == "point":
+                    pts.append(np.array(item["p"]))
+                else:
+                    pts += [np.array(item["a"]), np.array(item["b"])]
+    if not pts:
+        return np.zeros(3)
+    pts = np.array(pts)
+    return ((pts.min(axis=0) + pts.max(axis=0)) / 2).round(DIGITS) + 0.0
+
+
 class View3D:
     """The numbers of a 3D view, shown in a notebook as nothing but a JSON script.
 
@@ -95,7 +123,8 @@ class View3D:
     ``descriptions`` their texts (one per state, or one for all), ``titles`` the panels' titles.
     ``controls`` (the number of values of each control) and ``initial`` (the index of each at
     the start) say which state the controls select; ``camera`` is ``(elevation, azimuth)`` in
-    degrees, as matplotlib's ``view_init``; ``centre`` and ``extent`` the box the camera frames.
+    degrees, as matplotlib's ``view_init``; ``centre`` and ``extent`` the box the camera frames
+    (the camera turns about the centre; default: the middle of what every state draws).
     ``width`` (px) and ``aspect`` (height / width) size the view where it has no poster to
     take them from; ``cols`` is the number of panels side by side (default: all), ``rows``
     labels for the rows of panels. ``poster``
@@ -104,7 +133,7 @@ class View3D:
     """
 
     def __init__(self, states, label, description="", titles=(), controls=(), initial=(),
-                 camera=(22.0, 35.0), centre=(0.0, 0.0, 0.0), extent=1.0, width=None,
+                 camera=(22.0, 35.0), centre=None, extent=1.0, width=None,
                  aspect=None, descriptions=None, cols=None, poster=None, rows=()):
         states = [_panels(s) for s in states]
         if not states:
@@ -122,6 +151,8 @@ class View3D:
             descriptions = [description] * len(states)
         if len(descriptions) != len(states):
             raise ValueError(f"{len(descriptions)} descriptions for {len(states)} states")
+        if centre is None:
+            centre = _middle(states)
         titles = [str(t) for t in titles]
         if titles and len(titles) != n_panels.pop():
             raise ValueError(f"{len(titles)} titles for {len(states[0])} panels")
@@ -148,7 +179,9 @@ class View3D:
                                                                                          "<\\/")
 
     def _repr_html_(self):
-        return f'<script type="application/json" class="kinlab-3d">{self.to_json()}</script>'
+        poster = self.data.get("poster")
+        mark = f' data-poster="{html.escape(poster)}"' if poster else ""
+        return f'<script type="application/json" class="kinlab-3d"{mark}>{self.to_json()}</script>'
 
 
 def view3d(scene, label, description, poster, **options):
