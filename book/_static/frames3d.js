@@ -249,7 +249,8 @@
     function drawFrame(group, item, pal) {
       var o = new T.Vector3().fromArray(item.o);
       var R = item.R;
-      var alpha = item.alpha;
+      // a pale frame over the dark page: blended with black it would be too dim to read
+      var alpha = pal === PALETTES.dark ? Math.min(1, 1.5 * item.alpha) : item.alpha;
       for (var j = 0; j < 3; j++) {
         var dir = new T.Vector3(R[j], R[3 + j], R[6 + j]);
         var color = pal.axes[j];
