@@ -68,13 +68,18 @@ def _driven(page, k):
     return cell, view
 
 
+# The view draws on the next animation frame (and writes data-camera then): wait for two.
+DRAWN_JS = """v => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(
+    () => r(v.dataset.camera))))"""
+
+
 def _pixels(page, view):
-    page.wait_for_timeout(150)  # the view draws on the next animation frame
+    view.evaluate(DRAWN_JS)
     return view.locator("canvas").screenshot()
 
 
 def _camera(view):
-    return [float(v) for v in view.get_attribute("data-camera").split()]
+    return [float(v) for v in view.evaluate(DRAWN_JS).split()]
 
 
 def test_drag_turns_the_view(served, browser):
@@ -97,7 +102,6 @@ def test_drag_turns_the_view(served, browser):
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         view.screenshot(path=str(SCREENSHOTS / "3d-dragged.png"))
         page.locator("#fig-s-and-c .kinlab-3d-reset").click()
-        page.wait_for_timeout(150)
         assert _camera(view) == camera, "the reset button did not bring the camera back"
         assert _pixels(page, view) == before
         page.wait_for_load_state("networkidle")

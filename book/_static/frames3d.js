@@ -142,17 +142,24 @@
     var text = document.createElement("p");
     text.className = "kinlab-3d-text";
     text.id = id + "-text";
-    var bar = document.createElement("div");
-    bar.className = "kinlab-3d-bar";
-    bar.appendChild(reset);
+    // The hint and the reset button sit inside the view, which takes the picture's box: the
+    // text around it does not move when the view replaces the picture. The description is the
+    // view's (aria-describedby); under a figure it is the caption's twin, so it is shown only
+    // under a widget's view, where it tells the state (the picture showed it, a matrix say).
     var hint = document.createElement("span");
     hint.className = "kinlab-3d-hint";
     hint.textContent = "drag or arrow keys: turn · +/−: zoom";
     hint.setAttribute("aria-hidden", "true");
-    bar.appendChild(hint);
-    figure.appendChild(view);
-    figure.appendChild(bar);
+    var stage = document.createElement("div");
+    stage.className = "kinlab-3d-stage";
+    stage.appendChild(view);
+    stage.appendChild(hint);
+    stage.appendChild(reset);
+    figure.appendChild(stage);
     figure.appendChild(text);
+    if (!driven) {
+      text.classList.add("kinlab-3d-hidden-text");
+    }
 
     // --- three.js: one renderer, one camera shared by every panel -------------------------
     var renderer = new T.WebGLRenderer({canvas: canvas, antialias: true, alpha: true});
