@@ -13,6 +13,7 @@ import time
 from html.parser import HTMLParser
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from grader import site
@@ -136,7 +137,9 @@ def test_offline_assets_are_served(built):
     for rel in ("vendor/mathjax/tex-chtml.js", "vendor/requirejs/require.js",
                 "vendor/html-manager/embed-amd.js", "widgets-config.js", "mathjax2-bridge.js",
                 "widgets-loader.js", "math-fit.js", "site.css", "math.css",
-                "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff"):
+                "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff",
+                "frames3d.js", "vendor/three/three.module.min.js", "vendor/three/three.core.min.js",
+                "vendor/three/OrbitControls.js", "vendor/three/LICENSE"):
         assert (static / rel).is_file(), rel
     assert list((static / "vendor" / "html-manager").glob("*.woff2")), "html-manager fonts missing"
 
@@ -168,6 +171,38 @@ def test_widgets_are_embedded_and_kernel_free(built):
         assert len(posters) == views, f"{page}: {views} widgets, {len(posters)} posters"
         assert all('alt="' in p and 'height="' in p for p in posters), posters[0][-300:]
     assert widget_pages >= 1, "no page of the site has a widget"
+
+
+def test_3d_views_ship_numbers_and_load_their_script(built):
+    """Pages with a 3D view (kinlab.view3d) load frames3d.js, deferred; others do not. A view
+    is numbers and words: frames, points and lines of each state, no code; a figure's view
+    names a picture of the page, its poster."""
+    found = {}
+    for page in _html_files(built.html):
+        text = page.read_text(encoding="utf-8")
+        sources = re.findall(r'<script type="application/json" class="kinlab-3d"'
+                             r'(?: data-poster="([^"]*)")?>(.*?)</script>', text, re.S)
+        loads = re.findall(r"<script\b[^>]*frames3d\.js[^>]*>", text)
+        if not sources:
+            assert loads == [], f"{page}: frames3d.js without a 3D view"
+            continue
+        found[page.relative_to(built.html).as_posix()] = len(sources)
+        assert len(loads) == 1 and "defer" in loads[0], f"{page}: {loads}"
+        for poster, raw in sources:
+            data = json.loads(raw)
+            assert set(data) <= {"label", "titles", "controls", "initial", "camera", "centre",
+                                 "extent", "states", "width", "aspect", "cols", "rows", "poster"}
+            assert len(data["states"]) == max(1, int(np.prod(data["controls"] or [1])))
+            for state in data["states"]:
+                for item in (i for panel in state["panels"] for i in panel):
+                    assert item["kind"] in ("frame", "point", "line"), item
+                    assert all(isinstance(v, (int, float)) for k in ("R", "o", "p", "a", "b")
+                               for v in item.get(k, [])), item
+            assert "def " not in raw and "import " not in raw
+            if poster:
+                assert f'id="{poster}"' in text, f"{page}: no figure {poster} for its view"
+    assert found == {"book/03-rotations/rotations.html": 5,
+                     "book/04-transforms/transforms.html": 1}, found
 
 
 def _pages(html):
