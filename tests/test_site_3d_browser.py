@@ -103,7 +103,8 @@ def test_drag_turns_the_view(served, browser):
         view.screenshot(path=str(SCREENSHOTS / "3d-dragged.png"))
         page.locator("#fig-s-and-c .kinlab-3d-reset").click()
         assert _camera(view) == camera, "the reset button did not bring the camera back"
-        assert _pixels(page, view) == before
+        assert not page.locator("#fig-s-and-c .kinlab-3d-hint").is_visible(), \
+            "the hint still covers the drawing after the reader turned it"
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
     finally:
@@ -204,6 +205,22 @@ def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname):
         page.screenshot(path=str(SCREENSHOTS / f"3d-phone-{docname.split('/')[-1]}.png"),
                         full_page=True)
         page.wait_for_load_state("networkidle")
+        watch.assert_clean()
+    finally:
+        page.close()
+
+
+def test_dark_mode_recolours_the_view(served, browser):
+    """The theme's switch (data-theme on <html>) redraws the frames in the dark palette."""
+    page, watch = _open(browser, served, ROTATIONS)
+    try:
+        view = _bring(page, "fig-s-and-c")
+        light = _pixels(page, view)
+        page.evaluate("document.documentElement.dataset.theme = 'dark'")
+        dark = _pixels(page, view)
+        assert dark != light
+        page.evaluate("document.documentElement.dataset.theme = 'light'")
+        assert _pixels(page, view) == light
         watch.assert_clean()
     finally:
         page.close()

@@ -446,6 +446,11 @@
     view.addEventListener("focus", function () { controls.enableZoom = true; });
     view.addEventListener("blur", function () { controls.enableZoom = false; });
     view.addEventListener("pointerdown", function () { view.focus({preventScroll: true}); });
+    function hintDone() {  // the hint has been read: it no longer covers the drawing
+      hint.hidden = true;
+    }
+    view.addEventListener("pointerdown", hintDone, {once: true});
+    view.addEventListener("keydown", hintDone, {once: true});
     reset.addEventListener("click", function () {
       controls.reset();
       render();
