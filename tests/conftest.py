@@ -109,6 +109,14 @@ def site_built(build_dir):
 
 
 @pytest.fixture(scope="session")
+def screenshots(site_built):
+    """Where the browser tests save what they saw, beside the session's site (to look at)."""
+    folder = site_built.html.parent / "screenshots"
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+@pytest.fixture(scope="session")
 def served(site_built):
     """The session's site, served on 127.0.0.1; yields the base URL."""
     built = site_built

@@ -27,8 +27,8 @@ def _shared_module(name="test_site_browser"):
 
 
 _shared = _shared_module()
-PHONE, SCREENSHOTS, _load_widgets, _move, _Watch = (
-    _shared.PHONE, _shared.SCREENSHOTS, _shared._load_widgets, _shared._move, _shared._Watch)
+PHONE, _load_widgets, _move, _Watch = (
+    _shared.PHONE, _shared._load_widgets, _shared._move, _shared._Watch)
 
 pytestmark = pytest.mark.slow
 
@@ -82,7 +82,7 @@ def _camera(view):
     return [float(v) for v in view.evaluate(DRAWN_JS).split()]
 
 
-def test_drag_turns_the_view(served, browser):
+def test_drag_turns_the_view(served, browser, screenshots):
     page, watch = _open(browser, served, ROTATIONS)
     try:
         view = _bring(page, "fig-s-and-c")
@@ -99,8 +99,7 @@ def test_drag_turns_the_view(served, browser):
         assert after != before, "dragging left the picture unchanged"
         turned = _camera(view)
         assert abs(turned[0] - camera[0]) > 20 and turned[2] == pytest.approx(camera[2]), turned
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        view.screenshot(path=str(SCREENSHOTS / "3d-dragged.png"))
+        view.screenshot(path=str(screenshots / "3d-dragged.png"))
         page.locator("#fig-s-and-c .kinlab-3d-reset").click()
         assert _camera(view) == camera, "the reset button did not bring the camera back"
         assert not page.locator("#fig-s-and-c .kinlab-3d-hint").is_visible(), \
@@ -144,7 +143,7 @@ DRIVEN = [(0, 2, 36), (1, 3, 24), (2, 2, 14)]
 
 
 @pytest.mark.parametrize("k, controls, states", DRIVEN, ids=["xyz", "rpy", "sbc"])
-def test_controls_change_frames_not_camera(served, browser, k, controls, states):
+def test_controls_change_frames_not_camera(served, browser, k, controls, states, screenshots):
     page, watch = _open(browser, served, ROTATIONS)
     try:
         cell, view = _driven(page, k)
@@ -166,7 +165,7 @@ def test_controls_change_frames_not_camera(served, browser, k, controls, states)
             assert cell.locator(".kinlab-3d-text").inner_text() != text, \
                 f"control {j}: the description did not follow"
             assert _camera(view) == camera, f"control {j} moved the camera"
-        cell.screenshot(path=str(SCREENSHOTS / f"3d-driven-{k}.png"))
+        cell.screenshot(path=str(screenshots / f"3d-driven-{k}.png"))
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
     finally:
@@ -174,7 +173,7 @@ def test_controls_change_frames_not_camera(served, browser, k, controls, states)
 
 
 @pytest.mark.parametrize("docname", list(PAGES))
-def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname):
+def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname, screenshots):
     page, watch = _open(browser, served, docname, viewport=PHONE)
     try:
         assert not watch.requested("vendor/three"), "three.js loaded before any 3D view was near"
@@ -202,7 +201,7 @@ def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname):
         # the static pictures stay in the page (for print), hidden on screen
         assert page.locator(".kinlab-3d-poster").count() == page.locator(
             f"{SOURCE}").count() - page.locator(".kinlab-3d-driven").count()
-        page.screenshot(path=str(SCREENSHOTS / f"3d-phone-{docname.split('/')[-1]}.png"),
+        page.screenshot(path=str(screenshots / f"3d-phone-{docname.split('/')[-1]}.png"),
                         full_page=True)
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
