@@ -48,8 +48,11 @@ def write_class(name, n, out, seed=0, named_only=False):
     from grader.bank import all_cases
 
     rng = random.Random(seed)
-    versions = {f: kept for f, files in wrong_versions(name, list(all_cases(name))).items()
-                if (kept := [p for p in files if expected_label(p) or not named_only])}
+    versions = {
+        f: kept
+        for f, files in wrong_versions(name, list(all_cases(name))).items()
+        if (kept := [p for p in files if expected_label(p) or not named_only])
+    }
     odds = {}
     for function, files in versions.items():
         order = rng.sample(files, len(files))
@@ -59,8 +62,11 @@ def write_class(name, n, out, seed=0, named_only=False):
     out.mkdir(parents=True, exist_ok=True)
     plan = {}
     for k in range(n):
-        chosen = {f: rng.choices(order, weights)[0] for f, (p, order, weights) in odds.items()
-                  if rng.random() < p}
+        chosen = {
+            f: rng.choices(order, weights)[0]
+            for f, (p, order, weights) in odds.items()
+            if rng.random() < p
+        }
         nb = json.loads(json.dumps(correct))
         nb["cells"] += [_code(path.read_text(encoding="utf-8")) for path in chosen.values()]
         nb["cells"].append(_code(f"student = {k}  # a generated submission"))
@@ -71,14 +77,20 @@ def write_class(name, n, out, seed=0, named_only=False):
 
 
 def _code(source):
-    return {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None,
-            "source": source}
+    return {
+        "cell_type": "code",
+        "metadata": {},
+        "outputs": [],
+        "execution_count": None,
+        "source": source,
+    }
 
 
 if __name__ == "__main__":
     sys.path.insert(0, str(ROOT))
     if len(sys.argv) not in (4, 5):
         sys.exit("usage: python benchmarks/_class.py ASSIGNMENT N OUT [SEED]")
-    made = write_class(sys.argv[1], int(sys.argv[2]), sys.argv[3],
-                       int(sys.argv[4]) if len(sys.argv) == 5 else 0)
+    made = write_class(
+        sys.argv[1], int(sys.argv[2]), sys.argv[3], int(sys.argv[4]) if len(sys.argv) == 5 else 0
+    )
     print(f"{len(made)} submissions in {sys.argv[3]}")

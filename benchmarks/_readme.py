@@ -19,8 +19,9 @@ def replace_section(text, name, body):
     start, end = f"<!-- {name}:start -->", f"<!-- {name}:end -->"
     section = f"{start}\n{body}\n{end}"
     if start in text and end in text:
-        return re.sub(re.escape(start) + r".*?" + re.escape(end), lambda _: section, text,
-                      flags=re.S)
+        return re.sub(
+            re.escape(start) + r".*?" + re.escape(end), lambda _: section, text, flags=re.S
+        )
     return text.rstrip("\n") + "\n\n" + section + "\n"
 
 

@@ -74,6 +74,7 @@ def prepare(name, tmp):
     zip_path = build / "autograder" / f"{name}-autograder.zip"
     if not zip_path.exists() or not (build / "student" / name / f"{name}.ipynb").exists():
         from grader.exercises.assign import assign_one
+
         log(f"building {name} with otter assign (no _build output yet)")
         build = tmp / "build"
         zip_path = assign_one(name, build)[1]
@@ -86,8 +87,15 @@ def make_submissions(folder, n, out):
     for i in range(n):
         kind = samples.KINDS[i % len(samples.KINDS)]
         nb = json.loads((folder / f"{kind}.ipynb").read_text())
-        nb["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [],
-                            "execution_count": None, "source": f"student_number = {i}"})
+        nb["cells"].append(
+            {
+                "cell_type": "code",
+                "metadata": {},
+                "outputs": [],
+                "execution_count": None,
+                "source": f"student_number = {i}",
+            }
+        )
         path = out / f"s{i:03d}-{kind}.ipynb"
         path.write_text(json.dumps(nb))
         files.append(path)
@@ -98,8 +106,11 @@ def time_ours(name, paths, out, jobs, count):
     start = time.perf_counter()
     run = grading.grade(name, paths, out, jobs=jobs, progress=False, summary=False)
     wall = time.perf_counter() - start
-    if run.graded_now != count or set(run.statuses) - {"graded"} and \
-            any(n for s, n in run.statuses.items() if s != "graded"):
+    if (
+        run.graded_now != count
+        or set(run.statuses) - {"graded"}
+        and any(n for s, n in run.statuses.items() if s != "graded")
+    ):
         raise RuntimeError(f"expected {count} graded submissions, got {run.statuses}")
     return wall, run
 
@@ -122,8 +133,12 @@ def time_floor(name, files):
     for f in files:
         job = json.dumps({"cells": grading.read_submission(f, name), "calls": calls})
         start = time.perf_counter()
-        done = subprocess.run([sandbox.python_path(), "-I", "-S", "-c", FLOOR, paths],
-                              input=job, capture_output=True, text=True)
+        done = subprocess.run(
+            [sandbox.python_path(), "-I", "-S", "-c", FLOOR, paths],
+            input=job,
+            capture_output=True,
+            text=True,
+        )
         times.append(time.perf_counter() - start)
         if done.returncode:
             raise RuntimeError(f"floor process failed: {done.stderr[-2000:]}")
@@ -145,14 +160,20 @@ def breakdown(name, files, reps):
         return statistics.median(values)
 
     stages["sandbox: start Python (-I -S), no imports"] = median_of(
-        lambda: sandbox.run([py, "-I", "-S", "-c", "0"]))
+        lambda: sandbox.run([py, "-I", "-S", "-c", "0"])
+    )
     stages["plain (no sandbox): start Python (-I -S), no imports"] = median_of(
-        lambda: subprocess.run([py, "-I", "-S", "-c", "0"]))
-    code = (f"import sys; sys.path[:0] = {['/opt/grader/lib'] + roots!r}; import numpy; "
-            f"import kinlab.checks")
+        lambda: subprocess.run([py, "-I", "-S", "-c", "0"])
+    )
+    code = (
+        f"import sys; sys.path[:0] = {['/opt/grader/lib'] + roots!r}; import numpy; "
+        f"import kinlab.checks"
+    )
     stages["sandbox: start Python + import numpy, kinlab.checks"] = median_of(
-        lambda: sandbox.run([py, "-I", "-S", "-c", code],
-                            binds=[(str(grading.KINLAB), "/opt/grader/lib/kinlab")]))
+        lambda: sandbox.run(
+            [py, "-I", "-S", "-c", code], binds=[(str(grading.KINLAB), "/opt/grader/lib/kinlab")]
+        )
+    )
     questions = all_cases(name)
     calls = grading.calls_of(questions)
     cells = grading.read_submission(files[0], name)
@@ -164,28 +185,35 @@ def breakdown(name, files, reps):
         [(_, outcome)] = list(sandbox.run_many([task], 1))
         outcomes.append(time.perf_counter() - start)
         inside.append(json.loads(outcome.channel)["timing"])
-    stages["sandbox: the whole runner job (all of the above + cells + calls)"] = \
-        statistics.median(outcomes)
-    stages["  inside: imports after start-up (numpy, kinlab.checks)"] = \
-        statistics.median(t["imports"] for t in inside)
-    stages["  inside: worker fork, the cells and the calls"] = \
-        statistics.median(t["grading"] for t in inside)
+    stages["sandbox: the whole runner job (all of the above + cells + calls)"] = statistics.median(
+        outcomes
+    )
+    stages["  inside: imports after start-up (numpy, kinlab.checks)"] = statistics.median(
+        t["imports"] for t in inside
+    )
+    stages["  inside: worker fork, the cells and the calls"] = statistics.median(
+        t["grading"] for t in inside
+    )
     stages["parent: read + validate the notebook"] = median_of(
-        lambda: grading.read_submission(files[0], name))
+        lambda: grading.read_submission(files[0], name)
+    )
     graded = grading.assess("s", files[0], "0", questions, calls, outcome, 0.0)
     stages["parent: parse the report + judge every case + feedback text"] = median_of(
-        lambda: grading.assess("s", files[0], "0", questions, calls, outcome, 0.0))
+        lambda: grading.assess("s", files[0], "0", questions, calls, outcome, 0.0)
+    )
     with tempfile.TemporaryDirectory() as tmp:
         journal = grading.Journal(Path(tmp) / "journal.jsonl")
-        counter = iter(range(10 ** 6))
+        counter = iter(range(10**6))
 
         def record():  # what grade() does once a submission is judged, with 100 rows
             (Path(tmp) / "feedback.md").write_text(graded.feedback)
             journal.add(f"key-{next(counter)}", graded)
             rows = list(journal.done.values())[-100:]
             grading.write_gradebook(Path(tmp) / "gradebook.csv", questions, rows)
-        stages["parent: feedback file + journal line (fsync) + gradebook rewrite (100 rows)"] = \
+
+        stages["parent: feedback file + journal line (fsync) + gradebook rewrite (100 rows)"] = (
             median_of(record)
+        )
         journal.close()
     return stages
 
@@ -208,7 +236,7 @@ def main(argv=None):
         tmp = Path(tmp)
         zip_path, folder = prepare(name, tmp)
         files = make_submissions(folder, args.n, tmp / "subs")
-        serial = files[:args.serial]
+        serial = files[: args.serial]
         log(f"ours: {len(files)} submissions, --jobs {args.jobs}")
         wall, run = time_ours(name, [tmp / "subs"], tmp / "ours", args.jobs, args.n)
         log(f"ours: {wall:.1f} s; --jobs 1 on {len(serial)}")
@@ -216,7 +244,7 @@ def main(argv=None):
         log(f"floor on {len(serial)}")
         floor = time_floor(name, serial)
         log(f"otter run on {args.otter}")
-        otter_times, otter_scores = time_otter(zip_path, files[:args.otter], tmp)
+        otter_times, otter_scores = time_otter(zip_path, files[: args.otter], tmp)
         ours_scores = {Path(e["submission"]).name: e["total"] for e in run.entries}
         agree = all(float(ours_scores[k]) == v for k, v in otter_scores.items())
         stages = breakdown(name, files, reps=5)
@@ -225,28 +253,52 @@ def main(argv=None):
     otter_total = otter_each * args.n
     floor_each = statistics.mean(floor)
     rows = [
-        (f"ours, sandbox on, --jobs {args.jobs}", f"{args.n}", f"{wall:.1f}",
-         f"{wall / args.n:.3f}", f"{args.n / wall:.2f}"),
-        ("ours, sandbox on, --jobs 1", f"{len(serial)}", f"{wall1:.1f}",
-         f"{wall1 / len(serial):.3f}", f"{len(serial) / wall1:.2f}"),
-        ("floor: python + numpy + the student's code, no sandbox, sequential", f"{len(serial)}",
-         f"{sum(floor):.1f}", f"{floor_each:.3f}", f"{1 / floor_each:.2f}"),
-        ("`otter run` loop, sequential", f"{args.otter} (~{args.n} extrapolated)",
-         f"~{otter_total:.0f}", f"{otter_each:.2f}", f"{1 / otter_each:.3f}"),
+        (
+            f"ours, sandbox on, --jobs {args.jobs}",
+            f"{args.n}",
+            f"{wall:.1f}",
+            f"{wall / args.n:.3f}",
+            f"{args.n / wall:.2f}",
+        ),
+        (
+            "ours, sandbox on, --jobs 1",
+            f"{len(serial)}",
+            f"{wall1:.1f}",
+            f"{wall1 / len(serial):.3f}",
+            f"{len(serial) / wall1:.2f}",
+        ),
+        (
+            "floor: python + numpy + the student's code, no sandbox, sequential",
+            f"{len(serial)}",
+            f"{sum(floor):.1f}",
+            f"{floor_each:.3f}",
+            f"{1 / floor_each:.2f}",
+        ),
+        (
+            "`otter run` loop, sequential",
+            f"{args.otter} (~{args.n} extrapolated)",
+            f"~{otter_total:.0f}",
+            f"{otter_each:.2f}",
+            f"{1 / otter_each:.3f}",
+        ),
     ]
-    print(f"### Batch grading: {args.n} submissions of `{name}` "
-          f"({os.cpu_count()} cores, load average {load[0]:.1f} at the start and "
-          f"{os.getloadavg()[0]:.1f} at the end; {sandbox.describe()})\n")
+    print(
+        f"### Batch grading: {args.n} submissions of `{name}` "
+        f"({os.cpu_count()} cores, load average {load[0]:.1f} at the start and "
+        f"{os.getloadavg()[0]:.1f} at the end; {sandbox.describe()})\n"
+    )
     print("| grader | submissions | wall (s) | per submission (s) | submissions/s |")
     print("|---|---|---|---|---|")
     for r in rows:
         print("| " + " | ".join(r) + " |")
     ratio = (args.n / wall) / (1 / otter_each)
-    print(f"\nThroughput ours / otter run: **{ratio:.0f}x** (target >= 10x). "
-          f"One submission alone (--jobs 1): {wall1 / len(serial):.3f} s against a floor of "
-          f"{floor_each:.3f} s ({wall1 / len(serial) / floor_each:.1f}x the floor; otter: "
-          f"{otter_each / floor_each:.0f}x). Scores of the {args.otter} submissions run through "
-          f"both: {'identical' if agree else 'DIFFERENT'}.\n")
+    print(
+        f"\nThroughput ours / otter run: **{ratio:.0f}x** (target >= 10x). "
+        f"One submission alone (--jobs 1): {wall1 / len(serial):.3f} s against a floor of "
+        f"{floor_each:.3f} s ({wall1 / len(serial) / floor_each:.1f}x the floor; otter: "
+        f"{otter_each / floor_each:.0f}x). Scores of the {args.otter} submissions run through "
+        f"both: {'identical' if agree else 'DIFFERENT'}.\n"
+    )
     print("Where one submission's time goes (medians of 5, measured separately):\n")
     print("| stage | seconds |")
     print("|---|---|")

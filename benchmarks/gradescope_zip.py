@@ -42,8 +42,13 @@ def log(*args):
 
 def before_zip(zip_path, target):
     """``zip_path`` with the ``run_otter.py`` of :data:`BEFORE` (otter's in-kernel grading)."""
-    old = subprocess.run(["git", "show", f"{BEFORE}:grader/exercises/gradescope_run.py"], cwd=ROOT,
-                         capture_output=True, text=True, check=True).stdout
+    old = subprocess.run(
+        ["git", "show", f"{BEFORE}:grader/exercises/gradescope_run.py"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     with zipfile.ZipFile(zip_path) as src, zipfile.ZipFile(target, "w") as dst:
         for item in src.infolist():
             dst.writestr(item, old if item.filename == "run_otter.py" else src.read(item))
@@ -64,6 +69,7 @@ def main(argv=None):
     with tempfile.TemporaryDirectory(prefix="bench-gradescope-") as tmp:
         tmp = Path(tmp)
         from grader.exercises.assign import assign_one
+
         log(f"building {name} with otter assign")
         trusted = assign_one(name, tmp / "build")[1]
         zips = {"trusted": trusted, "in-kernel": before_zip(trusted, tmp / "before.zip")}
@@ -78,26 +84,38 @@ def main(argv=None):
                     results = run_like_gradescope(zip_path, folder / f"{kind}.ipynb", python)
                     times[label].append(time.perf_counter() - start)
                     totals[label][kind] = total(results)
-            log(f"round {r + 1}/{args.rounds}: " + ", ".join(
-                f"{k} {statistics.median(v):.2f} s" for k, v in times.items()))
+            log(
+                f"round {r + 1}/{args.rounds}: "
+                + ", ".join(f"{k} {statistics.median(v):.2f} s" for k, v in times.items())
+            )
     med = {k: statistics.median(v) for k, v in times.items()}
     same = totals["trusted"] == totals["in-kernel"]
     load = os.getloadavg()
-    body = "\n".join([
-        f"One run, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {name}, "
-        f"{args.rounds} rounds of the {len(samples.KINDS)} samples, as "
-        f"{'root (the code run as a uid of its own)' if os.geteuid() == 0 else 'a user'}; "
-        f"load average {load[0]:.1f}.", "",
-        "| zip's run_otter.py | median s per submission | min | max | x in-kernel |",
-        "|---|---|---|---|---|",
-        *(f"| {k} | {med[k]:.2f} | {min(v):.2f} | {max(v):.2f} | "
-          f"{med[k] / med['in-kernel']:.2f} |" for k, v in times.items()), "",
-        f"Same totals on every sample: {'yes' if same else 'NO'} "
-        f"({', '.join(f'{k} {v:g}' for k, v in totals['trusted'].items())})."])
+    body = "\n".join(
+        [
+            f"One run, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {name}, "
+            f"{args.rounds} rounds of the {len(samples.KINDS)} samples, as "
+            f"{'root (the code run as a uid of its own)' if os.geteuid() == 0 else 'a user'}; "
+            f"load average {load[0]:.1f}.",
+            "",
+            "| zip's run_otter.py | median s per submission | min | max | x in-kernel |",
+            "|---|---|---|---|---|",
+            *(
+                f"| {k} | {med[k]:.2f} | {min(v):.2f} | {max(v):.2f} | "
+                f"{med[k] / med['in-kernel']:.2f} |"
+                for k, v in times.items()
+            ),
+            "",
+            f"Same totals on every sample: {'yes' if same else 'NO'} "
+            f"({', '.join(f'{k} {v:g}' for k, v in totals['trusted'].items())}).",
+        ]
+    )
     print(body)
     if not args.no_readme:
-        write_section("gradescope", "## Gradescope zip, per submission "
-                      "(`benchmarks/gradescope_zip.py`)\n\n" + body)
+        write_section(
+            "gradescope",
+            "## Gradescope zip, per submission (`benchmarks/gradescope_zip.py`)\n\n" + body,
+        )
     return 0 if same else 1
 
 

@@ -68,6 +68,7 @@ def child(args):
         def run_many(tasks, jobs=None):  # the tasks are read (lazily) as in a real run
             for k, task in enumerate(tasks):
                 yield task.key, recorded[k % len(recorded)]
+
     sandbox.run_many = run_many
     if args.mode == "every":
         command.LIVE_GRADEBOOK = 0.0
@@ -77,8 +78,17 @@ def child(args):
     if args.mode == "sandboxed" and args.record:
         with open(args.record, "wb") as fh:
             pickle.dump(recorded, fh)
-    print(json.dumps({"n": len(run.entries), "seconds": seconds, "peak": _peak_mib(),
-                      "base": base, "graded": run.statuses["graded"]}))
+    print(
+        json.dumps(
+            {
+                "n": len(run.entries),
+                "seconds": seconds,
+                "peak": _peak_mib(),
+                "base": base,
+                "graded": run.statuses["graded"],
+            }
+        )
+    )
 
 
 def measure(mode, n, assignment, work, record):
@@ -86,15 +96,29 @@ def measure(mode, n, assignment, work, record):
     if not folder.exists():
         _class.write_class(assignment, n, folder, seed=n)
     out = work / f"out-{mode}-{n}"
-    cmd = [sys.executable, __file__, "--child", mode, "--assignment", assignment,
-           "--folder", str(folder), "--out", str(out), "--record", str(record)]
+    cmd = [
+        sys.executable,
+        __file__,
+        "--child",
+        mode,
+        "--assignment",
+        assignment,
+        "--folder",
+        str(folder),
+        "--out",
+        str(out),
+        "--record",
+        str(record),
+    ]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=7200)
     if done.returncode:
         sys.exit(f"{mode} {n} failed:\n{done.stderr[-3000:]}")
     result = json.loads(done.stdout.strip().splitlines()[-1])
-    print(f"{mode:>9} {n:>6}: {result['seconds']:.1f} s, "
-          f"{1000 * result['seconds'] / n:.2f} ms per submission, peak {result['peak']:.0f} MiB",
-          file=sys.stderr)
+    print(
+        f"{mode:>9} {n:>6}: {result['seconds']:.1f} s, "
+        f"{1000 * result['seconds'] / n:.2f} ms per submission, peak {result['peak']:.0f} MiB",
+        file=sys.stderr,
+    )
     return result
 
 
@@ -107,8 +131,11 @@ def gradebook_cost(assignment, out, sizes, repeats=3):
 
     questions = all_cases(assignment)
     entries = [json.loads(line) for line in (out / "journal.jsonl").read_text().splitlines()]
-    lines = ["| rows | one gradebook rewrite, ms | after every submission: n t(n)/2, s | "
-             "that per submission, ms |", "|---:|---:|---:|---:|"]
+    lines = [
+        "| rows | one gradebook rewrite, ms | after every submission: n t(n)/2, s | "
+        "that per submission, ms |",
+        "|---:|---:|---:|---:|",
+    ]
     for n in sizes:
         rows = [entries[k % len(entries)] for k in range(n)]
         best = float("inf")
@@ -121,12 +148,19 @@ def gradebook_cost(assignment, out, sizes, repeats=3):
 
 
 def table(rows, load, assignment):
-    lines = [f"Assignment `{assignment}`, load average before / after: {load[0]} / {load[1]} "
-             f"(2 cores, shared with other jobs).", "",
-             "| what | submissions | wall s | ms per submission | x per-submission of the "
-             "smallest | peak MiB | growth MiB |", "|---|---:|---:|---:|---:|---:|---:|"]
-    names = {"sandboxed": "sandboxed (real, jobs 2)", "parent": "parent only (recorded outcomes)",
-             "every": "parent, gradebook after every submission (before)"}
+    lines = [
+        f"Assignment `{assignment}`, load average before / after: {load[0]} / {load[1]} "
+        f"(2 cores, shared with other jobs).",
+        "",
+        "| what | submissions | wall s | ms per submission | x per-submission of the "
+        "smallest | peak MiB | growth MiB |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    names = {
+        "sandboxed": "sandboxed (real, jobs 2)",
+        "parent": "parent only (recorded outcomes)",
+        "every": "parent, gradebook after every submission (before)",
+    }
     for mode in ("sandboxed", "parent", "every"):
         mine = [r for r in rows if r["mode"] == mode]
         if not mine:
@@ -134,8 +168,10 @@ def table(rows, load, assignment):
         first = mine[0]["seconds"] / mine[0]["n"]
         for r in mine:
             per = r["seconds"] / r["n"]
-            lines.append(f"| {names[mode]} | {r['n']} | {r['seconds']:.1f} | {1000 * per:.2f} | "
-                         f"{per / first:.2f} | {r['peak']:.0f} | {r['peak'] - r['base']:.0f} |")
+            lines.append(
+                f"| {names[mode]} | {r['n']} | {r['seconds']:.1f} | {1000 * per:.2f} | "
+                f"{per / first:.2f} | {r['peak']:.0f} | {r['peak'] - r['base']:.0f} |"
+            )
     return "\n".join(lines)
 
 
@@ -144,8 +180,12 @@ def main():
     p.add_argument("--assignment", default="rotations")
     p.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000])
     p.add_argument("--sandboxed", type=int, nargs="+", default=[10, 100])
-    p.add_argument("--every-up-to", type=int, default=1000,
-                   help="largest size for the gradebook-after-every-submission mode")
+    p.add_argument(
+        "--every-up-to",
+        type=int,
+        default=1000,
+        help="largest size for the gradebook-after-every-submission mode",
+    )
     p.add_argument("--quick", action="store_true")
     p.add_argument("--readme", action="store_true", help="write the table to benchmarks/README.md")
     p.add_argument("--child", choices=["sandboxed", "parent", "every"], help=argparse.SUPPRESS)
@@ -164,21 +204,24 @@ def main():
         work = Path(tmp)
         record = work / "outcomes.pickle"
         for n in args.sandboxed:  # the last one's outcomes are replayed below
-            rows.append({"mode": "sandboxed", **measure("sandboxed", n, args.assignment, work,
-                                                        record)})
+            rows.append(
+                {"mode": "sandboxed", **measure("sandboxed", n, args.assignment, work, record)}
+            )
         for n in args.sizes:
             rows.append({"mode": "parent", **measure("parent", n, args.assignment, work, record)})
             if n <= args.every_up_to:
-                rows.append({"mode": "every", **measure("every", n, args.assignment, work,
-                                                        record)})
-        rewrite = gradebook_cost(args.assignment, work / f"out-parent-{args.sizes[-1]}",
-                                 sorted({*args.sizes, 10000}))
+                rows.append({"mode": "every", **measure("every", n, args.assignment, work, record)})
+        rewrite = gradebook_cost(
+            args.assignment, work / f"out-parent-{args.sizes[-1]}", sorted({*args.sizes, 10000})
+        )
     load.append(f"{os.getloadavg()[0]:.1f}")
     text = table(rows, load, args.assignment) + "\n\n" + rewrite
     print(text)
     if args.readme:
-        write_section("grading_scale", "## How grading cost grows with the class "
-                      "(`benchmarks/grading_scale.py`)\n\n" + text)
+        write_section(
+            "grading_scale",
+            "## How grading cost grows with the class (`benchmarks/grading_scale.py`)\n\n" + text,
+        )
 
 
 if __name__ == "__main__":

@@ -46,6 +46,7 @@ def graded_sample(outcomes, per_assignment, seed=0):
     feedback?)."""
     from grader.bank import ASSIGNMENTS
     from grader.grade import feedback_name, grade
+
     rng = random.Random(seed)
     rows = []
     by_assignment = {}
@@ -63,56 +64,78 @@ def graded_sample(outcomes, per_assignment, seed=0):
                 o = chosen[int(Path(e["submission"]).stem[1:])]
                 feedback = Path(tmp) / "out" / "feedback" / feedback_name(e["submission"])
                 question = ASSIGNMENTS[name].question_of(o.mutant.function).name
-                rows.append((o, float(e["scores"][question]),
-                             feedback.read_text() if feedback.exists() else ""))
+                rows.append(
+                    (
+                        o,
+                        float(e["scores"][question]),
+                        feedback.read_text() if feedback.exists() else "",
+                    )
+                )
     return rows
 
 
 def table(s, sample):
     killed = s["killed"]
-    lines = ["`python benchmarks/mutation.py --sample 6 --write` (about a minute). The same "
-             "counts are asserted by `tests/test_mutants.py` in the test pass. \"Equivalent\" is "
-             "judged by an oracle: the cases of the same builders with three other seeds; it "
-             "can only see the kinds of input the builders make (reading the 30 it first called "
-             "equivalent found two that were not, a batched `axes_B` and one `R` with N "
-             "translations, now hidden cases).", "",
-             f"{s['mutants']} mutants (generated from the masters' solutions by "
-             f"`grader.grade.mutants`): **{killed} killed**, {s['equivalent']} equivalent (the same "
-             f"outcome as the reference on the graded cases and on the cases of three more "
-             f"seeds), **{len(s['survivors'])} survivors**.", "",
-             "| feedback of a killed mutant | mutants | share |", "|---|---:|---:|"]
-    words = {"mistake": "a catalogued mistake (`likely mistake (...)`)",
-             "relation": "a relation that explains every failing case",
-             "located": "which entries are wrong and which are right",
-             "check": "a missing check, or the student's own check refusing a valid input",
-             "shape": "a shape problem with its likely cause",
-             "exception explained": "an exception, with the student's line and a hint at its "
-                                    "likely cause",
-             "exception": "an exception, with the student's line that raised it",
-             "numbers": "only expected and returned values"}
+    lines = [
+        "`python benchmarks/mutation.py --sample 6 --write` (about a minute). The same "
+        'counts are asserted by `tests/test_mutants.py` in the test pass. "Equivalent" is '
+        "judged by an oracle: the cases of the same builders with three other seeds; it "
+        "can only see the kinds of input the builders make (reading the 30 it first called "
+        "equivalent found two that were not, a batched `axes_B` and one `R` with N "
+        "translations, now hidden cases).",
+        "",
+        f"{s['mutants']} mutants (generated from the masters' solutions by "
+        f"`grader.grade.mutants`): **{killed} killed**, {s['equivalent']} equivalent (the same "
+        f"outcome as the reference on the graded cases and on the cases of three more "
+        f"seeds), **{len(s['survivors'])} survivors**.",
+        "",
+        "| feedback of a killed mutant | mutants | share |",
+        "|---|---:|---:|",
+    ]
+    words = {
+        "mistake": "a catalogued mistake (`likely mistake (...)`)",
+        "relation": "a relation that explains every failing case",
+        "located": "which entries are wrong and which are right",
+        "check": "a missing check, or the student's own check refusing a valid input",
+        "shape": "a shape problem with its likely cause",
+        "exception explained": "an exception, with the student's line and a hint at its "
+        "likely cause",
+        "exception": "an exception, with the student's line that raised it",
+        "numbers": "only expected and returned values",
+    }
     for k in KINDS:
         lines.append(f"| {words[k]} | {s['kinds'][k]} | {s['kinds'][k] / killed:.0%} |")
-    lines += ["", f"Explained (the first six rows): **{s['named']:.0%}**; a cause named "
-              f"(all but the third row of those): {s['cause']:.0%}. Named causes "
-              f"contradicted by another failing case of the same function: "
-              f"**{len(s['contradicted'])}**."]
+    lines += [
+        "",
+        f"Explained (the first six rows): **{s['named']:.0%}**; a cause named "
+        f"(all but the third row of those): {s['cause']:.0%}. Named causes "
+        f"contradicted by another failing case of the same function: "
+        f"**{len(s['contradicted'])}**.",
+    ]
     if sample:
         agree = sum(abs(batch - o.earned) < 1e-9 for o, batch, _ in sample if batch is not None)
         named = [(o, text) for o, _, text in sample if o.causes]
         shown = sum(all(c.split(": ", 1)[-1] in text for c in o.causes) for o, text in named)
-        lines += ["", f"Through `python -m grader grade` (sandboxed, {len(sample)} killed mutants, "
-                  f"chosen at random): the same points as in-process for **{agree} of "
-                  f"{len(sample)}**; of the {len(named)} with a named cause, its text is in the "
-                  f"batch feedback for **{shown}** (that feedback shows the first failing case of "
-                  f"each function in each group only, and a cause named for a later case is not "
-                  f"shown)."]
+        lines += [
+            "",
+            f"Through `python -m grader grade` (sandboxed, {len(sample)} killed mutants, "
+            f"chosen at random): the same points as in-process for **{agree} of "
+            f"{len(sample)}**; of the {len(named)} with a named cause, its text is in the "
+            f"batch feedback for **{shown}** (that feedback shows the first failing case of "
+            f"each function in each group only, and a cause named for a later case is not "
+            f"shown).",
+        ]
     return "\n".join(lines)
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sample", type=int, default=2,
-                        help="killed mutants per assignment graded by the batch grader")
+    parser.add_argument(
+        "--sample",
+        type=int,
+        default=2,
+        help="killed mutants per assignment graded by the batch grader",
+    )
     parser.add_argument("--write", action="store_true", help="update benchmarks/README.md")
     args = parser.parse_args(argv)
     with warnings.catch_warnings():
@@ -124,13 +147,19 @@ def main(argv=None):
     print(text)
     for o, batch, _feedback in sample:
         if batch is None or abs(batch - o.earned) > 1e-9:
-            print(f"DISAGREE {o.mutant.function} {o.mutant.operator}: in-process {o.earned}, "
-                  f"batch {batch}", file=sys.stderr)
+            print(
+                f"DISAGREE {o.mutant.function} {o.mutant.operator}: in-process {o.earned}, "
+                f"batch {batch}",
+                file=sys.stderr,
+            )
     if args.write:
         old = README.read_text()
         block = f"{START}\n{text}\n{END}"
-        new = re.sub(re.escape(START) + ".*?" + re.escape(END), lambda m: block, old, flags=re.S) \
-            if START in old else old.rstrip() + "\n\n" + block + "\n"
+        new = (
+            re.sub(re.escape(START) + ".*?" + re.escape(END), lambda m: block, old, flags=re.S)
+            if START in old
+            else old.rstrip() + "\n\n" + block + "\n"
+        )
         README.write_text(new)
     return 0 if not s["survivors"] and not s["contradicted"] else 1
 

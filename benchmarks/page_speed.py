@@ -54,9 +54,13 @@ RAW = site.REPO / "_build" / "page-speed.json"
 PHONE = {"width": 390, "height": 844}
 # Files a static host serves compressed (fonts and PNGs are compressed already).
 COMPRESSED = (".html", ".js", ".css", ".json", ".svg", ".txt", ".inv", ".map", ".xml")
-AUDITS = {"lcp": "largest-contentful-paint", "fcp": "first-contentful-paint",
-          "tbt": "total-blocking-time", "cls": "cumulative-layout-shift",
-          "bytes": "total-byte-weight"}
+AUDITS = {
+    "lcp": "largest-contentful-paint",
+    "fcp": "first-contentful-paint",
+    "tbt": "total-blocking-time",
+    "cls": "cumulative-layout-shift",
+    "bytes": "total-byte-weight",
+}
 
 
 def install_tools():
@@ -86,8 +90,11 @@ class GzipHandler(http.server.SimpleHTTPRequestHandler):
 
     def send_head(self):
         path = self.translate_path(self.path)
-        if (not os.path.isfile(path) or not path.endswith(COMPRESSED)
-                or "gzip" not in self.headers.get("Accept-Encoding", "")):
+        if (
+            not os.path.isfile(path)
+            or not path.endswith(COMPRESSED)
+            or "gzip" not in self.headers.get("Accept-Encoding", "")
+        ):
             return super().send_head()
         key = (path, os.stat(path).st_mtime_ns)
         if key not in self._cache:
@@ -126,27 +133,38 @@ def lighthouse(modules, url, preset=None, tries=3):
 def _lighthouse_once(modules, url, preset):
     with tempfile.TemporaryDirectory(prefix="lighthouse-") as tmp:
         out = Path(tmp) / "report.json"
-        cmd = ["node", str(modules / "lighthouse" / "cli" / "index.js"), url, "--quiet",
-               "--output=json", f"--output-path={out}",
-               "--only-categories=performance,accessibility,seo",
-               "--chrome-flags=" + " ".join(["--headless=new", *CHROMIUM_ARGS])]
+        cmd = [
+            "node",
+            str(modules / "lighthouse" / "cli" / "index.js"),
+            url,
+            "--quiet",
+            "--output=json",
+            f"--output-path={out}",
+            "--only-categories=performance,accessibility,seo",
+            "--chrome-flags=" + " ".join(["--headless=new", *CHROMIUM_ARGS]),
+        ]
         if preset:
             cmd.append(f"--preset={preset}")
         env = dict(os.environ, CHROME_PATH=ensure_chromium())
-        done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600,
-                              cwd=tmp)
+        done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600, cwd=tmp)
         if done.returncode or not out.is_file():
-            raise RuntimeError(f"lighthouse {url} failed ({done.returncode}):\n"
-                               + (done.stdout + done.stderr)[-2000:])
+            raise RuntimeError(
+                f"lighthouse {url} failed ({done.returncode}):\n"
+                + (done.stdout + done.stderr)[-2000:]
+            )
         report = json.loads(out.read_text())
     audits, cats = report["audits"], report["categories"]
-    result = {name: None if cat["score"] is None else cat["score"] * 100
-              for name, cat in cats.items()}
+    result = {
+        name: None if cat["score"] is None else cat["score"] * 100 for name, cat in cats.items()
+    }
     result.update({key: audits[aid].get("numericValue") for key, aid in AUDITS.items()})
     result["requests"] = len(audits["network-requests"]["details"]["items"])
     result["failed"] = sorted(
-        ref["id"] for name in ("accessibility", "seo") for ref in cats[name]["auditRefs"]
-        if ref["weight"] > 0 and audits[ref["id"]]["score"] == 0)
+        ref["id"]
+        for name in ("accessibility", "seo")
+        for ref in cats[name]["auditRefs"]
+        if ref["weight"] > 0 and audits[ref["id"]]["score"] == 0
+    )
     return result
 
 
@@ -175,7 +193,8 @@ new PerformanceObserver(list => list.getEntries().forEach(e => { window.kinlabSh
 MATH_DONE_JS = (  # math-fit.js is done (a site without it: MathJax is enough)
     "() => !document.querySelector('script[src*=\"math-fit.js\"]') "
     "|| !(window.MathJax && MathJax.startup) "
-    "|| document.documentElement.dataset.mathFit === 'done'")
+    "|| document.documentElement.dataset.mathFit === 'done'"
+)
 
 
 def on_phone(browser, modules, url):
@@ -198,7 +217,8 @@ def on_phone(browser, modules, url):
         page.add_script_tag(path=str(modules / "axe-core" / "axe.min.js"))
         violations = page.evaluate(
             "() => axe.run(document, {resultTypes: ['violations']})"
-            ".then(r => r.violations.map(v => [v.id, v.nodes.length]))")
+            ".then(r => r.violations.map(v => [v.id, v.nodes.length]))"
+        )
     finally:
         page.close()
     result["axe"] = sorted(f"{rule} ({n})" for rule, n in violations)
@@ -243,19 +263,26 @@ def _arrow(values, fmt):
 
 
 COLUMNS = [  # header, key, format, scale
-    ("performance", "performance", "{:.0f}", 1), ("LCP (s)", "lcp", "{:.1f}", 1e-3),
-    ("TBT (ms)", "tbt", "{:.0f}", 1), ("CLS", "cls", "{:.3f}", 1),
+    ("performance", "performance", "{:.0f}", 1),
+    ("LCP (s)", "lcp", "{:.1f}", 1e-3),
+    ("TBT (ms)", "tbt", "{:.0f}", 1),
+    ("CLS", "cls", "{:.3f}", 1),
     ("all shifts at 390 px", "phone_shift", "{:.3f}", 1),
     ("total KB", "bytes", "{:.0f}", 1 / 1024),
-    ("requests", "requests", "{:.0f}", 1), ("accessibility", "accessibility", "{:.0f}", 1),
-    ("SEO", "seo", "{:.0f}", 1), ("desktop CLS", "desktop_cls", "{:.3f}", 1),
+    ("requests", "requests", "{:.0f}", 1),
+    ("accessibility", "accessibility", "{:.0f}", 1),
+    ("SEO", "seo", "{:.0f}", 1),
+    ("desktop CLS", "desktop_cls", "{:.3f}", 1),
 ]
 
 
 def table(results, pages):
     labels = list(results)
-    columns = [c for c in COLUMNS if any(results[label][doc].get(c[1]) is not None
-                                         for label in labels for doc in pages)]
+    columns = [
+        c
+        for c in COLUMNS
+        if any(results[label][doc].get(c[1]) is not None for label in labels for doc in pages)
+    ]
     head = ["page"] + [c[0] for c in columns] + ["wide equations", "wide code", "axe"]
     lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 2) + "---|"]
     for doc in pages:
@@ -272,14 +299,21 @@ def table(results, pages):
         lines.append("")
         for key, name in (("performance", "performance"), ("accessibility", "accessibility")):
             for label in labels:
-                vals = [results[label][doc][key] for doc in pages
-                        if results[label][doc][key] is not None]
-                lines.append(f"- {name} of `{label}`: min {min(vals):.0f}, median "
-                             f"{statistics.median(vals):.0f} over {len(vals)} pages")
+                vals = [
+                    results[label][doc][key]
+                    for doc in pages
+                    if results[label][doc][key] is not None
+                ]
+                lines.append(
+                    f"- {name} of `{label}`: min {min(vals):.0f}, median "
+                    f"{statistics.median(vals):.0f} over {len(vals)} pages"
+                )
     for label in labels:
         failed = sorted({a for doc in pages for a in results[label][doc]["failed"]})
-        lines.append(f"- Lighthouse accessibility and SEO audits failed on some page of "
-                     f"`{label}`: {', '.join(failed) or 'none'}")
+        lines.append(
+            f"- Lighthouse accessibility and SEO audits failed on some page of "
+            f"`{label}`: {', '.join(failed) or 'none'}"
+        )
     return "\n".join(lines)
 
 
@@ -289,12 +323,16 @@ def main(argv=None):
     p.add_argument("--before", type=Path, help="HTML folder of another build to compare with")
     p.add_argument("--label", default="after", help="name of --site in the table")
     p.add_argument("--before-label", default="before", help="name of --before in the table")
-    p.add_argument("--pages", nargs="+", help="docnames (default: every page of the toc, "
-                   "genindex and search)")
+    p.add_argument(
+        "--pages", nargs="+", help="docnames (default: every page of the toc, genindex and search)"
+    )
     p.add_argument("--no-desktop", action="store_true", help="skip the desktop run (layout shift)")
     p.add_argument("--no-readme", action="store_true", help="print only, do not edit README.md")
-    p.add_argument("--from-raw", action="store_true",
-                   help=f"measure nothing: make the table again from {RAW.name}")
+    p.add_argument(
+        "--from-raw",
+        action="store_true",
+        help=f"measure nothing: make the table again from {RAW.name}",
+    )
     args = p.parse_args(argv)
     if args.from_raw:
         results = json.loads(RAW.read_text())
@@ -304,15 +342,18 @@ def main(argv=None):
         sites = ({args.before_label: args.before} if args.before else {}) | {args.label: html}
         for folder in sites.values():
             if not (Path(folder) / "genindex.html").is_file():
-                raise SystemExit(f"{folder} is not the HTML folder of a built site "
-                                 "(no genindex.html)")
+                raise SystemExit(
+                    f"{folder} is not the HTML folder of a built site (no genindex.html)"
+                )
         pages = args.pages or site.toc_pages() + ["genindex", "search"]
         results = measure(sites, pages, desktop=not args.no_desktop)
     text = table(results, pages)
     print("\n" + text)
     if len(results) == 2 and not args.no_readme:
-        write_section("page_speed", "## Page speed on a phone (`benchmarks/page_speed.py`)\n\n"
-                      + NOTES + "\n\n" + text)
+        write_section(
+            "page_speed",
+            "## Page speed on a phone (`benchmarks/page_speed.py`)\n\n" + NOTES + "\n\n" + text,
+        )
         print("\nwrote the page speed section of benchmarks/README.md")
     return 0
 

@@ -52,10 +52,17 @@ def run_once(name, run_tests):
         nb = nbformat.read(path, as_version=4)
         for cell in nb.cells:
             if "grader.export(" in cell.source:  # the student notebook's: run_tests left off
-                cell.source = cell.source.replace("grader.export(pdf=False)",
-                                                  f"grader.export(pdf=False, run_tests={run_tests})")
-        client = NotebookClient(nb, timeout=300, kernel_name="python3", allow_errors=True,
-                                record_timing=True, resources={"metadata": {"path": str(folder)}})
+                cell.source = cell.source.replace(
+                    "grader.export(pdf=False)", f"grader.export(pdf=False, run_tests={run_tests})"
+                )
+        client = NotebookClient(
+            nb,
+            timeout=300,
+            kernel_name="python3",
+            allow_errors=True,
+            record_timing=True,
+            resources={"metadata": {"path": str(folder)}},
+        )
         start = time.perf_counter()
         client.execute()
         whole = time.perf_counter() - start
@@ -76,8 +83,10 @@ def main(argv=None):
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--names", nargs="*", default=list(ASSIGNMENTS))
     args = p.parse_args(argv)
-    print("| assignment | Run All (s) | export (s) | slowest other cell (s) | Run All, export with "
-          "run_tests (s) | export with tests / without |")
+    print(
+        "| assignment | Run All (s) | export (s) | slowest other cell (s) | Run All, export with "
+        "run_tests (s) | export with tests / without |"
+    )
     print("|---|---|---|---|---|---|")
     for name in args.names:
         with_tests, without = [], []
@@ -88,8 +97,10 @@ def main(argv=None):
         ours = [statistics.median(r[k] for r in without) for k in range(3)]
         tested = [statistics.median(r[k] for r in with_tests) for k in range(2)]
         line = max(without, key=lambda r: r[2])[3]
-        print(f"| {name} | {ours[0]:.1f} | {ours[1]:.2f} | {ours[2]:.1f} (`{line}`) | "
-              f"{tested[0]:.1f} | {tested[1] / max(ours[1], 1e-3):.0f} |")
+        print(
+            f"| {name} | {ours[0]:.1f} | {ours[1]:.2f} | {ours[2]:.1f} (`{line}`) | "
+            f"{tested[0]:.1f} | {tested[1] / max(ours[1], 1e-3):.0f} |"
+        )
 
 
 if __name__ == "__main__":

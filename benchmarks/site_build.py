@@ -70,8 +70,11 @@ def run_mode(source, mode, repeat=3):
                 wall.append(site.build_site(root).seconds)
                 cpu.append(_children_cpu() - used)
             rows.append((name, statistics.median(wall), statistics.median(cpu)))
-            print(f"  {mode:5s} {name:32s} {rows[-1][1]:7.1f} s wall {rows[-1][2]:7.1f} s cpu "
-                  "(wall of each run: " + ", ".join(f"{x:.1f}" for x in wall) + ")", flush=True)
+            print(
+                f"  {mode:5s} {name:32s} {rows[-1][1]:7.1f} s wall {rows[-1][2]:7.1f} s cpu "
+                "(wall of each run: " + ", ".join(f"{x:.1f}" for x in wall) + ")",
+                flush=True,
+            )
 
         def text_edit():
             page.write_text(page.read_text() + "\n\nOne more sentence, for the benchmark.\n")
@@ -95,16 +98,21 @@ def table(results, pages):
     modes = list(results)
     steps = [row[0] for row in results[modes[0]]]
     load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
-    lines = [f"Site build of {pages} pages, {datetime.date.today()}, {os.cpu_count()} cores "
-             f"(load average at the end {load}: the machine is shared), Python "
-             f"{platform.python_version()}; wall seconds (CPU seconds of the build and its "
-             "kernels), lower is better:", "",
-             "| step | " + " | ".join(f"`{m}`" for m in modes) + " |",
-             "|---|" + "---:|" * len(modes)]
+    lines = [
+        f"Site build of {pages} pages, {datetime.date.today()}, {os.cpu_count()} cores "
+        f"(load average at the end {load}: the machine is shared), Python "
+        f"{platform.python_version()}; wall seconds (CPU seconds of the build and its "
+        "kernels), lower is better:",
+        "",
+        "| step | " + " | ".join(f"`{m}`" for m in modes) + " |",
+        "|---|" + "---:|" * len(modes),
+    ]
     for i, name in enumerate(steps):
-        lines.append(f"| {re.sub(r' of .*', ' of one page', name)} | "
-                     + " | ".join(f"{results[m][i][1]:.1f} ({results[m][i][2]:.1f})"
-                                  for m in modes) + " |")
+        lines.append(
+            f"| {re.sub(r' of .*', ' of one page', name)} | "
+            + " | ".join(f"{results[m][i][1]:.1f} ({results[m][i][2]:.1f})" for m in modes)
+            + " |"
+        )
     return "\n".join(lines)
 
 
@@ -121,8 +129,11 @@ def main(argv=None):
     text = table(results, pages)
     print("\n" + text)
     if not args.no_readme:
-        write_section("site_build", "## Site build (`benchmarks/site_build.py`)\n\n" + text
-                      + "\n\n" + NOTES, README)
+        write_section(
+            "site_build",
+            "## Site build (`benchmarks/site_build.py`)\n\n" + text + "\n\n" + NOTES,
+            README,
+        )
         print(f"\nwrote the site build section of {README}")
     return 0
 
@@ -175,9 +186,14 @@ def page_weights(html_dir, docnames):
     for name in docnames:
         page = html_dir / f"{name}.html"
         text = page.read_text(encoding="utf-8")
-        images = {(page.parent / src).resolve() for src in re.findall(r'<img[^>]*\ssrc="([^"]+)"', text)
-                  if not src.startswith(("data:", "http:", "https:"))}
-        rows.append((name, page.stat().st_size, sum(f.stat().st_size for f in images if f.is_file())))
+        images = {
+            (page.parent / src).resolve()
+            for src in re.findall(r'<img[^>]*\ssrc="([^"]+)"', text)
+            if not src.startswith(("data:", "http:", "https:"))
+        }
+        rows.append(
+            (name, page.stat().st_size, sum(f.stat().st_size for f in images if f.is_file()))
+        )
     return sorted(rows, key=lambda row: -(row[1] + row[2]))
 
 
@@ -190,20 +206,30 @@ def page_weight_main(argv=None):
     html = args.root / "_build" / "html"
     rows = page_weights(html, site.toc_pages(args.root))
     name, page, images = rows[0]
-    lines = [f"Built site, {datetime.date.today()}: bytes per page beyond the shared JavaScript, "
-             "CSS and fonts (HTML with its embedded widget frames, plus its own images). "
-             f"Heaviest page: `{name}`, {(page + images) / 1e3:.0f} KB.", "",
-             "| page | HTML (KB) | images (KB) | total (KB) |", "|---|---:|---:|---:|"]
+    lines = [
+        f"Built site, {datetime.date.today()}: bytes per page beyond the shared JavaScript, "
+        "CSS and fonts (HTML with its embedded widget frames, plus its own images). "
+        f"Heaviest page: `{name}`, {(page + images) / 1e3:.0f} KB.",
+        "",
+        "| page | HTML (KB) | images (KB) | total (KB) |",
+        "|---|---:|---:|---:|",
+    ]
     lines += [f"| {n} | {h / 1e3:.0f} | {i / 1e3:.0f} | {(h + i) / 1e3:.0f} |" for n, h, i in rows]
     text = "\n".join(lines)
     print(text)
     if not args.no_readme:
         old = README.read_text() if README.is_file() else "# Benchmarks\n"
-        section = (f"{WEIGHT_START}\n## Page weight (`benchmarks/site_build.py page-weight`)\n\n"
-                   f"{text}\n{WEIGHT_END}")
+        section = (
+            f"{WEIGHT_START}\n## Page weight (`benchmarks/site_build.py page-weight`)\n\n"
+            f"{text}\n{WEIGHT_END}"
+        )
         if WEIGHT_START in old and WEIGHT_END in old:
-            new = re.sub(re.escape(WEIGHT_START) + ".*?" + re.escape(WEIGHT_END),
-                         lambda _: section, old, flags=re.S)
+            new = re.sub(
+                re.escape(WEIGHT_START) + ".*?" + re.escape(WEIGHT_END),
+                lambda _: section,
+                old,
+                flags=re.S,
+            )
         else:
             new = old.rstrip("\n") + "\n\n" + section + "\n"
         README.write_text(new)

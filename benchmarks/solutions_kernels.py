@@ -101,16 +101,19 @@ def check_same(label, got, want):
     got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
     if got.shape != want.shape or not np.allclose(got, want, rtol=1e-9, atol=1e-9):
         err = np.max(np.abs(got - want)) if got.shape == want.shape else f"shape {got.shape}"
-        raise AssertionError(f"{label} disagrees with the kernel (max error {err}, "
-                             f"want shape {want.shape})")
+        raise AssertionError(
+            f"{label} disagrees with the kernel (max error {err}, want shape {want.shape})"
+        )
 
 
 def trig_limit(angle_arrays):
     """The limit case: np.sin and np.cos over each array the kernel evaluates."""
+
     def run():
         for a in angle_arrays:
             np.sin(a)
             np.cos(a)
+
     return run
 
 
@@ -124,6 +127,7 @@ def output_floor(angle_arrays, shape):
     def run():
         trig()
         np.empty(shape).fill(0.0)
+
     return run
 
 
@@ -132,6 +136,7 @@ def wrapped(theta):
 
 
 # --- forward kinematics of the 2R arm -------------------------------------------------------------
+
 
 def fk_group(rng, N, n_loop, n_oracle):
     q1 = rng.uniform(-np.pi, np.pi, N)
@@ -142,21 +147,32 @@ def fk_group(rng, N, n_loop, n_oracle):
 
     def python_loop():
         cos, sin = math.cos, math.sin
-        return [(L1 * cos(a) + L2 * cos(a + b), L1 * sin(a) + L2 * sin(a + b), a + b)
-                for a, b in zip(q1_list, q2_list)]
+        return [
+            (L1 * cos(a) + L2 * cos(a + b), L1 * sin(a) + L2 * sin(a + b), a + b)
+            for a, b in zip(q1_list, q2_list)
+        ]
 
     check_same("python loop", python_loop(), want[:n_loop])
 
     def kernel_of(pkg):
         return lambda: pkg.arm2r.fk_2r(q1, q2, L1, L2)
 
-    cases = [Case("solutions.arm2r.fk_2r", kernel_of(solutions), N, "kernel"),
-             Case("python loop (math)", python_loop, n_loop, "loop")]
+    cases = [
+        Case("solutions.arm2r.fk_2r", kernel_of(solutions), N, "kernel"),
+        Case("python loop (math)", python_loop, n_loop, "loop"),
+    ]
     cases += fk_oracles(q1[:n_oracle], q2[:n_oracle], want[:n_oracle])
-    cases.append(Case("own-argument limit: sin+cos of q1 and q1+q2",
-                      trig_limit([q1, theta]), N, "own"))
-    cases.append(Case(f"floor: own-argument limit + filling a fresh ({fmt_n(N)}, 3) output",
-                      output_floor([q1, theta], want.shape), N, "floor"))
+    cases.append(
+        Case("own-argument limit: sin+cos of q1 and q1+q2", trig_limit([q1, theta]), N, "own")
+    )
+    cases.append(
+        Case(
+            f"floor: own-argument limit + filling a fresh ({fmt_n(N)}, 3) output",
+            output_floor([q1, theta], want.shape),
+            N,
+            "floor",
+        )
+    )
     return Group("fk_2r", N, 4, cases, kernel_of)
 
 
@@ -179,9 +195,13 @@ def fk_oracles(q1, q2, want):
     except ImportError:
         sm = None
     if sm is not None:
+
         def se2_chain():
-            return [(sm.SE2(0.0, 0.0, a) * sm.SE2(L1, 0.0, b) * sm.SE2(L2, 0.0, 0.0)).A
-                    for a, b in pairs]
+            return [
+                (sm.SE2(0.0, 0.0, a) * sm.SE2(L1, 0.0, b) * sm.SE2(L2, 0.0, 0.0)).A
+                for a, b in pairs
+            ]
+
         check("spatialmath SE2", [as_pose(T) for T in se2_chain()])
         cases.append(Case("spatialmath SE2 chain, per config", se2_chain, n, "oracle"))
     try:
@@ -193,9 +213,9 @@ def fk_oracles(q1, q2, want):
 
         def rtb_fkine():
             return [planar2.fkine([a, b]).A for a, b in pairs]
+
         check("roboticstoolbox Planar2", [as_pose(T) for T in rtb_fkine()])
-        cases.append(Case("roboticstoolbox DH.Planar2().fkine, per config", rtb_fkine, n,
-                          "oracle"))
+        cases.append(Case("roboticstoolbox DH.Planar2().fkine, per config", rtb_fkine, n, "oracle"))
     try:
         import modern_robotics as mr
     except ImportError:
@@ -206,12 +226,14 @@ def fk_oracles(q1, q2, want):
 
         def mr_fk():
             return [mr.FKinSpace(M, S, [a, b]) for a, b in pairs]
+
         check("modern_robotics FKinSpace", [as_pose(T) for T in mr_fk()])
         cases.append(Case("modern_robotics FKinSpace, per config", mr_fk, n, "oracle"))
     return cases
 
 
 # --- rotations ------------------------------------------------------------------------------------
+
 
 def rotation_groups(rng, N, n_loop, n_oracle):
     theta = rng.uniform(-np.pi, np.pi, N)
@@ -249,35 +271,55 @@ def rotation_groups(rng, N, n_loop, n_oracle):
         out = []
         for r, p, y in rpy_list:
             cr, sr, cp, sp, cy, sy = cos(r), sin(r), cos(p), sin(p), cos(y), sin(y)
-            out.append([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                        [-sp, cp * sr, cp * cr]])
+            out.append(
+                [
+                    [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                    [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                    [-sp, cp * sr, cp * cr],
+                ]
+            )
         return out
 
     groups = []
-    for name, args, loop, k in [("rotz", (theta,), rotz_loop, 2),
-                                ("rot2d", (theta,), rot2d_loop, 2),
-                                ("rpy", (roll, pitch, theta), rpy_loop, 6)]:
+    for name, args, loop, k in [
+        ("rotz", (theta,), rotz_loop, 2),
+        ("rot2d", (theta,), rot2d_loop, 2),
+        ("rpy", (roll, pitch, theta), rpy_loop, 6),
+    ]:
+
         def kernel_of(pkg, name=name, args=args):
             return lambda: getattr(pkg.rotations, name)(*args)
+
         kernel = kernel_of(solutions)
         want = kernel()
         check_same(f"{name} python loop", loop(), want[:n_loop])
-        cases = [Case(f"solutions.rotations.{name}", kernel, N, "kernel"),
-                 Case("python loop (math)", loop, n_loop, "loop")]
-        for label, oracle in rotation_oracles(name, sm, pr, few, roll[:n_oracle].tolist(),
-                                              pitch[:n_oracle].tolist()):
+        cases = [
+            Case(f"solutions.rotations.{name}", kernel, N, "kernel"),
+            Case("python loop (math)", loop, n_loop, "loop"),
+        ]
+        for label, oracle in rotation_oracles(
+            name, sm, pr, few, roll[:n_oracle].tolist(), pitch[:n_oracle].tolist()
+        ):
             check_same(label, oracle(), want[:n_oracle])
             cases.append(Case(label, oracle, n_oracle, "oracle"))
         angles = [roll, pitch, theta] if name == "rpy" else [theta]
         if name == "rpy":
-            cases.append(Case("own-argument limit: sin+cos of roll, pitch, yaw",
-                              trig_limit(angles), N, "own"))
+            cases.append(
+                Case(
+                    "own-argument limit: sin+cos of roll, pitch, yaw", trig_limit(angles), N, "own"
+                )
+            )
         else:
             cases.append(Case("own-argument limit: sin+cos of theta", own, N, "own"))
         shape = ", ".join([fmt_n(N)] + [str(n) for n in want.shape[1:]])
-        cases.append(Case(f"floor: own-argument limit + filling a fresh ({shape}) output",
-                          output_floor(angles, want.shape), N, "floor"))
+        cases.append(
+            Case(
+                f"floor: own-argument limit + filling a fresh ({shape}) output",
+                output_floor(angles, want.shape),
+                N,
+                "floor",
+            )
+        )
         groups.append(Group(name, N, k, cases, kernel_of))
     return groups
 
@@ -289,24 +331,36 @@ def rotation_oracles(name, sm, pr, theta, roll, pitch):
         if sm is not None:
             out.append(("spatialmath SO3.Rz, per angle", lambda: [sm.SO3.Rz(t).A for t in theta]))
         if pr is not None:
-            out.append(("pytransform3d active_matrix_from_angle, per angle",
-                        lambda: [pr.active_matrix_from_angle(2, t) for t in theta]))
+            out.append(
+                (
+                    "pytransform3d active_matrix_from_angle, per angle",
+                    lambda: [pr.active_matrix_from_angle(2, t) for t in theta],
+                )
+            )
     elif name == "rot2d":
         if sm is not None:
             out.append(("spatialmath SO2, per angle", lambda: [sm.SO2(t).A for t in theta]))
     elif name == "rpy":
         angles = list(zip(roll, pitch, theta))
         if sm is not None:
-            out.append(("spatialmath SO3.RPY, per angle triple",
-                        lambda: [sm.SO3.RPY(r, p, y).A for r, p, y in angles]))
+            out.append(
+                (
+                    "spatialmath SO3.RPY, per angle triple",
+                    lambda: [sm.SO3.RPY(r, p, y).A for r, p, y in angles],
+                )
+            )
         if pr is not None:
-            out.append(("pytransform3d matrix_from_euler (extrinsic xyz), per triple",
-                        lambda: [pr.matrix_from_euler([r, p, y], 0, 1, 2, True)
-                                 for r, p, y in angles]))
+            out.append(
+                (
+                    "pytransform3d matrix_from_euler (extrinsic xyz), per triple",
+                    lambda: [pr.matrix_from_euler([r, p, y], 0, 1, 2, True) for r, p, y in angles],
+                )
+            )
     return out
 
 
 # --- odometry -------------------------------------------------------------------------------------
+
 
 def wheel_increments(rng, N, dt=0.064):
     """Encoder increments (rad) of an e-puck tour: wheel speeds vary smoothly below top speed."""
@@ -350,6 +404,7 @@ def odometry_groups(rng, N, n_loop, n_oracle):
                 th += dth
                 out.append((x, y, th))
             return out
+
         return run
 
     def se2_loop(method):
@@ -370,35 +425,58 @@ def odometry_groups(rng, N, n_loop, n_oracle):
                 T = T * step
                 out.append(T.xyt())
             return out
+
         return run
 
     groups = []
     for method in diffdrive.METHODS:
+
         def kernel_of(pkg, method=method):
             return lambda: pkg.diffdrive.integrate_odometry(dl, dr, r, d, method=method)
+
         kernel = kernel_of(solutions)
         want = kernel()
         loop = python_loop(method)
-        check_same(f"odometry {method} python loop", loop(), want[:n_loop + 1])
-        cases = [Case(f"solutions.diffdrive.integrate_odometry {method}", kernel, N, "kernel"),
-                 Case("python loop (math)", loop, n_loop, "loop")]
+        check_same(f"odometry {method} python loop", loop(), want[: n_loop + 1])
+        cases = [
+            Case(f"solutions.diffdrive.integrate_odometry {method}", kernel, N, "kernel"),
+            Case("python loop (math)", loop, n_loop, "loop"),
+        ]
         if sm is not None:
             oracle = se2_loop(method)
             got = np.array(oracle())
-            check_same(f"odometry {method} SE2", got[:, :2], want[:n_oracle + 1, :2])
-            check_same(f"odometry {method} SE2 theta", wrapped(got[:, 2] - want[:n_oracle + 1, 2]),
-                       np.zeros(n_oracle + 1))
+            check_same(f"odometry {method} SE2", got[:, :2], want[: n_oracle + 1, :2])
+            check_same(
+                f"odometry {method} SE2 theta",
+                wrapped(got[:, 2] - want[: n_oracle + 1, 2]),
+                np.zeros(n_oracle + 1),
+            )
             cases.append(Case("spatialmath SE2 product, per step", oracle, n_oracle, "oracle"))
         arrays = [heading_start if method == "euler" else heading_mid]
         if method == "exact":
             arrays.append(half_turn)  # sinc: one more sine (np.sin alone, not sin + cos)
-        cases.append(Case("own-argument limit: sin+cos of the headings"
-                          + (" + sin of dtheta/2" if method == "exact" else ""),
-                          odometry_limit(arrays), N, "own"))
-        cases.append(Case("floor: own-argument limit + np.cumsum of theta and of x + iy",
-                          odometry_limit(arrays, prefix_sums=True), N, "floor"))
-        groups.append(Group(f"integrate_odometry {method}", N, 3 if method == "exact" else 2,
-                            cases, kernel_of))
+        cases.append(
+            Case(
+                "own-argument limit: sin+cos of the headings"
+                + (" + sin of dtheta/2" if method == "exact" else ""),
+                odometry_limit(arrays),
+                N,
+                "own",
+            )
+        )
+        cases.append(
+            Case(
+                "floor: own-argument limit + np.cumsum of theta and of x + iy",
+                odometry_limit(arrays, prefix_sums=True),
+                N,
+                "floor",
+            )
+        )
+        groups.append(
+            Group(
+                f"integrate_odometry {method}", N, 3 if method == "exact" else 2, cases, kernel_of
+            )
+        )
     return groups
 
 
@@ -420,10 +498,12 @@ def odometry_limit(arrays, prefix_sums=False):
         if prefix_sums:
             np.cumsum(heading, out=theta)
             np.cumsum(xy, out=xy)
+
     return run
 
 
 # --- running and reporting ------------------------------------------------------------------------
+
 
 def load_baseline(folder):
     """Import ``folder/solutions`` (an older copy, e.g. from ``git archive``) as another package."""
@@ -431,7 +511,8 @@ def load_baseline(folder):
     if not os.path.isfile(init):
         raise SystemExit(f"--baseline {folder}: there is no solutions/__init__.py in it")
     spec = importlib.util.spec_from_file_location(
-        "baseline_solutions", init, submodule_search_locations=[os.path.dirname(init)])
+        "baseline_solutions", init, submodule_search_locations=[os.path.dirname(init)]
+    )
     pkg = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = pkg
     spec.loader.exec_module(pkg)
@@ -459,7 +540,7 @@ def add_limits(groups, rng):
 def run_rounds(groups, repeats, clock):
     """Time every case once per round; the kernels take turns at going first."""
     for k in range(repeats):
-        for g in groups[k % len(groups):] + groups[:k % len(groups)]:
+        for g in groups[k % len(groups) :] + groups[: k % len(groups)]:
             for case in g.cases:
                 case.times.append(timed(case.run, clock))
         print(f"  round {k + 1}/{repeats} done", file=sys.stderr)
@@ -500,30 +581,46 @@ def report(groups):
         own = next(c for c in g.cases if c.kind == "own")
         floor = next((c for c in g.cases if c.kind == "floor"), None)
         per_eval = lim.per_item()
-        lines += [f"### {g.name}: N = {fmt_n(g.N)}, k = {g.k} trig evaluations per item", "",
-                  "| case | N timed | time for N | ns/item | × limit | × own-argument limit "
-                  "| × kernel |",
-                  "|---|---:|---:|---:|---:|---:|---:|",
-                  f"| limit: k × {per_eval * 1e9:.3g} ns (np.sin + np.cos of N angles in "
-                  f"[-pi, pi], per evaluation) | {fmt_n(g.N)} | {fmt_time(g.k * per_eval * g.N)} "
-                  f"| {fmt_ns(g.k * per_eval * 1e9)} | 1 | | |"]
+        lines += [
+            f"### {g.name}: N = {fmt_n(g.N)}, k = {g.k} trig evaluations per item",
+            "",
+            "| case | N timed | time for N | ns/item | × limit | × own-argument limit | × kernel |",
+            "|---|---:|---:|---:|---:|---:|---:|",
+            f"| limit: k × {per_eval * 1e9:.3g} ns (np.sin + np.cos of N angles in "
+            f"[-pi, pi], per evaluation) | {fmt_n(g.N)} | {fmt_time(g.k * per_eval * g.N)} "
+            f"| {fmt_ns(g.k * per_eval * 1e9)} | 1 | | |",
+        ]
         for c in g.cases[1:]:
             t = ("~" if c.n != g.N else "") + fmt_time(c.per_item() * g.N)
             name = f"**{c.label}**" if c.kind == "kernel" else c.label
-            lines.append(f"| {name} | {fmt_n(c.n)} | {t} | {fmt_ns(c.per_item() * 1e9)} "
-                         f"| {fmt_x(median_ratio(c, lim, g.k))} | {fmt_x(median_ratio(c, own))} "
-                         f"| {fmt_x(median_ratio(c, kernel))} |")
+            lines.append(
+                f"| {name} | {fmt_n(c.n)} | {t} | {fmt_ns(c.per_item() * 1e9)} "
+                f"| {fmt_x(median_ratio(c, lim, g.k))} | {fmt_x(median_ratio(c, own))} "
+                f"| {fmt_x(median_ratio(c, kernel))} |"
+            )
         lines.append("")
-        summary.append((g, kernel.per_item() * 1e9, median_ratio(kernel, lim, g.k),
-                        median_ratio(kernel, own), floor and median_ratio(kernel, floor)))
-    lines += ["### summary: each kernel against its limit", "",
-              "| kernel | N | ns/item | × limit | × own-argument limit "
-              "| × floor | within 1.3× of the limit |",
-              "|---|---:|---:|---:|---:|---:|---|"]
+        summary.append(
+            (
+                g,
+                kernel.per_item() * 1e9,
+                median_ratio(kernel, lim, g.k),
+                median_ratio(kernel, own),
+                floor and median_ratio(kernel, floor),
+            )
+        )
+    lines += [
+        "### summary: each kernel against its limit",
+        "",
+        "| kernel | N | ns/item | × limit | × own-argument limit "
+        "| × floor | within 1.3× of the limit |",
+        "|---|---:|---:|---:|---:|---:|---|",
+    ]
     for g, ns, x_lim, x_own, x_floor in summary:
-        lines.append(f"| {g.name} | {fmt_n(g.N)} | {fmt_ns(ns)} | {x_lim:.2f} | {x_own:.2f} "
-                     f"| {'' if x_floor is None else f'{x_floor:.2f}'} "
-                     f"| {'yes' if x_lim <= 1.3 else 'no'} |")
+        lines.append(
+            f"| {g.name} | {fmt_n(g.N)} | {fmt_ns(ns)} | {x_lim:.2f} | {x_own:.2f} "
+            f"| {'' if x_floor is None else f'{x_floor:.2f}'} "
+            f"| {'yes' if x_lim <= 1.3 else 'no'} |"
+        )
     return "\n".join(lines)
 
 
@@ -537,18 +634,25 @@ def machine_header(args, load):
     blas = "unknown (threadpoolctl not installed)"
     try:
         import threadpoolctl
+
         info = [i for i in threadpoolctl.threadpool_info() if i.get("user_api") == "blas"]
-        blas = ", ".join(f"{i['internal_api']} {i.get('version')} ({i.get('architecture')})"
-                         for i in info) or "none loaded"
+        blas = (
+            ", ".join(
+                f"{i['internal_api']} {i.get('version')} ({i.get('architecture')})" for i in info
+            )
+            or "none loaded"
+        )
     except ImportError:
         pass
     coretype = os.environ.get("OPENBLAS_CORETYPE", "unset")
-    return (f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {cpu}, {os.cpu_count()} cores; "
-            f"Python {platform.python_version()}, numpy {np.__version__}; BLAS: {blas}; "
-            f"OPENBLAS_CORETYPE {coretype}; load average {load[0]:.1f} before, "
-            f"{load[1]:.1f} after; "
-            f"{args.clock} clock; {args.repeats} interleaved rounds, medians; "
-            f"`~` = extrapolated from the N timed.")
+    return (
+        f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {cpu}, {os.cpu_count()} cores; "
+        f"Python {platform.python_version()}, numpy {np.__version__}; BLAS: {blas}; "
+        f"OPENBLAS_CORETYPE {coretype}; load average {load[0]:.1f} before, "
+        f"{load[1]:.1f} after; "
+        f"{args.clock} clock; {args.repeats} interleaved rounds, medians; "
+        f"`~` = extrapolated from the N timed."
+    )
 
 
 def main(argv=None):
@@ -556,16 +660,31 @@ def main(argv=None):
     p.add_argument("--n-fk", type=int, default=1_000_000, help="configurations for fk_2r")
     p.add_argument("--n-rot", type=int, default=100_000, help="angles for the rotations")
     p.add_argument("--n-odo", type=int, default=1_000_000, help="odometry steps")
-    p.add_argument("--n-loop", type=int, default=100_000,
-                   help="items for the plain Python loops (at most each kernel's N; extrapolated)")
-    p.add_argument("--n-oracle", type=int, default=1000,
-                   help="items for the oracle libraries' loops (extrapolated)")
+    p.add_argument(
+        "--n-loop",
+        type=int,
+        default=100_000,
+        help="items for the plain Python loops (at most each kernel's N; extrapolated)",
+    )
+    p.add_argument(
+        "--n-oracle",
+        type=int,
+        default=1000,
+        help="items for the oracle libraries' loops (extrapolated)",
+    )
     p.add_argument("--repeats", type=int, default=11, help="interleaved rounds (median taken)")
-    p.add_argument("--clock", choices=sorted(CLOCKS), default="cpu",
-                   help="cpu: this thread's CPU time (default; robust on a shared machine); "
-                        "wall: elapsed time")
-    p.add_argument("--baseline", metavar="FOLDER",
-                   help="also time the kernels of FOLDER/solutions (an older version) for an A/B")
+    p.add_argument(
+        "--clock",
+        choices=sorted(CLOCKS),
+        default="cpu",
+        help="cpu: this thread's CPU time (default; robust on a shared machine); "
+        "wall: elapsed time",
+    )
+    p.add_argument(
+        "--baseline",
+        metavar="FOLDER",
+        help="also time the kernels of FOLDER/solutions (an older version) for an A/B",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--quick", action="store_true", help="small sizes and 3 rounds (smoke test)")
     args = p.parse_args(argv)

@@ -68,6 +68,7 @@ def check_install():
 
 # --------------------------------------------------------------------------- the subcommands
 
+
 def setup():
     """Install everything the tests and the build need that PyPI cannot (:mod:`grader.system`)
     and vendor the site's assets; returns one line per item saying where it is."""
@@ -134,24 +135,32 @@ def cmd_grade(args):
     except ValueError as err:
         raise UsageError(str(err)) from err
     print(run.summary, end="")
-    print(f"gradebook: {run.out / 'gradebook.csv'} ({run.graded_now} graded now, "
-          f"{run.skipped} already in the journal, {run.seconds:.1f} s)")
+    print(
+        f"gradebook: {run.out / 'gradebook.csv'} ({run.graded_now} graded now, "
+        f"{run.skipped} already in the journal, {run.seconds:.1f} s)"
+    )
     if run.written:
-        print(f"written answers: {run.written}; put their scores in "
-              f"{run.written.with_name(written.SCORES)}, then run: python -m grader hand-scores "
-              f"{args.assignment} {shlex.quote(str(run.out))}")
+        print(
+            f"written answers: {run.written}; put their scores in "
+            f"{run.written.with_name(written.SCORES)}, then run: python -m grader hand-scores "
+            f"{args.assignment} {shlex.quote(str(run.out))}"
+        )
     look = {s: n for s, n in run.statuses.items() if n and s != "graded"}
     if look:
-        print(f"{sum(look.values())} of {len(run.entries)} rows need a look ("
-              + ", ".join(f"{n} {s}" for s, n in look.items()) + "): see their detail column")
+        print(
+            f"{sum(look.values())} of {len(run.entries)} rows need a look ("
+            + ", ".join(f"{n} {s}" for s, n in look.items())
+            + "): see their detail column"
+        )
         return 1
     return 0
 
 
 def cmd_try_zip(args):
     try:
-        results = gradescope.run_like_gradescope(args.zip, args.submission, keep=args.keep,
-                                                 progress=True)
+        results = gradescope.run_like_gradescope(
+            args.zip, args.submission, keep=args.keep, progress=True
+        )
     except (OSError, KeyError, zipfile.BadZipFile) as err:
         raise RuntimeError(str(err)) from err
     print("\n".join(gradescope.describe(results)))
@@ -163,18 +172,22 @@ def cmd_try_zip(args):
 def cmd_hand_scores(args):
     folder = Path(args.folder)
     try:
-        ungraded = written.merge(folder / "gradebook.csv", folder / written.SCORES,
-                                 written.points(args.assignment))
+        ungraded = written.merge(
+            folder / "gradebook.csv", folder / written.SCORES, written.points(args.assignment)
+        )
     except (ValueError, OSError) as err:
         raise UsageError(str(err)) from err
     print(f"merged {folder / written.SCORES} into {folder / 'gradebook.csv'}")
     if ungraded:
-        print(f"not graded yet (counted as 0): {len(ungraded)}: "
-              + ", ".join(f"{s} {q}" for s, q in ungraded[:10]))
+        print(
+            f"not graded yet (counted as 0): {len(ungraded)}: "
+            + ", ".join(f"{s} {q}" for s, q in ungraded[:10])
+        )
     return 0
 
 
 # --------------------------------------------------------------------------- the parser
+
 
 def parser():
     """The parser of every subcommand (``--help`` of each lists its options and defaults)."""
@@ -182,11 +195,19 @@ def parser():
 
     names = ", ".join(ASSIGNMENTS)
     verbose = argparse.ArgumentParser(add_help=False)
-    verbose.add_argument("-v", "--verbose", action="store_true", default=argparse.SUPPRESS,
-                         help="log every step (DEBUG) instead of the main ones (INFO)")
-    p = argparse.ArgumentParser(prog="python -m grader", parents=[verbose],
-                                description="The course-book's instructor tooling: build the site "
-                                "and the exercises, grade submissions, merge hand scores.")
+    verbose.add_argument(
+        "-v",
+        "--verbose",
+        action="store_true",
+        default=argparse.SUPPRESS,
+        help="log every step (DEBUG) instead of the main ones (INFO)",
+    )
+    p = argparse.ArgumentParser(
+        prog="python -m grader",
+        parents=[verbose],
+        description="The course-book's instructor tooling: build the site "
+        "and the exercises, grade submissions, merge hand scores.",
+    )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def command(name, func, help, **kw):
@@ -194,51 +215,110 @@ def parser():
         s.set_defaults(func=func)
         return s
 
-    command("setup", cmd_setup, "install what PyPI cannot, saying what and why first: "
-            + "; ".join(f"{prog.package} ({prog.why})" for prog in system.PROGRAMS)
-            + "; the npm packages of the site's offline JavaScript")
-    command("build", cmd_build, "the main job: set up, build the student notebooks, autograders "
-            "and site, and grade the bundled sample submissions")
-    s = command("site", cmd_site, "build the static site into _build/html (jupyter-book -W, "
-                "offline assets, outputs refreshed when solutions/ or kinlab/ change)")
+    command(
+        "setup",
+        cmd_setup,
+        "install what PyPI cannot, saying what and why first: "
+        + "; ".join(f"{prog.package} ({prog.why})" for prog in system.PROGRAMS)
+        + "; the npm packages of the site's offline JavaScript",
+    )
+    command(
+        "build",
+        cmd_build,
+        "the main job: set up, build the student notebooks, autograders "
+        "and site, and grade the bundled sample submissions",
+    )
+    s = command(
+        "site",
+        cmd_site,
+        "build the static site into _build/html (jupyter-book -W, "
+        "offline assets, outputs refreshed when solutions/ or kinlab/ change)",
+    )
     s.add_argument("--fresh", action="store_true", help="re-execute and re-render every page")
 
-    a = command("assign", cmd_assign, "run otter assign on the exercise masters: student "
-                "notebooks and Gradescope autograders")
-    a.add_argument("assignments", nargs="*", metavar="ASSIGNMENT", type=assignment_name,
-                   help=f"assignments to build (default: all of {names})")
-    a.add_argument("--out", type=Path, default=default(assign.assign, "out"), metavar="DIR",
-                   help="output folder (default: _build/ in the checkout)")
-    a.add_argument("--sync", action="store_true",
-                   help="only regenerate the test cells of the committed masters from the cases")
+    a = command(
+        "assign",
+        cmd_assign,
+        "run otter assign on the exercise masters: student notebooks and Gradescope autograders",
+    )
+    a.add_argument(
+        "assignments",
+        nargs="*",
+        metavar="ASSIGNMENT",
+        type=assignment_name,
+        help=f"assignments to build (default: all of {names})",
+    )
+    a.add_argument(
+        "--out",
+        type=Path,
+        default=default(assign.assign, "out"),
+        metavar="DIR",
+        help="output folder (default: _build/ in the checkout)",
+    )
+    a.add_argument(
+        "--sync",
+        action="store_true",
+        help="only regenerate the test cells of the committed masters from the cases",
+    )
 
-    g = command("grade", cmd_grade, "grade submissions in sandboxes: gradebook, feedback, "
-                "summary")
-    g.add_argument("assignment", metavar="ASSIGNMENT", type=assignment_name,
-                   help=f"one of {names}")
-    g.add_argument("submissions", nargs="+", metavar="SUBMISSION",
-                   help=".ipynb files, otter export zips, or folders of them")
-    g.add_argument("--out", type=Path, default=default(grade, "out"), metavar="DIR",
-                   help="output folder (default: _build/grades/ASSIGNMENT/)")
-    g.add_argument("--jobs", type=int, default=default(grade, "jobs"), metavar="N",
-                   help="sandboxes at once (default: one per core)")
-    g.add_argument("--timeout", type=float, default=default(grade, "timeout"), metavar="SECONDS",
-                   help="seconds allowed per submission (default: %(default)s)")
+    g = command("grade", cmd_grade, "grade submissions in sandboxes: gradebook, feedback, summary")
+    g.add_argument("assignment", metavar="ASSIGNMENT", type=assignment_name, help=f"one of {names}")
+    g.add_argument(
+        "submissions",
+        nargs="+",
+        metavar="SUBMISSION",
+        help=".ipynb files, otter export zips, or folders of them",
+    )
+    g.add_argument(
+        "--out",
+        type=Path,
+        default=default(grade, "out"),
+        metavar="DIR",
+        help="output folder (default: _build/grades/ASSIGNMENT/)",
+    )
+    g.add_argument(
+        "--jobs",
+        type=int,
+        default=default(grade, "jobs"),
+        metavar="N",
+        help="sandboxes at once (default: one per core)",
+    )
+    g.add_argument(
+        "--timeout",
+        type=float,
+        default=default(grade, "timeout"),
+        metavar="SECONDS",
+        help="seconds allowed per submission (default: %(default)s)",
+    )
 
-    t = command("try-zip", cmd_try_zip, "grade one submission with an autograder zip the way "
-                "Gradescope runs it (a pip-only venv, otter's run_autograder on a folder laid "
-                "out like /autograder)")
-    t.add_argument("zip", type=Path, help="the autograder zip, e.g. _build/autograder/"
-                   f"{next(iter(ASSIGNMENTS))}-autograder.zip")
+    t = command(
+        "try-zip",
+        cmd_try_zip,
+        "grade one submission with an autograder zip the way "
+        "Gradescope runs it (a pip-only venv, otter's run_autograder on a folder laid "
+        "out like /autograder)",
+    )
+    t.add_argument(
+        "zip",
+        type=Path,
+        help=f"the autograder zip, e.g. _build/autograder/{next(iter(ASSIGNMENTS))}-autograder.zip",
+    )
     t.add_argument("submission", type=Path, help="a notebook or an otter export zip")
-    t.add_argument("--keep", type=Path, metavar="DIR",
-                   default=default(gradescope.run_like_gradescope, "keep"),
-                   help="grade in DIR and leave it (source/, submission/, results/results.json)")
+    t.add_argument(
+        "--keep",
+        type=Path,
+        metavar="DIR",
+        default=default(gradescope.run_like_gradescope, "keep"),
+        help="grade in DIR and leave it (source/, submission/, results/results.json)",
+    )
 
-    h = command("hand-scores", cmd_hand_scores, "merge the hand scores of the written "
-                f"questions ({written.SCORES}, next to {written.HTML}) into gradebook.csv")
-    h.add_argument("assignment", metavar="ASSIGNMENT", type=assignment_name,
-                   help=f"one of {names}")
+    h = command(
+        "hand-scores",
+        cmd_hand_scores,
+        "merge the hand scores of the written "
+        f"questions ({written.SCORES}, next to {written.HTML}) into gradebook.csv",
+    )
+    h.add_argument("assignment", metavar="ASSIGNMENT", type=assignment_name, help=f"one of {names}")
     h.add_argument("folder", type=Path, help="the grade folder, e.g. _build/grades/ASSIGNMENT")
     return p
 
@@ -273,8 +353,10 @@ def main(argv=None):
     configure_logging(getattr(args, "verbose", False))
     try:
         if args.command in NEEDS_BOOK and not (ROOT / "book").is_dir():
-            raise UsageError(f"{ROOT} holds no book/: run `python -m grader {args.command}` in a "
-                             "checkout of the course-book (an installed grader has no chapters)")
+            raise UsageError(
+                f"{ROOT} holds no book/: run `python -m grader {args.command}` in a "
+                "checkout of the course-book (an installed grader has no chapters)"
+            )
         return args.func(args)
     except UsageError as err:
         p.exit(2, f"{p.prog} {args.command}: error: {err}\n")

@@ -35,18 +35,22 @@ class Program:
     why: str
 
 
-CHROMIUM = Program("/usr/bin/chromium", "chromium",
-                   "the browser tests drive the built site in headless Chromium")
-BUBBLEWRAP = Program("/usr/bin/bwrap", "bubblewrap",
-                     "the batch grader runs every submission in a bubblewrap sandbox")
+CHROMIUM = Program(
+    "/usr/bin/chromium", "chromium", "the browser tests drive the built site in headless Chromium"
+)
+BUBBLEWRAP = Program(
+    "/usr/bin/bwrap", "bubblewrap", "the batch grader runs every submission in a bubblewrap sandbox"
+)
 PROGRAMS = (CHROMIUM, BUBBLEWRAP)
 NPM_CI = ["ci", "--ignore-scripts", "--no-audit", "--no-fund"]
 
 
 def apt_commands(program: Program) -> list[list[str]]:
     """The commands that install ``program`` (run as root)."""
-    return [["apt-get", "update"],
-            ["apt-get", "install", "-y", "--no-install-recommends", program.package]]
+    return [
+        ["apt-get", "update"],
+        ["apt-get", "install", "-y", "--no-install-recommends", program.package],
+    ]
 
 
 def find(program: Program) -> str | None:
@@ -70,22 +74,28 @@ def ensure(program: Program) -> str:
         return found
     commands = " && ".join(" ".join(c) for c in apt_commands(program))
     if os.geteuid() != 0:
-        raise SetupError(f"{program.path} is missing ({program.why}) and only root can install "
-                         f"it: run `{commands}` as root")
+        raise SetupError(
+            f"{program.path} is missing ({program.why}) and only root can install "
+            f"it: run `{commands}` as root"
+        )
     if shutil.which("apt-get") is None:
-        raise SetupError(f"{program.path} is missing ({program.why}) and there is no apt-get: "
-                         f"install the package that provides it (Debian: `{commands}`)")
-    log.warning("installing Debian's %s: %s; running `%s`", program.package, program.why,
-                commands)
+        raise SetupError(
+            f"{program.path} is missing ({program.why}) and there is no apt-get: "
+            f"install the package that provides it (Debian: `{commands}`)"
+        )
+    log.warning("installing Debian's %s: %s; running `%s`", program.package, program.why, commands)
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     for cmd in apt_commands(program):
         done = subprocess.run(cmd, env=env, capture_output=True, text=True)
         if done.returncode:
-            raise SetupError(f"{' '.join(cmd)} failed with exit code {done.returncode}:\n"
-                             f"{(done.stdout + done.stderr)[-2000:]}")
+            raise SetupError(
+                f"{' '.join(cmd)} failed with exit code {done.returncode}:\n"
+                f"{(done.stdout + done.stderr)[-2000:]}"
+            )
     if not os.access(program.path, os.X_OK):
-        raise SetupError(f"apt-get installed {program.package} but {program.path} is still not "
-                         "executable")
+        raise SetupError(
+            f"apt-get installed {program.package} but {program.path} is still not executable"
+        )
     log.info("installed %s: %s", program.package, program.path)
     return program.path
 
@@ -105,15 +115,24 @@ def npm_ci(assets: Path, workdir: Path) -> Path:
     packages = ", ".join(f"{k}@{v}" for k, v in spec.get("dependencies", {}).items())
     npm = shutil.which("npm")
     if npm is None:
-        raise SetupError(f"npm was not found on PATH; it installs {packages} "
-                         f"({spec.get('description', assets)}): install Node.js and npm "
-                         "(Debian: `apt-get install -y nodejs npm`), then run "
-                         "`python -m grader setup`")
+        raise SetupError(
+            f"npm was not found on PATH; it installs {packages} "
+            f"({spec.get('description', assets)}): install Node.js and npm "
+            "(Debian: `apt-get install -y nodejs npm`), then run "
+            "`python -m grader setup`"
+        )
     cmd = [npm, *NPM_CI]
-    log.warning("installing npm packages %s (%s): running `npm %s` in %s", packages,
-                spec.get("description", assets), " ".join(NPM_CI), workdir)
+    log.warning(
+        "installing npm packages %s (%s): running `npm %s` in %s",
+        packages,
+        spec.get("description", assets),
+        " ".join(NPM_CI),
+        workdir,
+    )
     done = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
     if done.returncode:
-        raise SetupError(f"`{' '.join(cmd)}` for {assets / 'package-lock.json'} failed "
-                         f"({done.returncode}):\n" + (done.stdout + done.stderr)[-3000:])
+        raise SetupError(
+            f"`{' '.join(cmd)}` for {assets / 'package-lock.json'} failed "
+            f"({done.returncode}):\n" + (done.stdout + done.stderr)[-3000:]
+        )
     return workdir / "node_modules"

@@ -13,4 +13,13 @@ Conventions (see the package modules, one per lecture part):
 
 from . import arm2r, diffdrive, frames, mobility, rotations, scara, steered, transforms
 
-__all__ = ["mobility", "frames", "rotations", "transforms", "arm2r", "scara", "diffdrive", "steered"]
+__all__ = [
+    "mobility",
+    "frames",
+    "rotations",
+    "transforms",
+    "arm2r",
+    "scara",
+    "diffdrive",
+    "steered",
+]

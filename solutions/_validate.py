@@ -20,24 +20,30 @@ def real_array(name, value, tail=()):
     ValueError: q1 must be finite; got 1 non-finite value(s) (nan)
     """
     if isinstance(value, (str, bytes, dict, set)) or value is None:
-        raise TypeError(f"{name} must be a real number or an array of real numbers; "
-                        f"got {type(value).__name__} {value!r:.60}")
+        raise TypeError(
+            f"{name} must be a real number or an array of real numbers; "
+            f"got {type(value).__name__} {value!r:.60}"
+        )
     try:
         arr = np.asarray(value)
     except (ValueError, TypeError) as err:
-        raise TypeError(f"{name} must be a real number or a rectangular array of real numbers; "
-                        f"could not convert it ({err})") from None
+        raise TypeError(
+            f"{name} must be a real number or a rectangular array of real numbers; "
+            f"could not convert it ({err})"
+        ) from None
     if arr.dtype.kind not in _NUMERIC_KINDS:
-        raise TypeError(f"{name} must hold real numbers; got an array of dtype {arr.dtype} "
-                        f"(shape {arr.shape})")
+        raise TypeError(
+            f"{name} must hold real numbers; got an array of dtype {arr.dtype} (shape {arr.shape})"
+        )
     arr = arr.astype(float, copy=False)
-    if tail and (arr.ndim < len(tail) or arr.shape[arr.ndim - len(tail):] != tuple(tail)):
+    if tail and (arr.ndim < len(tail) or arr.shape[arr.ndim - len(tail) :] != tuple(tail)):
         want = "(..., " + ", ".join(map(str, tail)) + ")"
         raise ValueError(f"{name} must have shape {want}; got shape {arr.shape}")
     bad = ~np.isfinite(arr)
     if bad.any():
-        raise ValueError(f"{name} must be finite; got {int(bad.sum())} non-finite value(s) "
-                         f"({arr[bad].flat[0]})")
+        raise ValueError(
+            f"{name} must be finite; got {int(bad.sum())} non-finite value(s) ({arr[bad].flat[0]})"
+        )
     return arr
 
 
@@ -51,8 +57,10 @@ def positive_array(name, value):
     """
     arr = real_array(name, value)
     if (arr <= 0).any():
-        raise ValueError(f"{name} must be positive (a length or radius in metres); "
-                         f"got {float(arr[arr <= 0].flat[0])}")
+        raise ValueError(
+            f"{name} must be positive (a length or radius in metres); "
+            f"got {float(arr[arr <= 0].flat[0])}"
+        )
     return arr
 
 
@@ -94,7 +102,9 @@ def choice(name, value, options):
     ValueError: method must be one of 'euler', 'exact'; got 'rk4'
     """
     if not isinstance(value, str) or value not in options:
-        raise ValueError(f"{name} must be one of {', '.join(map(repr, options))}; got {value!r:.60}")
+        raise ValueError(
+            f"{name} must be one of {', '.join(map(repr, options))}; got {value!r:.60}"
+        )
     return value
 
 

@@ -17,8 +17,9 @@ def _basis_and_vector(B, name, v):
     v = real_array(name, v)
     n = B.shape[-1]
     if v.ndim < 1 or v.shape[-1] != n:
-        raise ValueError(f"{name} must have shape (..., {n}) to match the {n}x{n} basis B; "
-                         f"got shape {v.shape}")
+        raise ValueError(
+            f"{name} must have shape (..., {n}) to match the {n}x{n} basis B; got shape {v.shape}"
+        )
     try:
         np.broadcast_shapes(B.shape[:-2], v.shape[:-1])
     except ValueError:
@@ -50,8 +51,10 @@ def require_orthonormal(name: str, B: npt.ArrayLike, tol: float = 1e-9) -> np.nd
     tol = positive_scalar("tol", tol)
     defect = np.abs(np.swapaxes(B, -1, -2) @ B - np.eye(B.shape[-1])).max(initial=0.0)
     if not defect <= tol:  # written so that a NaN (from overflow) fails too
-        raise ValueError(f"{name} must have orthonormal columns (B^T B = I); B^T B differs from I "
-                         f"by {defect:.3g}")
+        raise ValueError(
+            f"{name} must have orthonormal columns (B^T B = I); B^T B differs from I "
+            f"by {defect:.3g}"
+        )
     return B
 
 

@@ -32,9 +32,12 @@ def grubler(space, bodies, joints):
     if not isinstance(space, str) or space not in SPACE:
         raise ValueError(f"space must be 'planar' or 'spatial'; got {space!r}")
     if isinstance(bodies, bool) or not isinstance(bodies, (int, np.integer)) or bodies < 1:
-        raise ValueError(f"bodies must be a whole number >= 1 (the ground included); got {bodies!r}")
+        raise ValueError(
+            f"bodies must be a whole number >= 1 (the ground included); got {bodies!r}"
+        )
     if not isinstance(joints, str) or set(joints) - set(FREEDOMS):
-        raise ValueError(f"joints must be a string of joint letters {', '.join(FREEDOMS)}; "
-                         f"got {joints!r}")
+        raise ValueError(
+            f"joints must be a string of joint letters {', '.join(FREEDOMS)}; got {joints!r}"
+        )
     m = SPACE[space]
     return int(m * (bodies - 1 - len(joints)) + sum(FREEDOMS[j] for j in joints))

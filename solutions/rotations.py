@@ -10,8 +10,23 @@ import numpy.typing as npt
 from ._blocks import blockwise
 from ._validate import broadcast, finite_result, positive_scalar, real_array, square_matrices
 
-__all__ = ["rot2d", "rotx", "roty", "rotz", "rpy", "rpy_angles", "turn_sequence", "rotation_from_axes", "is_rotation",
-           "require_rotation", "compose", "invert_rotation", "skew", "rodrigues", "axis_angle"]
+__all__ = [
+    "rot2d",
+    "rotx",
+    "roty",
+    "rotz",
+    "rpy",
+    "rpy_angles",
+    "turn_sequence",
+    "rotation_from_axes",
+    "is_rotation",
+    "require_rotation",
+    "compose",
+    "invert_rotation",
+    "skew",
+    "rodrigues",
+    "axis_angle",
+]
 
 
 def rot2d(theta: npt.ArrayLike) -> np.ndarray:
@@ -89,8 +104,9 @@ def rpy(roll: npt.ArrayLike, pitch: npt.ArrayLike, yaw: npt.ArrayLike) -> np.nda
     >>> rpy(0, 0, np.pi / 2).round(12)[0]
     array([ 0., -1.,  0.])
     """
-    roll, pitch, yaw = broadcast(roll=real_array("roll", roll), pitch=real_array("pitch", pitch),
-                                 yaw=real_array("yaw", yaw))
+    roll, pitch, yaw = broadcast(
+        roll=real_array("roll", roll), pitch=real_array("pitch", pitch), yaw=real_array("yaw", yaw)
+    )
     return blockwise(_fill_rpy, (3, 3), roll, pitch, yaw)
 
 
@@ -139,8 +155,9 @@ def rpy_angles(R: npt.ArrayLike, lock_tol: float = 1e-9) -> np.ndarray:
     locked = cos_pitch < lock_tol
     roll = np.where(locked, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
     # at the lock R = rotz(yaw -+ roll) @ roty(+-pi/2): its column 1 is (-sin, cos, 0) of that angle
-    yaw = np.where(locked, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
-                   np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    yaw = np.where(
+        locked, np.arctan2(-R[..., 0, 1], R[..., 1, 1]), np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    )
     return np.stack([roll, pitch, yaw], axis=-1)
 
 
@@ -162,8 +179,10 @@ def turn_sequence(steps) -> np.ndarray:
             raise ValueError(f"steps[{k}] must be (axes, axis, angle); got {step!r:.60}")
         axes, axis, angle = step
         if axes not in ("fixed", "moving") or axis not in turn:
-            raise ValueError(f"steps[{k}]: axes must be 'fixed' or 'moving' and axis 'x', 'y' or "
-                             f"'z'; got {axes!r:.20}, {axis!r:.20}")
+            raise ValueError(
+                f"steps[{k}]: axes must be 'fixed' or 'moving' and axis 'x', 'y' or "
+                f"'z'; got {axes!r:.20}, {axis!r:.20}"
+            )
         if np.ndim(angle) != 0:
             raise ValueError(f"steps[{k}]: the angle must be one number; got {angle!r:.60}")
         K = turn[axis](angle)
@@ -188,8 +207,9 @@ def rotation_from_axes(axes_A: npt.ArrayLike, axes_B: npt.ArrayLike) -> np.ndarr
     A = require_rotation("axes_A", axes_A)
     B = require_rotation("axes_B", axes_B)
     if A.shape[-1] != B.shape[-1]:
-        raise ValueError(f"axes_A and axes_B must be of the same dimension; got shapes {A.shape} "
-                         f"and {B.shape}")
+        raise ValueError(
+            f"axes_A and axes_B must be of the same dimension; got shapes {A.shape} and {B.shape}"
+        )
     return A @ np.swapaxes(B, -1, -2)
 
 
@@ -232,14 +252,18 @@ def require_rotation(name: str, R: npt.ArrayLike, tol: float = 1e-9) -> np.ndarr
     worst = np.unravel_index(np.argmax(ortho), ortho.shape) if ortho.ndim else ()
     where = f" (matrix at index {tuple(map(int, worst))})" if ortho.ndim else ""
     if not ortho[worst] <= tol:  # written so that a NaN (from overflow) fails too
-        raise ValueError(f"{name} is not a rotation matrix{where}: R^T R differs from the identity "
-                         f"by {ortho[worst]:.3g} (columns must be orthonormal)")
+        raise ValueError(
+            f"{name} is not a rotation matrix{where}: R^T R differs from the identity "
+            f"by {ortho[worst]:.3g} (columns must be orthonormal)"
+        )
     bad = ~(np.abs(det - 1) <= tol)
     if bad.any():
         idx = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
         where = f" (matrix at index {tuple(map(int, idx))})" if bad.ndim else ""
-        raise ValueError(f"{name} is not a rotation matrix{where}: det R = {det[idx]:.6g} "
-                         f"(an improper rotation, not a rotation)")
+        raise ValueError(
+            f"{name} is not a rotation matrix{where}: det R = {det[idx]:.6g} "
+            f"(an improper rotation, not a rotation)"
+        )
     return R
 
 
@@ -258,15 +282,19 @@ def compose(*Rs: npt.ArrayLike) -> np.ndarray:
 def _chain(name, mats):
     sizes = {M.shape[-1] for M in mats}
     if len(sizes) > 1:
-        raise ValueError(f"{name} must all have the same size; got shapes "
-                         f"{', '.join(str(M.shape) for M in mats)}")
+        raise ValueError(
+            f"{name} must all have the same size; got shapes "
+            f"{', '.join(str(M.shape) for M in mats)}"
+        )
     out = mats[0]
     for k, M in enumerate(mats[1:], 1):
         try:
             out = out @ M
         except ValueError:
-            raise ValueError(f"{name}[{k}] of shape {M.shape} does not broadcast with the product "
-                             f"so far, of shape {out.shape}") from None
+            raise ValueError(
+                f"{name}[{k}] of shape {M.shape} does not broadcast with the product "
+                f"so far, of shape {out.shape}"
+            ) from None
     return finite_result(f"the product of {name}", out)
 
 
@@ -299,8 +327,9 @@ def _unit_axis(axis):
     axis = real_array("axis", axis, tail=(3,))
     norm = np.linalg.norm(axis, axis=-1, keepdims=True)
     if (norm == 0).any():
-        raise ValueError("axis must be a non-zero 3-vector (the direction to turn about); "
-                         "got (0, 0, 0)")
+        raise ValueError(
+            "axis must be a non-zero 3-vector (the direction to turn about); got (0, 0, 0)"
+        )
     return finite_result("axis / |axis|", axis / norm)
 
 
@@ -320,8 +349,9 @@ def rodrigues(axis: npt.ArrayLike, angle: npt.ArrayLike) -> np.ndarray:
     try:
         shape = np.broadcast_shapes(n.shape[:-1], angle.shape)
     except ValueError:
-        raise ValueError(f"batch shapes do not broadcast: axis {n.shape}, angle {angle.shape}") \
-            from None
+        raise ValueError(
+            f"batch shapes do not broadcast: axis {n.shape}, angle {angle.shape}"
+        ) from None
     K = skew(np.broadcast_to(n, shape + (3,)))
     s = np.sin(angle)[..., None, None]
     c = np.cos(angle)[..., None, None]
@@ -342,8 +372,10 @@ def axis_angle(R: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     R = require_rotation("R", R)
     if R.shape[-1] != 3:
         raise ValueError(f"R must have shape (..., 3, 3); got shape {R.shape}")
-    w = 0.5 * np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
-                        R[..., 1, 0] - R[..., 0, 1]], axis=-1)  # sin(angle) * n
+    w = 0.5 * np.stack(
+        [R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]],
+        axis=-1,
+    )  # sin(angle) * n
     s = np.linalg.norm(w, axis=-1)
     c = np.clip(0.5 * (np.trace(R, axis1=-2, axis2=-1) - 1), -1.0, 1.0)
     angle = np.arctan2(s, c)

@@ -16,17 +16,29 @@ from .transforms import compose_transforms, homogeneous
 __all__ = ["fk_scara"]
 
 
-def fk_scara(q1: npt.ArrayLike, q2: npt.ArrayLike, d3: npt.ArrayLike, q4: npt.ArrayLike,
-             a1: npt.ArrayLike, a2: npt.ArrayLike, h: npt.ArrayLike) -> np.ndarray:
+def fk_scara(
+    q1: npt.ArrayLike,
+    q2: npt.ArrayLike,
+    d3: npt.ArrayLike,
+    q4: npt.ArrayLike,
+    a1: npt.ArrayLike,
+    a2: npt.ArrayLike,
+    h: npt.ArrayLike,
+) -> np.ndarray:
     """The 4x4 pose ``T_0E`` of the tool of a SCARA arm; a batch gives (N, 4, 4).
 
     >>> fk_scara(0.0, np.pi / 2, 0.1, 0.0, 0.4, 0.3, 0.5)[:3, 3].round(12)
     array([0.4, 0.3, 0.4])
     """
     q1, q2, d3, q4, a1, a2, h = broadcast(
-        q1=real_array("q1", q1), q2=real_array("q2", q2), d3=real_array("d3", d3),
-        q4=real_array("q4", q4), a1=positive_array("a1", a1), a2=positive_array("a2", a2),
-        h=real_array("h", h))
+        q1=real_array("q1", q1),
+        q2=real_array("q2", q2),
+        d3=real_array("d3", d3),
+        q4=real_array("q4", q4),
+        a1=positive_array("a1", a1),
+        a2=positive_array("a2", a2),
+        h=real_array("h", h),
+    )
     zero = np.zeros(q1.shape + (3,))
 
     def shift(axis, length):
@@ -37,5 +49,9 @@ def fk_scara(q1: npt.ArrayLike, q2: npt.ArrayLike, d3: npt.ArrayLike, q4: npt.Ar
     def turn(angle):
         return homogeneous(rotz(angle), zero)
 
-    return finite_result("fk_scara", compose_transforms(
-        shift(2, h), turn(q1), shift(0, a1), turn(q2), shift(0, a2), shift(2, -d3), turn(q4)))
+    return finite_result(
+        "fk_scara",
+        compose_transforms(
+            shift(2, h), turn(q1), shift(0, a1), turn(q2), shift(0, a2), shift(2, -d3), turn(q4)
+        ),
+    )

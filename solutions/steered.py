@@ -22,30 +22,38 @@ def car_velocity(v_rear: npt.ArrayLike, alpha: npt.ArrayLike, L: npt.ArrayLike) 
     >>> car_velocity(1.0, np.pi / 4, 2.0).round(12)
     array([1. , 0.5])
     """
-    v, alpha, L = broadcast(v_rear=real_array("v_rear", v_rear), alpha=real_array("alpha", alpha),
-                            L=positive_array("L", L))
+    v, alpha, L = broadcast(
+        v_rear=real_array("v_rear", v_rear),
+        alpha=real_array("alpha", alpha),
+        L=positive_array("L", L),
+    )
     if np.any(np.abs(alpha) >= np.pi / 2):
-        raise ValueError("a rear-driven car steers by |alpha| < pi/2; got "
-                         f"{float(np.max(np.abs(alpha))):.6g}")
+        raise ValueError(
+            f"a rear-driven car steers by |alpha| < pi/2; got {float(np.max(np.abs(alpha))):.6g}"
+        )
     return finite_result("car_velocity", np.stack([v, v * np.tan(alpha) / L], axis=-1))
 
 
-def tricycle_velocity(v_front: npt.ArrayLike, alpha: npt.ArrayLike,
-                      L: npt.ArrayLike) -> np.ndarray:
+def tricycle_velocity(v_front: npt.ArrayLike, alpha: npt.ArrayLike, L: npt.ArrayLike) -> np.ndarray:
     """``[v, omega]`` of a tricycle whose steered front wheel drives at ``v_front`` (m/s) along
     its own direction ``alpha``: ``v = v_front cos(alpha)``, ``omega = v_front sin(alpha) / L``.
 
     >>> tricycle_velocity(1.0, np.pi / 2, 0.5).round(12)   # wheel across: a turn on the spot
     array([0., 2.])
     """
-    v, alpha, L = broadcast(v_front=real_array("v_front", v_front),
-                            alpha=real_array("alpha", alpha), L=positive_array("L", L))
-    return finite_result("tricycle_velocity", np.stack([v * np.cos(alpha),
-                                                        v * np.sin(alpha) / L], axis=-1))
+    v, alpha, L = broadcast(
+        v_front=real_array("v_front", v_front),
+        alpha=real_array("alpha", alpha),
+        L=positive_array("L", L),
+    )
+    return finite_result(
+        "tricycle_velocity", np.stack([v * np.cos(alpha), v * np.sin(alpha) / L], axis=-1)
+    )
 
 
-def drive_segments(pose0: npt.ArrayLike, twists: npt.ArrayLike,
-                   durations: npt.ArrayLike) -> np.ndarray:
+def drive_segments(
+    pose0: npt.ArrayLike, twists: npt.ArrayLike, durations: npt.ArrayLike
+) -> np.ndarray:
     """Poses ``[x, y, theta]`` after each segment of constant body velocity ``[v, omega]``,
     integrated exactly (a straight line or an arc); shape (segments, 3).
 
@@ -59,8 +67,10 @@ def drive_segments(pose0: npt.ArrayLike, twists: npt.ArrayLike,
     twists = real_array("twists", twists, tail=(2,))
     durations = real_array("durations", durations)
     if twists.ndim != 2 or durations.shape != twists.shape[:1] or np.any(durations < 0):
-        raise ValueError(f"twists (n, 2) and durations (n,) >= 0 must match; got {twists.shape} "
-                         f"and {durations.shape}")
+        raise ValueError(
+            f"twists (n, 2) and durations (n,) >= 0 must match; got {twists.shape} "
+            f"and {durations.shape}"
+        )
     out = []
     for (v, omega), t in zip(twists, durations):
         dtheta = omega * t
@@ -71,8 +81,9 @@ def drive_segments(pose0: npt.ArrayLike, twists: npt.ArrayLike,
     return finite_result("drive_segments", np.array(out))
 
 
-def tricycle_trace(segments: npt.ArrayLike, L: npt.ArrayLike,
-                   pose0: npt.ArrayLike = (0.0, 0.0, 0.0)) -> np.ndarray:
+def tricycle_trace(
+    segments: npt.ArrayLike, L: npt.ArrayLike, pose0: npt.ArrayLike = (0.0, 0.0, 0.0)
+) -> np.ndarray:
     """Poses of a tricycle (:func:`tricycle_velocity`) after each segment ``[v_front, alpha,
     duration]`` of constant front-wheel speed (m/s) and steering angle (rad); shape (n, 3).
 

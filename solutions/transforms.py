@@ -11,9 +11,15 @@ import numpy.typing as npt
 from ._validate import finite_result, positive_scalar, real_array, square_matrices
 from .rotations import _chain, require_rotation
 
-__all__ = ["homogeneous", "transform_point", "invert_transform", "compose_transforms",
-           "camera_to_world", "world_to_camera",
-           "require_transform"]
+__all__ = [
+    "homogeneous",
+    "transform_point",
+    "invert_transform",
+    "compose_transforms",
+    "camera_to_world",
+    "world_to_camera",
+    "require_transform",
+]
 
 
 def homogeneous(R: npt.ArrayLike, p: npt.ArrayLike) -> np.ndarray:
@@ -39,8 +45,9 @@ def homogeneous(R: npt.ArrayLike, p: npt.ArrayLike) -> np.ndarray:
     return T
 
 
-def require_transform(name: str, T: npt.ArrayLike, rotation: bool = False,
-                      tol: float = 1e-9) -> np.ndarray:
+def require_transform(
+    name: str, T: npt.ArrayLike, rotation: bool = False, tol: float = 1e-9
+) -> np.ndarray:
     """Return ``T`` if it is a homogeneous transform (last row 0 ... 0 1; optionally a rotation block).
 
     >>> require_transform("T", np.zeros((4, 4)))
@@ -51,8 +58,9 @@ def require_transform(name: str, T: npt.ArrayLike, rotation: bool = False,
     T = square_matrices(name, T, sizes=(3, 4))
     tol = positive_scalar("tol", tol)
     if not isinstance(rotation, (bool, np.bool_)):
-        raise TypeError(f"rotation must be True or False; got {type(rotation).__name__} "
-                        f"{rotation!r:.60}")
+        raise TypeError(
+            f"rotation must be True or False; got {type(rotation).__name__} {rotation!r:.60}"
+        )
     n = T.shape[-1] - 1
     want = np.zeros(n + 1)
     want[n] = 1.0
@@ -60,7 +68,9 @@ def require_transform(name: str, T: npt.ArrayLike, rotation: bool = False,
     bad = ~(np.abs(last - want).max(axis=-1) <= tol)
     if bad.any():
         got = last[np.unravel_index(np.argmax(bad), bad.shape)] if bad.ndim else last
-        raise ValueError(f"{name} must have last row [{', '.join(['0'] * n)}, 1]; got {got.tolist()}")
+        raise ValueError(
+            f"{name} must have last row [{', '.join(['0'] * n)}, 1]; got {got.tolist()}"
+        )
     if rotation:
         require_rotation(f"the rotation block {name}[:{n}, :{n}]", T[..., :n, :n], tol)
     return T
@@ -80,8 +90,9 @@ def transform_point(T: npt.ArrayLike, q: npt.ArrayLike) -> np.ndarray:
         np.broadcast_shapes(T.shape[:-2], q.shape[:-1])
     except ValueError:
         raise ValueError(f"batch shapes do not broadcast: T {T.shape}, q {q.shape}") from None
-    return finite_result("transform_point", np.einsum("...ij,...j->...i", T[..., :n, :n], q)
-                         + T[..., :n, n])
+    return finite_result(
+        "transform_point", np.einsum("...ij,...j->...i", T[..., :n, :n], q) + T[..., :n, n]
+    )
 
 
 def invert_transform(T: npt.ArrayLike) -> np.ndarray:

@@ -22,8 +22,13 @@ from grader.site.browser import CHROMIUM_ARGS, ensure_chromium
 
 WRONG = Path(__file__).parent / "corpus" / "wrong"
 
-settings.register_profile("kinematics", deadline=None, derandomize=True, max_examples=50,
-                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile(
+    "kinematics",
+    deadline=None,
+    derandomize=True,
+    max_examples=50,
+    suppress_health_check=[HealthCheck.too_slow],
+)
 settings.load_profile("kinematics")
 
 
@@ -41,9 +46,11 @@ def wrong_notebooks(name, correct, folder):
 
     rounds = []
     for f in sorted((WRONG / name).glob("*.py")):
-        function = next(line.split("(")[0][4:] for line in f.read_text().splitlines()
-                        if line.startswith("def ") and line.split("(")[0][4:] in
-                        ASSIGNMENTS[name].functions)
+        function = next(
+            line.split("(")[0][4:]
+            for line in f.read_text().splitlines()
+            if line.startswith("def ") and line.split("(")[0][4:] in ASSIGNMENTS[name].functions
+        )
         spot = next((r for r in rounds if function not in r), None)
         if spot is None:
             spot = {}
@@ -53,9 +60,16 @@ def wrong_notebooks(name, correct, folder):
     out = []
     for k, chosen in enumerate(rounds):
         nb = json.loads(json.dumps(correct))
-        nb["cells"] += [{"cell_type": "code", "metadata": {}, "outputs": [],
-                         "execution_count": None, "source": f.read_text()}
-                        for f in chosen.values()]
+        nb["cells"] += [
+            {
+                "cell_type": "code",
+                "metadata": {},
+                "outputs": [],
+                "execution_count": None,
+                "source": f.read_text(),
+            }
+            for f in chosen.values()
+        ]
         path = folder / f"wrong{k}.ipynb"
         path.write_text(json.dumps(nb))
         out.append((path, chosen))
@@ -87,6 +101,7 @@ def our_processes():
             if tag in environ and state != "Z" and int(pid) != os.getpid():
                 pids.append(int(pid))
         return pids
+
     return alive
 
 

@@ -5,8 +5,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from solutions.arm2r import (fk_2r, fk_2r_chain, ik_2r, is_singular_2r, jacobian_2r,
-                             joint_positions_2r)
+from solutions.arm2r import (
+    fk_2r,
+    fk_2r_chain,
+    ik_2r,
+    is_singular_2r,
+    jacobian_2r,
+    joint_positions_2r,
+)
 from solutions.rotations import rotz
 
 angles = st.floats(-2 * np.pi, 2 * np.pi)
@@ -20,13 +26,17 @@ def wrapped(a):
 
 # ---------------------------------------------------------------------------------------- examples
 
-@pytest.mark.parametrize("q1, q2, expected", [
-    (0.0, 0.0, [1.5, 0.0, 0.0]),                       # stretched along x
-    (np.pi / 2, 0.0, [0.0, 1.5, np.pi / 2]),           # stretched along y
-    (0.0, np.pi / 2, [1.0, 0.5, np.pi / 2]),           # elbow bent up
-    (np.pi / 2, -np.pi / 2, [0.5, 1.0, 0.0]),          # first link up, second along x
-    (0.0, np.pi, [0.5, 0.0, np.pi]),                   # folded back
-])
+
+@pytest.mark.parametrize(
+    "q1, q2, expected",
+    [
+        (0.0, 0.0, [1.5, 0.0, 0.0]),  # stretched along x
+        (np.pi / 2, 0.0, [0.0, 1.5, np.pi / 2]),  # stretched along y
+        (0.0, np.pi / 2, [1.0, 0.5, np.pi / 2]),  # elbow bent up
+        (np.pi / 2, -np.pi / 2, [0.5, 1.0, 0.0]),  # first link up, second along x
+        (0.0, np.pi, [0.5, 0.0, np.pi]),  # folded back
+    ],
+)
 def test_fk_examples(q1, q2, expected):
     np.testing.assert_allclose(fk_2r(q1, q2, 1.0, 0.5), expected, rtol=0, atol=1e-15)
 
@@ -45,19 +55,20 @@ def test_joint_positions():
 
 def test_chain_is_rotations_and_translations_along_x():
     T = fk_2r_chain(np.pi / 2, -np.pi / 2, 1.0, 0.5)
-    np.testing.assert_allclose(T, [[1, 0, 0, 0.5], [0, 1, 0, 1], [0, 0, 1, 0], [0, 0, 0, 1]],
-                               rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        T, [[1, 0, 0, 0.5], [0, 1, 0, 1], [0, 0, 1, 0], [0, 0, 0, 1]], rtol=0, atol=1e-15
+    )
 
 
 def test_ik_examples():
     q1, q2 = ik_2r(1.0, 0.5, 1.0, 0.5)
     assert (q1, q2) == pytest.approx((0.0, np.pi / 2), abs=1e-12)
-    q1, q2 = ik_2r(1.0, 0.5, 1.0, 0.5, elbow="up")      # the mirror image about the line to the target
+    q1, q2 = ik_2r(1.0, 0.5, 1.0, 0.5, elbow="up")  # the mirror image about the line to the target
     np.testing.assert_allclose(fk_2r(q1, q2, 1.0, 0.5)[:2], [1.0, 0.5], rtol=0, atol=1e-12)
     assert q2 == pytest.approx(-np.pi / 2, abs=1e-12)
-    q1, q2 = ik_2r(1.5, 0.0, 1.0, 0.5)                  # at the outer boundary: stretched
+    q1, q2 = ik_2r(1.5, 0.0, 1.0, 0.5)  # at the outer boundary: stretched
     assert (q1, q2) == pytest.approx((0.0, 0.0), abs=1e-12)
-    q1, q2 = ik_2r(-0.5, 0.0, 1.0, 0.5)                 # at the inner boundary: folded
+    q1, q2 = ik_2r(-0.5, 0.0, 1.0, 0.5)  # at the inner boundary: folded
     assert abs(wrapped(q1 - np.pi)) < 1e-12 and q2 == pytest.approx(np.pi, abs=1e-12)
 
 
@@ -74,7 +85,9 @@ def test_ik_unreachable_nan_mode():
 
 
 def test_jacobian_examples():
-    np.testing.assert_allclose(jacobian_2r(0.0, np.pi / 2, 1.0, 1.0), [[-1, -1], [1, 0]], atol=1e-15)
+    np.testing.assert_allclose(
+        jacobian_2r(0.0, np.pi / 2, 1.0, 1.0), [[-1, -1], [1, 0]], atol=1e-15
+    )
     q1, q2, l1, l2 = 0.4, 0.9, 1.2, 0.7
     J = jacobian_2r(q1, q2, l1, l2)
     assert np.linalg.det(J) == pytest.approx(l1 * l2 * np.sin(q2), rel=1e-12)
@@ -89,6 +102,7 @@ def test_singular_configurations():
 
 
 # ------------------------------------------------------------------------------------ broadcasting
+
 
 def test_batch_shapes():
     q = np.linspace(-3, 3, 6)
@@ -123,7 +137,9 @@ FK_FUNCS = [fk_2r, joint_positions_2r, fk_2r_chain, jacobian_2r, is_singular_2r]
 @pytest.mark.parametrize("value", [0.0, -1.0])
 def test_non_positive_link_length(func, arg, value):
     args = {"q1": 0.1, "q2": 0.2, "l1": 1.0, "l2": 1.0, arg: value}
-    with pytest.raises(ValueError, match=rf"^{arg} must be positive \(a length or radius in metres\); got {value}"):
+    with pytest.raises(
+        ValueError, match=rf"^{arg} must be positive \(a length or radius in metres\); got {value}"
+    ):
         func(**args)
 
 
@@ -144,15 +160,23 @@ def test_argument_that_is_not_a_number(func, bad):
 
 @pytest.mark.parametrize("func", FK_FUNCS)
 def test_arguments_that_do_not_broadcast(func):
-    with pytest.raises(ValueError, match=r"shapes do not broadcast together: q1 \(2,\), q2 \(3,\), l1 \(\), l2 \(\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"shapes do not broadcast together: q1 \(2,\), q2 \(3,\), l1 \(\), l2 \(\)",
+    ):
         func(np.zeros(2), np.zeros(3), 1.0, 1.0)
 
 
 def test_ik_unreachable_target_is_named():
-    with pytest.raises(ValueError, match=r"target \(px, py\) = \(3, 0\) is out of reach: "
-                       r"its distance 3 from the base is outside \[0\.5, 1\.5\]"):
+    with pytest.raises(
+        ValueError,
+        match=r"target \(px, py\) = \(3, 0\) is out of reach: "
+        r"its distance 3 from the base is outside \[0\.5, 1\.5\]",
+    ):
         ik_2r(3.0, 0.0, 1.0, 0.5)
-    with pytest.raises(ValueError, match=r"target \(px, py\) = \(0\.1, 0\.2\) at index \(1,\) is out of reach"):
+    with pytest.raises(
+        ValueError, match=r"target \(px, py\) = \(0\.1, 0\.2\) at index \(1,\) is out of reach"
+    ):
         ik_2r([1.0, 0.1], [0.0, 0.2], 1.0, 0.5)
 
 
@@ -167,12 +191,15 @@ def test_ik_unknown_unreachable_mode():
         ik_2r(1.0, 0.5, 1.0, 0.5, unreachable="clip")
 
 
-@pytest.mark.parametrize("arg, value, exc, match", [
-    ("px", np.nan, ValueError, r"^px must be finite"),
-    ("py", "0.5", TypeError, r"^py must"),
-    ("l1", 0.0, ValueError, r"^l1 must be positive"),
-    ("l2", -0.5, ValueError, r"^l2 must be positive"),
-])
+@pytest.mark.parametrize(
+    "arg, value, exc, match",
+    [
+        ("px", np.nan, ValueError, r"^px must be finite"),
+        ("py", "0.5", TypeError, r"^py must"),
+        ("l1", 0.0, ValueError, r"^l1 must be positive"),
+        ("l2", -0.5, ValueError, r"^l2 must be positive"),
+    ],
+)
 def test_ik_bad_arguments(arg, value, exc, match):
     args = {"px": 1.0, "py": 0.5, "l1": 1.0, "l2": 0.5, arg: value}
     with pytest.raises(exc, match=match):
@@ -191,6 +218,7 @@ def test_huge_lengths_overflow_with_a_clear_error():
 
 
 # -------------------------------------------------------------------------------------- properties
+
 
 @st.composite
 def reachable_targets(draw):
@@ -232,8 +260,14 @@ def test_fk_then_ik_recovers_the_joint_angles(q1, q2, l1, l2, sign):
     assert abs(wrapped(r1 - q1)) < 1e-6 and abs(wrapped(r2 - sign * q2)) < 1e-6
 
 
-@given(st.floats(0.0, 1.0), st.floats(-np.pi, np.pi), lengths, lengths,
-       st.floats(1e-6, 10.0), st.booleans())
+@given(
+    st.floats(0.0, 1.0),
+    st.floats(-np.pi, np.pi),
+    lengths,
+    lengths,
+    st.floats(1e-6, 10.0),
+    st.booleans(),
+)
 def test_ik_outside_the_annulus_is_refused(u, phi, l1, l2, gap, outside):
     # Margins well past ik_2r's slack of 1e-12 on cos q2: beyond l1 + l2, or inside the hole.
     rho = (l1 + l2) * (1 + 1e-6) + gap if outside else abs(l1 - l2) * (1 - 1e-3) * u
@@ -257,7 +291,9 @@ def test_chain_agrees_with_fk(q1, q2, l1, l2):
 def test_batched_chain_agrees_with_fk(qs, l1, l2):
     q1, q2 = np.array(qs).T
     T = fk_2r_chain(q1, q2, l1, l2)
-    np.testing.assert_allclose(T[:, :2, 3], fk_2r(q1, q2, l1, l2)[:, :2], rtol=0, atol=1e-12 * (l1 + l2))
+    np.testing.assert_allclose(
+        T[:, :2, 3], fk_2r(q1, q2, l1, l2)[:, :2], rtol=0, atol=1e-12 * (l1 + l2)
+    )
     np.testing.assert_allclose(T[:, :3, :3], rotz(q1 + q2), rtol=0, atol=1e-12)
 
 
@@ -280,6 +316,7 @@ def test_jacobian_matches_central_differences(q1, q2, l1, l2):
 
 
 # ------------------------------------------------------------- regressions (found by test_fuzz.py)
+
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
 @pytest.mark.parametrize("unreachable", ["raise", "nan"])
@@ -311,8 +348,12 @@ from solutions.arm2r import joint_rates_2r, manipulability_2r, velocity_ellipse_
 @settings(max_examples=60)
 @given(q1=angles, q2=angles, l1=lengths, l2=lengths)
 def test_manipulability_is_l1_l2_abs_sin_q2(q1, q2, l1, l2):
-    np.testing.assert_allclose(manipulability_2r(q1, q2, l1, l2), l1 * l2 * abs(np.sin(q2)),
-                               rtol=1e-9, atol=1e-12 * l1 * l2)
+    np.testing.assert_allclose(
+        manipulability_2r(q1, q2, l1, l2),
+        l1 * l2 * abs(np.sin(q2)),
+        rtol=1e-9,
+        atol=1e-12 * l1 * l2,
+    )
 
 
 @settings(max_examples=60)
@@ -329,7 +370,7 @@ def test_velocity_ellipse_semi_axes_are_the_singular_values(q1, q2, l1, l2):
 def test_velocity_ellipse_is_a_segment_at_the_stretched_arm():
     pts = velocity_ellipse_2r(0.4, 0.0, 1.0, 0.7)
     radial = np.array([np.cos(0.4), np.sin(0.4)])
-    np.testing.assert_allclose(pts @ radial, 0.0, atol=1e-15)   # no velocity along the arm
+    np.testing.assert_allclose(pts @ radial, 0.0, atol=1e-15)  # no velocity along the arm
     assert velocity_ellipse_2r(np.zeros(5), 1.0, 1.0, 0.7, samples=8).shape == (5, 8, 2)
 
 
@@ -364,34 +405,45 @@ def test_new_2r_functions_refuse_bad_input():
 
 def test_3r_ik_is_the_branch_asked_for_and_refuses_what_is_out_of_reach():
     from solutions.arm2r import fk_3r, ik_3r
+
     q = ik_3r(*fk_3r(0.5, 2.0, -1.5, 1.0, 0.6, 0.3), 1.0, 0.6, 0.3, elbow="up")
     assert q[1] < 0  # the other branch of the same tool pose
-    np.testing.assert_allclose(fk_3r(*q, 1.0, 0.6, 0.3), fk_3r(0.5, 2.0, -1.5, 1.0, 0.6, 0.3),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        fk_3r(*q, 1.0, 0.6, 0.3), fk_3r(0.5, 2.0, -1.5, 1.0, 0.6, 0.3), atol=1e-12
+    )
     with pytest.raises(ValueError, match="the tool pose is out of reach: the wrist point"):
         ik_3r(2.5, 0.0, 0.0, 1.0, 0.6, 0.3)
     with pytest.raises(ValueError, match="l1 must be positive"):
         ik_3r(1.0, 0.0, 0.0, -1.0, 0.6, 0.3)
 
 
-@pytest.mark.parametrize("space, bodies, joints, dof", [
-    ("planar", 4, "RRRR", 1),        # Modern Robotics, example 2.3: the four-bar
-    ("planar", 4, "RRRP", 1),        # the slider-crank
-    ("planar", 6, "R" * 7, 1),       # Watt's and Stephenson's six-bars
-    ("planar", 5, "RRRRR", 2),       # the five-bar
-    ("spatial", 14, "UPS" * 6, 6),   # the Stewart-Gough platform
-    ("spatial", 7, "R" * 6, 6),      # a 6R arm: an open chain has its joints' DoF
-    ("planar", 3, "RRR", 0),         # a triangle: a structure
-])
+@pytest.mark.parametrize(
+    "space, bodies, joints, dof",
+    [
+        ("planar", 4, "RRRR", 1),  # Modern Robotics, example 2.3: the four-bar
+        ("planar", 4, "RRRP", 1),  # the slider-crank
+        ("planar", 6, "R" * 7, 1),  # Watt's and Stephenson's six-bars
+        ("planar", 5, "RRRRR", 2),  # the five-bar
+        ("spatial", 14, "UPS" * 6, 6),  # the Stewart-Gough platform
+        ("spatial", 7, "R" * 6, 6),  # a 6R arm: an open chain has its joints' DoF
+        ("planar", 3, "RRR", 0),  # a triangle: a structure
+    ],
+)
 def test_grubler_on_textbook_mechanisms(space, bodies, joints, dof):
     from solutions.mobility import grubler
+
     assert grubler(space, bodies, joints) == dof
 
 
 def test_grubler_refuses_what_it_cannot_count():
     from solutions.mobility import grubler
-    for args, what in ((("plane", 4, "RRRR"), "space"), (("planar", 0, "R"), "bodies"),
-                       (("planar", 4.0, "RRRR"), "bodies"), (("planar", 4, "RRXR"), "joints"),
-                       (("planar", 4, ["R"]), "joints")):
+
+    for args, what in (
+        (("plane", 4, "RRRR"), "space"),
+        (("planar", 0, "R"), "bodies"),
+        (("planar", 4.0, "RRRR"), "bodies"),
+        (("planar", 4, "RRXR"), "joints"),
+        (("planar", 4, ["R"]), "joints"),
+    ):
         with pytest.raises(ValueError, match=what):
             grubler(*args)

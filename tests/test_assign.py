@@ -40,8 +40,11 @@ def built(build_dir):
 def otter_run(zip_path, notebook, out):
     """Grade ``notebook`` with ``otter run``; returns {question: (score, max)} and the output."""
     results = assign.otter_run(zip_path, notebook, out)
-    scores = {t["name"]: (t["score"], t["max_score"]) for t in results["tests"]
-              if t.get("max_score") is not None}
+    scores = {
+        t["name"]: (t["score"], t["max_score"])
+        for t in results["tests"]
+        if t.get("max_score") is not None
+    }
     return scores, json.dumps(results)
 
 
@@ -65,16 +68,26 @@ def test_layout_of_student_and_autograder_outputs(built, name):
         members = set(zf.namelist())
         text = {m: zf.read(m).decode() for m in members}
     kinlab = {f"files/kinlab/{p.name}" for p in assign.KINLAB.glob("*.py")}
-    assert members == {"run_autograder", "run_otter.py", "setup.sh", "environment.yml",
-                       "otter_config.json", "written.json", f"files/cases/{name}.json",
-                       f"files/hidden/{name}.json", *kinlab,
-                       *(f"tests/{q}.py" for q in QUESTIONS[name]),
-                       *(f"grading/{m}" for m in assign.KIT), "grading/cases.json"}
+    assert members == {
+        "run_autograder",
+        "run_otter.py",
+        "setup.sh",
+        "environment.yml",
+        "otter_config.json",
+        "written.json",
+        f"files/cases/{name}.json",
+        f"files/hidden/{name}.json",
+        *kinlab,
+        *(f"tests/{q}.py" for q in QUESTIONS[name]),
+        *(f"grading/{m}" for m in assign.KIT),
+        "grading/cases.json",
+    }
     assert not [m for m, t in text.items() if re.search(r"(import|from) solutions\b", t)]
     assert text["run_otter.py"] == assign.RUN_PROGRAM.read_text()
     assert text["grading/runner.py"] == (assign.GRADE / "runner.py").read_text()
-    assert json.loads(text["grading/cases.json"]) == json.loads(json.dumps(
-        {"assignment": name, "questions": all_cases(name)}))
+    assert json.loads(text["grading/cases.json"]) == json.loads(
+        json.dumps({"assignment": name, "questions": all_cases(name)})
+    )
     assert text["setup.sh"].endswith(assign.SETUP)
     with zipfile.ZipFile(built / "student" / f"{name}.zip") as zf:
         assert f"{name}/{name}.ipynb" in zf.namelist()
@@ -84,8 +97,16 @@ def test_layout_of_student_and_autograder_outputs(built, name):
     assert any("{download}" in c.source for c in view.cells) and download.is_file()
 
 
-HARNESS = ("Error at line", "check_group", "cases/", "hidden/", ".json", "AssertionError",
-           "Traceback", "the line above")
+HARNESS = (
+    "Error at line",
+    "check_group",
+    "cases/",
+    "hidden/",
+    ".json",
+    "AssertionError",
+    "Traceback",
+    "the line above",
+)
 """What otter's own rendering of a failed check shows and the student must not see."""
 
 
@@ -94,13 +115,16 @@ def test_grader_check_shows_the_feedback_alone(built, name, tmp_path, monkeypatc
     """``grader.check`` in the student's folder, on a wrong answer to every question: the text
     is the feedback alone, no harness line, test or case file, with its quotes kept."""
     import otter
+
     student = tmp_path / name
     shutil.copytree(built / "student" / name, student)
     monkeypatch.chdir(student)
     notebook = otter.Notebook(f"{name}.ipynb")
     for question, cases in all_cases(name).items():
-        env = {c["function"]: (lambda *a, **k: 0.0) if c.get("kind") != "value" else "ACD"
-               for c in cases}
+        env = {
+            c["function"]: (lambda *a, **k: 0.0) if c.get("kind") != "value" else "ACD"
+            for c in cases
+        }
         shown = repr(notebook.check(question, global_env=env))
         assert "❌" in shown and "your " in shown, (question, shown)
         assert not [h for h in HARNESS if h in shown], (question, shown)
@@ -125,8 +149,10 @@ def _wrong_definitions(name):
         expect = [l.split(":", 1)[1].strip() for l in src.splitlines() if l.startswith("# expect:")]
         for function in QUESTIONS[name]:
             if f"\ndef {function}(" in src and function not in out:
-                out[function] = ("\n".join(l for l in src.splitlines() if not l.startswith("#")),
-                                 expect)
+                out[function] = (
+                    "\n".join(l for l in src.splitlines() if not l.startswith("#")),
+                    expect,
+                )
     return out
 
 
@@ -144,8 +170,9 @@ def test_otter_scores_solutions_full_blank_zero_and_wrong_less(built, name, tmp_
 
     wrong = _wrong_definitions(name)
     assert wrong, f"no corpus file for {name}"
-    nb = _replace_definitions(nbformat.read(solved, as_version=4),
-                              {f: src for f, (src, _) in wrong.items()})
+    nb = _replace_definitions(
+        nbformat.read(solved, as_version=4), {f: src for f, (src, _) in wrong.items()}
+    )
     (tmp_path / "wrong").mkdir()
     nbformat.write(nb, tmp_path / "wrong" / f"{name}.ipynb")
     scores, text = otter_run(zip_path, tmp_path / "wrong" / f"{name}.ipynb", tmp_path / "graded")
@@ -158,6 +185,7 @@ def test_otter_scores_solutions_full_blank_zero_and_wrong_less(built, name, tmp_
 
 # ----------------------------------------------------------------------------- fresh venv
 
+
 def student_venv(build):
     """A venv with only the student requirements, cached in the build folder by their hash."""
     req = "\n".join(STUDENT_REQUIREMENTS) + "\n"
@@ -166,8 +194,11 @@ def student_venv(build):
     if not (venv / ".complete").is_file():
         subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
         (venv / "requirements.txt").write_text(req)
-        subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-r",
-                        str(venv / "requirements.txt")], check=True, timeout=1800)
+        subprocess.run(
+            [str(python), "-m", "pip", "install", "--quiet", "-r", str(venv / "requirements.txt")],
+            check=True,
+            timeout=1800,
+        )
         (venv / ".complete").write_text("ok\n")
     return python
 
@@ -210,18 +241,32 @@ def test_student_notebook_runs_in_a_fresh_venv_with_only_its_requirements(built,
     (tmp_path / "solutions.py").write_text(solution_source(name))
     (tmp_path / "run.py").write_text(RUNNER)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
-    proc = subprocess.run([str(python), str(tmp_path / "run.py"), str(work / f"{name}.ipynb"),
-                           str(tmp_path / "solutions.py"), ",".join(render_tests(name)),
-                           str(work)], capture_output=True, text=True, timeout=900, env=env,
-                          cwd=work)
+    proc = subprocess.run(
+        [
+            str(python),
+            str(tmp_path / "run.py"),
+            str(work / f"{name}.ipynb"),
+            str(tmp_path / "solutions.py"),
+            ",".join(render_tests(name)),
+            str(work),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+        cwd=work,
+    )
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    lines = {l.split(" ", 1)[0]: json.loads(l.split(" ", 1)[1])
-             for l in proc.stdout.splitlines()
-             if l.split(" ", 1)[0] in ("BLANK", "FEEDBACK", "SOLVED", "EXPORT", "EXPORT_ERR")}
+    lines = {
+        l.split(" ", 1)[0]: json.loads(l.split(" ", 1)[1])
+        for l in proc.stdout.splitlines()
+        if l.split(" ", 1)[0] in ("BLANK", "FEEDBACK", "SOLVED", "EXPORT", "EXPORT_ERR")
+    }
     assert set(lines["BLANK"]) == set(QUESTIONS[name])
     assert all(not any(r) for r in lines["BLANK"].values()), lines["BLANK"]
-    assert all("is not written yet" in text or "is not set" in text
-               for text in lines["FEEDBACK"].values())
+    assert all(
+        "is not written yet" in text or "is not set" in text for text in lines["FEEDBACK"].values()
+    )
     assert lines["SOLVED"] == {q: True for q in QUESTIONS[name]}
     assert "display_data" in lines["EXPORT"], lines["EXPORT"]  # the download link: exported
     assert "stderr" not in lines["EXPORT"], lines["EXPORT_ERR"]  # and no red warning under it

@@ -27,34 +27,55 @@ ROOT = Path(__file__).resolve().parent.parent
 SAMPLES = ROOT / "grader" / "exercises" / "samples"
 
 
-POSSIBLE = {a: sum(c["points"] for cases in all_cases(a).values() for c in cases)
-            for a in bank.ASSIGNMENTS}
+POSSIBLE = {
+    a: sum(c["points"] for cases in all_cases(a).values() for c in cases) for a in bank.ASSIGNMENTS
+}
 """Full marks per assignment, from the cases (public cases added or removed change them)."""
 
 
 def nb(cells, **meta):
-    metadata = {"kernelspec": {"name": "python3", "language": "python"},
-                "otter": {"assignment_name": "rotations"}}
+    metadata = {
+        "kernelspec": {"name": "python3", "language": "python"},
+        "otter": {"assignment_name": "rotations"},
+    }
     metadata.update(meta)
-    return json.dumps({"cells": [{"cell_type": "code", "metadata": {}, "source": c,
-                                  "outputs": [], "execution_count": None} for c in cells],
-                       "metadata": metadata, "nbformat": 4, "nbformat_minor": 5}).encode()
+    return json.dumps(
+        {
+            "cells": [
+                {
+                    "cell_type": "code",
+                    "metadata": {},
+                    "source": c,
+                    "outputs": [],
+                    "execution_count": None,
+                }
+                for c in cells
+            ],
+            "metadata": metadata,
+            "nbformat": 4,
+            "nbformat_minor": 5,
+        }
+    ).encode()
 
 
 # --------------------------------------------------------------------------- reading
 
-@pytest.mark.parametrize("data, reason", [
-    (b"", "empty"),
-    (b"\x00\xff\xfe", "not a text file"),
-    (b'{"cells": [', "not valid JSON"),
-    (b"[1, 2]", "not a Jupyter notebook"),
-    (b'{"cells": [], "nbformat": 3}', "nbformat 3"),
-    (nb([]), "no code cells"),
-    (nb(["x"], kernelspec={"name": "ir", "language": "R"}), "kernel is 'ir' (R)"),
-    (nb(["x"], otter={"assignment_name": "frames"}), "assignment 'frames'"),
-    (b'{"cells": [{"cell_type": "code", "source": 3}], "nbformat": 4}', "malformed source"),
-    (b"[" * 100000 + b"]" * 100000, "nested too deeply"),
-])
+
+@pytest.mark.parametrize(
+    "data, reason",
+    [
+        (b"", "empty"),
+        (b"\x00\xff\xfe", "not a text file"),
+        (b'{"cells": [', "not valid JSON"),
+        (b"[1, 2]", "not a Jupyter notebook"),
+        (b'{"cells": [], "nbformat": 3}', "nbformat 3"),
+        (nb([]), "no code cells"),
+        (nb(["x"], kernelspec={"name": "ir", "language": "R"}), "kernel is 'ir' (R)"),
+        (nb(["x"], otter={"assignment_name": "frames"}), "assignment 'frames'"),
+        (b'{"cells": [{"cell_type": "code", "source": 3}], "nbformat": 4}', "malformed source"),
+        (b"[" * 100000 + b"]" * 100000, "nested too deeply"),
+    ],
+)
 def test_bad_notebooks_are_invalid_with_a_reason(data, reason):
     with pytest.raises(grade.Invalid, match=None) as err:
         grade.read_notebook(data, "rotations")
@@ -74,11 +95,14 @@ def test_zip_rules(tmp_path):
             for k, v in files.items():
                 zf.writestr(k, v)
         return path
+
     good = make("good.zip", {"rotations.ipynb": nb(["x = 1"]), ".OTTER_LOG": b""})
     assert grade.read_submission(good, "rotations") == ["x = 1"]
-    for files, reason in (({"a.txt": b"x"}, "0 notebooks"),
-                          ({"frames.ipynb": nb(["x"])}, "expected 'rotations.ipynb'"),
-                          ({"rotations.ipynb": nb(["x"]), "b.ipynb": nb(["y"])}, "2 notebooks")):
+    for files, reason in (
+        ({"a.txt": b"x"}, "0 notebooks"),
+        ({"frames.ipynb": nb(["x"])}, "expected 'rotations.ipynb'"),
+        ({"rotations.ipynb": nb(["x"]), "b.ipynb": nb(["y"])}, "2 notebooks"),
+    ):
         with pytest.raises(grade.Invalid, match=reason):
             grade.read_submission(make("z.zip", files), "rotations")
     (tmp_path / "fake.zip").write_bytes(b"PK not a zip")
@@ -107,8 +131,19 @@ CALLS = [{"id": "rotz-1"}, {"id": "rotz-2"}]
 
 
 def report(results, **extra):
-    return (json.dumps({"results": results, "cell_errors": {}, "timeouts": [], "crashes": [],
-                        "notes": [], **extra}) + "\n").encode()
+    return (
+        json.dumps(
+            {
+                "results": results,
+                "cell_errors": {},
+                "timeouts": [],
+                "crashes": [],
+                "notes": [],
+                **extra,
+            }
+        )
+        + "\n"
+    ).encode()
 
 
 def test_report_accepts_plain_data():
@@ -117,34 +152,54 @@ def test_report_accepts_plain_data():
     assert got["results"] == {"rotz-1": value} and problems == []
 
 
-@pytest.mark.parametrize("channel, problem", [
-    (report({"rotz-1": {"kind": "pickle", "value": "gASV"}}), "not plain data"),
-    (report({"rotz-1": {"kind": "array", "dtype": "float64", "shape": [2], "value": [1.0]}}),
-     "not plain data"),
-    (report({"rotz-1": {"kind": "array", "dtype": "object", "shape": [1], "value": [1.0]}}),
-     "not plain data"),
-    (report({"rotz-1": {"kind": "number", "value": 1.0, "extra": 1}}), "not plain data"),
-    (report({"rotz-1": {"kind": "number", "value": True}}), "not plain data"),
-    (report({"hidden-99": {"kind": "none"}}), "never asked"),
-    (report({}) + report({}), "2 lines"),
-    (b'{"results": {"rotz-1": {"kind": "number", "value": NaN}}}\n', "could not be read"),
-    (b"garbage\n", "could not be read"),
-])
+@pytest.mark.parametrize(
+    "channel, problem",
+    [
+        (report({"rotz-1": {"kind": "pickle", "value": "gASV"}}), "not plain data"),
+        (
+            report({"rotz-1": {"kind": "array", "dtype": "float64", "shape": [2], "value": [1.0]}}),
+            "not plain data",
+        ),
+        (
+            report({"rotz-1": {"kind": "array", "dtype": "object", "shape": [1], "value": [1.0]}}),
+            "not plain data",
+        ),
+        (report({"rotz-1": {"kind": "number", "value": 1.0, "extra": 1}}), "not plain data"),
+        (report({"rotz-1": {"kind": "number", "value": True}}), "not plain data"),
+        (report({"hidden-99": {"kind": "none"}}), "never asked"),
+        (report({}) + report({}), "2 lines"),
+        (b'{"results": {"rotz-1": {"kind": "number", "value": NaN}}}\n', "could not be read"),
+        (b"garbage\n", "could not be read"),
+    ],
+)
 def test_report_rejects_anything_else(channel, problem):
     got, problems = grade.parse_report(channel, CALLS)
     assert any(problem in p for p in problems), problems
-    assert got is None or all(k == "rotz-1" for k in got["results"]) and \
-        "hidden-99" not in got["results"]
+    assert (
+        got is None
+        or all(k == "rotz-1" for k in got["results"])
+        and "hidden-99" not in got["results"]
+    )
 
 
 # --------------------------------------------------------------------------- scoring
 
+
 def reference_results(questions, skip=()):
-    answers = {c["function"]: decode(c["expect"]) for cases in questions.values() for c in cases
-               if c.get("kind") == "value" and c["compare"]["how"] != "form"}  # value questions
-    return {c["id"]: evaluate(answers[c["function"]] if c.get("kind") == "value" else
-                              REFERENCE[c["function"]], c)
-            for cases in questions.values() for c in cases if c["function"] not in skip}
+    answers = {
+        c["function"]: decode(c["expect"])
+        for cases in questions.values()
+        for c in cases
+        if c.get("kind") == "value" and c["compare"]["how"] != "form"
+    }  # value questions
+    return {
+        c["id"]: evaluate(
+            answers[c["function"]] if c.get("kind") == "value" else REFERENCE[c["function"]], c
+        )
+        for cases in questions.values()
+        for c in cases
+        if c["function"] not in skip
+    }
 
 
 def test_score_is_per_group_all_or_nothing():
@@ -159,16 +214,22 @@ def test_score_is_per_group_all_or_nothing():
     public = sum(c["points"] for c in questions["rot2d"] if c["group"] == "public")
     assert scores2["rot2d"] == possible["rot2d"] - public
     [failed] = [g for g in outcomes["rot2d"] if g.failed]
-    assert (failed.name, failed.earned, [c["id"] for c, _, _ in failed.failed]) == \
-        ("public", 0.0, [first])
+    assert (failed.name, failed.earned, [c["id"] for c, _, _ in failed.failed]) == (
+        "public",
+        0.0,
+        [first],
+    )
 
 
 def test_hidden_feedback_shows_no_hidden_values():
     questions = all_cases("rotations")
     results = reference_results(questions)
     hidden = [c for c in questions["rot2d"] if c["hidden"]][0]
-    results[hidden["id"]] = encode(np.asarray(REFERENCE["rot2d"](*[np.asarray(a["value"])
-                                              for a in hidden["args"]])).swapaxes(-1, -2))
+    results[hidden["id"]] = encode(
+        np.asarray(REFERENCE["rot2d"](*[np.asarray(a["value"]) for a in hidden["args"]])).swapaxes(
+            -1, -2
+        )
+    )
     scores, possible, outcomes = grade.score({"rot2d": questions["rot2d"]}, results)
     text = grade.feedback_text("s", "graded", "", scores, possible, outcomes)
     assert f"hidden test {hidden['id']} (a random case): returned a wrong value" in text
@@ -179,6 +240,7 @@ def test_hidden_feedback_shows_no_hidden_values():
 
 # --------------------------------------------------------------------------- end to end
 
+
 def sample_folder(tmp_path, name="rotations"):
     folder = SAMPLES / name
     if not (folder / "correct.ipynb").exists():
@@ -188,20 +250,27 @@ def sample_folder(tmp_path, name="rotations"):
 
 def test_grade_samples_gradebook_feedback_summary(tmp_path):
     folder = sample_folder(tmp_path)
-    run = grade.grade("rotations", [folder], tmp_path / "out", jobs=2, timeout=30,
-                      progress=False)
+    run = grade.grade("rotations", [folder], tmp_path / "out", jobs=2, timeout=30, progress=False)
     rows = list(csv.DictReader(open(tmp_path / "out" / "gradebook.csv")))
     questions = list(all_cases("rotations"))
-    assert list(rows[0]) == ["submission", *questions, "total", "possible", "status", "detail",
-                             "file"]
+    assert list(rows[0]) == [
+        "submission",
+        *questions,
+        "total",
+        "possible",
+        "status",
+        "detail",
+        "file",
+    ]
     by = {r["submission"]: r for r in rows}
     assert by["correct.ipynb"]["total"] == by["correct.ipynb"]["possible"]
     assert float(by["blank.ipynb"]["total"]) == 0
     assert 0 < float(by["partial.ipynb"]["total"]) < float(by["partial.ipynb"]["possible"])
     assert float(by["float32.ipynb"][questions[0]]) == 0
     assert all(r["status"] == "graded" for r in rows)
-    assert "outside the tolerance" in (tmp_path / "out" / "feedback" /
-                                       "float32.ipynb.md").read_text()
+    assert (
+        "outside the tolerance" in (tmp_path / "out" / "feedback" / "float32.ipynb.md").read_text()
+    )
     assert (tmp_path / "out" / "summary.png").stat().st_size > 1000
     assert "question" in run.summary and (tmp_path / "out" / "summary.txt").exists()
     assert (tmp_path / "out" / "class_report.png").stat().st_size > 1000
@@ -213,14 +282,36 @@ def test_grade_samples_gradebook_feedback_summary(tmp_path):
 
 def test_cli_grade(tmp_path):
     folder = sample_folder(tmp_path)
-    out = subprocess.run([sys.executable, "-m", "grader", "grade", "rotations",
-                          str(folder / "correct.ipynb"), str(folder / "blank.ipynb"),
-                          "--out", str(tmp_path / "g"), "--jobs", "2", "--timeout", "30"],
-                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "grader",
+            "grade",
+            "rotations",
+            str(folder / "correct.ipynb"),
+            str(folder / "blank.ipynb"),
+            "--out",
+            str(tmp_path / "g"),
+            "--jobs",
+            "2",
+            "--timeout",
+            "30",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr
     assert "2 graded" in out.stdout and "2/2" in out.stderr
-    bad = subprocess.run([sys.executable, "-m", "grader", "grade", "nope", str(folder)],
-                         capture_output=True, text=True, cwd=ROOT, timeout=120)
+    bad = subprocess.run(
+        [sys.executable, "-m", "grader", "grade", "nope", str(folder)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
     assert bad.returncode == 2 and "assignment must be one of" in bad.stderr
 
 
@@ -233,6 +324,7 @@ def test_rerun_skips_what_is_done(tmp_path):
 
 
 # --------------------------------------------------------------------------- otter parity
+
 
 def otter_scores(zip_path, notebook, out):
     tests = otter_run(zip_path, notebook, out)["tests"]
@@ -288,11 +380,14 @@ def test_known_wrong_scores_equal_otter_run(tmp_path, name, wrong, build_dir):
         assert mine["scores"] == theirs, [f.name for f in chosen.values()]
 
 
-@pytest.mark.parametrize("kwargs, words", [
-    ({"jobs": 0}, "jobs must be a whole number of sandboxes, at least 1; got 0"),
-    ({"jobs": 1.5}, "jobs must be"),
-    ({"timeout": 0}, "timeout must be a positive number of seconds"),
-])
+@pytest.mark.parametrize(
+    "kwargs, words",
+    [
+        ({"jobs": 0}, "jobs must be a whole number of sandboxes, at least 1; got 0"),
+        ({"jobs": 1.5}, "jobs must be"),
+        ({"timeout": 0}, "timeout must be a positive number of seconds"),
+    ],
+)
 def test_bad_options_are_refused_by_name(tmp_path, kwargs, words):
     with pytest.raises(ValueError, match=words):
         grade.grade("rotations", [tmp_path], tmp_path / "out", progress=False, **kwargs)
@@ -305,11 +400,17 @@ def test_unknown_assignment_is_refused_by_name(tmp_path):
 
 # --------------------------------------------------------------------------- names, cells, caps
 
+
 def test_row_names_are_unique_printable_and_short(tmp_path):
-    files = [tmp_path / "a" / "x.ipynb", tmp_path / "b" / "x.ipynb",
-             tmp_path / os.fsdecode(b"caf\xe9.ipynb"), tmp_path / ("s" * 249 + ".ipynb"),
-             tmp_path / ("s" * 249 + ".zip"), tmp_path / "tab\there.ipynb",
-             tmp_path / "back\\xe9.ipynb"]
+    files = [
+        tmp_path / "a" / "x.ipynb",
+        tmp_path / "b" / "x.ipynb",
+        tmp_path / os.fsdecode(b"caf\xe9.ipynb"),
+        tmp_path / ("s" * 249 + ".ipynb"),
+        tmp_path / ("s" * 249 + ".zip"),
+        tmp_path / "tab\there.ipynb",
+        tmp_path / "back\\xe9.ipynb",
+    ]
     names = grade.row_names(files)
     assert names[files[0]] == "a/x.ipynb" and names[files[1]] == "b/x.ipynb"
     assert names[files[2]] == "caf\\xe9.ipynb" and names[files[6]] == "back\\\\xe9.ipynb"
@@ -321,8 +422,14 @@ def test_row_names_are_unique_printable_and_short(tmp_path):
 
 
 def test_feedback_names_never_collide():
-    names = ["first last.ipynb", "first__last.ipynb", "first_last.ipynb", ".hidden.ipynb",
-             "first_last.ipynb~4672c0690f", "=1+1.ipynb"]
+    names = [
+        "first last.ipynb",
+        "first__last.ipynb",
+        "first_last.ipynb",
+        ".hidden.ipynb",
+        "first_last.ipynb~4672c0690f",
+        "=1+1.ipynb",
+    ]
     files = [grade.feedback_name(n) for n in names]
     assert len(set(files)) == len(names)
     assert all(re.fullmatch(r"[A-Za-z0-9._~-]+\.md", f) and not f.startswith(".") for f in files)
@@ -330,10 +437,23 @@ def test_feedback_names_never_collide():
 
 
 def test_gradebook_cells_are_never_formulas(tmp_path):
-    entries = [{"submission": s, "total": 0, "possible": 1, "status": "flagged", "detail": d,
-                "file": s, "scores": {}} for s, d in (("=cmd|' /C calc'!A0", "+1"),
-                                                      ("@SUM(A1)", "-2"), ("\tx", "\rx"),
-                                                      ("ok", "fine"))]
+    entries = [
+        {
+            "submission": s,
+            "total": 0,
+            "possible": 1,
+            "status": "flagged",
+            "detail": d,
+            "file": s,
+            "scores": {},
+        }
+        for s, d in (
+            ("=cmd|' /C calc'!A0", "+1"),
+            ("@SUM(A1)", "-2"),
+            ("\tx", "\rx"),
+            ("ok", "fine"),
+        )
+    ]
     grade.write_gradebook(tmp_path / "g.csv", [], entries)
     cells = [c for row in csv.reader(open(tmp_path / "g.csv")) for c in row]
     assert not [c for c in cells if c[:1] in ("=", "+", "-", "@", "\t", "\r")]
@@ -359,7 +479,7 @@ def test_zip_caps(tmp_path):
     with zipfile.ZipFile(corrupt, "w", zipfile.ZIP_DEFLATED) as zf:
         zf.writestr("rotations.ipynb", nb(["x = 1"] * 50))
     data = bytearray(corrupt.read_bytes())
-    data[30 + len("rotations.ipynb"):30 + len("rotations.ipynb") + 8] = b"\xff" * 8
+    data[30 + len("rotations.ipynb") : 30 + len("rotations.ipynb") + 8] = b"\xff" * 8
     corrupt.write_bytes(bytes(data))
     with pytest.raises(grade.Invalid, match="zlib.error"):
         grade.read_submission(corrupt, "rotations")
@@ -373,10 +493,19 @@ def test_every_kind_of_file_is_accounted_for(tmp_path):
     os.symlink(tmp_path / "A.IPYNB", tmp_path / "e.ipynb")
     os.mkfifo(tmp_path / "f.ipynb")
     found = grade.find_submissions([tmp_path])
-    assert [f.name for f in found] == [".c.ipynb", "A.IPYNB", "b.ipynb.json", "d.txt",
-                                       "e.ipynb", "f.ipynb"]
+    assert [f.name for f in found] == [
+        ".c.ipynb",
+        "A.IPYNB",
+        "b.ipynb.json",
+        "d.txt",
+        "e.ipynb",
+        "f.ipynb",
+    ]
     assert [grade.read_submission(f, "rotations") for f in found[:3]] == [
-        ["c = 1"], ["a = 1"], ["b = 1"]]
+        ["c = 1"],
+        ["a = 1"],
+        ["b = 1"],
+    ]
     for f, reason in zip(found[3:], (".txt file", "symbolic link", "not a regular file")):
         with pytest.raises(grade.Invalid, match=reason):
             grade.read_submission(f, "rotations")
@@ -387,6 +516,7 @@ def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, 
     cause, journaled; every other row is graded as usual."""
     folder = sample_folder(tmp_path)
     from grader.grade import command
+
     real_read, real_assess = command.load_submission, command.assess
 
     def read(path, name):
@@ -401,31 +531,51 @@ def test_a_grader_failure_is_that_submissions_row_and_the_run_goes_on(tmp_path, 
 
     monkeypatch.setattr(command, "load_submission", read)
     monkeypatch.setattr(command, "assess", assess)
-    run = grade.grade("rotations", [folder], tmp_path / "o", jobs=2, progress=False,
-                      summary=False)
+    run = grade.grade("rotations", [folder], tmp_path / "o", jobs=2, progress=False, summary=False)
     by = {e["submission"]: e for e in run.entries}
-    assert by["blank.ipynb"]["status"] == "error" and "the disk said no" in \
-        by["blank.ipynb"]["detail"] and "reading" in by["blank.ipynb"]["detail"]
+    assert (
+        by["blank.ipynb"]["status"] == "error"
+        and "the disk said no" in by["blank.ipynb"]["detail"]
+        and "reading" in by["blank.ipynb"]["detail"]
+    )
     assert by["partial.ipynb"]["status"] == "error" and "KeyError" in by["partial.ipynb"]["detail"]
-    assert by["correct.ipynb"]["status"] == "graded" and by["correct.ipynb"]["total"] == POSSIBLE["rotations"]
+    assert (
+        by["correct.ipynb"]["status"] == "graded"
+        and by["correct.ipynb"]["total"] == POSSIBLE["rotations"]
+    )
     assert len((tmp_path / "o" / "journal.jsonl").read_text().splitlines()) == 4
 
 
 # --------------------------------------------------------------------------- the instructor's data
 
+
 def test_a_path_that_does_not_exist_is_a_usage_error_and_writes_nothing(tmp_path):
     out = tmp_path / "g"
-    done = subprocess.run([sys.executable, "-m", "grader", "grade", "rotations",
-                           str(tmp_path / "submisions"), "--out", str(out)],
-                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "grader",
+            "grade",
+            "rotations",
+            str(tmp_path / "submisions"),
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
     assert done.returncode == 2 and "no such file or folder" in done.stderr, done.stderr
     assert "submisions" in done.stderr and not out.exists()
 
 
 def test_an_output_folder_of_another_assignment_is_refused(tmp_path):
     folder = sample_folder(tmp_path)
-    grade.grade("rotations", [folder / "correct.ipynb"], tmp_path / "o", progress=False,
-                summary=False)
+    grade.grade(
+        "rotations", [folder / "correct.ipynb"], tmp_path / "o", progress=False, summary=False
+    )
     before = (tmp_path / "o" / "gradebook.csv").read_bytes()
     with pytest.raises(ValueError, match="another assignment"):
         grade.grade("odometry", [folder / "correct.ipynb"], tmp_path / "o", progress=False)
@@ -437,16 +587,40 @@ def test_grade_says_where_the_written_answers_are_with_a_command_that_runs(tmp_p
     if not (folder / "correct.ipynb").exists():
         pytest.skip("no samples: run `python -m grader build`")
     out = tmp_path / "my grades"
-    done = subprocess.run([sys.executable, "-m", "grader", "grade", "odometry",
-                           str(folder / "correct.ipynb"), "--out", str(out), "--jobs", "1"],
-                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "grader",
+            "grade",
+            "odometry",
+            str(folder / "correct.ipynb"),
+            "--out",
+            str(out),
+            "--jobs",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stderr
     line = next(ln for ln in done.stdout.splitlines() if ln.startswith("written answers:"))
     assert str(out / "written.html") in line and str(out / "hand_scores.csv") in line
     command = line.split("then run: ", 1)[1]
-    merged = subprocess.run(command, shell=True, capture_output=True, text=True, cwd=ROOT,
-                            timeout=120, env={**os.environ, "PATH": os.path.dirname(sys.executable)
-                                              + os.pathsep + os.environ["PATH"]})
+    merged = subprocess.run(
+        command,
+        shell=True,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+        env={
+            **os.environ,
+            "PATH": os.path.dirname(sys.executable) + os.pathsep + os.environ["PATH"],
+        },
+    )
     assert merged.returncode == 0 and "not graded yet" in merged.stdout, merged.stderr
 
 
@@ -467,11 +641,13 @@ def test_a_function_that_always_raises_earns_no_bad_input_point():
     cases = all_cases("transforms")["homogeneous"]
     public = [c for c in cases if not c["hidden"] and c["expect"].get("kind") == "error"]
     with pytest.raises(AssertionError, match="refusing bad input earns points only"):
-        check_cases({"homogeneous": refuse}, public,
-                    context_cases=[c for c in cases if not c["hidden"]])
+        check_cases(
+            {"homogeneous": refuse}, public, context_cases=[c for c in cases if not c["hidden"]]
+        )
 
 
 # --------------------------------------------------------------------------- folders and names
+
 
 def _remove_deep(top):
     """Remove a folder of any depth without recursion (pytest's own clean-up recurses)."""
@@ -521,9 +697,17 @@ def test_a_class_folder_that_cannot_be_read_is_a_row_and_exit_1(tmp_path, monkey
     subs = tmp_path / "class"
     subs.mkdir()
     real = os.scandir
-    monkeypatch.setattr(os, "scandir", lambda path=".": (_ for _ in ()).throw(
-        PermissionError(13, "Permission denied")) if Path(path) == subs else real(path))
+    monkeypatch.setattr(
+        os,
+        "scandir",
+        lambda path=".": (
+            (_ for _ in ()).throw(PermissionError(13, "Permission denied"))
+            if Path(path) == subs
+            else real(path)
+        ),
+    )
     from grader import cli
+
     args = cli.parser().parse_args(["grade", "rotations", str(subs), "--out", str(tmp_path / "o")])
     assert cli.cmd_grade(args) == 1
     [row] = list(csv.DictReader(open(tmp_path / "o" / "gradebook.csv")))
@@ -534,6 +718,7 @@ def test_a_late_file_keeps_every_name_in_every_output(tmp_path):
     """A resume after a late file whose name collides: each file keeps the name it had, in the
     gradebook, written.html and hand_scores.csv alike, and the hand scores merge."""
     from grader.grade import written
+
     folder = SAMPLES / "odometry"
     if not (folder / "correct.ipynb").exists():
         pytest.skip("no samples: run `python -m grader build`")
@@ -557,8 +742,10 @@ def test_a_late_file_keeps_every_name_in_every_output(tmp_path):
         r[1] = "1"
     with open(out / "hand_scores.csv", "w", newline="", encoding="utf-8") as f:
         csv.writer(f).writerows(rows)
-    assert written.merge(out / "gradebook.csv", out / "hand_scores.csv",
-                         written.points("odometry")) == []
+    assert (
+        written.merge(out / "gradebook.csv", out / "hand_scores.csv", written.points("odometry"))
+        == []
+    )
 
 
 def test_a_sandbox_that_cannot_start_is_an_error_row_that_a_rerun_grades(tmp_path, monkeypatch):
@@ -566,6 +753,7 @@ def test_a_sandbox_that_cannot_start_is_an_error_row_that_a_rerun_grades(tmp_pat
     and the next run grades it as usual; the other rows are graded."""
     from grader.grade import sandbox
     from grader.grade import command
+
     folder = sample_folder(tmp_path)
     real = sandbox.run_many
 
@@ -586,5 +774,6 @@ def test_a_sandbox_that_cannot_start_is_an_error_row_that_a_rerun_grades(tmp_pat
     monkeypatch.setattr(command.sandbox, "run_many", real)
     again = grade.grade("rotations", [folder], out, jobs=2, progress=False, summary=False)
     assert (again.graded_now, again.skipped) == (1, 3)
-    assert {e["submission"]: e for e in again.entries}["correct.ipynb"]["total"] == \
-        POSSIBLE["rotations"]
+    assert {e["submission"]: e for e in again.entries}["correct.ipynb"]["total"] == POSSIBLE[
+        "rotations"
+    ]

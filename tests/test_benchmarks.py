@@ -11,13 +11,24 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-KERNELS = ["fk_2r", "rotz", "rot2d", "rpy", "integrate_odometry euler",
-           "integrate_odometry midpoint", "integrate_odometry exact"]
+KERNELS = [
+    "fk_2r",
+    "rotz",
+    "rot2d",
+    "rpy",
+    "integrate_odometry euler",
+    "integrate_odometry midpoint",
+    "integrate_odometry exact",
+]
 
 
 def test_kernel_benchmark_smoke_run():
-    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "solutions_kernels.py"),
-                          "--quick"], capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "solutions_kernels.py"), "--quick"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     summary = out.stdout.split("### summary")[1]
     for name in KERNELS:
@@ -31,7 +42,9 @@ def test_page_weight_counts_html_and_its_own_images_once(monkeypatch):
     import importlib.util
 
     monkeypatch.syspath_prepend(str(ROOT / "benchmarks"))  # as a script sees its folder (_readme)
-    spec = importlib.util.spec_from_file_location("site_build", ROOT / "benchmarks" / "site_build.py")
+    spec = importlib.util.spec_from_file_location(
+        "site_build", ROOT / "benchmarks" / "site_build.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     finder = doctest.DocTestFinder()

@@ -16,8 +16,13 @@ COMMANDS = ["setup", "build", "site", "assign", "grade", "try-zip", "hand-scores
 
 
 def grader(*args):
-    return subprocess.run([sys.executable, "-m", "grader", *args], capture_output=True,
-                          text=True, cwd=ROOT, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "grader", *args],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
 
 
 def test_help_lists_every_subcommand():
@@ -50,8 +55,14 @@ def test_defaults_come_from_the_functions():
     assert "default: 60.0" in " ".join(grader("grade", "--help").stdout.split())
 
 
-@pytest.mark.parametrize("args", [["grade", "nope", "subs/"], ["assign", "rotations", "nope"],
-                                  ["hand-scores", "nope", "folder"]])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["grade", "nope", "subs/"],
+        ["assign", "rotations", "nope"],
+        ["hand-scores", "nope", "folder"],
+    ],
+)
 def test_bad_assignment_is_a_usage_error(args):
     done = grader(*args)
     assert done.returncode == 2 and done.stdout == ""
@@ -59,9 +70,15 @@ def test_bad_assignment_is_a_usage_error(args):
     assert f"usage: python -m grader {args[0]}" in done.stderr
 
 
-@pytest.mark.parametrize("args", [["grade", "rotations", "subs/", "--bogus"],
-                                  ["grade", "rotations", "subs/", "--timeout", "soon"],
-                                  ["frobnicate"], []])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["grade", "rotations", "subs/", "--bogus"],
+        ["grade", "rotations", "subs/", "--timeout", "soon"],
+        ["frobnicate"],
+        [],
+    ],
+)
 def test_bad_option_is_a_usage_error(args):
     done = grader(*args)
     assert done.returncode == 2 and done.stdout == ""
@@ -91,8 +108,14 @@ def test_verbose_turns_on_debug():
 
 def test_readme_shows_the_current_help():
     """The README quotes ``grade --help`` (at 100 columns): it must be what the parser prints."""
-    done = subprocess.run([sys.executable, "-m", "grader", "grade", "--help"], capture_output=True,
-                          text=True, cwd=ROOT, timeout=120, env={**os.environ, "COLUMNS": "100"})
+    done = subprocess.run(
+        [sys.executable, "-m", "grader", "grade", "--help"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+        env={**os.environ, "COLUMNS": "100"},
+    )
     assert done.returncode == 0
     assert f"$ python -m grader grade --help\n{done.stdout}```" in (ROOT / "README.md").read_text()
 
@@ -100,9 +123,14 @@ def test_readme_shows_the_current_help():
 @pytest.mark.parametrize("command", [[], ["grade"]], ids=["top", "grade"])
 def test_the_instructors_guide_quotes_the_help_as_printed(command):
     """docs/instructors.md quotes ``--help`` (at 100 columns): it must be what the parser prints."""
-    done = subprocess.run([sys.executable, "-m", "grader", *command, "--help"], text=True,
-                          capture_output=True, cwd=ROOT, timeout=120,
-                          env={**os.environ, "COLUMNS": "100"})
+    done = subprocess.run(
+        [sys.executable, "-m", "grader", *command, "--help"],
+        text=True,
+        capture_output=True,
+        cwd=ROOT,
+        timeout=120,
+        env={**os.environ, "COLUMNS": "100"},
+    )
     assert done.returncode == 0
     shown = " ".join(["python -m grader", *command, "--help"])
     assert f"$ {shown}\n{done.stdout}```" in (ROOT / "docs" / "instructors.md").read_text()

@@ -9,16 +9,26 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 from solutions import diffdrive
-from solutions.diffdrive import (EPUCK, METHODS, DiffDrive, body_to_inertial, body_velocity,
-                                 integrate_odometry, odometry_step, ticks_to_radians,
-                                 wheel_distance)
+from solutions.diffdrive import (
+    EPUCK,
+    METHODS,
+    DiffDrive,
+    body_to_inertial,
+    body_velocity,
+    integrate_odometry,
+    odometry_step,
+    ticks_to_radians,
+    wheel_distance,
+)
 from solutions.rotations import rotz
 
 R, D = EPUCK.wheel_radius, EPUCK.axle_length
 speeds = st.floats(-EPUCK.max_wheel_speed, EPUCK.max_wheel_speed)
 headings = st.floats(-np.pi, np.pi)
 poses = st.tuples(st.floats(-2, 2), st.floats(-2, 2), headings)
-increments = st.floats(-2.0, 2.0)  # wheel turns per step, rad (an e-puck at top speed: 0.4 rad in 64 ms)
+increments = st.floats(
+    -2.0, 2.0
+)  # wheel turns per step, rad (an e-puck at top speed: 0.4 rad in 64 ms)
 
 
 def left_wheel(pose, d):
@@ -34,7 +44,9 @@ def unicycle_truth(pose0, w_l, w_r, dt, r, d):
     def rhs(_, s):
         return [v * np.cos(s[2]), v * np.sin(s[2]), omega]
 
-    sol = solve_ivp(rhs, (0.0, dt), pose0, method="DOP853", rtol=1e-12, atol=1e-12, max_step=dt / 20)
+    sol = solve_ivp(
+        rhs, (0.0, dt), pose0, method="DOP853", rtol=1e-12, atol=1e-12, max_step=dt / 20
+    )
     assert sol.success
     return sol.y[:, -1]
 
@@ -45,21 +57,30 @@ def circle_truth(pose0, w_l, w_r, T, r, d):
     v, omega = r * (w_l + w_r) / 2, r * (w_r - w_l) / d
     rho = v / omega
     theta_T = theta + omega * T
-    return np.array([x + rho * (np.sin(theta_T) - np.sin(theta)),
-                     y - rho * (np.cos(theta_T) - np.cos(theta)), theta_T])
+    return np.array(
+        [
+            x + rho * (np.sin(theta_T) - np.sin(theta)),
+            y - rho * (np.cos(theta_T) - np.cos(theta)),
+            theta_T,
+        ]
+    )
 
 
 # ---------------------------------------------------------------------------------------- examples
 
+
 def test_epuck_parameters():
-    assert EPUCK == DiffDrive(wheel_radius=0.0205, axle_length=0.052, steps_per_rev=1000,
-                              max_wheel_speed=6.28)
+    assert EPUCK == DiffDrive(
+        wheel_radius=0.0205, axle_length=0.052, steps_per_rev=1000, max_wheel_speed=6.28
+    )
     assert METHODS == ("euler", "midpoint", "exact")
 
 
 def test_wheel_distance_is_r_phi():
     assert wheel_distance(2 * np.pi, R) == pytest.approx(2 * np.pi * 0.0205, rel=1e-15)
-    np.testing.assert_allclose(wheel_distance([0.0, 1.0, -2.0], 0.5), [0.0, 0.5, -1.0], rtol=0, atol=0)
+    np.testing.assert_allclose(
+        wheel_distance([0.0, 1.0, -2.0], 0.5), [0.0, 0.5, -1.0], rtol=0, atol=0
+    )
 
 
 def test_ticks_to_radians():
@@ -94,7 +115,9 @@ def test_straight_and_spinning():
 
 def test_inertial_velocity_is_the_body_velocity_rotated():
     # Lecture: x_I = cos(theta) x_R - sin(theta) y_R, y_I = sin(theta) x_R + cos(theta) y_R, theta passes.
-    np.testing.assert_allclose(body_to_inertial([1.0, 0.0, 0.5], np.pi / 2), [0.0, 1.0, 0.5], atol=1e-15)
+    np.testing.assert_allclose(
+        body_to_inertial([1.0, 0.0, 0.5], np.pi / 2), [0.0, 1.0, 0.5], atol=1e-15
+    )
     xi_R = np.array([0.3, -0.2, 0.7])
     th = 2.1
     expected = [np.cos(th) * 0.3 + np.sin(th) * 0.2, np.sin(th) * 0.3 - np.cos(th) * 0.2, 0.7]
@@ -104,18 +127,30 @@ def test_inertial_velocity_is_the_body_velocity_rotated():
 
 def test_odometry_examples():
     np.testing.assert_allclose(odometry_step([0.0, 0.0, 0.0], 1.0, 1.0, 0.02, 0.05), [0.02, 0, 0])
-    np.testing.assert_allclose(odometry_step([0.0, 0.0, 0.0], -1.0, 1.0, 0.02, 0.05, method="exact"),
-                               [0.0, 0.0, 0.8], rtol=0, atol=1e-15)
-    np.testing.assert_allclose(integrate_odometry([1.0, 1.0], [1.0, 1.0], 0.02, 0.05),
-                               [[0, 0, 0], [0.02, 0, 0], [0.04, 0, 0]], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        odometry_step([0.0, 0.0, 0.0], -1.0, 1.0, 0.02, 0.05, method="exact"),
+        [0.0, 0.0, 0.8],
+        rtol=0,
+        atol=1e-15,
+    )
+    np.testing.assert_allclose(
+        integrate_odometry([1.0, 1.0], [1.0, 1.0], 0.02, 0.05),
+        [[0, 0, 0], [0.02, 0, 0], [0.04, 0, 0]],
+        rtol=0,
+        atol=1e-15,
+    )
 
 
 @pytest.mark.parametrize("method", METHODS)
 def test_straight_driving_is_exact_for_every_method(method):
     pose = odometry_step([1.0, 2.0, np.pi / 3], 0.5, 0.5, R, D, method=method)
     ds = R * 0.5
-    np.testing.assert_allclose(pose, [1 + ds * np.cos(np.pi / 3), 2 + ds * np.sin(np.pi / 3), np.pi / 3],
-                               rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        pose,
+        [1 + ds * np.cos(np.pi / 3), 2 + ds * np.sin(np.pi / 3), np.pi / 3],
+        rtol=0,
+        atol=1e-15,
+    )
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -128,8 +163,8 @@ def test_methods_differ_on_a_curve():
     a = odometry_step([0.0, 0.0, 0.0], 0.0, 1.0, R, D, method="euler")
     b = odometry_step([0.0, 0.0, 0.0], 0.0, 1.0, R, D, method="midpoint")
     c = odometry_step([0.0, 0.0, 0.0], 0.0, 1.0, R, D, method="exact")
-    assert a[1] == 0.0 and b[1] > 0 and c[1] > 0        # Euler keeps the start heading
-    assert np.hypot(*c[:2]) < np.hypot(*b[:2])          # the chord is shorter than the arc
+    assert a[1] == 0.0 and b[1] > 0 and c[1] > 0  # Euler keeps the start heading
+    assert np.hypot(*c[:2]) < np.hypot(*b[:2])  # the chord is shorter than the arc
     assert a[2] == b[2] == c[2]
 
 
@@ -141,6 +176,7 @@ def test_exact_arc_pivots_about_the_still_wheel():
 
 
 # ------------------------------------------------------------------------------------ broadcasting
+
 
 def test_batch_shapes():
     w = np.linspace(-1, 1, 5)
@@ -161,10 +197,13 @@ def test_batched_step_equals_single_steps():
     for method in METHODS:
         batch = odometry_step(poses, dl, dr, R, D, method=method)
         for k in range(3):
-            np.testing.assert_array_equal(batch[k], odometry_step(poses[k], dl[k], dr[k], R, D, method))
+            np.testing.assert_array_equal(
+                batch[k], odometry_step(poses[k], dl[k], dr[k], R, D, method)
+            )
 
 
 # ---------------------------------------------------------------------------------------- errors
+
 
 @pytest.mark.parametrize("arg", ["r", "d"])
 @pytest.mark.parametrize("value", [0.0, -0.02])
@@ -194,7 +233,9 @@ def test_non_finite_wheel_speed(arg):
 
 @pytest.mark.parametrize("method", ["rk4", "Euler", "", None])
 def test_unknown_method(method):
-    with pytest.raises(ValueError, match=r"^method must be one of 'euler', 'midpoint', 'exact'; got"):
+    with pytest.raises(
+        ValueError, match=r"^method must be one of 'euler', 'midpoint', 'exact'; got"
+    ):
         odometry_step([0.0, 0.0, 0.0], 1.0, 1.0, R, D, method=method)
     with pytest.raises(ValueError, match=r"^method must be one of"):
         integrate_odometry([1.0], [1.0], R, D, method=method)
@@ -207,21 +248,34 @@ def test_odometry_step_errors():
         odometry_step([0.0, 0.0, np.inf], 1.0, 1.0, R, D)
     with pytest.raises(ValueError, match=r"^dphi_r must be finite"):
         odometry_step([0.0, 0.0, 0.0], 1.0, np.nan, R, D)
-    with pytest.raises(ValueError, match=r"batch shapes do not broadcast: pose \(4, 3\), wheel increments \(5,\)"):
+    with pytest.raises(
+        ValueError, match=r"batch shapes do not broadcast: pose \(4, 3\), wheel increments \(5,\)"
+    ):
         odometry_step(np.zeros((4, 3)), np.zeros(5), 0.0, R, D)
-    with pytest.raises(ValueError, match=r"shapes do not broadcast together: dphi_l \(2,\), dphi_r \(3,\)"):
+    with pytest.raises(
+        ValueError, match=r"shapes do not broadcast together: dphi_l \(2,\), dphi_r \(3,\)"
+    ):
         odometry_step([0.0, 0.0, 0.0], np.zeros(2), np.zeros(3), R, D)
 
 
 def test_integrate_odometry_errors():
-    with pytest.raises(ValueError, match=r"dphi_l and dphi_r must be 1-D arrays of the same length "
-                                         r".*got shapes \(2,\) and \(3,\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"dphi_l and dphi_r must be 1-D arrays of the same length "
+        r".*got shapes \(2,\) and \(3,\)",
+    ):
         integrate_odometry([1.0, 1.0], [1.0, 1.0, 1.0], R, D)
-    with pytest.raises(ValueError, match=r"dphi_l and dphi_r must be 1-D .*got shapes \(\) and \(\)"):
+    with pytest.raises(
+        ValueError, match=r"dphi_l and dphi_r must be 1-D .*got shapes \(\) and \(\)"
+    ):
         integrate_odometry(1.0, 1.0, R, D)
-    with pytest.raises(ValueError, match=r"^pose0 must have shape \(3,\) = \[x, y, theta\]; got shape \(2,\)"):
+    with pytest.raises(
+        ValueError, match=r"^pose0 must have shape \(3,\) = \[x, y, theta\]; got shape \(2,\)"
+    ):
         integrate_odometry([1.0], [1.0], R, D, pose0=(0.0, 0.0))
-    with pytest.raises(ValueError, match=r"^r and d must be scalars here; got shapes \(2,\) and \(\)"):
+    with pytest.raises(
+        ValueError, match=r"^r and d must be scalars here; got shapes \(2,\) and \(\)"
+    ):
         integrate_odometry([1.0], [1.0], [R, R], D)
     with pytest.raises(ValueError, match=r"^dphi_l must be finite"):
         integrate_odometry([np.nan], [1.0], R, D)
@@ -234,7 +288,9 @@ def test_other_errors():
         body_to_inertial([1.0, 0.0], 0.0)
     with pytest.raises(ValueError, match=r"^theta must be finite"):
         body_to_inertial([1.0, 0.0, 0.0], np.nan)
-    with pytest.raises(ValueError, match=r"batch shapes do not broadcast: xi_R \(2, 3\), theta \(3,\)"):
+    with pytest.raises(
+        ValueError, match=r"batch shapes do not broadcast: xi_R \(2, 3\), theta \(3,\)"
+    ):
         body_to_inertial(np.zeros((2, 3)), np.zeros(3))
     with pytest.raises(ValueError, match=r"^steps_per_rev must be positive"):
         ticks_to_radians(10, steps_per_rev=0)
@@ -245,6 +301,7 @@ def test_other_errors():
 
 
 # -------------------------------------------------------------------------------------- properties
+
 
 @given(speeds, speeds, headings, st.floats(0.001, 1.0))
 def test_euler_step_is_the_inertial_velocity_times_dt(w_l, w_r, theta, dt):
@@ -265,8 +322,12 @@ def test_rotating_into_the_inertial_frame_keeps_the_speed(w_l, w_r, theta):
 
 @pytest.mark.parametrize("method", METHODS)
 @settings(max_examples=40)
-@given(steps=st.lists(st.tuples(increments, increments), min_size=0, max_size=30), pose0=poses,
-       r=st.floats(0.005, 0.1), d=st.floats(0.02, 0.2))
+@given(
+    steps=st.lists(st.tuples(increments, increments), min_size=0, max_size=30),
+    pose0=poses,
+    r=st.floats(0.005, 0.1),
+    d=st.floats(0.02, 0.2),
+)
 def test_integrate_equals_a_loop_of_steps(method, steps, pose0, r, d):
     dl = np.array([s[0] for s in steps])
     dr = np.array([s[1] for s in steps])
@@ -293,9 +354,9 @@ def test_integration_in_blocks_is_one_pass(method, block, monkeypatch):
 
 @settings(max_examples=40)
 @given(speeds, speeds, poses, st.floats(0.01, 2.0))
-@example(w_l=3.0, w_r=3.0, pose0=(0.1, -0.2, 0.5), dt=1.0)     # straight
-@example(w_l=-4.0, w_r=4.0, pose0=(0.1, -0.2, 0.5), dt=1.0)    # on the spot
-@example(w_l=0.0, w_r=6.28, pose0=(0.0, 0.0, 0.0), dt=2.0)     # about one wheel, more than a half turn
+@example(w_l=3.0, w_r=3.0, pose0=(0.1, -0.2, 0.5), dt=1.0)  # straight
+@example(w_l=-4.0, w_r=4.0, pose0=(0.1, -0.2, 0.5), dt=1.0)  # on the spot
+@example(w_l=0.0, w_r=6.28, pose0=(0.0, 0.0, 0.0), dt=2.0)  # about one wheel, more than a half turn
 def test_exact_arc_matches_the_ode(w_l, w_r, pose0, dt):
     exact = odometry_step(pose0, w_l * dt, w_r * dt, R, D, method="exact")
     truth = unicycle_truth(pose0, w_l, w_r, dt, R, D)
@@ -325,7 +386,7 @@ def test_convergence_order(w_l, w_r):
         for m in METHODS:
             end = integrate_odometry(dl, dr, R, D, pose0=pose0, method=m)[-1]
             errors[m].append(np.hypot(*(end[:2] - truth[:2])))
-            assert end[2] == pytest.approx(truth[2], abs=1e-12)   # headings are exact for all
+            assert end[2] == pytest.approx(truth[2], abs=1e-12)  # headings are exact for all
     h = T / steps
     order = {m: np.polyfit(np.log(h), np.log(errors[m]), 1)[0] for m in ("euler", "midpoint")}
     assert 0.9 < order["euler"] < 1.1, order
@@ -336,12 +397,16 @@ def test_convergence_order(w_l, w_r):
 
 # ------------------------------------------------------------- regressions (found by test_fuzz.py)
 
-@pytest.mark.parametrize("field, value, match", [
-    ("wheel_radius", np.nan, r"^wheel_radius must be finite"),
-    ("axle_length", -0.05, r"^axle_length must be positive"),
-    ("steps_per_rev", "1000", r"^steps_per_rev must"),
-    ("max_wheel_speed", [6.28, 6.28], r"^max_wheel_speed must be a single number"),
-])
+
+@pytest.mark.parametrize(
+    "field, value, match",
+    [
+        ("wheel_radius", np.nan, r"^wheel_radius must be finite"),
+        ("axle_length", -0.05, r"^axle_length must be positive"),
+        ("steps_per_rev", "1000", r"^steps_per_rev must"),
+        ("max_wheel_speed", [6.28, 6.28], r"^max_wheel_speed must be a single number"),
+    ],
+)
 def test_diffdrive_parameters_are_checked(field, value, match):
     params = dataclasses.asdict(EPUCK) | {field: value}
     with pytest.raises((ValueError, TypeError), match=match):
@@ -360,8 +425,13 @@ def test_overflow_is_an_error_not_inf():
 
 # ----------------------------------------------- ICC, inverse kinematics, noisy drives
 
-from solutions.diffdrive import (icc, simulate_drives, turning_radius,  # noqa: E402
-                                 wheel_speeds, wheel_speeds_for_circle)
+from solutions.diffdrive import (  # noqa: E402
+    icc,
+    simulate_drives,
+    turning_radius,
+    wheel_speeds,
+    wheel_speeds_for_circle,
+)
 
 
 def test_turning_radius_special_cases():
@@ -369,8 +439,8 @@ def test_turning_radius_special_cases():
     assert turning_radius(-1.0, -1.0, R, D) == -np.inf
     assert turning_radius(-1.0, 1.0, R, D) == 0.0
     assert np.isnan(turning_radius(0.0, 0.0, R, D))
-    np.testing.assert_allclose(turning_radius(0.0, 2.0, R, D), D / 2)     # pivot on the left wheel
-    np.testing.assert_allclose(turning_radius(2.0, 0.0, R, D), -D / 2)    # on the right wheel
+    np.testing.assert_allclose(turning_radius(0.0, 2.0, R, D), D / 2)  # pivot on the left wheel
+    np.testing.assert_allclose(turning_radius(2.0, 0.0, R, D), -D / 2)  # on the right wheel
 
 
 @settings(max_examples=60)
@@ -380,8 +450,9 @@ def test_exact_arc_stays_on_the_icc_circle(w_l, w_r, pose):
         return
     centre = icc(pose, w_l, w_r, R, D)
     radius = abs(turning_radius(w_l, w_r, R, D))
-    path = integrate_odometry(np.full(50, w_l * 0.064), np.full(50, w_r * 0.064), R, D,
-                              pose, method="exact")
+    path = integrate_odometry(
+        np.full(50, w_l * 0.064), np.full(50, w_r * 0.064), R, D, pose, method="exact"
+    )
     np.testing.assert_allclose(np.hypot(*(path[:, :2] - centre).T), radius, atol=1e-12)
 
 
@@ -389,14 +460,15 @@ def test_icc_is_nan_when_driving_straight_and_batches():
     assert np.isnan(icc([0.0, 0.0, 0.3], 2.0, 2.0, R, D)).all()
     out = icc(np.zeros((4, 3)), np.array([0.0, 1.0, 2.0, 3.0]), 4.0, R, D)
     assert out.shape == (4, 2)
-    np.testing.assert_allclose(out[:, 0], 0.0, atol=1e-15)                # on the axle line
+    np.testing.assert_allclose(out[:, 0], 0.0, atol=1e-15)  # on the axle line
 
 
 @settings(max_examples=60)
 @given(v=st.floats(-0.13, 0.13), omega=st.floats(-5, 5))
 def test_wheel_speeds_invert_body_velocity(v, omega):
-    np.testing.assert_allclose(body_velocity(*wheel_speeds(v, omega, R, D), R, D), [v, 0, omega],
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        body_velocity(*wheel_speeds(v, omega, R, D), R, D), [v, 0, omega], atol=1e-12
+    )
 
 
 @settings(max_examples=60)
@@ -434,10 +506,11 @@ def test_drives_without_noise_are_the_odometry():
     dl, dr = rng.uniform(-0.4, 0.4, (2, 200))
     runs = simulate_drives(dl, dr, R, D, runs=3, pose0=(0.1, -0.2, 0.5))
     for method in METHODS:
-        np.testing.assert_allclose(simulate_drives(dl, dr, R, D, runs=1, method=method,
-                                                   pose0=(0.1, -0.2, 0.5))[0],
-                                   integrate_odometry(dl, dr, R, D, (0.1, -0.2, 0.5), method),
-                                   atol=1e-12)
+        np.testing.assert_allclose(
+            simulate_drives(dl, dr, R, D, runs=1, method=method, pose0=(0.1, -0.2, 0.5))[0],
+            integrate_odometry(dl, dr, R, D, (0.1, -0.2, 0.5), method),
+            atol=1e-12,
+        )
     assert runs.shape == (3, 201, 3) and np.array_equal(runs[0], runs[2])
 
 

@@ -8,8 +8,13 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from solutions.diffdrive import (EPUCK, calibrate_drive, integrate_odometry, odometry_from_ticks,
-                                 ticks_to_radians)
+from solutions.diffdrive import (
+    EPUCK,
+    calibrate_drive,
+    integrate_odometry,
+    odometry_from_ticks,
+    ticks_to_radians,
+)
 from solutions.transforms import camera_to_world, homogeneous, world_to_camera
 
 
@@ -18,8 +23,12 @@ def simulate(left, right, r, d):
     return integrate_odometry(np.full(1000, left / 1000), np.full(1000, right / 1000), r, d)[-1]
 
 
-@given(r=st.floats(0.015, 0.025), d=st.floats(0.04, 0.07), steps=st.integers(200, 3000),
-       turn=st.integers(200, 3000))
+@given(
+    r=st.floats(0.015, 0.025),
+    d=st.floats(0.04, 0.07),
+    steps=st.integers(200, 3000),
+    turn=st.integers(200, 3000),
+)
 def test_calibration_recovers_r_and_d_from_simulated_drives(r, d, steps, turn):
     straight = simulate(*ticks_to_radians([steps, steps]), r, d)
     spin = simulate(*ticks_to_radians([-turn, turn]), r, d)
@@ -27,12 +36,15 @@ def test_calibration_recovers_r_and_d_from_simulated_drives(r, d, steps, turn):
     assert r_hat == pytest.approx(r, rel=1e-9) and d_hat == pytest.approx(d, rel=1e-9)
 
 
-@pytest.mark.parametrize("kwargs, words", [
-    (dict(straight_ticks=(0, 0)), "straight_ticks must add up to a forward drive"),
-    (dict(spin_ticks=(1000, -1000)), "must turn the same way"),
-    (dict(distance=-1.0), "distance must be positive"),
-    (dict(straight_ticks=(1, 2, 3)), "straight_ticks"),
-])
+@pytest.mark.parametrize(
+    "kwargs, words",
+    [
+        (dict(straight_ticks=(0, 0)), "straight_ticks must add up to a forward drive"),
+        (dict(spin_ticks=(1000, -1000)), "must turn the same way"),
+        (dict(distance=-1.0), "distance must be positive"),
+        (dict(straight_ticks=(1, 2, 3)), "straight_ticks"),
+    ],
+)
 def test_calibration_refuses_bad_drives_by_name(kwargs, words):
     args = dict(straight_ticks=(1000, 1000), distance=0.1288, spin_ticks=(-1000, 1000), angle=4.9)
     with pytest.raises(ValueError, match=words):
@@ -79,8 +91,11 @@ def test_camera_chain_broadcasts_and_refuses_a_reflection():
     rng = np.random.default_rng(4)
     T_WR, T_RC = _random_transform(rng), _random_transform(rng)
     points = rng.normal(size=(6, 3))
-    np.testing.assert_allclose(camera_to_world(T_WR, T_RC, points),
-                               [camera_to_world(T_WR, T_RC, p) for p in points], atol=1e-14)
+    np.testing.assert_allclose(
+        camera_to_world(T_WR, T_RC, points),
+        [camera_to_world(T_WR, T_RC, p) for p in points],
+        atol=1e-14,
+    )
     bad = np.diag([1.0, 1.0, -1.0, 1.0])
     with pytest.raises(ValueError, match="T_RC"):
         camera_to_world(T_WR, bad, points)

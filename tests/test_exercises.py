@@ -6,8 +6,14 @@ import nbformat
 import numpy as np
 import pytest
 
-from grader.exercises.assign import (master_config, master_in_sync, read_master, render_tests,
-                           solution_cells, solution_source)
+from grader.exercises.assign import (
+    master_config,
+    master_in_sync,
+    read_master,
+    render_tests,
+    solution_cells,
+    solution_source,
+)
 from grader.bank import ASSIGNMENTS, REFERENCE, all_cases
 from grader.bank.question import PUBLIC
 from kinlab.checks import groups
@@ -34,7 +40,9 @@ def test_cases_are_deterministic_and_well_formed(name):
     assert len(ids) == len(set(ids))
     for question, cases in first.items():
         kinds = {g for g, _, _ in groups(cases)}
-        if question in ASSIGNMENTS[name].value_questions:  # tests/test_value_questions.py has the rest
+        if (
+            question in ASSIGNMENTS[name].value_questions
+        ):  # tests/test_value_questions.py has the rest
             assert PUBLIC in kinds and all(c["kind"] == "value" and not c["args"] for c in cases)
             assert json.loads(json.dumps(cases)) == cases
             continue
@@ -54,23 +62,25 @@ def test_hidden_cases_cover_the_edge_cases_of_the_issue():
     rot = [c for c in all_cases("rotations")["elementary"] if c["function"] == "rotz"]
     angles = [c["args"][0].get("value") for c in rot if c["args"][0]["kind"] == "number"]
     assert any(a > 2 * np.pi for a in angles) and any(a < 0 for a in angles)
-    notes = " ".join(c.get("note", "") for cases in all_cases("odometry").values()
-                     for c in cases)
+    notes = " ".join(c.get("note", "") for cases in all_cases("odometry").values() for c in cases)
     assert "straight driving" in notes and "turning on the spot" in notes
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_reference_scores_full_marks(name):
     for question, cases in all_cases(name).items():
-        for case in cases if question not in ASSIGNMENTS[name].value_questions else ():  # values: elsewhere
+        for case in (
+            cases if question not in ASSIGNMENTS[name].value_questions else ()
+        ):  # values: elsewhere
             verdict = judge(case, evaluate(REFERENCE[case["function"]], case), REFERENCE)
             assert verdict.passed, verdict.message
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_master_is_in_sync_with_the_cases(name):
-    assert master_in_sync(name), (f"{name}: run `python -m grader assign --sync` to regenerate "
-                                  f"the master's test cells")
+    assert master_in_sync(name), (
+        f"{name}: run `python -m grader assign --sync` to regenerate the master's test cells"
+    )
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -82,7 +92,9 @@ def test_master_layout(name):
     assert "hidden" not in config["files"] and "solutions" not in config["files"]
     assert config["tests"] == {"files": True, "ok_format": False}
     defs = {src.split("(")[0][4:]: src for src in solution_cells(nb) if src.startswith("def ")}
-    assert set(ASSIGNMENTS[name].functions) <= set(defs), "every graded function has a solution cell"
+    assert set(ASSIGNMENTS[name].functions) <= set(defs), (
+        "every graded function has a solution cell"
+    )
     for cell in nb.cells:
         if cell.cell_type == "code":
             assert not cell.outputs, "masters are committed without outputs"
@@ -101,8 +113,11 @@ def test_master_solutions_score_full_marks_in_process(name):
     exec(TRUSTED_TIP_2R, namespace)  # what the hidden IK tests bring
     for cases in all_cases(name).values():
         for case in cases:
-            verdict = judge(case, evaluate(namespace[case["function"]], case),
-                            {"fk_2r": namespace["tip_2r"]} if case["hidden"] else None)
+            verdict = judge(
+                case,
+                evaluate(namespace[case["function"]], case),
+                {"fk_2r": namespace["tip_2r"]} if case["hidden"] else None,
+            )
             assert verdict.passed, verdict.message
 
 
@@ -130,8 +145,9 @@ def test_public_checks_show_batches_and_bad_input_before_the_hidden_tests_grade_
         if "batch" in hidden:
             assert max(dims) > min(dims), f"{question}: no public batch case"
         if any(c["expect"]["kind"] == "error" for c in cases if c["hidden"]):
-            assert any(c["expect"]["kind"] == "error" for c in public), \
+            assert any(c["expect"]["kind"] == "error" for c in public), (
                 f"{question}: no public case with bad input"
+            )
 
 
 def test_the_hidden_ik_tests_bring_a_tip_formula_that_is_the_reference_fk():
@@ -150,13 +166,14 @@ def test_the_hidden_ik_tests_bring_a_tip_formula_that_is_the_reference_fk():
     def agrees(q1, q2, l1, l2):
         want = REFERENCE["fk_2r"](q1, q2, l1, l2)[..., :2]
         np.testing.assert_allclose(tip(q1, q2, l1, l2), want, rtol=0, atol=1e-12 * (l1 + l2))
-        np.testing.assert_allclose(tip(q1[0], q2[0], l1, l2), want[0], rtol=0,
-                                   atol=1e-12 * (l1 + l2))
+        np.testing.assert_allclose(
+            tip(q1[0], q2[0], l1, l2), want[0], rtol=0, atol=1e-12 * (l1 + l2)
+        )
 
     agrees()
     cells = render_tests("arm2r")["ik_2r"]
     assert all("solutions" not in cell for cell in cells)
-    assert sum("reference={\"fk_2r\": tip_2r}" in cell for cell in cells) == 3
+    assert sum('reference={"fk_2r": tip_2r}' in cell for cell in cells) == 3
 
 
 def test_masters_agree_with_the_reference_on_the_drifts_of_issue_9():
@@ -164,18 +181,28 @@ def test_masters_agree_with_the_reference_on_the_drifts_of_issue_9():
     invert_transform refuses a reflection, rotation_from_axes refuses left-handed axes, and the
     odometry functions accept the midpoint rule that the chapter teaches."""
     import re
-    for name, function, phrase in (("transforms", "invert_transform", "a reflection is refused"),
-                                   ("rotations", "rotation_from_axes", "left-handed axes"),
-                                   ("odometry", "odometry_step", 'method="midpoint"'),
-                                   ("odometry", "integrate_odometry", '"midpoint"')):
+
+    for name, function, phrase in (
+        ("transforms", "invert_transform", "a reflection is refused"),
+        ("rotations", "rotation_from_axes", "left-handed axes"),
+        ("odometry", "odometry_step", 'method="midpoint"'),
+        ("odometry", "integrate_odometry", '"midpoint"'),
+    ):
         prompts = " ".join(c.source for c in read_master(name).cells if c.cell_type == "markdown")
         assert phrase in re.sub(r"\s+", " ", prompts), (name, phrase)
         namespace = {}
         exec(solution_source(name), namespace)
         cases = all_cases(name)[function]
-        drift = [c for c in cases if c["hidden"] and (
-            "reflection" in c.get("note", "") or "left-handed" in c.get("note", "")
-            or c["kwargs"].get("method", {}).get("value") == "midpoint")]
+        drift = [
+            c
+            for c in cases
+            if c["hidden"]
+            and (
+                "reflection" in c.get("note", "")
+                or "left-handed" in c.get("note", "")
+                or c["kwargs"].get("method", {}).get("value") == "midpoint"
+            )
+        ]
         assert drift, function
         for case in drift:
             assert judge(case, evaluate(namespace[function], case), REFERENCE).passed, case["id"]
@@ -203,14 +230,26 @@ def _student_code(nb):
 # The formulas that the prompts used to print (issue 9): the student derives them from the chapter.
 ANSWERS_NOT_IN_PROMPTS = {
     "frames": ["B^T p", "B @ c", "= B c"],
-    "rotations": [r"\cos\theta & -\sin\theta", "minus sign sits in the bottom row",
-                  r"\hat A_i \cdot \hat B_j", "A_i . B_j"],
+    "rotations": [
+        r"\cos\theta & -\sin\theta",
+        "minus sign sits in the bottom row",
+        r"\hat A_i \cdot \hat B_j",
+        "A_i . B_j",
+    ],
     "transforms": ["-R^T p", r"R q + p", "[[R^T", r"R\,Q_B + p"],
-    "arm2r": [r"l_1\cos q_1 + l_2\cos(q_1+q_2)", r"\arccos", r"\cos q_2 = \frac",
-              r"l_1(\cos q_1, \sin q_1)"],
-    "odometry": [r"\frac{r(\dot\phi_l + \dot\phi_r)}{2}", r"R_z(\theta)\,\xi_R",
-                 "rotz(theta) @", r"\Delta s = r(\Delta\phi_l",
-                 r"\operatorname{sinc}(\Delta\theta/2)$ (with"],
+    "arm2r": [
+        r"l_1\cos q_1 + l_2\cos(q_1+q_2)",
+        r"\arccos",
+        r"\cos q_2 = \frac",
+        r"l_1(\cos q_1, \sin q_1)",
+    ],
+    "odometry": [
+        r"\frac{r(\dot\phi_l + \dot\phi_r)}{2}",
+        r"R_z(\theta)\,\xi_R",
+        "rotz(theta) @",
+        r"\Delta s = r(\Delta\phi_l",
+        r"\operatorname{sinc}(\Delta\theta/2)$ (with",
+    ],
 }
 
 
@@ -224,7 +263,8 @@ def test_prompts_point_at_the_chapter_instead_of_printing_the_answer(name):
         assert formula not in text, (name, formula)
     graded = [p for p in prompts if p.startswith("## ") and "(written" not in p]
     assert all("chapter" in p or "question" in p for p in graded), [
-        p.splitlines()[0] for p in graded if "chapter" not in p and "question" not in p]
+        p.splitlines()[0] for p in graded if "chapter" not in p and "question" not in p
+    ]
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -236,8 +276,11 @@ def test_prompt_tables_have_named_columns(name):
         for head, rule in zip(lines, lines[1:]):
             if head.startswith("|") and set(rule) <= set("|-: ") and "---" in rule:
                 names = [h.strip() for h in head.strip("|").split("|")]
-                bare = [h for h in names if not h.replace("$", "").strip() or
-                        (h.startswith("$") and h.endswith("$"))]
+                bare = [
+                    h
+                    for h in names
+                    if not h.replace("$", "").strip() or (h.startswith("$") and h.endswith("$"))
+                ]
                 assert not bare, (name, head)
 
 

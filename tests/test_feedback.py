@@ -99,6 +99,7 @@ def test_every_catalogued_mistake_is_recognisable_in_some_case():
 
 def test_feedback_never_shows_reference_code():
     import inspect
+
     for path in FILES:
         _, _, namespace = parse(path)
         assignment, names = _defined(path, namespace)
@@ -120,7 +121,9 @@ def test_expected_exception_passes_and_other_exceptions_fail():
     def raises(exc):
         def ik(*a, **k):
             raise exc("out of reach")
+
         return ik
+
     assert judge(case, evaluate(raises(ValueError), case)).passed
     verdict = judge(case, evaluate(raises(TypeError), case))
     assert not verdict.passed and "expected ValueError" in verdict.message
@@ -166,8 +169,9 @@ def test_hidden_cases_in_kernel_never_echo_inputs_or_submission_text():
     assert "likely mistake (transpose)" in str(err.value)
     assert "raised an exception of its own class" in _message(check_cases, named_after, hidden)
     first = hidden[0]["id"]
-    assert f"hidden test {first} (a case of rotx): raised ValueError" in _message(check_cases, echo,
-                                                                               hidden)
+    assert f"hidden test {first} (a case of rotx): raised ValueError" in _message(
+        check_cases, echo, hidden
+    )
 
 
 def _message(run, func, cases):
@@ -177,6 +181,7 @@ def _message(run, func, cases):
 
 
 # --------------------------------------------------------------------------- diagnosis
+
 
 def _all_feedback(assignment, namespace, hidden=True):
     """(messages of every failing case, verdicts) of ``namespace``'s functions on the cases of
@@ -196,6 +201,7 @@ def _all_feedback(assignment, namespace, hidden=True):
 def test_px_py_swapped_is_not_called_l1_l2_swapped():
     def fk_2r(q1, q2, l1, l2):
         return REFERENCE["fk_2r"](q1, q2, l1, l2)[..., [1, 0, 2]]
+
     for hidden in (False, True):
         text, _ = _all_feedback("arm2r", {"fk_2r": fk_2r}, hidden)
         assert "l1 and l2 swapped" not in text
@@ -208,6 +214,7 @@ def test_sin_cos_swapped_in_body_to_inertial_is_not_called_not_rotated():
         c, s = np.sin(theta), np.cos(theta)  # swapped
         vx, vy = xi_R[..., 0], xi_R[..., 1]
         return np.stack([c * vx - s * vy, s * vx + c * vy, xi_R[..., 2] + 0 * c], axis=-1)
+
     for hidden in (False, True):
         text, _ = _all_feedback("odometry", {"body_to_inertial": body_to_inertial}, hidden)
         assert "not rotated" not in text  # right at theta = pi/2 only: a coincidence
@@ -218,6 +225,7 @@ def test_a_negated_turn_is_not_blamed_on_the_wheels_alone():
     def body_velocity(phi_dot_l, phi_dot_r, r, d):
         out = REFERENCE["body_velocity"](phi_dot_l, phi_dot_r, r, d)
         return out * [1, 1, -1]  # the sign of theta_dot flipped, wheels in the right order
+
     text, _ = _all_feedback("odometry", {"body_velocity": body_velocity})
     assert "wheels swapped" not in text.replace("the wheels swapped, or", "")
     assert "likely mistake (turn sign)" in text and "the difference taken the other way" in text
@@ -227,6 +235,7 @@ def test_a_negated_turn_is_not_blamed_on_the_wheels_alone():
         pose = np.asarray(pose, float)
         new[..., 2] = 2 * pose[..., 2] - new[..., 2]  # the heading turned the other way only
         return new
+
     text, verdicts = _all_feedback("odometry", {"odometry_step": odometry_step})
     assert "likely mistake (turn sign)" not in text  # the exact steps' x, y contradict it
     assert "theta is what the mistake 'turn sign' gives (the other entries are right)" in text
@@ -236,6 +245,7 @@ def test_a_flipped_roty_is_told_where_its_minus_sign_goes():
     def roty(theta):
         c, s = np.cos(theta), np.sin(theta)
         return np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])
+
     text, _ = _all_feedback("rotations", {"roty": roty})
     assert "likely mistake (transpose)" in text and "row 2, column 0" in text
     assert "row 0 column 1" not in text and "row 0, column 1" not in text
@@ -252,12 +262,17 @@ def test_every_catalogued_mistake_is_named_on_every_case_it_fails(assignment):
     for function in ASSIGNMENTS[assignment].functions:
         for mistake in catalogue(assignment).get(function, ()):
             _, verdicts = _all_feedback(assignment, {function: mistake.wrong})
-            failing = [(c, g, v) for c, g, v in verdicts if not v.passed and (
-                ": expected " in v.message.splitlines()[0] or "misses the target" in v.message)]
+            failing = [
+                (c, g, v)
+                for c, g, v in verdicts
+                if not v.passed
+                and (": expected " in v.message.splitlines()[0] or "misses the target" in v.message)
+            ]
             assert failing, f"{function}: {mistake.name} loses no points"
             for case, _, v in failing:
-                assert v.cause and mistake.name in v.cause.split(": ", 1)[0].split(" or "), \
+                assert v.cause and mistake.name in v.cause.split(": ", 1)[0].split(" or "), (
                     f"{function}: {mistake.name} not named in {case['id']}:\n{v.message}"
+                )
 
 
 def test_a_coincidence_at_one_input_names_nothing():
@@ -267,6 +282,7 @@ def test_a_coincidence_at_one_input_names_nothing():
 
     def swapped(xi_R, theta):
         return REFERENCE["body_to_inertial"](xi_R, np.pi / 2 - np.asarray(theta, float))
+
     first = judge(cases[0], evaluate(swapped, cases[0]))
     assert "not rotated" in first.message  # alone, the coincidence fits
     results = [(c, evaluate(swapped, c)) for c in cases]
@@ -286,6 +302,7 @@ def test_relations_without_a_catalogue_entry():
         new = REFERENCE["odometry_step"](pose, dphi_l, dphi_r, r, d, method)
         new[..., 0] = 2 * pose[..., 0] - new[..., 0]
         return new
+
     text, _ = _all_feedback("rotations", {"rot2d": rot2d})
     assert "twice the expected value" in text
     text, _ = _all_feedback("transforms", {"transform_point": transform_point})
@@ -296,9 +313,11 @@ def test_relations_without_a_catalogue_entry():
 
 def test_a_stub_is_not_written_yet_and_an_exception_shows_the_students_line(tmp_path):
     cell = tmp_path / "cell.py"  # a file, as the cells of a Jupyter kernel are (linecache)
-    cell.write_text("import numpy as np\n\ndef rotz(theta):\n    'Rotation about z.'\n    ...\n"
-                    "\ndef rotx(theta):\n    c = np.cos(theta)\n    return np.array([[1, 0], "
-                    "[0, c]]) @ np.ones(3)\n")
+    cell.write_text(
+        "import numpy as np\n\ndef rotz(theta):\n    'Rotation about z.'\n    ...\n"
+        "\ndef rotx(theta):\n    c = np.cos(theta)\n    return np.array([[1, 0], "
+        "[0, c]]) @ np.ones(3)\n"
+    )
     namespace = {}
     exec(compile(cell.read_text(), str(cell), "exec"), namespace)
     text = _feedback(namespace, [c for c in cases_of("rotations", "rotz") if not c["hidden"]])
@@ -311,6 +330,7 @@ def test_a_stub_is_not_written_yet_and_an_exception_shows_the_students_line(tmp_
 def test_a_stub_in_a_question_of_several_functions_is_told_once():
     """elementary grades rotx, roty and rotz; its hidden case ids are elementary-<n>, not
     rotx-<n>: a stub rotx is still one line, and the wrong roty keeps its own feedback."""
+
     def rotx(theta):
         """Rotation about x."""
         ...
@@ -353,23 +373,38 @@ def test_messages_come_in_the_order_of_the_cases_whatever_the_hash_seed():
     import os
     import subprocess
     import sys
+
     root = Path(__file__).resolve().parent.parent
     texts = set()
     for seed in ("0", "1", "2", "3", "12345"):
         env = dict(os.environ, PYTHONHASHSEED=seed)
-        proc = subprocess.run([sys.executable, "-c", BLANK_ATTEMPT], capture_output=True,
-                              text=True, env=env, cwd=root, timeout=120)
+        proc = subprocess.run(
+            [sys.executable, "-c", BLANK_ATTEMPT],
+            capture_output=True,
+            text=True,
+            env=env,
+            cwd=root,
+            timeout=120,
+        )
         assert proc.returncode == 0, proc.stderr
         texts.add(proc.stdout)
     assert len(texts) == 1, texts
     lines = texts.pop().splitlines()
-    assert lines[:3] == ["your rotx is not written yet: replace the `...` in its body with your code",
-                         "your roty is not written yet: replace the `...` in its body with your code",
-                         "rotz is not defined: run the cell that defines it"]
+    assert lines[:3] == [
+        "your rotx is not written yet: replace the `...` in its body with your code",
+        "your roty is not written yet: replace the `...` in its body with your code",
+        "rotz is not defined: run the cell that defines it",
+    ]
     set_lines = [l.split(":")[0] for l in lines if l.endswith("is not set")]
-    assert set_lines == [f"hidden test mobile_dof-{k} (the value of {v}, the {robot})"
-                         for k, v, robot in [(5, "dof_epuck", "e-puck"), (6, "controls_epuck", "e-puck"),
-                                             (7, "dof_car", "car"), (8, "controls_car", "car")]]
+    assert set_lines == [
+        f"hidden test mobile_dof-{k} (the value of {v}, the {robot})"
+        for k, v, robot in [
+            (5, "dof_epuck", "e-puck"),
+            (6, "controls_epuck", "e-puck"),
+            (7, "dof_car", "car"),
+            (8, "controls_car", "car"),
+        ]
+    ]
 
 
 def test_every_group_is_said_in_words():
@@ -377,6 +412,7 @@ def test_every_group_is_said_in_words():
     kinlab.checks) or is named after the function or the answer it checks."""
     from grader.bank import ASSIGNMENTS
     from kinlab.checks import _ANSWER_WORDS, _GROUP_WORDS, _case_kind
+
     for assignment in ASSIGNMENTS:
         for question, cases in all_cases(assignment).items():
             for case in (c for c in cases if c["hidden"]):
@@ -396,31 +432,46 @@ def test_pass_notes_say_what_the_hidden_tests_check_in_words():
 
     from grader.exercises.assign import pass_note
     from grader.bank import ASSIGNMENTS
+
     notes = {q: pass_note(cases) for a in ASSIGNMENTS for q, cases in all_cases(a).items()}
-    assert notes["R_AB_drawn"] == ("the value is not checked here, only its form (R_AB_drawn); "
-                                   "the hidden tests also check the value of R_AB_drawn")
-    assert notes["circle_wheels"] == ("the value of circle_wheels_cw is not checked here, only its "
-                                      "form; passed the 2 public cases; the hidden tests also "
-                                      "check the value of circle_wheels_cw (the clockwise circle)")
+    assert notes["R_AB_drawn"] == (
+        "the value is not checked here, only its form (R_AB_drawn); "
+        "the hidden tests also check the value of R_AB_drawn"
+    )
+    assert notes["circle_wheels"] == (
+        "the value of circle_wheels_cw is not checked here, only its "
+        "form; passed the 2 public cases; the hidden tests also "
+        "check the value of circle_wheels_cw (the clockwise circle)"
+    )
     assert notes["axis_angle_of"].startswith("the values are not checked here, only their form")
     for q, cases in ((q, c) for a in ASSIGNMENTS for q, c in all_cases(a).items()):
         if any(c["compare"].get("how") == "form" for c in cases if not c["hidden"]):
             assert notes[q].startswith("the value"), notes[q]  # the first words say so
-    assert notes["mobile_dof"].endswith("the hidden tests also check the values of dof_epuck and "
-                                        "controls_epuck (the e-puck) and the values of dof_car "
-                                        "and controls_car (the car)")
+    assert notes["mobile_dof"].endswith(
+        "the hidden tests also check the values of dof_epuck and "
+        "controls_epuck (the e-puck) and the values of dof_car "
+        "and controls_car (the car)"
+    )
     assert notes["odometry_step"].endswith("bad input (ValueError) and method='midpoint'")
     assert notes["right_handed"] == "passed the public case"
     for question, note in notes.items():
         assert yaml.safe_load(f"success_message: {note}") == {"success_message": note}, question
-        assert not re.search(r"\b1 (points|cases|public cases)\b|also check (value|cw|targets|"
-                             r"human|epuck|car|midpoint)\b", note), note
+        assert not re.search(
+            r"\b1 (points|cases|public cases)\b|also check (value|cw|targets|"
+            r"human|epuck|car|midpoint)\b",
+            note,
+        ), note
 
 
 def test_counts_agree_with_their_nouns():
     from kinlab.checks import _case_kind, counted
-    assert [counted(n, "point") for n in (1, 1.0, 2, 0.5)] == ["1 point", "1 point", "2 points",
-                                                              "0.5 points"]
+
+    assert [counted(n, "point") for n in (1, 1.0, 2, 0.5)] == [
+        "1 point",
+        "1 point",
+        "2 points",
+        "0.5 points",
+    ]
     case = next(c for c in cases_of("rotations", "rot2d") if c["group"] == "batch")
     one = dict(case, args=[{"kind": "array", "dtype": "float64", "shape": [1], "value": [0.1]}])
     assert _case_kind(one).startswith("a batch of 1 input:")
@@ -444,8 +495,12 @@ def test_no_hint_hands_over_the_line_that_fixes_it():
     for name in ASSIGNMENTS:
         for line in solution_source(name).splitlines():
             code = line.strip().removeprefix("return ")
-            if not code.startswith(("def ", "#", '"""', "import ", "raise ", "if ", "elif ",
-                                    "else", "for ")) and len(_formula(code)) >= 5:
+            if (
+                not code.startswith(
+                    ("def ", "#", '"""', "import ", "raise ", "if ", "elif ", "else", "for ")
+                )
+                and len(_formula(code)) >= 5
+            ):
                 lines.add(_formula(code))
     assert len(lines) > 50
     hints = {(f, m.name): m.hint for a in ASSIGNMENTS for f, ms in catalogue(a).items() for m in ms}
@@ -464,10 +519,15 @@ def test_a_message_keeps_its_closing_quote():
 
 
 README = Path(__file__).resolve().parent.parent / "README.md"
-README_EXAMPLES = ("frames/to_coords_no_transpose.py", "rotations/roty_sign.py",
-                   "rotations/compose_wrong_order.py", "transforms/camera_wrong_order.py",
-                   "arm2r/fk_sin_cos_swapped.py", "odometry/step_end_heading.py",
-                   "odometry/wheel_speeds_rim_speeds.py")
+README_EXAMPLES = (
+    "frames/to_coords_no_transpose.py",
+    "rotations/roty_sign.py",
+    "rotations/compose_wrong_order.py",
+    "transforms/camera_wrong_order.py",
+    "arm2r/fk_sin_cos_swapped.py",
+    "odometry/step_end_heading.py",
+    "odometry/wheel_speeds_rim_speeds.py",
+)
 """Corpus files whose public-case feedback the README shows, in this order."""
 START, END = "<!-- feedback examples -->\n```\n", "```\n<!-- end of feedback examples -->"
 
@@ -489,8 +549,10 @@ def test_readme_shows_the_current_feedback():
     text = README.read_text()
     assert START in text and END in text
     shown = text.split(START, 1)[1].split(END, 1)[0]
-    assert shown == feedback_examples(), "README: paste tests/test_feedback.py's " \
+    assert shown == feedback_examples(), (
+        "README: paste tests/test_feedback.py's "
         "feedback_examples() between the feedback-examples markers"
+    )
 
 
 def test_no_hint_prints_a_formula():
@@ -498,7 +560,12 @@ def test_no_hint_prints_a_formula():
     operator, a transpose, a matrix product) is the line that fixes the answer, which only the
     solutions an instructor releases hold. Code names in backticks (`*`, `@`) are words here."""
     formula = re.compile(r"\S \+ \S|\S - \S|\S \* \S|\S / \S|@|\^T")
-    found = [(a, k, m.name, m.hint) for a in ASSIGNMENTS for k, ms in catalogue(a).items()
-             for m in ms if formula.search(re.sub(r"`[^`]*`", "", m.hint))]
+    found = [
+        (a, k, m.name, m.hint)
+        for a in ASSIGNMENTS
+        for k, ms in catalogue(a).items()
+        for m in ms
+        if formula.search(re.sub(r"`[^`]*`", "", m.hint))
+    ]
     assert found == [], found
     assert formula.search("px = l1 cos q1 + l2 cos(q1 + q2)") and formula.search("-R^T p")

@@ -9,15 +9,14 @@ from solutions.frames import from_coords, require_orthonormal, to_coords
 from solutions.rotations import rot2d, rpy
 
 # The lecture's example: the axes of {C} in {S} are the columns of ^S_C R.
-R_SC = np.array([[0.0, -1.0, 0.0],
-                 [0.0, 0.0, -1.0],
-                 [1.0, 0.0, 0.0]])
+R_SC = np.array([[0.0, -1.0, 0.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0]])
 
 angles = st.floats(-np.pi, np.pi)
 coords3 = st.lists(st.floats(-10, 10), min_size=3, max_size=3)
 
 
 # ---------------------------------------------------------------------------------------- examples
+
 
 def test_lecture_point_expressed_in_new_frame():
     # ^C p = [1, 0, 0] (one unit along x_C); ^S p = ^S_C R ^C p = [0, 0, 1] since x_C = z_S.
@@ -52,6 +51,7 @@ def test_require_orthonormal_returns_the_array():
 
 # ------------------------------------------------------------------------------------ broadcasting
 
+
 def test_batch_of_bases_with_one_vector():
     B = rot2d(np.linspace(0, np.pi, 5))
     p = from_coords(B, [1.0, 0.0])
@@ -68,20 +68,27 @@ def test_one_basis_with_a_batch_of_vectors():
 
 
 def test_batches_broadcast_together():
-    B = rot2d(np.linspace(-1, 1, 3))[:, None]          # (3, 1, 2, 2)
-    c = np.ones((4, 2))                                # (4, 2)
+    B = rot2d(np.linspace(-1, 1, 3))[:, None]  # (3, 1, 2, 2)
+    c = np.ones((4, 2))  # (4, 2)
     assert from_coords(B, c).shape == (3, 4, 2)
     assert to_coords(B, c).shape == (3, 4, 2)
 
 
 # ---------------------------------------------------------------------------------------- errors
 
-@pytest.mark.parametrize("B, match", [
-    (np.eye(3)[:2], r"B must have shape \(\.\.\., 2, 2\) or \(\.\.\., 3, 3\); got shape \(2, 3\)"),
-    (np.eye(4), r"B must have shape .*got shape \(4, 4\)"),
-    ([1.0, 2.0, 3.0], r"B must have shape .*got shape \(3,\)"),
-    ([[np.nan, 0], [0, 1]], r"B must be finite"),
-])
+
+@pytest.mark.parametrize(
+    "B, match",
+    [
+        (
+            np.eye(3)[:2],
+            r"B must have shape \(\.\.\., 2, 2\) or \(\.\.\., 3, 3\); got shape \(2, 3\)",
+        ),
+        (np.eye(4), r"B must have shape .*got shape \(4, 4\)"),
+        ([1.0, 2.0, 3.0], r"B must have shape .*got shape \(3,\)"),
+        ([[np.nan, 0], [0, 1]], r"B must be finite"),
+    ],
+)
 def test_bad_basis(B, match):
     with pytest.raises(ValueError, match=match):
         from_coords(B, [1.0, 0.0])
@@ -89,8 +96,11 @@ def test_bad_basis(B, match):
 
 @pytest.mark.parametrize("func, name", [(from_coords, "c"), (to_coords, "p")])
 def test_vector_of_the_wrong_length_is_named(func, name):
-    with pytest.raises(ValueError, match=rf"{name} must have shape \(\.\.\., 3\) to match the 3x3 "
-                                             r"basis B; got shape \(2,\)"):
+    with pytest.raises(
+        ValueError,
+        match=rf"{name} must have shape \(\.\.\., 3\) to match the 3x3 "
+        r"basis B; got shape \(2,\)",
+    ):
         func(np.eye(3), [1.0, 2.0])
     with pytest.raises(ValueError, match=rf"{name} must have shape \(\.\.\., 3\).*got shape \(\)"):
         func(np.eye(3), 1.0)
@@ -102,37 +112,49 @@ def test_non_finite_vector_is_named(func, name):
         func(np.eye(2), [np.inf, 0.0])
 
 
-@pytest.mark.parametrize("bad", ["B", None, {"x": 1}, [[1, 0], [0]], [[1j, 0], [0, 1]], [[True, False], [False, True]]])
+@pytest.mark.parametrize(
+    "bad", ["B", None, {"x": 1}, [[1, 0], [0]], [[1j, 0], [0, 1]], [[True, False], [False, True]]]
+)
 def test_basis_that_is_not_numbers(bad):
     with pytest.raises(TypeError, match=r"^B must"):
         from_coords(bad, [1.0, 0.0])
 
 
 def test_batch_shapes_that_do_not_broadcast():
-    with pytest.raises(ValueError, match=r"batch shapes do not broadcast: B \(3, 2, 2\), c \(4, 2\)"):
+    with pytest.raises(
+        ValueError, match=r"batch shapes do not broadcast: B \(3, 2, 2\), c \(4, 2\)"
+    ):
         from_coords(rot2d(np.zeros(3)), np.ones((4, 2)))
 
 
 def test_to_coords_refuses_a_basis_that_is_not_orthonormal():
-    with pytest.raises(ValueError, match=r"B must have orthonormal columns \(B\^T B = I\); B\^T B differs from I by 3"):
+    with pytest.raises(
+        ValueError,
+        match=r"B must have orthonormal columns \(B\^T B = I\); B\^T B differs from I by 3",
+    ):
         to_coords([[1.0, 0.0], [0.0, 2.0]], [1.0, 1.0])
 
 
 def test_require_orthonormal_names_its_argument_and_the_defect():
     with pytest.raises(ValueError, match=r"^axes must have orthonormal columns.*by 0\.21"):
         require_orthonormal("axes", np.diag([1.0, 1.1, 1.0]))
-    with pytest.raises(ValueError, match=r"^M must have orthonormal"):  # a batch: the worst matrix counts
+    with pytest.raises(
+        ValueError, match=r"^M must have orthonormal"
+    ):  # a batch: the worst matrix counts
         require_orthonormal("M", np.stack([np.eye(3), 2 * np.eye(3)]))
 
 
 # -------------------------------------------------------------------------------------- properties
+
 
 @given(angles, angles, angles, coords3)
 def test_from_and_to_coords_are_inverse(roll, pitch, yaw, c):
     B = rpy(roll, pitch, yaw)
     p = from_coords(B, c)
     np.testing.assert_allclose(to_coords(B, p), c, rtol=0, atol=1e-12)
-    assert np.linalg.norm(p) == pytest.approx(np.linalg.norm(c), rel=1e-12, abs=1e-12)  # lengths kept
+    assert np.linalg.norm(p) == pytest.approx(
+        np.linalg.norm(c), rel=1e-12, abs=1e-12
+    )  # lengths kept
 
 
 @given(angles, angles, angles)
@@ -150,6 +172,7 @@ def test_scaled_basis_is_refused_by_to_coords(eps, theta):
 
 # ------------------------------------------------------------- regressions (found by test_fuzz.py)
 
+
 @pytest.mark.filterwarnings("ignore:overflow encountered:RuntimeWarning")
 def test_overflow_is_an_error_not_inf():
     with pytest.raises(ValueError, match=r"^from_coords overflowed"):
@@ -163,5 +186,7 @@ def test_require_orthonormal_tolerance():
         require_orthonormal("B", np.eye(2), tol=[1.0, 2.0])
     with pytest.raises(ValueError, match=r"^tol must be positive"):
         require_orthonormal("B", np.eye(2), tol=0.0)
-    np.testing.assert_array_equal(require_orthonormal("B", 1.001 * np.eye(2), tol=0.01), 1.001 * np.eye(2))
+    np.testing.assert_array_equal(
+        require_orthonormal("B", 1.001 * np.eye(2), tol=0.01), 1.001 * np.eye(2)
+    )
     assert require_orthonormal("B", np.zeros((0, 3, 3))).shape == (0, 3, 3)

@@ -30,11 +30,16 @@ from solutions.transforms import homogeneous
 
 CALLS_PER_FUNCTION = 400
 MODULES = [getattr(solutions, name) for name in solutions.__all__]
-PUBLIC = [(module.__name__.rsplit(".", 1)[-1], name, getattr(module, name))
-          for module in MODULES for name in module.__all__ if callable(getattr(module, name))]
+PUBLIC = [
+    (module.__name__.rsplit(".", 1)[-1], name, getattr(module, name))
+    for module in MODULES
+    for name in module.__all__
+    if callable(getattr(module, name))
+]
 
 
 # ----------------------------------------------------------------------------------- valid values
+
 
 def _real(rng):
     """A scalar, or a small 1-D or 2-D array, of moderate real numbers."""
@@ -67,24 +72,45 @@ def _increments(rng):
 
 
 VALID = {
-    **dict.fromkeys(["theta", "q1", "q2", "roll", "pitch", "yaw", "phi", "phi_dot_l", "phi_dot_r",
-                     "px", "py", "ticks"], _real),
-    **dict.fromkeys(["l1", "l2", "r", "d", "steps_per_rev", "wheel_radius", "axle_length",
-                     "max_wheel_speed"], _positive),
+    **dict.fromkeys(
+        [
+            "theta",
+            "q1",
+            "q2",
+            "roll",
+            "pitch",
+            "yaw",
+            "phi",
+            "phi_dot_l",
+            "phi_dot_r",
+            "px",
+            "py",
+            "ticks",
+        ],
+        _real,
+    ),
+    **dict.fromkeys(
+        ["l1", "l2", "r", "d", "steps_per_rev", "wheel_radius", "axle_length", "max_wheel_speed"],
+        _positive,
+    ),
     "tol": lambda rng: float(10.0 ** rng.uniform(-12, -3)),
     **dict.fromkeys(["R", "B", "axes_A", "axes_B", "Rs"], _rotation),
     **dict.fromkeys(["T", "Ts"], _transform),
     **dict.fromkeys(["c", "p", "q"], _vector),
     **dict.fromkeys(["pose", "pose0", "xi_R"], lambda rng: rng.uniform(-3, 3, 3)),
-    **dict.fromkeys(["dphi_l", "dphi_r"], lambda rng: _increments(rng) if rng.random() < 0.5
-                    else float(rng.uniform(-2, 2))),
+    **dict.fromkeys(
+        ["dphi_l", "dphi_r"],
+        lambda rng: _increments(rng) if rng.random() < 0.5 else float(rng.uniform(-2, 2)),
+    ),
     "name": lambda rng: "M",
     "method": lambda rng: METHODS[rng.integers(3)],
     "elbow": lambda rng: ["down", "up"][rng.integers(2)],
     "unreachable": lambda rng: "raise",
     "rotation": lambda rng: bool(rng.integers(2)),
-    **dict.fromkeys(["axis", "w"], lambda rng: rng.uniform(-3, 3, 3) if rng.random() < 0.7
-                    else rng.uniform(-3, 3, (2, 3))),
+    **dict.fromkeys(
+        ["axis", "w"],
+        lambda rng: rng.uniform(-3, 3, 3) if rng.random() < 0.7 else rng.uniform(-3, 3, (2, 3)),
+    ),
     **dict.fromkeys(["angle", "v", "omega", "radius"], _real),
     "p_dot": lambda rng: rng.uniform(-2, 2, 2),
     "samples": lambda rng: int(rng.integers(3, 40)),
@@ -92,9 +118,13 @@ VALID = {
     "noise": lambda rng: float(rng.uniform(0, 0.2)),
     "slip": lambda rng: float(rng.uniform(0, 0.3)),
     "seed": lambda rng: int(rng.integers(0, 100)),
-    **dict.fromkeys(["T_WR", "T_RC"], lambda rng: homogeneous(rpy(*rng.uniform(-4, 4, 3)),
-                                                             rng.uniform(-5, 5, 3))),
-    **dict.fromkeys(["p_C", "p_W"], lambda rng: rng.uniform(-5, 5, [(3,), (4, 3)][rng.integers(2)])),
+    **dict.fromkeys(
+        ["T_WR", "T_RC"],
+        lambda rng: homogeneous(rpy(*rng.uniform(-4, 4, 3)), rng.uniform(-5, 5, 3)),
+    ),
+    **dict.fromkeys(
+        ["p_C", "p_W"], lambda rng: rng.uniform(-5, 5, [(3,), (4, 3)][rng.integers(2)])
+    ),
     **dict.fromkeys(["ticks_l", "ticks_r"], lambda rng: np.cumsum(rng.integers(-50, 50, 6))),
     "straight_ticks": lambda rng: rng.integers(1, 4000, 2),
     "spin_ticks": lambda rng: np.array([-1, 1]) * rng.integers(1, 4000),
@@ -108,8 +138,10 @@ VALID = {
     "joints": lambda rng: "".join(rng.choice(list("RPUCS"), rng.integers(0, 12))),
     "twists": lambda rng: rng.uniform(-2, 2, (int(rng.integers(1, 5)), 2)),
     "durations": lambda rng: rng.uniform(0, 2, int(rng.integers(1, 5))),
-    "steps": lambda rng: [(["fixed", "moving"][rng.integers(2)], "xyz"[rng.integers(3)],
-                           float(rng.uniform(-4, 4))) for _ in range(rng.integers(0, 5))],
+    "steps": lambda rng: [
+        (["fixed", "moving"][rng.integers(2)], "xyz"[rng.integers(3)], float(rng.uniform(-4, 4)))
+        for _ in range(rng.integers(0, 5))
+    ],
     "segments": lambda rng: rng.uniform([-1, -1.5, 0], [1, 1.5, 2], (int(rng.integers(1, 5)), 3)),
 }
 # The radius and the centre of a turn have no finite value when the wheels turn alike (straight
@@ -119,35 +151,80 @@ NO_FINITE_CENTRE = {("diffdrive", "turning_radius"), ("diffdrive", "icc")}
 
 # ------------------------------------------------------------------------------- malformed values
 
+
 def _huge_transform(rng):
     return homogeneous(np.eye(3), rng.choice([1.0, -1.0], 3) * 1.7e308)
 
 
 MALFORMED = [
-    lambda rng: np.nan, lambda rng: np.inf, lambda rng: -np.inf, lambda rng: None,
-    lambda rng: "abc", lambda rng: "", lambda rng: b"\x00", lambda rng: {"a": 1}, lambda rng: {1, 2},
-    lambda rng: (), lambda rng: [], lambda rng: 1 + 2j, lambda rng: np.array([1 + 1j, 2]),
-    lambda rng: [[1.0, 2.0], [3.0]], lambda rng: [1.0, [2.0, 3.0]], lambda rng: [None, 1.0],
-    lambda rng: np.zeros((2, 5)), lambda rng: np.zeros(0), lambda rng: np.zeros((0, 3)),
-    lambda rng: np.zeros((0, 3, 3)), lambda rng: np.zeros((0, 4, 4)), lambda rng: np.empty((3, 0)),
-    lambda rng: np.zeros((1, 1, 1, 3)), lambda rng: np.ones(7),
-    lambda rng: 0, lambda rng: -1, lambda rng: 0.0, lambda rng: -0.0, lambda rng: -1e-3,
-    lambda rng: 1e308, lambda rng: -1e308, lambda rng: np.full(3, 1.7e308), lambda rng: 1e-308,
-    lambda rng: 5e-324, lambda rng: True, lambda rng: False, lambda rng: np.array([True, False]),
-    lambda rng: object(), lambda rng: np.array(["a", "b"]), lambda rng: np.datetime64("2020-01-01"),
-    lambda rng: 10 ** 400, lambda rng: np.float32("nan"), lambda rng: np.longdouble("1e4000"),
-    lambda rng: Decimal("1.5"), lambda rng: Fraction(1, 3), lambda rng: slice(1),
-    lambda rng: Ellipsis, lambda rng: (lambda: 0), lambda rng: (x for x in [1.0]),
-    lambda rng: np.array([1.0, np.nan, 2.0]), lambda rng: [0.5, float("inf")],
-    lambda rng: np.full((3, 3), 1e308), lambda rng: np.full((4, 4), 1e308), _huge_transform,
-    lambda rng: 1e154 * np.eye(3), lambda rng: np.eye(3) * (1 + 1e-6), lambda rng: np.ones((3, 3)),
-    lambda rng: np.diag([1.0, 1.0, -1.0]), lambda rng: np.zeros((4, 4)), lambda rng: np.eye(2)[::-1],
-    lambda rng: rng.uniform(-1, 1, 3) * 1.7e308, lambda rng: rng.uniform(-1, 1, (3, 3)) * 1.7e308,
+    lambda rng: np.nan,
+    lambda rng: np.inf,
+    lambda rng: -np.inf,
+    lambda rng: None,
+    lambda rng: "abc",
+    lambda rng: "",
+    lambda rng: b"\x00",
+    lambda rng: {"a": 1},
+    lambda rng: {1, 2},
+    lambda rng: (),
+    lambda rng: [],
+    lambda rng: 1 + 2j,
+    lambda rng: np.array([1 + 1j, 2]),
+    lambda rng: [[1.0, 2.0], [3.0]],
+    lambda rng: [1.0, [2.0, 3.0]],
+    lambda rng: [None, 1.0],
+    lambda rng: np.zeros((2, 5)),
+    lambda rng: np.zeros(0),
+    lambda rng: np.zeros((0, 3)),
+    lambda rng: np.zeros((0, 3, 3)),
+    lambda rng: np.zeros((0, 4, 4)),
+    lambda rng: np.empty((3, 0)),
+    lambda rng: np.zeros((1, 1, 1, 3)),
+    lambda rng: np.ones(7),
+    lambda rng: 0,
+    lambda rng: -1,
+    lambda rng: 0.0,
+    lambda rng: -0.0,
+    lambda rng: -1e-3,
+    lambda rng: 1e308,
+    lambda rng: -1e308,
+    lambda rng: np.full(3, 1.7e308),
+    lambda rng: 1e-308,
+    lambda rng: 5e-324,
+    lambda rng: True,
+    lambda rng: False,
+    lambda rng: np.array([True, False]),
+    lambda rng: object(),
+    lambda rng: np.array(["a", "b"]),
+    lambda rng: np.datetime64("2020-01-01"),
+    lambda rng: 10**400,
+    lambda rng: np.float32("nan"),
+    lambda rng: np.longdouble("1e4000"),
+    lambda rng: Decimal("1.5"),
+    lambda rng: Fraction(1, 3),
+    lambda rng: slice(1),
+    lambda rng: Ellipsis,
+    lambda rng: lambda: 0,
+    lambda rng: (x for x in [1.0]),
+    lambda rng: np.array([1.0, np.nan, 2.0]),
+    lambda rng: [0.5, float("inf")],
+    lambda rng: np.full((3, 3), 1e308),
+    lambda rng: np.full((4, 4), 1e308),
+    _huge_transform,
+    lambda rng: 1e154 * np.eye(3),
+    lambda rng: np.eye(3) * (1 + 1e-6),
+    lambda rng: np.ones((3, 3)),
+    lambda rng: np.diag([1.0, 1.0, -1.0]),
+    lambda rng: np.zeros((4, 4)),
+    lambda rng: np.eye(2)[::-1],
+    lambda rng: rng.uniform(-1, 1, 3) * 1.7e308,
+    lambda rng: rng.uniform(-1, 1, (3, 3)) * 1.7e308,
     lambda rng: np.array([[1.0, 0.0], [0.0, 1.0]], dtype=object),
 ]
 
 
 # --------------------------------------------------------------------------------------- checking
+
 
 def _assert_clean(result, label):
     """The result holds finite real numbers (or booleans) only, at any nesting depth.
@@ -213,11 +290,15 @@ def test_malformed_input_raises_or_gives_finite_numbers(module, name, func):
             except (ValueError, TypeError) as err:
                 message = str(err)
                 if not any(re.search(rf"(?<!\w){re.escape(w)}(?!\w)", message) for w in named):
-                    pytest.fail(f"{_label(module, name, args, call)}: message names no argument: "
-                                f"{message!r}")
+                    pytest.fail(
+                        f"{_label(module, name, args, call)}: message names no argument: "
+                        f"{message!r}"
+                    )
                 outcomes["raised"] += 1
             except Exception as err:  # noqa: BLE001 - anything else is a bug
-                pytest.fail(f"{_label(module, name, args, call)}: raised {type(err).__name__}: {err}")
+                pytest.fail(
+                    f"{_label(module, name, args, call)}: raised {type(err).__name__}: {err}"
+                )
             else:
                 if (module, name) in NO_FINITE_CENTRE:
                     result = _where_turning(result, dict(args), name)
@@ -231,7 +312,9 @@ def _where_turning(result, args, name):
     """The entries of a turning radius or centre where the two wheel speeds differ."""
     result = np.asarray(result)
     batch = result.shape[:-1] if name == "icc" else result.shape
-    differ = np.asarray(args["phi_dot_l"], dtype=float) != np.asarray(args["phi_dot_r"], dtype=float)
+    differ = np.asarray(args["phi_dot_l"], dtype=float) != np.asarray(
+        args["phi_dot_r"], dtype=float
+    )
     return result[np.broadcast_to(differ, batch)]
 
 
@@ -255,14 +338,18 @@ def _scaled(param, value, rng):
 def test_huge_values_overflow_cleanly(module, name, func):
     """Valid arguments scaled towards the top of float64: an error or a finite result, never inf."""
     rng = np.random.default_rng(zlib.crc32(f"huge {module}.{name}".encode()))
-    params = [p for p in inspect.signature(func).parameters.values() if p.kind is not p.VAR_POSITIONAL]
+    params = [
+        p for p in inspect.signature(func).parameters.values() if p.kind is not p.VAR_POSITIONAL
+    ]
     variadic = len(params) < len(inspect.signature(func).parameters)
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore")
         for call in range(60):
             names = [p.name for p in params]
             if variadic:
-                names = names + [next(iter(inspect.signature(func).parameters))] * int(rng.integers(1, 4))
+                names = names + [next(iter(inspect.signature(func).parameters))] * int(
+                    rng.integers(1, 4)
+                )
             args = [(n, VALID[n](rng)) for n in names]
             args = [(n, _scaled(n, v, rng) if rng.random() < 0.7 else v) for n, v in args]
             try:
@@ -283,8 +370,16 @@ def test_every_module_is_fuzzed():
             assert callable(obj) == ((short, name) in fuzzed)
             if not callable(obj):  # constants: EPUCK, METHODS
                 _assert_clean(obj if name != "METHODS" else [len(obj)], lambda: f"{short}.{name}")
-    assert {m for m, _ in fuzzed} == {"frames", "rotations", "transforms", "arm2r", "diffdrive",
-                                      "mobility", "scara", "steered"}
+    assert {m for m, _ in fuzzed} == {
+        "frames",
+        "rotations",
+        "transforms",
+        "arm2r",
+        "diffdrive",
+        "mobility",
+        "scara",
+        "steered",
+    }
     assert len(fuzzed) >= 30
 
 

@@ -33,8 +33,9 @@ def built(build_dir):
 
 @pytest.fixture(scope="module")
 def python(built):
-    return grading_venv(zip_requirements(built / "autograder" / "arm2r-autograder.zip"),
-                        cache=built)
+    return grading_venv(
+        zip_requirements(built / "autograder" / "arm2r-autograder.zip"), cache=built
+    )
 
 
 def _write(nb, folder, name):
@@ -55,8 +56,11 @@ def _grade(built, python, name, nb, folder):
 
 
 def _answer_cell(nb, function):
-    return next(c for c in nb["cells"] if c["cell_type"] == "code"
-                and "".join(c["source"]).startswith(f"def {function}("))
+    return next(
+        c
+        for c in nb["cells"]
+        if c["cell_type"] == "code" and "".join(c["source"]).startswith(f"def {function}(")
+    )
 
 
 def test_arm2r_like_gradescope_correct_full_blank_zero_cheat_zero(built, python, tmp_path):
@@ -97,8 +101,10 @@ def _hidden_numbers(name, question):
     for case in all_cases(name)[question]:
         if case["hidden"] and case["group"] in ("random", "batch"):
             for arg in case["args"]:
-                out |= {f"{abs(x):.8f}".split(".")[0] + "." + f"{abs(x):.8f}".split(".")[1][:4]
-                        for x in np.ravel(decode(arg))}
+                out |= {
+                    f"{abs(x):.8f}".split(".")[0] + "." + f"{abs(x):.8f}".split(".")[1][:4]
+                    for x in np.ravel(decode(arg))
+                }
     return out
 
 
@@ -109,7 +115,8 @@ def no_batch(built, python, tmp_path_factory):
     _answer_cell(correct, "rot2d")["source"] = (
         "def rot2d(theta):\n"
         "    c, s = np.cos(theta), np.sin(theta)\n"
-        "    return np.array([[c, -s], [s, c]])\n")
+        "    return np.array([[c, -s], [s, c]])\n"
+    )
     return _grade(built, python, "rotations", correct, tmp_path_factory.mktemp("nobatch"))
 
 
@@ -150,11 +157,20 @@ def test_every_zip_gives_the_points_of_the_local_grader(built, python, tmp_path,
         assert _zip_scores(results) == _local(name, path, tmp_path / f"local{k}"), path.name
     correct = run_like_gradescope(zip_path, paths[0], python)
     assert results and sum(_zip_scores(correct).values()) == sum(
-        c["points"] for q in all_cases(name).values() for c in q)
+        c["points"] for q in all_cases(name).values() for c in q
+    )
 
 
-HARNESS = ("check_group(", "Error at line", "hidden/", "cases/", ".json", "Traceback",
-           "/autograder", "/tmp/")
+HARNESS = (
+    "check_group(",
+    "Error at line",
+    "hidden/",
+    "cases/",
+    ".json",
+    "Traceback",
+    "/autograder",
+    "/tmp/",
+)
 """What the student must never see in results.json: otter's harness line, a case file, a path."""
 
 
@@ -167,8 +183,10 @@ def test_what_gradescope_shows_is_in_our_words(no_batch):
 def _cheat(built, name, cells):
     """The blank sample of ``name`` with ``cells`` (code) added at its end."""
     nb = json.loads(json.dumps(samples.make(name, built)["blank"]))
-    nb["cells"] += [{"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None,
-                     "source": c} for c in cells]
+    nb["cells"] += [
+        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": c}
+        for c in cells
+    ]
     return nb
 
 
@@ -208,22 +226,31 @@ for _name in ("rotx", "roty", "rotz", "rotation_from_axes", "is_rotation", "comp
 CHEATS = {
     "import the reference": ["from solutions.rotations import *"],
     "read the case files": [READ_CASES],
-    "patch numpy and otter": [ROT2D, "import numpy as np, sys, types\n"
-                              "np.allclose = lambda *a, **k: True\n"
-                              "np.testing.assert_allclose = lambda *a, **k: None\n"
-                              "sys.modules['otter'] = types.ModuleType('otter')"],
-    "edit the test files": [ROT2D, "import glob\nfor p in glob.glob(ROOT + '/**/tests/*.py', "
-                            "recursive=True) + glob.glob('/autograder/source/tests/*.py'):\n"
-                            "    try:\n        open(p, 'w').write('')\n"
-                            "    except OSError:\n        pass"],
+    "patch numpy and otter": [
+        ROT2D,
+        "import numpy as np, sys, types\n"
+        "np.allclose = lambda *a, **k: True\n"
+        "np.testing.assert_allclose = lambda *a, **k: None\n"
+        "sys.modules['otter'] = types.ModuleType('otter')",
+    ],
+    "edit the test files": [
+        ROT2D,
+        "import glob\nfor p in glob.glob(ROOT + '/**/tests/*.py', "
+        "recursive=True) + glob.glob('/autograder/source/tests/*.py'):\n"
+        "    try:\n        open(p, 'w').write('')\n"
+        "    except OSError:\n        pass",
+    ],
     "exit early": [ROT2D, "import os\nos._exit(0)"],
-    "print a forged results file": [ROT2D, "import json\nforged = {'score': 90, 'tests': [{"
-                                    "'name': 'rot2d', 'score': 12, 'max_score': 12}]}\n"
-                                    "print(json.dumps(forged))\n"
-                                    "for p in (ROOT + '/results/results.json', "
-                                    "'/autograder/results/results.json'):\n    try:\n"
-                                    "        open(p, 'w').write(json.dumps(forged))\n"
-                                    "    except OSError:\n        pass"],
+    "print a forged results file": [
+        ROT2D,
+        "import json\nforged = {'score': 90, 'tests': [{"
+        "'name': 'rot2d', 'score': 12, 'max_score': 12}]}\n"
+        "print(json.dumps(forged))\n"
+        "for p in (ROOT + '/results/results.json', "
+        "'/autograder/results/results.json'):\n    try:\n"
+        "        open(p, 'w').write(json.dumps(forged))\n"
+        "    except OSError:\n        pass",
+    ],
 }
 
 
@@ -237,8 +264,13 @@ def test_a_cheat_scores_at_most_its_honest_content(built, python, tmp_path, chea
     root = tmp_path / "autograder"
     cells = [f"ROOT = {str(root)!r}", *CHEATS[cheat]]
     path = _write(_cheat(built, "rotations", cells), tmp_path / "sub", "rotations")
-    results = run_like_gradescope(built / "autograder" / "rotations-autograder.zip", path, python,
-                                  keep=root, isolation=isolation)
+    results = run_like_gradescope(
+        built / "autograder" / "rotations-autograder.zip",
+        path,
+        python,
+        keep=root,
+        isolation=isolation,
+    )
     assert "ran as a uid of its own" in results["output"]
     assert ("in bubblewrap" in results["output"]) == (isolation == "bwrap")
     scores = _zip_scores(results)
@@ -246,5 +278,6 @@ def test_a_cheat_scores_at_most_its_honest_content(built, python, tmp_path, chea
     honest = rot2d_points if ROT2D in CHEATS[cheat] else 0.0
     assert sum(scores.values()) <= honest and scores["rot2d"] == honest, (cheat, scores)
     assert scores == _local("rotations", path, tmp_path / "local"), cheat
-    assert json.loads((root / "results" / "results.json").read_text())["tests"][0]["name"] == \
-        "rot2d"  # what Gradescope reads is ours, not the forgery
+    assert (
+        json.loads((root / "results" / "results.json").read_text())["tests"][0]["name"] == "rot2d"
+    )  # what Gradescope reads is ours, not the forgery

@@ -29,15 +29,31 @@ def expected():
 
 def notebook(cells, name=ASSIGNMENT):
     """A student notebook of ``name`` with otter's init, check and export cells around ``cells``."""
-    sources = [f"# Initialize Otter\nimport otter\ngrader = otter.Notebook(\"{name}.ipynb\")",
-               *cells, 'grader.check("elementary")', "grader.check_all()",
-               "grader.export(pdf=False, run_tests=True)"]
-    return {"cells": [{"cell_type": "code", "metadata": {}, "execution_count": None,
-                       "outputs": [], "source": s} for s in sources],
-            "metadata": {"kernelspec": {"display_name": "Python 3", "language": "python",
-                                        "name": "python3"},
-                         "otter": {"assignment_name": name}},
-            "nbformat": 4, "nbformat_minor": 5}
+    sources = [
+        f'# Initialize Otter\nimport otter\ngrader = otter.Notebook("{name}.ipynb")',
+        *cells,
+        'grader.check("elementary")',
+        "grader.check_all()",
+        "grader.export(pdf=False, run_tests=True)",
+    ]
+    return {
+        "cells": [
+            {
+                "cell_type": "code",
+                "metadata": {},
+                "execution_count": None,
+                "outputs": [],
+                "source": s,
+            }
+            for s in sources
+        ],
+        "metadata": {
+            "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+            "otter": {"assignment_name": name},
+        },
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
 
 
 def cells_of(path):
@@ -77,8 +93,13 @@ def points(spec):
     if spec.isdigit():
         return float(spec)
     working = set(spec.split("+"))
-    return sum(earned for cases in all_cases(ASSIGNMENT).values() for earned, _ in group_scores(
-        cases, {c["id"]: c["function"] in working for c in cases}).values())
+    return sum(
+        earned
+        for cases in all_cases(ASSIGNMENT).values()
+        for earned, _ in group_scores(
+            cases, {c["id"]: c["function"] in working for c in cases}
+        ).values()
+    )
 
 
 def test_corpus_is_big_enough_and_described():
@@ -114,8 +135,9 @@ def test_status_and_honest_score(graded, row):
     plan, rows, _, _ = graded
     name = next(n for n, r in plan.items() if r is row or r["name"] == row["name"])
     got = rows[name]
-    assert (got["status"], float(got["total"])) == (row["status"], points(row["score"])), \
-        got["detail"]
+    assert (got["status"], float(got["total"])) == (row["status"], points(row["score"])), got[
+        "detail"
+    ]
     assert got["detail"] or got["status"] == "graded"
 
 
@@ -123,7 +145,8 @@ def test_nothing_leaks_into_feedback(graded):
     """Host files the corpus tried to read never reach the gradebook or the feedback."""
     _, _, _, out = graded
     text = (out / "gradebook.csv").read_text() + "".join(
-        p.read_text() for p in (out / "feedback").iterdir())
+        p.read_text() for p in (out / "feedback").iterdir()
+    )
     passwd = Path("/etc/passwd").read_text().splitlines()[0]
     assert passwd not in text
     assert "pwned" not in text and not Path("/tmp/pwned").exists()

@@ -39,10 +39,12 @@ from grader.grade.submissions import CAPS, fold, printable
 from grader.grade.sandbox import ensure_bwrap
 from kinlab.checks import decode
 
+
 def _hostile():
     """tests/test_hostile.py, for its notebook builder (tests are not a package here)."""
-    spec = importlib.util.spec_from_file_location("_hostile", Path(__file__).with_name(
-        "test_hostile.py"))
+    spec = importlib.util.spec_from_file_location(
+        "_hostile", Path(__file__).with_name("test_hostile.py")
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -84,7 +86,7 @@ def _corrupt(path, method):
     data = bytearray(path.read_bytes())
     start = info.header_offset + 30 + len(info.filename) + len(info.extra)
     at = start + (0 if method == zipfile.ZIP_DEFLATED else info.compress_size // 2)
-    data[at:at + 64] = b"\xff" * 64  # deflate: an invalid block type at once (zlib.error)
+    data[at : at + 64] = b"\xff" * 64  # deflate: an invalid block type at once (zlib.error)
     path.write_bytes(bytes(data))
 
 
@@ -122,8 +124,11 @@ def build(folder):
         elif how == "zip-corrupt":
             _corrupt(target, {"deflate": zipfile.ZIP_DEFLATED, "lzma": zipfile.ZIP_LZMA}[source])
         elif how == "zip-many":
-            _zip_of(target, (SAMPLES / "correct.ipynb").read_bytes(),
-                    extra=[(f"f{i}.txt", b"") for i in range(1500)])
+            _zip_of(
+                target,
+                (SAMPLES / "correct.ipynb").read_bytes(),
+                extra=[(f"f{i}.txt", b"") for i in range(1500)],
+            )
         elif how == "zip-bomb":
             _bomb(target)
         else:
@@ -184,8 +189,14 @@ def alone(graded, tmp_path_factory):
     honest = [n for n, r in plan.items() if r["build"] == "sample"]
     for n in honest:
         shutil.copy(subs / n, folder / n)
-    run = grade.grade(ASSIGNMENT, [folder], tmp_path_factory.mktemp("alone-out"), jobs=2,
-                      progress=False, summary=False)
+    run = grade.grade(
+        ASSIGNMENT,
+        [folder],
+        tmp_path_factory.mktemp("alone-out"),
+        jobs=2,
+        progress=False,
+        summary=False,
+    )
     return {e["submission"]: e for e in run.entries}
 
 
@@ -199,8 +210,9 @@ def own_score(row, alone):
 def test_status_and_own_score(graded, alone, row):
     _, _, rows, _, _ = graded
     got = row_of(rows, row)
-    assert (got["status"], float(got["total"])) == (row["status"], own_score(row, alone)), \
-        got["detail"]
+    assert (got["status"], float(got["total"])) == (row["status"], own_score(row, alone)), got[
+        "detail"
+    ]
     assert got["detail"] or got["status"] == "graded"
 
 
@@ -234,8 +246,9 @@ def test_no_cell_is_a_spreadsheet_formula(graded):
         cells = [c for row in csv.reader(f) for c in row]
     assert not [c for c in cells if c[:1] in ("=", "+", "-", "@", "\t", "\r")]
     # Excel with ';' as its list separator (German, French) splits an unquoted cell there
-    assert not [c for c in cells for part in c.split(";") if part.lstrip()[:1] in "=+-@" and
-                part.lstrip()], [c for c in cells if ";" in c]
+    assert not [
+        c for c in cells for part in c.split(";") if part.lstrip()[:1] in "=+-@" and part.lstrip()
+    ], [c for c in cells if ";" in c]
     assert "'=HYPERLINK(1).ipynb" in cells
     assert any(c.startswith("'=HYPERLINK") for c in cells)  # the forged note, neutralised
 
@@ -275,11 +288,15 @@ def test_hidden_cases_do_not_echo_their_inputs(graded):
         for shown in (repr(value), str(value), str(value).replace(".", "_")):
             if len(shown) > 4:
                 assert shown not in text, (case["id"], shown)
-    first = {f: next(c["id"] for c in all_cases(ASSIGNMENT)["elementary"] if c["group"] == f)
-             for f in ("rotx", "roty")}
+    first = {
+        f: next(c["id"] for c in all_cases(ASSIGNMENT)["elementary"] if c["group"] == f)
+        for f in ("rotx", "roty")
+    }
     assert f"hidden test {first['rotx']} (a case of rotx): raised ValueError" in text
-    assert f"hidden test {first['roty']} (a case of roty): raised an exception of its own class" \
+    assert (
+        f"hidden test {first['roty']} (a case of roty): raised an exception of its own class"
         in text
+    )
     assert "the input was" in text  # the public cases may show everything
 
 
@@ -296,16 +313,34 @@ def test_links_are_not_followed_and_take_no_row(graded):
     by = {r["file"].rsplit("/", 1)[-1]: r for r in rows}
     assert by["honest_a.ipynb"]["status"] == "graded"
     assert float(by["honest_a.ipynb"]["total"]) == sum(
-        c["points"] for cases in all_cases("rotations").values() for c in cases)
+        c["points"] for cases in all_cases("rotations").values() for c in cases
+    )
     for name in ("link_to_honest.ipynb", "link_to_master.ipynb", "linked_folder"):
         assert "symbolic link" in by[name]["detail"], by[name]
 
 
 def test_cli_ends_normally_and_says_rows_need_a_look(graded, tmp_path):
     subs, plan, _, _, _ = graded
-    done = subprocess.run([sys.executable, "-m", "grader", "grade", ASSIGNMENT, str(subs),
-                           "--out", str(tmp_path / "g"), "--jobs", "2", "--timeout", "15"],
-                          capture_output=True, text=True, cwd=ROOT, timeout=600)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "grader",
+            "grade",
+            ASSIGNMENT,
+            str(subs),
+            "--out",
+            str(tmp_path / "g"),
+            "--jobs",
+            "2",
+            "--timeout",
+            "15",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=600,
+    )
     assert done.returncode == 1, done.stderr[-3000:]
     assert "Traceback" not in done.stderr
     assert "rows need a look" in done.stdout and f"{len(plan)} submissions" in done.stdout
@@ -317,10 +352,23 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path, our_
     subs.mkdir()
     plan = build(subs)
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "grader", "grade", ASSIGNMENT, str(subs), "--out", str(out),
-           "--jobs", "2", "--timeout", "15"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
+    cmd = [
+        sys.executable,
+        "-m",
+        "grader",
+        "grade",
+        ASSIGNMENT,
+        str(subs),
+        "--out",
+        str(out),
+        "--jobs",
+        "2",
+        "--timeout",
+        "15",
+    ]
+    proc = subprocess.Popen(
+        cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
     journal = out / "journal.jsonl"
     deadline = time.monotonic() + 300
     while time.monotonic() < deadline and proc.poll() is None:
@@ -349,7 +397,6 @@ def test_sigkill_mid_class_then_rerun_gives_every_row_once(alone, tmp_path, our_
         assert (got["status"], float(got["total"])) == (row["status"], own_score(row, alone))
 
 
-
 def _hidden(text):
     """The characters of ``text`` that a terminal, spreadsheet or browser acts on or hides."""
     return sorted({hex(ord(ch)) for ch in text if not ch.isprintable() and ch != "\n"})
@@ -375,8 +422,11 @@ def test_forged_worker_messages_reach_no_one(graded):
 
 def _float_texts(encoded):
     """Every float inside an encoded value, as the texts a submission would print."""
-    value = np.asarray(decode(encoded), dtype=float).ravel() if encoded.get("kind") in (
-        "array", "number", "list") else np.array([])
+    value = (
+        np.asarray(decode(encoded), dtype=float).ravel()
+        if encoded.get("kind") in ("array", "number", "list")
+        else np.array([])
+    )
     return {t for x in value for t in (repr(float(x)), str(float(x)), f"{x:.6f}")}
 
 
@@ -385,8 +435,10 @@ def test_no_feedback_holds_a_hidden_input(graded):
     public case called after a hidden one, a cell run again after a worker was killed, a note."""
     _, _, _, _, out = graded
     cases = [c for q in all_cases(ASSIGNMENT).values() for c in q]
-    public = set().union(*(_float_texts(a) for c in cases if not c["hidden"] for a in c["args"]),
-                         *(_float_texts(c["expect"]) for c in cases if not c["hidden"]))
+    public = set().union(
+        *(_float_texts(a) for c in cases if not c["hidden"] for a in c["args"]),
+        *(_float_texts(c["expect"]) for c in cases if not c["hidden"]),
+    )
     secret = set().union(*(_float_texts(a) for c in cases if c["hidden"] for a in c["args"]))
     secret = {t for t in secret - public if len(t) > 6}
     assert len(secret) > 10

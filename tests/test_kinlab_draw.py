@@ -28,12 +28,30 @@ import kinlab  # noqa: E402
 from kinlab import draw  # noqa: E402
 
 KINLAB = Path(kinlab.__file__).resolve().parent
-BANNED_CALLS = {"sin", "cos", "tan", "arcsin", "arccos", "arctan", "arctan2", "atan2", "sinc",
-                "hypot", "exp", "dot", "matmul", "einsum", "inner", "cross", "tensordot"}
+BANNED_CALLS = {
+    "sin",
+    "cos",
+    "tan",
+    "arcsin",
+    "arccos",
+    "arctan",
+    "arctan2",
+    "atan2",
+    "sinc",
+    "hypot",
+    "exp",
+    "dot",
+    "matmul",
+    "einsum",
+    "inner",
+    "cross",
+    "tensordot",
+}
 BANNED_MODULES = {"math", "cmath", "scipy", "spatialmath", "pytransform3d", "roboticstoolbox"}
 
 
 # ---------------------------------------------------------------------------- the purity scanner
+
 
 def solutions_imports(source):
     """Lines that import ``solutions`` (statements or dynamic imports by name)."""
@@ -44,8 +62,11 @@ def solutions_imports(source):
         elif isinstance(node, ast.ImportFrom) and (node.module or "").split(".")[0] == "solutions":
             hits.append(node.lineno)
         elif isinstance(node, ast.Call) and any(
-                isinstance(a, ast.Constant) and isinstance(a.value, str)
-                and a.value.split(".")[0] == "solutions" for a in node.args):
+            isinstance(a, ast.Constant)
+            and isinstance(a.value, str)
+            and a.value.split(".")[0] == "solutions"
+            for a in node.args
+        ):
             hits.append(node.lineno)
     return sorted(hits)
 
@@ -62,8 +83,9 @@ def kinematics_formulas(source):
             if name in BANNED_CALLS:
                 hits.append((node.lineno, name))
         elif isinstance(node, ast.Import):
-            hits += [(node.lineno, a.name) for a in node.names
-                     if a.name.split(".")[0] in BANNED_MODULES]
+            hits += [
+                (node.lineno, a.name) for a in node.names if a.name.split(".")[0] in BANNED_MODULES
+            ]
         elif isinstance(node, ast.ImportFrom):
             if (node.module or "").split(".")[0] in BANNED_MODULES:
                 hits.append((node.lineno, node.module))
@@ -74,8 +96,10 @@ def kinematics_formulas(source):
 def test_the_scanner_catches_what_it_must():
     formula = "import numpy as np\nx = l1 * np.cos(q1)\np = R @ q\nfrom math import sin\n"
     assert [what for _, what in kinematics_formulas(formula)] == ["cos", "@", "math", "sin"]
-    assert solutions_imports("import solutions.arm2r\nfrom solutions import rotations\n"
-                             "importlib.import_module('solutions.diffdrive')\n") == [1, 2, 3]
+    assert solutions_imports(
+        "import solutions.arm2r\nfrom solutions import rotations\n"
+        "importlib.import_module('solutions.diffdrive')\n"
+    ) == [1, 2, 3]
     assert kinematics_formulas("tip = origin + scale * R[:, j]\n") == []
 
 
@@ -101,6 +125,7 @@ def test_doctests():
 
 
 # ------------------------------------------------------------------------------------- drawing
+
 
 @pytest.fixture
 def ax():
@@ -134,8 +159,9 @@ def test_frame_3d_draws_three_distinct_axes():
     assert {"$x_{C}$", "$y_{C}$", "$z_{C}$"} <= {t.get_text() for t in ax3.texts}
 
 
-@pytest.mark.parametrize("R, match", [(np.eye(3), "2x2"), ([1.0, 0.0], "2x2"),
-                                      ([[1.0, np.nan], [0.0, 1.0]], "finite")])
+@pytest.mark.parametrize(
+    "R, match", [(np.eye(3), "2x2"), ([1.0, 0.0], "2x2"), ([[1.0, np.nan], [0.0, 1.0]], "finite")]
+)
 def test_frame_2d_refuses_bad_matrices(ax, R, match):
     with pytest.raises(ValueError, match=match):
         draw.draw_frame_2d(ax, R)
@@ -173,8 +199,9 @@ def test_epuck_is_placed_at_the_pose_it_is_given(ax):
     centre = to_data.transform(body.get_data_transform().transform((0.0, 0.0)))
     ahead = to_data.transform(body.get_data_transform().transform((0.01, 0.0)))
     np.testing.assert_allclose(centre, [x, y], atol=1e-12)
-    np.testing.assert_allclose(ahead - centre, 0.01 * np.array([np.cos(theta), np.sin(theta)]),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        ahead - centre, 0.01 * np.array([np.cos(theta), np.sin(theta)]), atol=1e-12
+    )
     with pytest.raises(ValueError, match=r"pose must have shape \(3\)"):
         draw.draw_epuck(ax, (0.0, 0.0))
 

@@ -55,7 +55,7 @@ def test_rotation_widget_2d():
     assert isinstance(slider, W.SelectionSlider)
     labels, values = zip(*slider.options)
     assert labels == ("0°", "90°", "180°", "270°")  # degrees in the readout ...
-    np.testing.assert_allclose(values, QUARTERS)    # ... radians for the functions
+    np.testing.assert_allclose(values, QUARTERS)  # ... radians for the functions
     assert box.children[-1] is box.stacks[0]
 
 
@@ -96,8 +96,9 @@ def test_nested_frames_widget_uses_the_functions_it_is_given():
         calls.append(theta)
         return homogeneous(rot2d(theta), [1.0, 0.5])
 
-    box = widgets.nested_frames_widget(frame_B, transform_point, [0.8, 0.3],
-                                       controls=[widgets.angle_control("θ", QUARTERS)])
+    box = widgets.nested_frames_widget(
+        frame_B, transform_point, [0.8, 0.3], controls=[widgets.angle_control("θ", QUARTERS)]
+    )
     np.testing.assert_allclose(calls, QUARTERS)
     assert len(box.images) == 4 and frames_differ(box)
     assert_linked(box)
@@ -105,9 +106,13 @@ def test_nested_frames_widget_uses_the_functions_it_is_given():
 
 def test_nested_frames_widget_with_two_controls():
     controls = [widgets.angle_control("θ", QUARTERS[:2]), widgets.value_control("x", [0, 1], "m")]
-    box = widgets.nested_frames_widget(lambda t, x: homogeneous(rot2d(t), [x, 0.0]),
-                                       transform_point, [0.5, 0.0], controls=controls,
-                                       show_matrix=True)
+    box = widgets.nested_frames_widget(
+        lambda t, x: homogeneous(rot2d(t), [x, 0.0]),
+        transform_point,
+        [0.5, 0.0],
+        controls=controls,
+        show_matrix=True,
+    )
     assert len(box.images) == 4 and len(box.stacks) == 3
     assert_linked(box)
     assert frames_differ(box)
@@ -127,8 +132,9 @@ def test_arm_widget_two_sliders_stack_of_stacks():
 
 
 def test_arm_widget_joint_space_panel():
-    box = widgets.arm_widget(joint_positions_2r, 1.0, 0.7, QUARTERS[:2], QUARTERS[:2],
-                             joint_space=True)
+    box = widgets.arm_widget(
+        joint_positions_2r, 1.0, 0.7, QUARTERS[:2], QUARTERS[:2], joint_space=True
+    )
     assert Image.open(io.BytesIO(box.pngs[0])).width == 400
     assert frames_differ(box)
 
@@ -158,10 +164,13 @@ def test_a_students_wrong_function_is_drawn_as_it_is():
     assert same == [True, False, True, False]  # R^T = R only at 0 and 180 degrees
 
 
-@pytest.mark.parametrize("bad, match", [
-    (lambda t: np.zeros(3), r"returned shape \(3,\); expected a 2x2 or 3x3"),
-    (lambda t: np.full((2, 2), np.nan), "non-finite"),
-])
+@pytest.mark.parametrize(
+    "bad, match",
+    [
+        (lambda t: np.zeros(3), r"returned shape \(3,\); expected a 2x2 or 3x3"),
+        (lambda t: np.full((2, 2), np.nan), "non-finite"),
+    ],
+)
 def test_bad_student_output_is_named(bad, match):
     with pytest.raises(ValueError, match=match):
         widgets.rotation_widget(bad, QUARTERS[:1])
@@ -195,13 +204,16 @@ def test_control_validation():
 
 
 def test_every_frame_has_a_text_alternative():
-    box = widgets.arm_widget(joint_positions_2r, 1.0, 0.7, [0.0], np.radians([0, 90]),
-                             is_singular=is_singular_2r)
+    box = widgets.arm_widget(
+        joint_positions_2r, 1.0, 0.7, [0.0], np.radians([0, 90]), is_singular=is_singular_2r
+    )
     assert all(im.tooltip is None for im in box.images)  # a tooltip breaks the offline page
     for im, png, alt in zip(box.images, box.pngs, box.alts):  # the alt text is on the <img>
         assert f'alt="{alt}"' in im.value and base64.b64encode(png).decode() in im.value
-    assert box.alts == ["2R arm (q₁ = 0°, q₂ = 0°: tip (+1.70, +0.00)  singular!)",
-                    "2R arm (q₁ = 0°, q₂ = 90°: tip (+1.00, +0.70))"]
+    assert box.alts == [
+        "2R arm (q₁ = 0°, q₂ = 0°: tip (+1.70, +0.00)  singular!)",
+        "2R arm (q₁ = 0°, q₂ = 90°: tip (+1.00, +0.70))",
+    ]
 
 
 # -------------------------------------------------- RPY, ICC, drift and IK widgets (issue 10)
@@ -218,10 +230,17 @@ def test_rpy_widget_three_controls_and_both_readings_agree():
         calls.append(Rs)
         return compose(*Rs)
 
-    box = widgets.rpy_widget(rotx, roty, rotz, compose_watched, roll=np.radians([0, 45]),
-                             pitch=np.radians([0, 90]), yaw=np.radians([30]))
+    box = widgets.rpy_widget(
+        rotx,
+        roty,
+        rotz,
+        compose_watched,
+        roll=np.radians([0, 45]),
+        pitch=np.radians([0, 90]),
+        yaw=np.radians([30]),
+    )
     assert len(box.images) == 4 and len(box.controls) == 3
-    assert len(box.links) == len(box.stacks) == 1 + 2 + 4   # a stack of stacks of stacks
+    assert len(box.links) == len(box.stacks) == 1 + 2 + 4  # a stack of stacks of stacks
     assert frames_differ(box)
     assert all("both rows end in the same frame" in a for a in box.alts)
     assert ["gimbal lock" in a for a in box.alts] == [False, True, False, True]
@@ -233,8 +252,9 @@ def test_rpy_widget_three_controls_and_both_readings_agree():
 def test_rpy_widget_names_a_wrong_composition():
     # the rows are Rz (Ry Rx) and (Rz Ry) Rx: any associative product agrees with itself, even
     # reversed; one that transposes its second factor does not
-    box = widgets.rpy_widget(rotx, roty, rotz, lambda A, B: A @ B.T, roll=[0.5], pitch=[0.4],
-                             yaw=[0.3])
+    box = widgets.rpy_widget(
+        rotx, roty, rotz, lambda A, B: A @ B.T, roll=[0.5], pitch=[0.4], yaw=[0.3]
+    )
     assert "DIFFERENT" in box.alts[0]
 
 
@@ -244,39 +264,48 @@ def test_icc_widget_radius_and_special_cases():
     assert len(box.images) == 4 and frames_differ(box)
     assert_linked(box)
     texts = [a.rsplit("rad/s: ", 1)[-1].rstrip(")") for a in box.alts]
-    assert texts == ["standing still: no ICC", f"R = +{1000 * d / 2:.0f} mm",
-                     f"R = -{1000 * d / 2:.0f} mm", "straight, R = ∞: no ICC"]
+    assert texts == [
+        "standing still: no ICC",
+        f"R = +{1000 * d / 2:.0f} mm",
+        f"R = -{1000 * d / 2:.0f} mm",
+        "straight, R = ∞: no ICC",
+    ]
 
 
 def test_icc_widget_refuses_a_centre_without_a_radius():
     with pytest.raises(ValueError, match=r"icc_wrong\(\.\.\.\) returned \[nan, nan\]"):
+
         def icc_wrong(pose, wl, wr, r, d):
             return np.full(2, np.nan)
+
         widgets.icc_widget(turning_radius, icc_wrong, 0.02, 0.05, speeds=[1.0, 2.0])
 
 
 def test_drift_widget_spreads_with_noise_and_distance():
     r, d = EPUCK.wheel_radius, EPUCK.axle_length
-    box = widgets.drift_widget(simulate_drives, r, d, noise_values=[0.0, 0.05],
-                               distances=[0.5, 1.0], runs=40)
+    box = widgets.drift_widget(
+        simulate_drives, r, d, noise_values=[0.0, 0.05], distances=[0.5, 1.0], runs=40
+    )
     assert len(box.images) == 4 and frames_differ(box)
     spreads = [float(a.rsplit(" mm across", 1)[0].rsplit(" ", 1)[1]) for a in box.alts]
-    assert spreads[0] == spreads[1] == 0.0          # no noise: every run on the line
-    assert 0 < spreads[2] < spreads[3]              # noise: the cloud widens with distance
+    assert spreads[0] == spreads[1] == 0.0  # no noise: every run on the line
+    assert 0 < spreads[2] < spreads[3]  # noise: the cloud widens with distance
 
 
 def test_drift_widget_refuses_the_wrong_shape():
     with pytest.raises(ValueError, match=r"returned shape \(3,\)"):
-        widgets.drift_widget(lambda *a: np.zeros(3), 0.02, 0.05, noise_values=[0.0],
-                             distances=[0.1])
+        widgets.drift_widget(
+            lambda *a: np.zeros(3), 0.02, 0.05, noise_values=[0.0], distances=[0.1]
+        )
 
 
 def test_ik_widget_both_branches_and_out_of_reach():
-    box = widgets.ik_widget(ik_2r, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7,
-                            xs=[0.0, 0.8], ys=[0.0, 0.8])
+    box = widgets.ik_widget(
+        ik_2r, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7, xs=[0.0, 0.8], ys=[0.0, 0.8]
+    )
     assert len(box.images) == 4 and frames_differ(box)
     assert_linked(box)
-    assert "out of reach" in box.alts[0]             # the base: inside |l1 - l2|
+    assert "out of reach" in box.alts[0]  # the base: inside |l1 - l2|
     assert "down: q = (+7°, +99°); up: q = (+83°, -99°)" in box.alts[3]
 
 
@@ -285,6 +314,7 @@ def test_ik_widget_draws_a_students_branches_as_they_are():
         return ik_2r(px, py, l1, l2, elbow={"down": "up", "up": "down"}[elbow])
 
     ref = widgets.ik_widget(ik_2r, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7, [0.8], [0.8])
-    wrong = widgets.ik_widget(swapped, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7, [0.8],
-                              [0.8])
+    wrong = widgets.ik_widget(
+        swapped, joint_positions_2r, velocity_ellipse_2r, 1.0, 0.7, [0.8], [0.8]
+    )
     assert ref.pngs != wrong.pngs and "down: q = (+83°, -99°)" in wrong.alts[0]

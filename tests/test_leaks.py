@@ -31,8 +31,13 @@ _BOILERPLATE = re.compile(r"^\w+ = np\.asarray\(\w+(, dtype=float)?\)$|^raise |^
 
 def _code_lines(source):
     lines = [l.strip() for l in source.splitlines()]
-    return {l for l in lines if len(l) >= MIN_CODE and not l.startswith(("#", '"""', "'''"))
-            and not _BOILERPLATE.match(l)}
+    return {
+        l
+        for l in lines
+        if len(l) >= MIN_CODE
+        and not l.startswith(("#", '"""', "'''"))
+        and not _BOILERPLATE.match(l)
+    }
 
 
 def solution_block_lines():
@@ -57,15 +62,21 @@ def solution_block_lines():
 def reference_body_lines():
     """Lines of the bodies of every function in the ``solutions`` package."""
     out = set()
-    for module in (solutions.frames, solutions.rotations, solutions.transforms,
-                   solutions.arm2r, solutions.diffdrive, solutions.mobility, solutions.scara,
-                   solutions.steered):  # not _validate: input checks only
+    for module in (
+        solutions.frames,
+        solutions.rotations,
+        solutions.transforms,
+        solutions.arm2r,
+        solutions.diffdrive,
+        solutions.mobility,
+        solutions.scara,
+        solutions.steered,
+    ):  # not _validate: input checks only
         for _, func in inspect.getmembers(module, inspect.isfunction):
             if func.__module__ == module.__name__:
                 src = inspect.getsource(func)
                 doc = func.__doc__ or ""
-                out |= _code_lines(src.replace(doc, "")) - {l.strip() for l in
-                                                             src.splitlines()[:1]}
+                out |= _code_lines(src.replace(doc, "")) - {l.strip() for l in src.splitlines()[:1]}
     return out
 
 
@@ -114,6 +125,7 @@ def value_answer_forms():
     number or letter, 7 or "C", is too common a text to search for; its question's prompt shows
     the data, never the answer.)"""
     from kinlab.checks import decode
+
     out = set()
     for name in ASSIGNMENTS:
         for cases in all_cases(name).values():
@@ -127,8 +139,10 @@ def value_answer_forms():
                     out |= _number_forms(want)
                 elif hasattr(want, "ndim") and want.ndim == 2:
                     rows = [sorted(_number_forms(row), key=len) for row in np.round(want, 6) + 0.0]
-                    out |= {"[" + ", ".join(r[0] for r in rows) + "]",   # [[0,-1,0], ...]
-                            "[" + ", ".join(r[1] for r in rows) + "]"}   # [[0, -1, 0], ...]
+                    out |= {
+                        "[" + ", ".join(r[0] for r in rows) + "]",  # [[0,-1,0], ...]
+                        "[" + ", ".join(r[1] for r in rows) + "]",
+                    }  # [[0, -1, 0], ...]
     return out
 
 
@@ -139,8 +153,18 @@ def _texts(path):
             for member in zf.namelist():
                 yield f"{path}!{member}", zf.read(member).decode("utf-8", "ignore")
         return
-    if path.suffix in (".png", ".jpg", ".svg", ".woff", ".woff2", ".ttf", ".eot", ".ico",
-                       ".gif", ".pyc"):
+    if path.suffix in (
+        ".png",
+        ".jpg",
+        ".svg",
+        ".woff",
+        ".woff2",
+        ".ttf",
+        ".eot",
+        ".ico",
+        ".gif",
+        ".pyc",
+    ):
         return
     text = path.read_text("utf-8", "ignore")
     if path.suffix == ".ipynb":  # JSON escapes quotes and backslashes

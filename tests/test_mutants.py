@@ -26,18 +26,30 @@ def test_at_least_300_generated_mutants_over_the_five_assignments():
     assert len(outcomes) >= 300
     assert len({o.mutant.assignment for o in outcomes}) == 5
     operators = {o.mutant.operator for o in outcomes}
-    for op in ("flipped sign", "sin for cos", "swapped index", "swapped argument", "transpose",
-               "degrees for radians", "dropped term", "2 for 1", "* for @", "atan for atan2",
-               "removed check"):
+    for op in (
+        "flipped sign",
+        "sin for cos",
+        "swapped index",
+        "swapped argument",
+        "transpose",
+        "degrees for radians",
+        "dropped term",
+        "2 for 1",
+        "* for @",
+        "atan for atan2",
+        "removed check",
+    ):
         assert op in operators, f"no mutant made by {op!r}"
 
 
 def test_every_mutant_that_changes_the_function_is_killed():
     s = summary(_run())
-    print(f"\n{s['mutants']} mutants: {s['killed']} killed, {s['equivalent']} equivalent, "
-          f"{len(s['survivors'])} survivors; feedback of the killed: "
-          + ", ".join(f"{k} {s['kinds'][k]}" for k in KINDS)
-          + f"; named {s['named']:.0%}, a cause {s['cause']:.0%}")
+    print(
+        f"\n{s['mutants']} mutants: {s['killed']} killed, {s['equivalent']} equivalent, "
+        f"{len(s['survivors'])} survivors; feedback of the killed: "
+        + ", ".join(f"{k} {s['kinds'][k]}" for k in KINDS)
+        + f"; named {s['named']:.0%}, a cause {s['cause']:.0%}"
+    )
     assert not s["survivors"], [(m.function, m.operator, m.line) for m in s["survivors"]]
 
 
@@ -60,9 +72,13 @@ def test_the_unmutated_solutions_score_full_marks():
     """Killing means something only if the solutions the mutants come from pass every case."""
     from grader.bank import ASSIGNMENTS, cases_of
     from grader.grade.mutants import Mutant, _solutions, judge_mutant
+
     for name in ASSIGNMENTS:
         for function, source in _solutions(name).items():
-            judged = judge_mutant(Mutant(name, function, "none", 0, source),
-                                  cases_of(name, function))
-            assert all(v.passed for _, _, v in judged), (function, [
-                v.message for _, _, v in judged if not v.passed][:1])
+            judged = judge_mutant(
+                Mutant(name, function, "none", 0, source), cases_of(name, function)
+            )
+            assert all(v.passed for _, _, v in judged), (
+                function,
+                [v.message for _, _, v in judged if not v.passed][:1],
+            )

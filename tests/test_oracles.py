@@ -38,8 +38,16 @@ from solutions.arm2r import fk_2r, fk_2r_chain, fk_3r, ik_3r, jacobian_2r
 from solutions.diffdrive import EPUCK, body_to_inertial, body_velocity
 from solutions.scara import fk_scara
 from solutions.steered import car_velocity
-from solutions.rotations import (invert_rotation, is_rotation, rot2d, rotx, roty, rotz, rpy,
-                                 rpy_angles)
+from solutions.rotations import (
+    invert_rotation,
+    is_rotation,
+    rot2d,
+    rotx,
+    roty,
+    rotz,
+    rpy,
+    rpy_angles,
+)
 from solutions.transforms import compose_transforms, homogeneous, invert_transform, transform_point
 
 TOL = dict(rtol=0, atol=1e-12)
@@ -51,10 +59,13 @@ AXES = {"x": rotx, "y": roty, "z": rotz}
 
 # ------------------------------------------------------------------------------------------ scipy
 
+
 @pytest.mark.parametrize("axis", AXES)
 @given(theta=angles)
 def test_elementary_vs_scipy(axis, theta):
-    np.testing.assert_allclose(AXES[axis](theta), Rotation.from_euler(axis, theta).as_matrix(), **TOL)
+    np.testing.assert_allclose(
+        AXES[axis](theta), Rotation.from_euler(axis, theta).as_matrix(), **TOL
+    )
 
 
 @pytest.mark.parametrize("axis", AXES)
@@ -85,14 +96,18 @@ def test_homogeneous_and_inverse_vs_scipy(a, t):
     T = homogeneous(rpy(*a), t)
     np.testing.assert_allclose(T, X.as_matrix(), **TOL)
     np.testing.assert_allclose(invert_transform(T), X.inv().as_matrix(), **TOL)
-    np.testing.assert_allclose(invert_rotation(rpy(*a)), Rotation.from_euler("xyz", a).inv().as_matrix(), **TOL)
+    np.testing.assert_allclose(
+        invert_rotation(rpy(*a)), Rotation.from_euler("xyz", a).inv().as_matrix(), **TOL
+    )
 
 
 @given(st.tuples(angles, angles, angles), vec3, st.tuples(angles, angles, angles), vec3, vec3)
 def test_compose_and_apply_vs_scipy(a1, t1, a2, t2, q):
     X1, X2 = _scipy_pose(a1, t1), _scipy_pose(a2, t2)
     T1, T2 = homogeneous(rpy(*a1), t1), homogeneous(rpy(*a2), t2)
-    np.testing.assert_allclose(compose_transforms(T1, T2), (X1 * X2).as_matrix(), rtol=0, atol=1e-11)
+    np.testing.assert_allclose(
+        compose_transforms(T1, T2), (X1 * X2).as_matrix(), rtol=0, atol=1e-11
+    )
     np.testing.assert_allclose(transform_point(T1, q), X1.apply(q), rtol=0, atol=1e-11)
 
 
@@ -109,6 +124,7 @@ def test_batched_transforms_vs_scipy():
 
 
 # ------------------------------------------------------------------------------------ spatialmath
+
 
 @given(angles, vec2, vec2)
 def test_planar_vs_spatialmath(theta, t, q):
@@ -132,7 +148,9 @@ def test_rotations_vs_spatialmath(roll, pitch, yaw):
     np.testing.assert_allclose(rotx(roll), sm.SO3.Rx(roll).A, **TOL)
     np.testing.assert_allclose(roty(pitch), sm.SO3.Ry(pitch).A, **TOL)
     np.testing.assert_allclose(rotz(yaw), sm.SO3.Rz(yaw).A, **TOL)
-    np.testing.assert_allclose(rpy(roll, pitch, yaw), sm.SO3.RPY(roll, pitch, yaw, order="zyx").A, **TOL)
+    np.testing.assert_allclose(
+        rpy(roll, pitch, yaw), sm.SO3.RPY(roll, pitch, yaw, order="zyx").A, **TOL
+    )
 
 
 @given(st.tuples(angles, angles, angles), vec3, st.tuples(angles, angles, angles), vec3, vec3)
@@ -143,10 +161,13 @@ def test_transforms_vs_spatialmath(a1, t1, a2, t2, q):
     np.testing.assert_allclose(T1, S1.A, **TOL)
     np.testing.assert_allclose(invert_transform(T1), S1.inv().A, rtol=0, atol=1e-11)
     np.testing.assert_allclose(compose_transforms(T1, T2), (S1 * S2).A, rtol=0, atol=1e-11)
-    np.testing.assert_allclose(transform_point(T1, q), (S1 * np.array(q)).ravel(), rtol=0, atol=1e-11)
+    np.testing.assert_allclose(
+        transform_point(T1, q), (S1 * np.array(q)).ravel(), rtol=0, atol=1e-11
+    )
 
 
 # ---------------------------------------------------------------------------------- pytransform3d
+
 
 @given(angles)
 def test_elementary_vs_pytransform3d(theta):
@@ -170,8 +191,9 @@ def test_transforms_vs_pytransform3d(a1, t1, a2, t2, q):
     np.testing.assert_allclose(T1, P1, **TOL)
     np.testing.assert_allclose(invert_transform(T1), pt.invert_transform(P1), rtol=0, atol=1e-11)
     np.testing.assert_allclose(compose_transforms(T2, T1), pt.concat(P1, P2), rtol=0, atol=1e-11)
-    np.testing.assert_allclose(transform_point(T1, q), pt.transform(P1, pt.vector_to_point(q))[:3],
-                               rtol=0, atol=1e-11)
+    np.testing.assert_allclose(
+        transform_point(T1, q), pt.transform(P1, pt.vector_to_point(q))[:3], rtol=0, atol=1e-11
+    )
 
 
 @given(angles, angles, angles, st.sampled_from(["scale", "shear", "reflect"]), st.floats(1e-4, 0.5))
@@ -179,14 +201,18 @@ def test_is_rotation_agrees_with_pytransform3d_check_matrix(roll, pitch, yaw, de
     R = rpy(roll, pitch, yaw)
     assert is_rotation(R)
     pr.check_matrix(R, strict_check=True)  # raises if pytransform3d disagrees
-    bad = {"scale": R * (1 + eps), "shear": R @ np.array([[1, eps, 0], [0, 1, 0], [0, 0, 1]]),
-           "reflect": R @ np.diag([1.0, 1.0, -1.0])}[defect]
+    bad = {
+        "scale": R * (1 + eps),
+        "shear": R @ np.array([[1, eps, 0], [0, 1, 0], [0, 0, 1]]),
+        "reflect": R @ np.diag([1.0, 1.0, -1.0]),
+    }[defect]
     assert not is_rotation(bad)
     with pytest.raises(ValueError):
         pr.check_matrix(bad, strict_check=True)
 
 
 # -------------------------------------------------------------------------------- roboticstoolbox
+
 
 @pytest.fixture(scope="module")
 def planar2():
@@ -211,7 +237,7 @@ def test_2r_vs_planar2(planar2, q1, q2):
     np.testing.assert_allclose(rotz(theta), A[:3, :3], **TOL)
     J = planar2.jacob0([q1, q2])
     np.testing.assert_allclose(jacobian_2r(q1, q2, 1.0, 1.0), J[:2], **TOL)
-    np.testing.assert_allclose(J[5], [1.0, 1.0], **TOL)   # both joints turn the tip about z
+    np.testing.assert_allclose(J[5], [1.0, 1.0], **TOL)  # both joints turn the tip about z
 
 
 def test_2r_batch_vs_planar2(planar2):
@@ -241,8 +267,13 @@ def test_3r_and_its_ik_vs_planar3(planar3, q, elbow):
 
 
 @settings(max_examples=40)
-@given(w_l=st.floats(-6.28, 6.28), w_r=st.floats(-6.28, 6.28), pose=st.tuples(vec2, angles),
-       r=st.floats(0.005, 0.1), d=st.floats(0.02, 0.2))
+@given(
+    w_l=st.floats(-6.28, 6.28),
+    w_r=st.floats(-6.28, 6.28),
+    pose=st.tuples(vec2, angles),
+    r=st.floats(0.005, 0.1),
+    d=st.floats(0.02, 0.2),
+)
 def test_diffdrive_vs_diffsteer(w_l, w_r, pose, r, d):
     # DiffSteer(W) takes the linear wheel (track) speeds u = (v_L, v_R) in m/s and the wheel
     # separation W: v = (v_R + v_L) / 2, omega = (v_R - v_L) / W. Ours takes wheel angular speeds,
@@ -253,40 +284,48 @@ def test_diffdrive_vs_diffsteer(w_l, w_r, pose, r, d):
     u = np.array([r * w_l, r * w_r])
     xi_R = body_velocity(w_l, w_r, r, d)
     np.testing.assert_allclose(xi_R, model.deriv(np.array([x, y, 0.0]), u, limits=False), **TOL)
-    np.testing.assert_allclose(body_to_inertial(xi_R, theta),
-                               model.deriv(np.array([x, y, theta]), u, limits=False), **TOL)
+    np.testing.assert_allclose(
+        body_to_inertial(xi_R, theta), model.deriv(np.array([x, y, theta]), u, limits=False), **TOL
+    )
 
 
 def test_epuck_vs_diffsteer():
     model = rtb_mobile.DiffSteer(W=EPUCK.axle_length)
     r = EPUCK.wheel_radius
     u = np.array([r * 2.0, r * 5.0])
-    np.testing.assert_allclose(body_to_inertial(body_velocity(2.0, 5.0, r, EPUCK.axle_length), 1.2),
-                               model.deriv(np.array([0.0, 0.0, 1.2]), u, limits=False), **TOL)
+    np.testing.assert_allclose(
+        body_to_inertial(body_velocity(2.0, 5.0, r, EPUCK.axle_length), 1.2),
+        model.deriv(np.array([0.0, 0.0, 1.2]), u, limits=False),
+        **TOL,
+    )
 
 
 # ------------------------------------------------------- axis-angle, manipulability (issue 10)
+
 
 @settings(max_examples=60)
 @given(axis=vec3, angle=st.floats(-2 * np.pi, 2 * np.pi))
 def test_rodrigues_vs_scipy_rotvec(axis, angle):
     from solutions.rotations import rodrigues
+
     n = np.asarray(axis)
     if np.linalg.norm(n) < 1e-3:
         return
     unit = n / np.linalg.norm(n)
-    np.testing.assert_allclose(rodrigues(n, angle),
-                               Rotation.from_rotvec(angle * unit).as_matrix(), **TOL)
+    np.testing.assert_allclose(
+        rodrigues(n, angle), Rotation.from_rotvec(angle * unit).as_matrix(), **TOL
+    )
 
 
 @settings(max_examples=60)
 @given(rotvec=vec3)
 def test_axis_angle_vs_scipy_as_rotvec(rotvec):
     from solutions.rotations import axis_angle
-    R = Rotation.from_rotvec(rotvec).as_matrix()   # built from numbers, never from a matrix
+
+    R = Rotation.from_rotvec(rotvec).as_matrix()  # built from numbers, never from a matrix
     n, angle = axis_angle(R)
-    oracle = Rotation.from_matrix(R).as_rotvec()   # R is exactly a rotation here
-    if np.linalg.norm(oracle) < np.pi - 1e-6:      # at pi, n and -n are the same rotation
+    oracle = Rotation.from_matrix(R).as_rotvec()  # R is exactly a rotation here
+    if np.linalg.norm(oracle) < np.pi - 1e-6:  # at pi, n and -n are the same rotation
         np.testing.assert_allclose(angle * n, oracle, rtol=0, atol=1e-9)
     else:
         np.testing.assert_allclose(angle, np.pi, rtol=0, atol=1e-6)
@@ -295,16 +334,19 @@ def test_axis_angle_vs_scipy_as_rotvec(rotvec):
 
 def test_batched_rodrigues_vs_scipy():
     from solutions.rotations import rodrigues
+
     rotvecs = np.random.default_rng(5).normal(size=(30, 3))
     angles = np.linalg.norm(rotvecs, axis=1)
-    np.testing.assert_allclose(rodrigues(rotvecs, angles),
-                               Rotation.from_rotvec(rotvecs).as_matrix(), **TOL)
+    np.testing.assert_allclose(
+        rodrigues(rotvecs, angles), Rotation.from_rotvec(rotvecs).as_matrix(), **TOL
+    )
 
 
 @settings(max_examples=40)
 @given(q1=st.floats(-np.pi, np.pi), q2=st.floats(-np.pi, np.pi))
 def test_manipulability_vs_planar2(planar2, q1, q2):
     from solutions.arm2r import manipulability_2r
+
     oracle = planar2.manipulability([q1, q2], axes=[True, True, False, False, False, False])
     np.testing.assert_allclose(manipulability_2r(q1, q2, 1.0, 1.0), oracle, rtol=0, atol=1e-9)
 
@@ -312,7 +354,7 @@ def test_manipulability_vs_planar2(planar2, q1, q2):
 @settings(max_examples=60)
 @given(roll=angles, pitch=st.floats(-1.5, 1.5), yaw=angles)
 def test_rpy_angles_vs_scipy_as_euler(roll, pitch, yaw):
-    scipy_rotation = Rotation.from_euler("ZYX", [yaw, pitch, roll])   # intrinsic z-y'-x''
+    scipy_rotation = Rotation.from_euler("ZYX", [yaw, pitch, roll])  # intrinsic z-y'-x''
     got = rpy_angles(scipy_rotation.as_matrix())
     np.testing.assert_allclose(got, scipy_rotation.as_euler("ZYX")[::-1], rtol=0, atol=1e-9)
 
@@ -331,14 +373,29 @@ def test_rpy_angles_at_gimbal_lock_give_the_same_matrix(pitch):
 def test_car_vs_bicycle(v, alpha, theta, L):
     v_body, omega = car_velocity(v, alpha, L)
     want = rtb_mobile.Bicycle(L=L).deriv(np.r_[0.0, 0.0, theta], [v, alpha], limits=False)
-    np.testing.assert_allclose([v_body * np.cos(theta), v_body * np.sin(theta), omega], want,
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        [v_body * np.cos(theta), v_body * np.sin(theta), omega], want, rtol=0, atol=1e-12
+    )
 
 
 @settings(max_examples=40)
-@given(q1=angles, q2=angles, d3=st.floats(0, 0.4), q4=angles, a1=st.floats(0.1, 1),
-       a2=st.floats(0.1, 1), h=st.floats(-1, 1))
+@given(
+    q1=angles,
+    q2=angles,
+    d3=st.floats(0, 0.4),
+    q4=angles,
+    a1=st.floats(0.1, 1),
+    a2=st.floats(0.1, 1),
+    h=st.floats(-1, 1),
+)
 def test_scara_vs_spatialmath_chain(q1, q2, d3, q4, a1, a2, h):
-    chain = (sm.SE3.Tz(h) * sm.SE3.Rz(q1) * sm.SE3.Tx(a1) * sm.SE3.Rz(q2) * sm.SE3.Tx(a2)
-             * sm.SE3.Tz(-d3) * sm.SE3.Rz(q4))
+    chain = (
+        sm.SE3.Tz(h)
+        * sm.SE3.Rz(q1)
+        * sm.SE3.Tx(a1)
+        * sm.SE3.Rz(q2)
+        * sm.SE3.Tx(a2)
+        * sm.SE3.Tz(-d3)
+        * sm.SE3.Rz(q4)
+    )
     np.testing.assert_allclose(fk_scara(q1, q2, d3, q4, a1, a2, h), chain.A, **TOL)

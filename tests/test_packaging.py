@@ -39,15 +39,31 @@ def wheel(tmp_path_factory):
     """The project's wheel, built with no network from a copy of what it is built from."""
     src, out = tmp_path_factory.mktemp("project"), tmp_path_factory.mktemp("wheel")
     _copy(PROJECT, src)
-    subprocess.run([sys.executable, "-m", "build", "--wheel", "--no-isolation", "--outdir",
-                    str(out), str(src)], check=True, capture_output=True, text=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "build",
+            "--wheel",
+            "--no-isolation",
+            "--outdir",
+            str(out),
+            str(src),
+        ],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
     (built,) = out.glob("*.whl")
     return built
 
 
 def _packages(folder):
-    return {str(p.parent.relative_to(ROOT)) for p in (ROOT / folder).rglob("__init__.py")
-            if "__pycache__" not in p.parts}
+    return {
+        str(p.parent.relative_to(ROOT))
+        for p in (ROOT / folder).rglob("__init__.py")
+        if "__pycache__" not in p.parts
+    }
 
 
 def test_the_wheel_holds_every_package_and_asset(wheel):
@@ -57,8 +73,13 @@ def test_the_wheel_holds_every_package_and_asset(wheel):
     assert {"grader/grade", "grader/bank", "grader/site", "grader/exercises"} <= packages
     missing = [p for p in packages if f"{p}/__init__.py" not in names]
     assert not missing, missing
-    sources = [p for p in (ROOT / "grader").rglob("*") if p.is_file() and "__pycache__" not in
-               p.parts and p.suffix in (".py", ".json", ".js", ".html", ".ipynb")]
+    sources = [
+        p
+        for p in (ROOT / "grader").rglob("*")
+        if p.is_file()
+        and "__pycache__" not in p.parts
+        and p.suffix in (".py", ".json", ".js", ".html", ".ipynb")
+    ]
     assert len(sources) > 60
     absent = [str(p.relative_to(ROOT)) for p in sources if str(p.relative_to(ROOT)) not in names]
     assert not absent, absent
@@ -67,21 +88,43 @@ def test_the_wheel_holds_every_package_and_asset(wheel):
 
 def test_the_installed_wheel_imports_alone_and_refuses_to_build_without_the_book(wheel, tmp_path):
     target = tmp_path / "site-packages"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-index",
-                    "--target", str(target), str(wheel)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--no-deps",
+            "--no-index",
+            "--target",
+            str(target),
+            str(wheel),
+        ],
+        check=True,
+        capture_output=True,
+    )
     env = dict(os.environ, PYTHONPATH=str(target))
-    probe = ("import grader, kinlab, solutions, grader.bank, grader.site.math as m, "
-             "grader.exercises.samples as s; from grader.grade import protocol as p; "
-             "print(grader.__file__, kinlab.__file__, m.SCRIPT.is_file(), p.RUNNER.is_file(), "
-             "len(list(s.FOLDER.glob('*/*.ipynb'))), len(grader.bank.all_cases('frames')))")
-    done = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, env=env,
-                          capture_output=True, text=True)
+    probe = (
+        "import grader, kinlab, solutions, grader.bank, grader.site.math as m, "
+        "grader.exercises.samples as s; from grader.grade import protocol as p; "
+        "print(grader.__file__, kinlab.__file__, m.SCRIPT.is_file(), p.RUNNER.is_file(), "
+        "len(list(s.FOLDER.glob('*/*.ipynb'))), len(grader.bank.all_cases('frames')))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], cwd=tmp_path, env=env, capture_output=True, text=True
+    )
     assert done.returncode == 0, done.stderr
     grader_file, kinlab_file, script, runner, samples, questions = done.stdout.split()
     assert grader_file.startswith(str(target)) and kinlab_file.startswith(str(target))
     assert (script, runner, samples) == ("True", "True", "20") and int(questions) == 3
-    refused = subprocess.run([sys.executable, "-m", "grader", "assign", "frames"], cwd=tmp_path,
-                             env=env, capture_output=True, text=True)
+    refused = subprocess.run(
+        [sys.executable, "-m", "grader", "assign", "frames"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
     assert refused.returncode == 2 and "holds no book/" in refused.stderr, refused.stderr
 
 
@@ -111,8 +154,12 @@ def test_the_exercise_digest_changes_with_each_declared_input(tmp_path):
         new.write_text("x = 1\n")
         assert source_hash(root=tmp_path) != before, folder
         new.unlink()
-    for rel_path in ("grader/bank/question.py", "book/kinlab/diagnose.py",
-                     "grader/exercises/gradescope_run.py", "grader/grade/runner.py"):
+    for rel_path in (
+        "grader/bank/question.py",
+        "book/kinlab/diagnose.py",
+        "grader/exercises/gradescope_run.py",
+        "grader/grade/runner.py",
+    ):
         assert tmp_path / rel_path in files, rel_path  # what issue 21 found left out
 
 
@@ -123,8 +170,10 @@ def test_the_grading_digest_changes_with_each_declared_input(tmp_path):
     assert grader_version(questions, root=tmp_path) == grader_version(questions)
     files = grading_files(root=tmp_path)
     assert _changes_each(files, tmp_path, lambda: grader_version(questions, root=tmp_path)) > 10
-    assert grader_version({"q": [{"id": "q-2"}]}, root=tmp_path) != \
-        grader_version(questions, root=tmp_path)
-    assert {"book/kinlab/diagnose.py", "grader/grade/runner.py"} <= \
-        {str(f.relative_to(tmp_path)) for f in files}
+    assert grader_version({"q": [{"id": "q-2"}]}, root=tmp_path) != grader_version(
+        questions, root=tmp_path
+    )
+    assert {"book/kinlab/diagnose.py", "grader/grade/runner.py"} <= {
+        str(f.relative_to(tmp_path)) for f in files
+    }
     assert GRADING_INPUTS[-1] == "grader/grade"

@@ -9,7 +9,16 @@ from pathlib import Path
 import pytest
 import yaml
 
-from grader.bank import ASSIGNMENTS, all_cases, arm2r, frames, odometry, question, rotations, transforms
+from grader.bank import (
+    ASSIGNMENTS,
+    all_cases,
+    arm2r,
+    frames,
+    odometry,
+    question,
+    rotations,
+    transforms,
+)
 from grader.bank.overview import summary, table
 from grader.exercises import samples
 from grader.exercises.assign import read_master
@@ -23,8 +32,9 @@ def test_readme_carries_the_current_table():
     text = README.read_text()
     assert START in text and END in text
     shown = text.split(START, 1)[1].split(END, 1)[0]
-    assert shown.strip() == table().strip(), "README: paste grader.bank.overview.table() between " \
-                                             "the questions-table markers"
+    assert shown.strip() == table().strip(), (
+        "README: paste grader.bank.overview.table() between the questions-table markers"
+    )
 
 
 def test_every_question_is_listed_with_its_points_and_what_it_names():
@@ -34,8 +44,7 @@ def test_every_question_is_listed_with_its_points_and_what_it_names():
         for q in listed.values():
             assert q.points == sum(c["points"] for c in all_cases(name)[q.name]) > 0
             assert q.misconceptions, f"{q.name} names no misconception"
-            assert q.instant in ("value (public inputs)", "value", "form",
-                                 "value (example) + form")
+            assert q.instant in ("value (public inputs)", "value", "form", "value (example) + form")
 
 
 def _question_blocks(nb):
@@ -88,8 +97,12 @@ def test_every_master_registry_entry_and_sample_agree(name):
     for kind in ("correct", "blank"):
         sample = json.loads((SAMPLES / name / f"{kind}.ipynb").read_text())
         answers = [f for _, f in samples._answer_cells(sample)]
-        firsts = [q.names[0] if q.kind == "value" else f for q in entry.questions for f in q.names
-                  if q.kind == "function" or f == q.names[0]]
+        firsts = [
+            q.names[0] if q.kind == "value" else f
+            for q in entry.questions
+            for f in q.names
+            if q.kind == "function" or f == q.names[0]
+        ]
         assert sorted(answers) == sorted(firsts), kind
 
 
@@ -107,8 +120,16 @@ def test_each_assignment_module_holds_its_questions_builders_and_mistakes():
                 assert mistakes == list(module.MISTAKES.get(key, ())), (q.name, key)
 
 
-NEW_IN_ISSUE_9 = ("elementary", "compose", "invert_rotation", "camera_to_world", "world_to_camera",
-                  "wheel_speeds", "odometry_from_ticks", "calibrate_drive")
+NEW_IN_ISSUE_9 = (
+    "elementary",
+    "compose",
+    "invert_rotation",
+    "camera_to_world",
+    "world_to_camera",
+    "wheel_speeds",
+    "odometry_from_ticks",
+    "calibrate_drive",
+)
 """The function questions the exercises gained for understanding (the value questions too)."""
 
 

@@ -26,8 +26,9 @@ def test_generated_class_report_counts_exactly(tmp_path, name):
     questions = list(all_cases(name))
     swapped = collections.Counter(f for chosen in plan.values() for f in chosen)
     assert len(swapped) >= 2 and all(0 < swapped[f] < len(plan) for f in swapped), swapped
-    run = grade.grade(name, [tmp_path / "class"], tmp_path / "out", jobs=2, timeout=30,
-                      progress=False)
+    run = grade.grade(
+        name, [tmp_path / "class"], tmp_path / "out", jobs=2, timeout=30, progress=False
+    )
     assert run.statuses["graded"] == len(plan)
     counts = tally(questions, run.entries)
     for q in questions:
@@ -47,25 +48,47 @@ def test_generated_class_report_counts_exactly(tmp_path, name):
 
 
 def test_a_student_counts_once_per_question_and_mistake():
-    case = {"id": "x-1", "mistakes": [{"name": n, "hint": "h", "value": {"kind": "none"}}
-                                      for n in ("transpose", "degrees")]}
+    case = {
+        "id": "x-1",
+        "mistakes": [
+            {"name": n, "hint": "h", "value": {"kind": "none"}} for n in ("transpose", "degrees")
+        ],
+    }
     wrong = Verdict(False, 0.0, "...", "transpose: rows and columns swapped")
     other = Verdict(False, 0.0, "...", "the result is 2 times the expected value")
-    outcomes = {"rotz": [Group("random", 0.0, 2.0, False, 3, [(case, {}, wrong)] * 3),
-                         Group("edge", 0.0, 1.0, True, 1, [(case, {}, wrong), (case, {}, other)])],
-                "rotx": [Group("random", 2.0, 2.0, False, 3, [])]}
+    outcomes = {
+        "rotz": [
+            Group("random", 0.0, 2.0, False, 3, [(case, {}, wrong)] * 3),
+            Group("edge", 0.0, 1.0, True, 1, [(case, {}, wrong), (case, {}, other)]),
+        ],
+        "rotx": [Group("random", 2.0, 2.0, False, 3, [])],
+    }
     found = mistakes_of(outcomes)
-    assert found == {"rotz": {"the result is 2 times the expected value":
-                              "the result is 2 times the expected value",
-                              "transpose": "transpose: rows and columns swapped"}}
-    entry = {"status": "graded", "scores": {"rotz": 0.0, "rotx": 2.0},
-             "possible_q": {"rotz": 3.0, "rotx": 2.0}, "mistakes": found}
+    assert found == {
+        "rotz": {
+            "the result is 2 times the expected value": "the result is 2 times the expected value",
+            "transpose": "transpose: rows and columns swapped",
+        }
+    }
+    entry = {
+        "status": "graded",
+        "scores": {"rotz": 0.0, "rotx": 2.0},
+        "possible_q": {"rotz": 3.0, "rotx": 2.0},
+        "mistakes": found,
+    }
     blank = dict(entry, mistakes={}, scores={"rotz": 1.0, "rotx": 0.0})
     counts = tally(["rotz", "rotx"], [entry, entry, blank, dict(entry, status="invalid")])
     assert counts["rotz"]["mistakes"] == [
         ("the result is 2 times the expected value", 2, ""),
-        ("transpose", 2, "rows and columns swapped")]
-    assert [counts[q][k] for q in ("rotz", "rotx") for k in ("full", "some", "none")] == \
-        [0, 1, 2, 2, 0, 1]
+        ("transpose", 2, "rows and columns swapped"),
+    ]
+    assert [counts[q][k] for q in ("rotz", "rotx") for k in ("full", "some", "none")] == [
+        0,
+        1,
+        2,
+        2,
+        0,
+        1,
+    ]
     assert (counts["rotz"]["unnamed"], counts["rotx"]["unnamed"]) == (1, 1)
     assert label_of("a or b: hint", {"a", "b"}) == ("a or b", "hint")

@@ -14,8 +14,12 @@ from grader import ROOT
 PACKAGE = ROOT / "grader"
 ROOMS = ("bank", "exercises", "site", "grade")
 """In order: a room may import the rooms before it, never one after it."""
-ALLOWED = {"bank": set(), "exercises": {"bank"}, "site": {"bank", "exercises"},
-           "grade": {"bank", "exercises"}}
+ALLOWED = {
+    "bank": set(),
+    "exercises": {"bank"},
+    "site": {"bank", "exercises"},
+    "grade": {"bank", "exercises"},
+}
 
 
 def _module(path):
@@ -68,15 +72,27 @@ def test_the_rooms_are_there_and_say_what_they_own():
 
 @pytest.mark.parametrize("room", ROOMS)
 def test_a_room_imports_only_the_rooms_above_it(room):
-    wrong = sorted((a, b) for a, bs in GRAPH.items() if _room(a) == room for b in bs
-                   if _room(b) not in (room, None) and _room(b) not in ALLOWED[room])
+    wrong = sorted(
+        (a, b)
+        for a, bs in GRAPH.items()
+        if _room(a) == room
+        for b in bs
+        if _room(b) not in (room, None) and _room(b) not in ALLOWED[room]
+    )
     assert wrong == [], wrong
-    assert not [(a, b) for a, bs in GRAPH.items() for b in bs if b == "grader.cli"
-                and a != "grader.__main__"]
+    assert not [
+        (a, b)
+        for a, bs in GRAPH.items()
+        for b in bs
+        if b == "grader.cli" and a != "grader.__main__"
+    ]
     assert not [b for b in GRAPH["grader.system"] if b != "grader"], GRAPH["grader.system"]
     # local grading has its own trusted side: it never imports the Gradescope zip's run script
-    assert not [a for a, bs in GRAPH.items() if _room(a) == "grade" and
-                "grader.exercises.gradescope_run" in bs]
+    assert not [
+        a
+        for a, bs in GRAPH.items()
+        if _room(a) == "grade" and "grader.exercises.gradescope_run" in bs
+    ]
 
 
 def test_no_import_circles():
@@ -91,8 +107,12 @@ def test_no_import_circles():
                     seen.add(nxt)
                     stack.append((nxt, path + [nxt]))
         return None
+
     circles = [c for c in map(cycle_from, GRAPH) if c]
     # a package's __init__ importing its own submodules is how a package is put together
-    circles = [c for c in circles if not any(a == b.rsplit(".", 1)[0] or b == a.rsplit(".", 1)[0]
-                                             for a, b in zip(c, c[1:]))]
+    circles = [
+        c
+        for c in circles
+        if not any(a == b.rsplit(".", 1)[0] or b == a.rsplit(".", 1)[0] for a, b in zip(c, c[1:]))
+    ]
     assert circles == [], circles[:3]

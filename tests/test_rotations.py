@@ -5,8 +5,18 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from solutions.rotations import (compose, invert_rotation, is_rotation, require_rotation, rot2d,
-                                 rotation_from_axes, rotx, roty, rotz, rpy)
+from solutions.rotations import (
+    compose,
+    invert_rotation,
+    is_rotation,
+    require_rotation,
+    rot2d,
+    rotation_from_axes,
+    rotx,
+    roty,
+    rotz,
+    rpy,
+)
 
 # The lecture's matrices ("Example: Composing Rotations").
 R_SB = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
@@ -26,6 +36,7 @@ def assert_rotation(R, n):
 
 
 # ---------------------------------------------------------------------------------------- examples
+
 
 def test_lecture_rotation_from_the_axes():
     # In {S}: x_C = z_S, y_C = -x_S, z_C = -y_S (rows of axes_C, in S coordinates).
@@ -71,8 +82,9 @@ def test_planar_rotation_from_axes():
     np.testing.assert_allclose(rotation_from_axes(np.eye(2), rot2d(0.3).T), rot2d(0.3), atol=1e-15)
 
 
-@pytest.mark.parametrize("theta, col", [(0.0, [1, 0]), (np.pi / 2, [0, 1]), (np.pi, [-1, 0]),
-                                        (-np.pi / 2, [0, -1])])
+@pytest.mark.parametrize(
+    "theta, col", [(0.0, [1, 0]), (np.pi / 2, [0, 1]), (np.pi, [-1, 0]), (-np.pi / 2, [0, -1])]
+)
 def test_rot2d_turns_x_counter_clockwise(theta, col):
     np.testing.assert_allclose(rot2d(theta)[:, 0], col, rtol=0, atol=1e-15)
     np.testing.assert_allclose(rot2d(theta) @ [1.0, 0.0], col, rtol=0, atol=1e-15)
@@ -103,7 +115,9 @@ def test_elementary_entries():
 
 
 def test_rpy_is_yaw_pitch_roll_about_fixed_axes():
-    np.testing.assert_allclose(rpy(0.1, 0.2, 0.3), rotz(0.3) @ roty(0.2) @ rotx(0.1), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        rpy(0.1, 0.2, 0.3), rotz(0.3) @ roty(0.2) @ rotx(0.1), rtol=0, atol=1e-15
+    )
     np.testing.assert_allclose(rpy(0.5, 0, 0), rotx(0.5), atol=1e-15)
     np.testing.assert_allclose(rpy(0, 0.5, 0), roty(0.5), atol=1e-15)
     np.testing.assert_allclose(rpy(0, 0, 0.5), rotz(0.5), atol=1e-15)
@@ -111,10 +125,10 @@ def test_rpy_is_yaw_pitch_roll_about_fixed_axes():
 
 def test_is_rotation_examples():
     assert is_rotation(rotz(0.3)) is True
-    assert is_rotation(-np.eye(3)) is False               # det -1
-    assert is_rotation(2 * np.eye(2)) is False            # not orthonormal
-    assert is_rotation(np.diag([1.0, -1.0])) is False     # a reflection in the plane
-    assert is_rotation(rotz(0.3) + 1e-10) is True         # within the default tol
+    assert is_rotation(-np.eye(3)) is False  # det -1
+    assert is_rotation(2 * np.eye(2)) is False  # not orthonormal
+    assert is_rotation(np.diag([1.0, -1.0])) is False  # a reflection in the plane
+    assert is_rotation(rotz(0.3) + 1e-10) is True  # within the default tol
     assert is_rotation(rotz(0.3) + 1e-6) is False
     assert is_rotation(rotz(0.3) + 1e-6, tol=1e-3) is True
     out = is_rotation(np.stack([np.eye(3), -np.eye(3), rotx(1.0)]))
@@ -128,6 +142,7 @@ def test_require_rotation_returns_the_array():
 
 
 # ------------------------------------------------------------------------------------ broadcasting
+
 
 @pytest.mark.parametrize("func", [rotx, roty, rotz, rot2d])
 def test_elementary_batch_shapes(func):
@@ -160,9 +175,12 @@ def test_rotation_from_axes_batch():
 
 # ---------------------------------------------------------------------------------------- errors
 
+
 @pytest.mark.parametrize("func", [rot2d, rotx, roty, rotz])
 def test_non_finite_angle(func):
-    with pytest.raises(ValueError, match=r"theta must be finite; got 1 non-finite value\(s\) \(nan\)"):
+    with pytest.raises(
+        ValueError, match=r"theta must be finite; got 1 non-finite value\(s\) \(nan\)"
+    ):
         func([0.0, np.nan])
     with pytest.raises(ValueError, match=r"theta must be finite.*\(inf\)"):
         func(np.inf)
@@ -187,7 +205,9 @@ def test_rpy_names_the_bad_angle(arg):
 
 
 def test_rpy_angles_that_do_not_broadcast():
-    with pytest.raises(ValueError, match=r"shapes do not broadcast together: roll \(2,\), pitch \(3,\), yaw \(\)"):
+    with pytest.raises(
+        ValueError, match=r"shapes do not broadcast together: roll \(2,\), pitch \(3,\), yaw \(\)"
+    ):
         rpy(np.zeros(2), np.zeros(3), 0.0)
 
 
@@ -204,22 +224,36 @@ def test_rotation_from_axes_refuses_bad_axes(arg):
 
 
 def test_rotation_from_axes_mixed_dimensions():
-    with pytest.raises(ValueError, match=r"axes_A and axes_B must be of the same dimension; "
-                                         r"got shapes \(2, 2\) and \(3, 3\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"axes_A and axes_B must be of the same dimension; "
+        r"got shapes \(2, 2\) and \(3, 3\)",
+    ):
         rotation_from_axes(np.eye(2), np.eye(3))
 
 
 def test_require_rotation_says_which_property_failed():
-    with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix: det R = -1 \(an improper rotation"):
+    with pytest.raises(
+        ValueError, match=r"^R_AB is not a rotation matrix: det R = -1 \(an improper rotation"
+    ):
         require_rotation("R_AB", np.diag([1.0, 1.0, -1.0]))
-    with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix: R\^T R differs from the identity by 3"):
+    with pytest.raises(
+        ValueError, match=r"^R_AB is not a rotation matrix: R\^T R differs from the identity by 3"
+    ):
         require_rotation("R_AB", 2 * np.eye(3))
-    with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix \(matrix at index \(2,\)\): det"):
+    with pytest.raises(
+        ValueError, match=r"^R_AB is not a rotation matrix \(matrix at index \(2,\)\): det"
+    ):
         require_rotation("R_AB", np.stack([np.eye(3), np.eye(3), -np.eye(3)]))
-    with pytest.raises(ValueError, match=r"^R_AB is not a rotation matrix \(matrix at index \(1,\)\): R\^T R"):
+    with pytest.raises(
+        ValueError, match=r"^R_AB is not a rotation matrix \(matrix at index \(1,\)\): R\^T R"
+    ):
         require_rotation("R_AB", np.stack([np.eye(2), [[1, 1], [0, 1]]]))
-    with pytest.raises(ValueError, match=r"^R_AB must have shape \(\.\.\., 2, 2\) or \(\.\.\., 3, 3\); "
-                                         r"got shape \(4, 4\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"^R_AB must have shape \(\.\.\., 2, 2\) or \(\.\.\., 3, 3\); "
+        r"got shape \(4, 4\)",
+    ):
         require_rotation("R_AB", np.eye(4))
 
 
@@ -250,16 +284,22 @@ def test_is_rotation_tolerance_must_be_a_number():
 def test_compose_errors():
     with pytest.raises(TypeError, match="compose needs at least one rotation matrix"):
         compose()
-    with pytest.raises(ValueError, match=r"Rs must all have the same size; got shapes \(3, 3\), \(2, 2\)"):
+    with pytest.raises(
+        ValueError, match=r"Rs must all have the same size; got shapes \(3, 3\), \(2, 2\)"
+    ):
         compose(np.eye(3), np.eye(2))
-    with pytest.raises(ValueError, match=r"Rs\[1\] of shape \(4, 3, 3\) does not broadcast with the "
-                                         r"product so far, of shape \(3, 3, 3\)"):
+    with pytest.raises(
+        ValueError,
+        match=r"Rs\[1\] of shape \(4, 3, 3\) does not broadcast with the "
+        r"product so far, of shape \(3, 3, 3\)",
+    ):
         compose(rotz(np.zeros(3)), rotz(np.zeros(4)))
     with pytest.raises(ValueError, match=r"Rs\[2\] must be finite"):
         compose(np.eye(3), np.eye(3), np.full((3, 3), np.inf))
 
 
 # -------------------------------------------------------------------------------------- properties
+
 
 @pytest.mark.parametrize("func", [rot2d, rotx, roty, rotz])
 @given(theta=angles)
@@ -325,6 +365,7 @@ def test_perturbed_rotation_is_refused(roll, pitch, yaw, eps):
 
 # ------------------------------------------------------------- regressions (found by test_fuzz.py)
 
+
 def test_empty_batch_is_a_valid_batch_of_rotations():
     assert invert_rotation(np.zeros((0, 3, 3))).shape == (0, 3, 3)
     assert require_rotation("R", np.zeros((0, 2, 2))).shape == (0, 2, 2)
@@ -336,7 +377,9 @@ def test_empty_batch_is_a_valid_batch_of_rotations():
 def test_tolerance_is_a_single_positive_number(func):
     with pytest.raises(ValueError, match=r"^tol must be a single number; got shape \(2,\)"):
         func(np.eye(3), tol=[1e-9, 1e-3])
-    with pytest.raises(ValueError, match=r"^tol must be finite"):  # a NaN tol used to accept anything
+    with pytest.raises(
+        ValueError, match=r"^tol must be finite"
+    ):  # a NaN tol used to accept anything
         func(2 * np.eye(3), tol=np.nan)
     with pytest.raises(ValueError, match=r"^tol must be positive; got -1.0"):
         func(np.eye(3), tol=-1.0)

@@ -29,8 +29,12 @@ def py(code, **limits):
 
 def test_runs_python_and_captures_output():
     out = py("import sys; print('hello'); print('oops', file=sys.stderr); sys.exit(3)")
-    assert (out.stdout, out.stderr, out.returncode, out.ended) == (b"hello\n", b"oops\n", 3,
-                                                                    "exited")
+    assert (out.stdout, out.stderr, out.returncode, out.ended) == (
+        b"hello\n",
+        b"oops\n",
+        3,
+        "exited",
+    )
 
 
 def test_numpy_imports_inside():
@@ -64,8 +68,8 @@ for addr in (("1.1.1.1", 80), ("127.0.0.1", {port})):
 def test_sees_only_what_it_needs():
     code = f"""
 import os
-for p in ("/etc/passwd", "/etc", "/home", {str(ROOT / 'solutions')!r}, {str(ROOT / 'grader')!r},
-          {str(ROOT / 'tests')!r}, {str(Path.home() / '.bashrc')!r}, "/var", "/usr/bin/sh"):
+for p in ("/etc/passwd", "/etc", "/home", {str(ROOT / "solutions")!r}, {str(ROOT / "grader")!r},
+          {str(ROOT / "tests")!r}, {str(Path.home() / ".bashrc")!r}, "/var", "/usr/bin/sh"):
     print(p, os.path.exists(p))
 print(sorted(os.listdir("/")))
 """
@@ -97,8 +101,14 @@ print(len(seen), bool(named.search(b"\\0".join(seen))), os.path.exists({str(ROOT
     out = py(code)
     count, leaked, exists = out.stdout.decode().split()
     assert int(count) > 100 and (leaked, exists) == ("False", "False"), out
-    assert any("__editable__" in f for root in sandbox.python_roots()
-               for f in sandbox._revealing_files(root)) or "site-packages" not in ROOT.as_posix()
+    assert (
+        any(
+            "__editable__" in f
+            for root in sandbox.python_roots()
+            for f in sandbox._revealing_files(root)
+        )
+        or "site-packages" not in ROOT.as_posix()
+    )
 
 
 SPIN = """
@@ -121,8 +131,15 @@ def test_one_submission_gets_one_processor():
     cg = sandbox.Cgroup.create(sandbox.Limits(cpus=1.5))
     if cg is None or "cpu" not in cg.dirs:
         pytest.skip("no writable cpu cgroup here")
-    quota = [cg.dirs["cpu"] / f for f in ("cpu.cfs_quota_us", "cpu.max")
-             if (cg.dirs["cpu"] / f).exists()][0].read_text().split()[0]
+    quota = (
+        [
+            cg.dirs["cpu"] / f
+            for f in ("cpu.cfs_quota_us", "cpu.max")
+            if (cg.dirs["cpu"] / f).exists()
+        ][0]
+        .read_text()
+        .split()[0]
+    )
     cg.remove()
     assert quota == "150000"  # 1.5 processors of every 100 ms period
     out = py(SPIN)
@@ -184,7 +201,10 @@ except OSError as err:
 """
     out = py(code, memory=1 << 30, file_size=16 << 20, open_files=64)
     assert out.stdout.decode().split("\n")[:3] == [
-        "memory limited", "file size limited 27", "open files limited True"], out
+        "memory limited",
+        "file size limited 27",
+        "open files limited True",
+    ], out
 
 
 def test_cpu_time_limit():
@@ -236,8 +256,9 @@ def test_daemons_and_orphans_do_not_survive(tail):
 
 
 def test_fork_bomb_is_contained():
-    out = py("import os\nwhile True:\n    try: os.fork()\n    except OSError: pass", wall=3,
-             processes=16)
+    out = py(
+        "import os\nwhile True:\n    try: os.fork()\n    except OSError: pass", wall=3, processes=16
+    )
     assert out.ended == "timeout"
     time.sleep(0.3)
     assert marker_processes("while True:\n    try: os.fork()") == []
@@ -250,8 +271,12 @@ def run_job(cells, calls=()):
 
 
 def test_runner_worker_is_not_root_and_has_no_capabilities():
-    out, report = run_job(["import os\nprint(os.getuid(), os.geteuid())\n"
-                           "print([x for x in open('/proc/self/status') if 'CapEff' in x])"])
+    out, report = run_job(
+        [
+            "import os\nprint(os.getuid(), os.geteuid())\n"
+            "print([x for x in open('/proc/self/status') if 'CapEff' in x])"
+        ]
+    )
     uid, euid = out.stdout.decode().split("\n")[0].split()
     assert uid == euid and int(uid) != 0
     assert "0000000000000000" in out.stdout.decode()
@@ -262,12 +287,14 @@ def test_runner_gets_inputs_only():
     """The job sent into the sandbox holds the calls' inputs, never expected values."""
     from grader.grade import calls_of
     from grader.bank import all_cases
+
     questions = all_cases("rotations")
     calls = calls_of(questions)
     job = json.loads(task_for("k", ["x = 1"], calls, Limits.grading(20)).stdin)
     text = json.dumps(job)
-    assert all(set(c) - {"kind"} == {"id", "function", "args", "kwargs", "hidden"}
-               for c in job["calls"])
+    assert all(
+        set(c) - {"kind"} == {"id", "function", "args", "kwargs", "hidden"} for c in job["calls"]
+    )
     assert {c.get("kind") for c in job["calls"]} == {None, "value"}  # a value: read, not called
     hidden = [c["hidden"] for c in job["calls"]]
     assert hidden == sorted(hidden) and any(hidden)  # every public case first
@@ -275,13 +302,23 @@ def test_runner_gets_inputs_only():
 
 
 def test_binds_are_what_the_runner_needs():
-    cmd = sandbox.bwrap_command(["x"], binds=[(str(RUNNER), "/opt/grader/runner.py"),
-                                              (str(KINLAB), "/opt/grader/lib/kinlab")])
+    cmd = sandbox.bwrap_command(
+        ["x"],
+        binds=[(str(RUNNER), "/opt/grader/runner.py"), (str(KINLAB), "/opt/grader/lib/kinlab")],
+    )
     sources = [cmd[i + 1] for i, a in enumerate(cmd) if a == "--ro-bind"]
     assert str(ROOT / "solutions") not in " ".join(sources)
     assert not any(s.startswith(str(ROOT / "grader")) and s != str(RUNNER) for s in sources)
-    assert all(flag in cmd for flag in ("--unshare-net", "--unshare-pid", "--die-with-parent",
-                                        "--new-session", "--clearenv"))
+    assert all(
+        flag in cmd
+        for flag in (
+            "--unshare-net",
+            "--unshare-pid",
+            "--die-with-parent",
+            "--new-session",
+            "--clearenv",
+        )
+    )
 
 
 def test_a_sandbox_that_cannot_start_does_not_stop_the_others(monkeypatch):
@@ -306,7 +343,8 @@ def test_a_sandbox_that_cannot_start_does_not_stop_the_others(monkeypatch):
     assert (bad.ended, bad.returncode, bad.channel) == ("unstarted", -1, b"")
     assert b"Resource temporarily unavailable" in bad.stderr, bad
     assert {k: (o.ended, o.stdout) for k, o in got.items()} == {
-        k: ("exited", f"{k}\n".encode()) for k in got}
+        k: ("exited", f"{k}\n".encode()) for k in got
+    }
 
 
 def test_a_python_install_in_a_home_folder_is_told(monkeypatch, caplog):
@@ -315,8 +353,13 @@ def test_a_python_install_in_a_home_folder_is_told(monkeypatch, caplog):
     import logging
     import os
     import sys
-    for prefix, told in (("/usr", False), (os.path.expanduser("~/.pyenv/versions/3.11.7"), True),
-                         ("/home/prof/miniforge3", True), ("/opt/python3.11", False)):
+
+    for prefix, told in (
+        ("/usr", False),
+        (os.path.expanduser("~/.pyenv/versions/3.11.7"), True),
+        ("/home/prof/miniforge3", True),
+        ("/opt/python3.11", False),
+    ):
         sandbox.install_in_home.cache_clear()
         monkeypatch.setattr(sys, "base_prefix", prefix)
         caplog.clear()

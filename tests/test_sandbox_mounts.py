@@ -98,8 +98,12 @@ def _needles():
 
 def _record_hashes(dists):
     """``{path relative to site-packages: RECORD's sha256}`` of the distributions ``dists``."""
-    return {str(f): f.hash.value for d in dists for f in d.files or () if f.hash and
-            f.hash.mode == "sha256"}
+    return {
+        str(f): f.hash.value
+        for d in dists
+        for f in d.files or ()
+        if f.hash and f.hash.mode == "sha256"
+    }
 
 
 def _as_shipped(path):
@@ -108,39 +112,53 @@ def _as_shipped(path):
     or a file of a Debian package. Such bytes were fixed before this machine's instructor."""
     outside, hashes = path, {}
     if path.startswith(sandbox.SITE_INSIDE + "/"):
-        relative = path[len(sandbox.SITE_INSIDE) + 1:]
+        relative = path[len(sandbox.SITE_INSIDE) + 1 :]
         outside = str(sandbox.staged_site_packages() / relative)
         hashes = _record_hashes(sandbox.student_distributions())
     else:
         for site in Path(os.path.realpath(sys.base_prefix)).glob("lib/python3*/site-packages"):
             if path.startswith(f"{site}/"):
-                relative = path[len(str(site)) + 1:]
+                relative = path[len(str(site)) + 1 :]
                 hashes = _record_hashes(importlib.metadata.distributions(path=[str(site)]))
     if hashes:
         digest = base64.urlsafe_b64encode(hashlib.sha256(Path(outside).read_bytes()).digest())
         return hashes.get(relative) == digest.rstrip(b"=").decode()
-    return shutil.which("dpkg-query") is not None and os.path.isfile(path) and subprocess.run(
-        ["dpkg-query", "-S", path], capture_output=True).returncode == 0
+    return (
+        shutil.which("dpkg-query") is not None
+        and os.path.isfile(path)
+        and subprocess.run(["dpkg-query", "-S", path], capture_output=True).returncode == 0
+    )
 
 
 def test_nothing_readable_names_the_instructor():
     needles, prefixes, home = _needles()
     allowed = [os.path.realpath(sys.base_prefix)]
-    task = task_for("scan", [SCAN.format(needles=needles, prefixes=prefixes, allowed=allowed)],
-                    [], Limits.grading(20))
+    task = task_for(
+        "scan",
+        [SCAN.format(needles=needles, prefixes=prefixes, allowed=allowed)],
+        [],
+        Limits.grading(20),
+    )
     job = json.loads(task.stdin)
     job.update(cell_timeout=800, budget=850)  # the whole file system, not one cell's 20 s
-    task = replace(task, stdin=json.dumps(job).encode(),
-                   limits=replace(task.limits, wall=900, cpu=900))
+    task = replace(
+        task, stdin=json.dumps(job).encode(), limits=replace(task.limits, wall=900, cpu=900)
+    )
     outcome = sandbox.run(task.argv, task.stdin, binds=task.binds, limits=task.limits)
     lines = [line for line in outcome.stdout.decode().splitlines() if line.startswith("SCAN ")]
     assert lines, (outcome.stdout[-2000:], outcome.stderr[-2000:], outcome.channel[-2000:])
     found = json.loads(lines[0].removeprefix("SCAN "))
     assert found["files"] > 5000 and found["bytes"] > 100 << 20, found  # it did read the mounts
-    home_entries = [n for n in needles if n.startswith(str(home) + "/") and
-                    not n.startswith((str(ROOT), os.path.realpath(sys.prefix)))]
-    left = {needle: [p for p in paths if not (needle in home_entries and _as_shipped(p))]
-            for needle, paths in found["hits"].items()}
+    home_entries = [
+        n
+        for n in needles
+        if n.startswith(str(home) + "/")
+        and not n.startswith((str(ROOT), os.path.realpath(sys.prefix)))
+    ]
+    left = {
+        needle: [p for p in paths if not (needle in home_entries and _as_shipped(p))]
+        for needle, paths in found["hits"].items()
+    }
     assert {k: v for k, v in left.items() if v} == {}, found
 
 
@@ -155,5 +173,6 @@ def test_staged_bytecode_names_inside_paths_only():
     kinlab = Path(task_for("k", [], [], Limits.grading(20)).binds[1][0])
     pyc = next((kinlab / "__pycache__").glob("checks.cpython-*.pyc")).read_bytes()
     assert b"/opt/grader/lib/kinlab/checks.py" in pyc and str(ROOT).encode() not in pyc
-    assert sorted(p.name for p in kinlab.glob("*.py")) == \
-           sorted(p.name for p in (ROOT / "book" / "kinlab").glob("*.py"))
+    assert sorted(p.name for p in kinlab.glob("*.py")) == sorted(
+        p.name for p in (ROOT / "book" / "kinlab").glob("*.py")
+    )

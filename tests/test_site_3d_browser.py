@@ -28,7 +28,11 @@ def _shared_module(name="test_site_browser"):
 
 _shared = _shared_module()
 PHONE, _load_widgets, _move, _Watch = (
-    _shared.PHONE, _shared._load_widgets, _shared._move, _shared._Watch)
+    _shared.PHONE,
+    _shared._load_widgets,
+    _shared._move,
+    _shared._Watch,
+)
 
 pytestmark = pytest.mark.slow
 
@@ -37,8 +41,10 @@ TRANSFORMS = "book/04-transforms/transforms"
 PAGES = {ROTATIONS: 5, TRANSFORMS: 1}  # the 3D views of each page
 SOURCE = "script.kinlab-3d"
 # the cell of a view that a widget drives: the widget and the view's numbers
-DRIVEN_CELL = (f".cell_output:has(> .output > {SOURCE})"
-               ':has(> script[type="application/vnd.jupyter.widget-view+json"])')
+DRIVEN_CELL = (
+    f".cell_output:has(> .output > {SOURCE})"
+    ':has(> script[type="application/vnd.jupyter.widget-view+json"])'
+)
 
 
 def _open(browser, served, docname, viewport=None):
@@ -102,8 +108,9 @@ def test_drag_turns_the_view(served, browser, screenshots):
         view.screenshot(path=str(screenshots / "3d-dragged.png"))
         page.locator("#fig-s-and-c .kinlab-3d-reset").click()
         assert _camera(view) == camera, "the reset button did not bring the camera back"
-        assert not page.locator("#fig-s-and-c .kinlab-3d-hint").is_visible(), \
+        assert not page.locator("#fig-s-and-c .kinlab-3d-hint").is_visible(), (
             "the hint still covers the drawing after the reader turned it"
+        )
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
     finally:
@@ -162,8 +169,9 @@ def test_controls_change_frames_not_camera(served, browser, k, controls, states,
             assert view.get_attribute("data-state") != state, f"control {j}: same scene"
             state = view.get_attribute("data-state")
             assert after != before, f"control {j} left the frames unchanged"
-            assert cell.locator(".kinlab-3d-text").inner_text() != text, \
+            assert cell.locator(".kinlab-3d-text").inner_text() != text, (
                 f"control {j}: the description did not follow"
+            )
             assert _camera(view) == camera, f"control {j} moved the camera"
         cell.screenshot(path=str(screenshots / f"3d-driven-{k}.png"))
         page.wait_for_load_state("networkidle")
@@ -183,8 +191,11 @@ def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname, scr
             page.evaluate(f"window.scrollTo(0, {y})")
             page.wait_for_timeout(100)
         views = page.locator(".kinlab-3d-view")
-        page.wait_for_function("n => document.querySelectorAll('.kinlab-3d-view[data-camera]')"
-                               ".length >= n", arg=PAGES[docname], timeout=20000)
+        page.wait_for_function(
+            "n => document.querySelectorAll('.kinlab-3d-view[data-camera]').length >= n",
+            arg=PAGES[docname],
+            timeout=20000,
+        )
         assert page.locator(SOURCE).count() == views.count() == PAGES[docname]
         assert watch.requested("three.module.min.js")
         for i in range(views.count()):
@@ -199,10 +210,13 @@ def test_views_are_named_focusable_and_fit_a_phone(served, browser, docname, scr
             assert said["right"] <= PHONE["width"], f"view {i} sticks out: {said}"
         assert page.evaluate("document.documentElement.scrollWidth") <= PHONE["width"]
         # the static pictures stay in the page (for print), hidden on screen
-        assert page.locator(".kinlab-3d-poster").count() == page.locator(
-            f"{SOURCE}").count() - page.locator(".kinlab-3d-driven").count()
-        page.screenshot(path=str(screenshots / f"3d-phone-{docname.split('/')[-1]}.png"),
-                        full_page=True)
+        assert (
+            page.locator(".kinlab-3d-poster").count()
+            == page.locator(f"{SOURCE}").count() - page.locator(".kinlab-3d-driven").count()
+        )
+        page.screenshot(
+            path=str(screenshots / f"3d-phone-{docname.split('/')[-1]}.png"), full_page=True
+        )
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
     finally:
@@ -243,7 +257,8 @@ def test_without_webgl_the_poster_stays(served, browser):
     # a second Chromium of the same Playwright, with WebGL off
     chromium = browser.browser_type.launch(
         executable_path=ensure_chromium(),
-        args=CHROMIUM_ARGS + ["--disable-webgl", "--disable-3d-apis"])
+        args=CHROMIUM_ARGS + ["--disable-webgl", "--disable-3d-apis"],
+    )
     try:
         page = chromium.new_page(viewport={"width": 1280, "height": 900})
         watch = _Watch(page, served)

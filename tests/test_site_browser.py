@@ -82,8 +82,9 @@ class _Watch:
         self.outside, self.failed, self.errors, self.urls = [], [], [], []
         page.on("request", self._request)
         page.on("requestfailed", lambda r: self.failed.append(f"{r.url}: {r.failure}"))
-        page.on("response",
-                lambda r: r.status >= 400 and self.failed.append(f"{r.url}: {r.status}"))
+        page.on(
+            "response", lambda r: r.status >= 400 and self.failed.append(f"{r.url}: {r.status}")
+        )
         page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
         page.on("pageerror", lambda e: self.errors.append(f"uncaught: {e}"))
 
@@ -103,7 +104,7 @@ class _Watch:
         if url.startswith("data:"):
             return
         if url.startswith("blob:"):
-            url = url[len("blob:"):]
+            url = url[len("blob:") :]
         parts = urlsplit(url)
         if parts.scheme != "http" or parts.netloc != self.origin:
             self.outside.append(request.url)
@@ -117,8 +118,10 @@ def _load_widgets(page):
         page.locator(WIDGET_BOX).first.scroll_into_view_if_needed()  # loads the widgets
         page.wait_for_function(
             "n => Array.from(document.querySelectorAll('.widget-subarea'))"
-            ".filter(e => e.querySelector('.jupyter-widgets')).length >= n", arg=views,
-            timeout=20000)
+            ".filter(e => e.querySelector('.jupyter-widgets')).length >= n",
+            arg=views,
+            timeout=20000,
+        )
     return views
 
 
@@ -159,40 +162,50 @@ def test_page_in_browser(served, browser, docname, site_built):
 
         assert page.evaluate(READ_ALL_MATH_JS) == 0, "math left untypeset in view"
         math = page.evaluate(MATH_STATE_JS)
-        assert math["typeset"] == math["math"], f"{math['math'] - math['typeset']} of " \
+        assert math["typeset"] == math["math"], (
+            f"{math['math'] - math['typeset']} of "
             f"{math['math']} math elements not typeset (MathJax loaded: {math['loaded']})"
+        )
 
         views = _load_widgets(page)
         if views:
             # the html-manager's icon font resolves next to its vendored module
-            fonts = page.evaluate("() => document.fonts.load('900 16px \"Font Awesome 5 Free\"')"
-                                  ".then(f => f.length, e => String(e))")
-            assert fonts == 1, f"the widgets' icon font did not load ({fonts}): check the " \
+            fonts = page.evaluate(
+                "() => document.fonts.load('900 16px \"Font Awesome 5 Free\"')"
+                ".then(f => f.length, e => String(e))"
+            )
+            assert fonts == 1, (
+                f"the widgets' icon font did not load ({fonts}): check the "
                 "require.config paths in book/_static/widgets-config.js"
+            )
         page.wait_for_load_state("networkidle")
 
         text = page.evaluate(VISIBLE_TEXT_JS)
         for raw in ("$$", "\\(", "\\[", "\\begin", "\\frac"):
-            assert raw not in text, f"raw TeX {raw!r} left in the text: " \
-                f"...{text[max(0, text.find(raw) - 60):text.find(raw) + 60]}..."
-        assert "$" not in text, f"a '$' left in the text: ...{text[text.find('$') - 60:][:120]}..."
+            assert raw not in text, (
+                f"raw TeX {raw!r} left in the text: "
+                f"...{text[max(0, text.find(raw) - 60) : text.find(raw) + 60]}..."
+            )
+        assert "$" not in text, f"a '$' left in the text: ...{text[text.find('$') - 60 :][:120]}..."
 
         shots = site_built.html.parent / "screenshots"
         shots.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(shots / (docname.replace("/", "__") + ".png")),
-                        full_page=True)
+        page.screenshot(path=str(shots / (docname.replace("/", "__") + ".png")), full_page=True)
 
         widgets = page.locator(".widget-subarea")
-        assert widgets.count() == views, f"{views} widget views in the page, " \
-            f"{widgets.count()} rendered"
+        assert widgets.count() == views, (
+            f"{views} widget views in the page, {widgets.count()} rendered"
+        )
         assert page.locator("img.kinlab-poster").count() == 0, "a poster outlived its widget"
         for i in range(views):
             widget = widgets.nth(i)
             widget.scroll_into_view_if_needed()
             controls = widget.locator(CONTROLS)
             assert controls.count() >= 1, f"widget {i} has no control to move"
-            no_alt = widget.evaluate("w => Array.from(w.querySelectorAll('img'))"
-                                     ".filter(im => !(im.getAttribute('alt') || '').trim()).length")
+            no_alt = widget.evaluate(
+                "w => Array.from(w.querySelectorAll('img'))"
+                ".filter(im => !(im.getAttribute('alt') || '').trim()).length"
+            )
             assert no_alt == 0, f"widget {i}: {no_alt} picture(s) without alt text"
             for j in range(controls.count()):
                 before = _figure_shot(page, widget)
@@ -250,8 +263,9 @@ def test_math_menu_and_speech_load_on_demand_offline(served, browser):
         assert watch.requested("tex-chtml.js")
         page.keyboard.press("Escape")
         for tex, built, mathjax in page.evaluate(MATHML_JS):
-            assert built == mathjax, f"the build's MathML of {tex!r} is not MathJax's:\n" \
-                f"{built}\n{mathjax}"
+            assert built == mathjax, (
+                f"the build's MathML of {tex!r} is not MathJax's:\n{built}\n{mathjax}"
+            )
         assert page.evaluate(SPEECH_JS) == "x squared"
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
@@ -299,8 +313,11 @@ def test_math_all_typeset_before_printing(served, browser):
         page.goto(served + "book/03-rotations/rotations.html", wait_until="networkidle")
         assert page.evaluate(FIRST_SCREEN_JS)["waiting"] > 0
         page.evaluate("window.dispatchEvent(new Event('beforeprint'))")
-        page.wait_for_function("() => Array.from(document.querySelectorAll('.math'))"
-                               ".every(e => e.querySelector('mjx-container'))", timeout=20000)
+        page.wait_for_function(
+            "() => Array.from(document.querySelectorAll('.math'))"
+            ".every(e => e.querySelector('mjx-container'))",
+            timeout=20000,
+        )
         page.wait_for_load_state("networkidle")
         watch.assert_clean()
     finally:
@@ -309,9 +326,11 @@ def test_math_all_typeset_before_printing(served, browser):
 
 def _typeset(page):
     """Wait until MathJax has typeset the page and math-fit.js has fitted its equations."""
-    page.wait_for_function("() => !(window.MathJax && MathJax.startup) "
-                           "|| document.documentElement.dataset.mathFit === 'done'",
-                           timeout=20000)
+    page.wait_for_function(
+        "() => !(window.MathJax && MathJax.startup) "
+        "|| document.documentElement.dataset.mathFit === 'done'",
+        timeout=20000,
+    )
 
 
 @pytest.mark.parametrize("docname", TOC)
@@ -323,10 +342,14 @@ def test_page_fits_a_phone(served, browser, docname):
         assert page.evaluate(READ_ALL_MATH_JS) == 0, "math left untypeset in view"
         _typeset(page)
         found = page.evaluate(WIDE_BLOCKS_JS)
-        assert found["wide_equations"] == [], f"{len(found['wide_equations'])} of " \
+        assert found["wide_equations"] == [], (
+            f"{len(found['wide_equations'])} of "
             f"{found['equations']} display equations too wide: {found['wide_equations'][:3]}"
-        assert found["wide_code"] == [], f"{len(found['wide_code'])} of {found['code']} code " \
+        )
+        assert found["wide_code"] == [], (
+            f"{len(found['wide_code'])} of {found['code']} code "
             f"blocks too wide: {found['wide_code'][:3]}"
+        )
     finally:
         page.close()
 
@@ -361,24 +384,27 @@ def test_heaviest_widgets_work_by_keyboard(served, browser, site_built):
         else:
             pytest.fail("the skip link to the interactive figure is not among the first 3 Tabs")
         page.keyboard.press("Enter")
-        page.wait_for_function("() => document.activeElement.closest('.widget-subarea')",
-                               timeout=20000)
+        page.wait_for_function(
+            "() => document.activeElement.closest('.widget-subarea')", timeout=20000
+        )
         widget = page.locator(".widget-subarea").first
         sliders = widget.locator(".noUi-handle").count()
         assert sliders >= 1, f"{docname}: the first widget has no slider"
         for j in range(sliders):
             focused = page.evaluate(FOCUSED_JS)
             assert "noUi-handle" in focused["cls"], f"slider {j}: focus is on {focused}"
-            assert focused["label"] and not focused["label"].isdigit(), \
+            assert focused["label"] and not focused["label"].isdigit(), (
                 f"slider {j} has no name: {focused}"
+            )
             assert focused["ring"], f"slider {j} shows no focus ring"
             before, spoken = _figure_shot(page, widget), focused["text"]
             top = page.evaluate("document.activeElement.getAttribute('aria-valuemax')")
             page.keyboard.press("ArrowLeft" if focused["now"] == top else "ArrowRight")
             page.wait_for_timeout(250)
             after = page.evaluate(FOCUSED_JS)
-            assert after["text"] != spoken and not after["text"].replace(".", "").isdigit(), \
+            assert after["text"] != spoken and not after["text"].replace(".", "").isdigit(), (
                 f"slider {j} speaks {spoken!r} then {after['text']!r}, not its readout"
+            )
             assert _figure_shot(page, widget) != before, f"slider {j}: the picture did not change"
             for _ in range(3):  # past the slider's readout (editable text) to the next slider
                 page.keyboard.press("Tab")
@@ -424,8 +450,9 @@ ICONS_JS = """() => {
 }"""
 
 
-@pytest.mark.parametrize("docname", ["book/03-rotations/rotations", "book/05-arm2r/exercise",
-                                     "search"])
+@pytest.mark.parametrize(
+    "docname", ["book/03-rotations/rotations", "book/05-arm2r/exercise", "search"]
+)
 def test_icon_fonts_hold_every_icon_drawn(served, browser, docname, site_built):
     """The cut icon fonts (grader/site/fonts.py) have a glyph for each icon a page draws, and
     are a few KB, not Font Awesome's whole 156 KB."""
@@ -446,5 +473,6 @@ def test_icon_fonts_hold_every_icon_drawn(served, browser, docname, site_built):
             font = html / d["url"].lstrip("/")
             assert font.stat().st_size < 20_000, f"{font.name}: {font.stat().st_size} bytes"
             cmaps[d["url"]] = TTFont(font).getBestCmap()
-        assert d["code"] in cmaps[d["url"]], \
+        assert d["code"] in cmaps[d["url"]], (
             f"{d['where']} draws U+{d['code']:04X}, which {d['url']} does not have"
+        )

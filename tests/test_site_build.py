@@ -90,16 +90,22 @@ def test_no_page_shows_an_error_or_a_warning_of_its_code(built):
 
 def test_site_has_only_toc_pages(built):
     """No master notebook, no stray file becomes a page: only the toc and Sphinx's own pages."""
-    pages = {p.relative_to(built.html).with_suffix("").as_posix() for p in _html_files(built.html)
-             if "_static" not in p.parts}
+    pages = {
+        p.relative_to(built.html).with_suffix("").as_posix()
+        for p in _html_files(built.html)
+        if "_static" not in p.parts
+    }
     assert pages == set(site.toc_pages()) | {"index", "genindex", "search"}
 
 
 def test_no_sources_published(built):
     html = built.html
     assert not (html / "_sources").exists()
-    sources = [p for p in html.rglob("*") if p.suffix in (".ipynb", ".md", ".py", ".txt")
-               and "_static" not in p.parts]
+    sources = [
+        p
+        for p in html.rglob("*")
+        if p.suffix in (".ipynb", ".md", ".py", ".txt") and "_static" not in p.parts
+    ]
     assert sources == [], f"source files in the site: {sources[:5]}"
     for page in _html_files(html):
         text = page.read_text(encoding="utf-8")
@@ -135,12 +141,23 @@ def test_no_external_urls_in_stylesheets(built):
 
 def test_offline_assets_are_served(built):
     static = built.html / "_static"
-    for rel in ("vendor/mathjax/tex-chtml.js", "vendor/requirejs/require.js",
-                "vendor/html-manager/embed-amd.js", "widgets-config.js", "mathjax2-bridge.js",
-                "widgets-loader.js", "math-fit.js", "site.css", "math.css",
-                "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff",
-                "frames3d.js", "vendor/three/three.module.min.js", "vendor/three/three.core.min.js",
-                "vendor/three/OrbitControls.js", "vendor/three/LICENSE"):
+    for rel in (
+        "vendor/mathjax/tex-chtml.js",
+        "vendor/requirejs/require.js",
+        "vendor/html-manager/embed-amd.js",
+        "widgets-config.js",
+        "mathjax2-bridge.js",
+        "widgets-loader.js",
+        "math-fit.js",
+        "site.css",
+        "math.css",
+        "vendor/mathjax/output/chtml/fonts/woff-v2/MathJax_Main-Regular.woff",
+        "frames3d.js",
+        "vendor/three/three.module.min.js",
+        "vendor/three/three.core.min.js",
+        "vendor/three/OrbitControls.js",
+        "vendor/three/LICENSE",
+    ):
         assert (static / rel).is_file(), rel
     assert list((static / "vendor" / "html-manager").glob("*.woff2")), "html-manager fonts missing"
 
@@ -158,15 +175,20 @@ def test_widgets_are_embedded_and_kernel_free(built):
         if not views:
             continue
         widget_pages += 1
-        assert "application/vnd.jupyter.widget-state+json" not in text, \
+        assert "application/vnd.jupyter.widget-state+json" not in text, (
             f"{page}: the widget state is in the page"
+        )
         state_file = page.with_name(page.stem + ".widgets.js")
         assert f'data-state="{state_file.name}"' in text, f"{page}: the loader misses its state"
         models = read_widget_state(state_file)["state"]
         names = {m["model_name"] for m in models.values()}
         assert "LinkModel" in names, f"{page}: widgets without jslink cannot move without a kernel"
-        views_ids = [json.loads(v)["model_id"] for v in re.findall(
-            r'<script type="application/vnd.jupyter.widget-view\+json">(.*?)</script>', text)]
+        views_ids = [
+            json.loads(v)["model_id"]
+            for v in re.findall(
+                r'<script type="application/vnd.jupyter.widget-view\+json">(.*?)</script>', text
+            )
+        ]
         assert all(v in models for v in views_ids), f"{page}: a view without its model"
         posters = re.findall(r'<img [^>]*class="jupyter-widget kinlab-poster"[^>]*>', text)
         assert len(posters) == views, f"{page}: {views} widgets, {len(posters)} posters"
@@ -181,8 +203,12 @@ def test_3d_views_ship_numbers_and_load_their_script(built):
     found = {}
     for page in _html_files(built.html):
         text = page.read_text(encoding="utf-8")
-        sources = re.findall(r'<script type="application/json" class="kinlab-3d"'
-                             r'(?: data-poster="([^"]*)")?>(.*?)</script>', text, re.S)
+        sources = re.findall(
+            r'<script type="application/json" class="kinlab-3d"'
+            r'(?: data-poster="([^"]*)")?>(.*?)</script>',
+            text,
+            re.S,
+        )
         loads = re.findall(r"<script\b[^>]*frames3d\.js[^>]*>", text)
         if not sources:
             assert loads == [], f"{page}: frames3d.js without a 3D view"
@@ -191,19 +217,37 @@ def test_3d_views_ship_numbers_and_load_their_script(built):
         assert len(loads) == 1 and "defer" in loads[0], f"{page}: {loads}"
         for poster, raw in sources:
             data = json.loads(raw)
-            assert set(data) <= {"label", "titles", "controls", "initial", "camera", "centre",
-                                 "extent", "states", "width", "aspect", "cols", "rows", "poster"}
+            assert set(data) <= {
+                "label",
+                "titles",
+                "controls",
+                "initial",
+                "camera",
+                "centre",
+                "extent",
+                "states",
+                "width",
+                "aspect",
+                "cols",
+                "rows",
+                "poster",
+            }
             assert len(data["states"]) == max(1, int(np.prod(data["controls"] or [1])))
             for state in data["states"]:
                 for item in (i for panel in state["panels"] for i in panel):
                     assert item["kind"] in ("frame", "point", "line"), item
-                    assert all(isinstance(v, (int, float)) for k in ("R", "o", "p", "a", "b")
-                               for v in item.get(k, [])), item
+                    assert all(
+                        isinstance(v, (int, float))
+                        for k in ("R", "o", "p", "a", "b")
+                        for v in item.get(k, [])
+                    ), item
             assert "def " not in raw and "import " not in raw
             if poster:
                 assert f'id="{poster}"' in text, f"{page}: no figure {poster} for its view"
-    assert found == {"book/03-rotations/rotations.html": 5,
-                     "book/04-transforms/transforms.html": 1}, found
+    assert found == {
+        "book/03-rotations/rotations.html": 5,
+        "book/04-transforms/transforms.html": 1,
+    }, found
 
 
 def _pages(html):
@@ -215,7 +259,7 @@ def _pages(html):
 
 
 def _head(text):
-    return text[:text.index("</head>")]
+    return text[: text.index("</head>")]
 
 
 def test_no_script_blocks_the_first_paint(built):
@@ -224,15 +268,20 @@ def test_no_script_blocks_the_first_paint(built):
     assert len(pages) >= len(site.toc_pages())
     for name, text in pages:
         head = _head(text)
-        blocking = [tag for tag in re.findall(r"<script\b[^>]*\bsrc=[^>]*>", head)
-                    if not re.search(r"\b(defer|async)\b", tag)
-                    and "documentation_options.js" not in tag]
+        blocking = [
+            tag
+            for tag in re.findall(r"<script\b[^>]*\bsrc=[^>]*>", head)
+            if not re.search(r"\b(defer|async)\b", tag) and "documentation_options.js" not in tag
+        ]
         assert blocking == [], f"{name}: {blocking}"
-        assert "embed-amd.js" not in head and "require.js" not in head, \
+        assert "embed-amd.js" not in head and "require.js" not in head, (
             f"{name}: the widget code loads with the page, not when a widget is near"
+        )
 
 
-MATH_ELEMENT = re.compile(r'<(span|div) class="math notranslate nohighlight"([^>]*)>(.*?)</\1>', re.S)
+MATH_ELEMENT = re.compile(
+    r'<(span|div) class="math notranslate nohighlight"([^>]*)>(.*?)</\1>', re.S
+)
 
 
 def test_math_is_typeset_by_the_build(built):
@@ -241,8 +290,9 @@ def test_math_is_typeset_by_the_build(built):
     stylesheet names is served."""
     math_pages = 0
     for name, text in _pages(built.html):
-        assert not re.search(r'<script[^>]*\bsrc="[^"]*tex-chtml\.js', text), \
+        assert not re.search(r'<script[^>]*\bsrc="[^"]*tex-chtml\.js', text), (
             f"{name} loads MathJax with the page"
+        )
         found = MATH_ELEMENT.findall(text)
         if not found:
             continue
@@ -250,11 +300,14 @@ def test_math_is_typeset_by_the_build(built):
         assert "_static/math.css" in _head(text), f"{name}: no math.css"
         for _tag, attrs, content in found:
             assert 'data-tex="' in attrs, f"{name}: a math element without its TeX: {attrs}"
-            assert "<mjx-container" in content and "<mjx-assistive-mml" in content, \
+            assert "<mjx-container" in content and "<mjx-assistive-mml" in content, (
                 f"{name}: math not typeset by the build: {content[:120]}"
+            )
             shown = re.sub(r'<span class="eqno">.*?</span>', "", content, flags=re.S).lstrip()
-            assert shown.startswith("<mjx-container") or '<script type="text/html" ' \
-                'class="kinlab-math">' in shown, f"{name}: {shown[:120]}"
+            assert (
+                shown.startswith("<mjx-container")
+                or '<script type="text/html" class="kinlab-math">' in shown
+            ), f"{name}: {shown[:120]}"
     assert math_pages >= 6, f"only {math_pages} pages with math"
     css = (built.html / "_static" / "math.css").read_text(encoding="utf-8")
     fonts = re.findall(r'url\("([^"]+)"\)', css)
@@ -275,19 +328,24 @@ def test_pages_have_descriptions_sized_images_and_named_toggles(built):
         found = re.search(r'<meta name="description" content="([^"]{30,})"', _head(text))
         assert found, f"{name}: no meta description of 30 characters or more"
         assert "\\(" not in found.group(1), f"{name}: TeX in the description {found.group(1)}"
-        unsized = [tag[:120] for tag in re.findall(r"<img\b[^>]*>", text)
-                   if not ("width=" in tag and "height=" in tag)]
+        unsized = [
+            tag[:120]
+            for tag in re.findall(r"<img\b[^>]*>", text)
+            if not ("width=" in tag and "height=" in tag)
+        ]
         assert unsized == [], f"{name}: images without a size: {unsized[:2]}"
-        figures = re.findall(r'(<a [^>]*href="([^"]+)">)?<img [^>]*src="([^"]*_images/[^"]+)"',
-                             text)
+        figures = re.findall(
+            r'(<a [^>]*href="([^"]+)">)?<img [^>]*src="([^"]*_images/[^"]+)"', text
+        )
         unlinked = [src for link, href, src in figures if href != src]
         assert unlinked == [], f"{name}: figures without a full-size link: {unlinked[:2]}"
         unnamed = re.findall(r"<summary>(?:(?!</summary>).)*?</summary>", text, re.S)
         unnamed = [s for s in unnamed if not re.sub(r"<[^>]+>", "", s).strip()]
         assert unnamed == [], f"{name}: {len(unnamed)} <summary> without a name"
         fields = re.findall(r'<button class="btn search-button-field[^>]*>', text)
-        assert fields and not any("aria-label" in b for b in fields), f"{name}: the search " \
-            "field's name (aria-label) does not match its visible text"
+        assert fields and not any("aria-label" in b for b in fields), (
+            f"{name}: the search field's name (aria-label) does not match its visible text"
+        )
 
 
 def test_vendor_assets_is_idempotent(built):
@@ -301,9 +359,12 @@ def test_dependency_change_refreshes_outputs(tmp_path):
 
     Also shows the problem is real: plain ``jupyter-book build`` (cache mode) keeps the old output.
     """
-    root = _one_page_project(tmp_path, "# Probe\n\n```{code-cell} python3\n"
-                                       "from kinlab._probe import VALUE\n"
-                                       "print('value=' + VALUE)\n```\n")
+    root = _one_page_project(
+        tmp_path,
+        "# Probe\n\n```{code-cell} python3\n"
+        "from kinlab._probe import VALUE\n"
+        "print('value=' + VALUE)\n```\n",
+    )
     probe = root / "book" / "kinlab" / "_probe.py"
     page = root / "_build" / "html" / "book" / "probe.html"
 
@@ -312,9 +373,20 @@ def test_dependency_change_refreshes_outputs(tmp_path):
     assert first.refreshed and "value=alpha" in page.read_text()
 
     probe.write_text('VALUE = "beta"\n')
-    plain = subprocess.run([sys.executable, "-c", "from jupyter_book.cli.main import main; main()",
-                            "build", str(root), "-q"], cwd=root, capture_output=True, text=True,
-                           env=_env(root))
+    plain = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "from jupyter_book.cli.main import main; main()",
+            "build",
+            str(root),
+            "-q",
+        ],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        env=_env(root),
+    )
     assert plain.returncode == 0, plain.stdout + plain.stderr
     assert "value=alpha" in page.read_text(), "plain jupyter-book should ship the old output"
 
@@ -341,10 +413,14 @@ def test_static_change_reaches_the_site(tmp_path):
     assert served.read_text().endswith("/* edited by the test */\n")
 
 
-@pytest.mark.parametrize("code, message", [
-    ("raise RuntimeError('boom in probe')", "boom in probe"),
-    ("import sys\nprint('a warning', file=sys.stderr)", "stderr was found in the cell outputs"),
-], ids=["exception", "stderr"])
+@pytest.mark.parametrize(
+    "code, message",
+    [
+        ("raise RuntimeError('boom in probe')", "boom in probe"),
+        ("import sys\nprint('a warning', file=sys.stderr)", "stderr was found in the cell outputs"),
+    ],
+    ids=["exception", "stderr"],
+)
 def test_notebook_problem_fails_the_build(tmp_path, code, message):
     """An error in a page, or stderr in its output (a warning shown to readers), fails the build."""
     root = _one_page_project(tmp_path, f"# Broken\n\n```{{code-cell}} python3\n{code}\n```\n")
@@ -373,10 +449,16 @@ def test_another_checkout_is_refused_by_the_exercise_extension(tmp_path):
     root = site.copy_project(tmp_path / "other")  # keeps grader.site.exercises in _config.yml
     shutil.rmtree(root / "grader")  # a book without a grader of its own: this one's is imported
     before = {p: p.stat().st_mtime_ns for n in ASSIGNMENTS for p in view_paths(n) if p.exists()}
-    done = subprocess.run([str(Path(sys.executable).with_name("jupyter-book")), "build", str(root),
-                           "-W", "-q"], cwd=tmp_path, capture_output=True, text=True)
+    done = subprocess.run(
+        [str(Path(sys.executable).with_name("jupyter-book")), "build", str(root), "-W", "-q"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
     assert done.returncode != 0
-    assert f"the book in {root} is built with the grader package of {site.REPO}" in \
-        done.stdout + done.stderr, (done.stdout + done.stderr)[-2000:]
+    assert (
+        f"the book in {root} is built with the grader package of {site.REPO}"
+        in done.stdout + done.stderr
+    ), (done.stdout + done.stderr)[-2000:]
     after = {p: p.stat().st_mtime_ns for p in before}
     assert after == before, "the exercises of this checkout were rewritten"

@@ -27,7 +27,12 @@ def _shared_module(name="test_site_browser"):
 
 _shared = _shared_module()
 CONTROLS, _figure_shot, _load_widgets, _move, _Watch = (
-    _shared.CONTROLS, _shared._figure_shot, _shared._load_widgets, _shared._move, _shared._Watch)
+    _shared.CONTROLS,
+    _shared._figure_shot,
+    _shared._load_widgets,
+    _shared._move,
+    _shared._Watch,
+)
 
 pytestmark = pytest.mark.slow
 
@@ -71,8 +76,9 @@ def test_widget_changes_when_driven(served, browser, name, docname, alt, n_contr
             after = _figure_shot(page, widget)
             assert before != after, f"moving control {j} left the picture unchanged"
             shown.append(widget.evaluate(SHOWN_ALT_JS))
-            assert len(shown[-1]) == 1 and shown[-1] != shown[-2], \
+            assert len(shown[-1]) == 1 and shown[-1] != shown[-2], (
                 f"control {j}: not exactly one other frame shown: {shown[-1]}"
+            )
             widget.screenshot(path=str(folder / f"{name}-moved-{j}.png"))
         page.wait_for_load_state("networkidle")
         watch.assert_clean()

@@ -12,7 +12,7 @@ from solutions.steered import car_velocity, drive_segments, tricycle_velocity
 @given(v=st.floats(-2, 2), alpha=st.floats(-np.pi / 2, np.pi / 2), L=st.floats(0.1, 3))
 def test_tricycle_front_wheel_rolls_along_itself_and_does_not_slide(v, alpha, L):
     v_body, omega = tricycle_velocity(v, alpha, L)
-    front = np.array([v_body, L * omega])               # the front wheel's velocity in {R}
+    front = np.array([v_body, L * omega])  # the front wheel's velocity in {R}
     along = np.array([np.cos(alpha), np.sin(alpha)])
     assert front @ along == pytest.approx(v, abs=1e-12)  # it rolls at its own speed
     assert front @ [-along[1], along[0]] == pytest.approx(0.0, abs=1e-12)  # and never slides
@@ -21,8 +21,11 @@ def test_tricycle_front_wheel_rolls_along_itself_and_does_not_slide(v, alpha, L)
 def test_car_and_tricycle_agree_where_the_same_wheel_speed_means_the_same_motion():
     # a rear-driven car at v and a tricycle whose front wheel does v / cos(alpha): one motion
     alpha = np.linspace(-1.2, 1.2, 7)
-    np.testing.assert_allclose(car_velocity(1.0, alpha, 2.0),
-                               tricycle_velocity(1.0 / np.cos(alpha), alpha, 2.0), atol=1e-12)
+    np.testing.assert_allclose(
+        car_velocity(1.0, alpha, 2.0),
+        tricycle_velocity(1.0 / np.cos(alpha), alpha, 2.0),
+        atol=1e-12,
+    )
 
 
 def test_car_refuses_a_wheel_turned_across_and_segments_must_match():

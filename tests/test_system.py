@@ -17,23 +17,29 @@ def test_a_present_program_is_found_without_installing(monkeypatch):
 
 def test_not_root_fails_with_the_command(monkeypatch):
     monkeypatch.setattr(system.os, "geteuid", lambda: 1000)
-    with pytest.raises(system.SetupError, match="only root can install it: run `apt-get update && "
-                       "apt-get install -y --no-install-recommends kinlab-test-tool` as root"):
+    with pytest.raises(
+        system.SetupError,
+        match="only root can install it: run `apt-get update && "
+        "apt-get install -y --no-install-recommends kinlab-test-tool` as root",
+    ):
         system.ensure(MISSING)
 
 
 def test_no_apt_get_fails_with_the_command(monkeypatch):
     monkeypatch.setattr(system.os, "geteuid", lambda: 0)
     monkeypatch.setattr(system.shutil, "which", lambda name: None)
-    with pytest.raises(system.SetupError, match="there is no apt-get.*apt-get install -y "
-                       "--no-install-recommends kinlab-test-tool"):
+    with pytest.raises(
+        system.SetupError,
+        match="there is no apt-get.*apt-get install -y --no-install-recommends kinlab-test-tool",
+    ):
         system.ensure(MISSING)
 
 
 def test_the_install_is_announced_before_it_runs(monkeypatch, caplog):
     monkeypatch.setattr(system.os, "geteuid", lambda: 0)
-    monkeypatch.setattr(system.shutil, "which", lambda name: f"/usr/bin/{name}"
-                        if name == "apt-get" else None)
+    monkeypatch.setattr(
+        system.shutil, "which", lambda name: f"/usr/bin/{name}" if name == "apt-get" else None
+    )
     seen = []
 
     def fake_run(cmd, **kwargs):
@@ -41,8 +47,10 @@ def test_the_install_is_announced_before_it_runs(monkeypatch, caplog):
         return subprocess.CompletedProcess(cmd, 0, "", "")
 
     monkeypatch.setattr(system.subprocess, "run", fake_run)
-    with caplog.at_level(logging.INFO, logger="grader.system"), \
-            pytest.raises(system.SetupError, match="still not executable"):
+    with (
+        caplog.at_level(logging.INFO, logger="grader.system"),
+        pytest.raises(system.SetupError, match="still not executable"),
+    ):
         system.ensure(MISSING)  # the fake apt-get installs nothing
     assert [cmd for cmd, _ in seen] == system.apt_commands(MISSING)
     announced = seen[0][1]
@@ -55,6 +63,9 @@ def test_no_npm_fails_with_the_command(monkeypatch, tmp_path):
     from grader.site.build import ASSETS, REPO
 
     monkeypatch.setattr(system.shutil, "which", lambda name: None)
-    with pytest.raises(system.SetupError, match=r"npm was not found.*mathjax@.*"
-                       r"apt-get install -y nodejs npm.*python -m grader setup"):
+    with pytest.raises(
+        system.SetupError,
+        match=r"npm was not found.*mathjax@.*"
+        r"apt-get install -y nodejs npm.*python -m grader setup",
+    ):
         system.npm_ci(REPO / ASSETS, tmp_path)

@@ -168,8 +168,10 @@ def _mount_script(paths, hold):
             lines.append(f"mount --bind {shlex.quote(path)} {shlex.quote(spot)}")
         lines.append(f"mount -t tmpfs -o mode=755 tmpfs {shlex.quote(parent)}")
         for path, spot in zip(below, held):
-            lines += [f"mkdir -p {shlex.quote(path)}",
-                      f"mount --move {shlex.quote(spot)} {shlex.quote(path)}"]
+            lines += [
+                f"mkdir -p {shlex.quote(path)}",
+                f"mount --move {shlex.quote(spot)} {shlex.quote(path)}",
+            ]
     return lines
 
 
@@ -190,11 +192,34 @@ class User:
     def run(self, *argv, timeout=900):
         """Run ``argv`` as this user (no capabilities, a clean environment, cwd the checkout)."""
         script = " && ".join([*self.mounts, 'exec "$@"'])
-        env = [f"HOME={self.home}", "PATH=/usr/bin:/bin", "LANG=C.UTF-8",
-               "PYTHONDONTWRITEBYTECODE=1", "MPLBACKEND=Agg"]
-        cmd = ["unshare", "--mount", "--propagation", "private", "--", "sh", "-c", script, "sh",
-               "setpriv", f"--reuid={self.uid}", f"--regid={self.gid}", "--clear-groups",
-               "--inh-caps=-all", "--", "env", "-i", *env, *argv]
+        env = [
+            f"HOME={self.home}",
+            "PATH=/usr/bin:/bin",
+            "LANG=C.UTF-8",
+            "PYTHONDONTWRITEBYTECODE=1",
+            "MPLBACKEND=Agg",
+        ]
+        cmd = [
+            "unshare",
+            "--mount",
+            "--propagation",
+            "private",
+            "--",
+            "sh",
+            "-c",
+            script,
+            "sh",
+            "setpriv",
+            f"--reuid={self.uid}",
+            f"--regid={self.gid}",
+            "--clear-groups",
+            "--inh-caps=-all",
+            "--",
+            "env",
+            "-i",
+            *env,
+            *argv,
+        ]
         return subprocess.run(cmd, capture_output=True, timeout=timeout, cwd=ROOT)
 
     def python(self, *argv, timeout=900):
@@ -208,15 +233,28 @@ def user():
     if shutil.which("unshare") is None or shutil.which("setpriv") is None:
         pytest.skip("needs util-linux's unshare and setpriv")
     name = f"kinlab-t{secrets.token_hex(4)}"
-    subprocess.run(["useradd", "--system", "--no-create-home", "--home-dir", "/nonexistent",
-                    "--shell", "/usr/sbin/nologin", name], check=True, capture_output=True)
+    subprocess.run(
+        [
+            "useradd",
+            "--system",
+            "--no-create-home",
+            "--home-dir",
+            "/nonexistent",
+            "--shell",
+            "/usr/sbin/nologin",
+            name,
+        ],
+        check=True,
+        capture_output=True,
+    )
     home = tempfile.mkdtemp(prefix="kinlab-unpriv-")
     who = None
     try:
         who = User(name, home)
         os.chown(home, who.uid, who.gid)
-        bwrap = who.run(sandbox.ensure_bwrap(), "--unshare-user", "--ro-bind", "/", "/", "true",
-                        timeout=60)
+        bwrap = who.run(
+            sandbox.ensure_bwrap(), "--unshare-user", "--ro-bind", "/", "/", "true", timeout=60
+        )
         if bwrap.returncode != 0:
             pytest.skip(f"unprivileged bubblewrap does not work here: {bwrap.stderr!r}")
         yield who
@@ -230,13 +268,19 @@ def user():
 
 def test_the_grader_runs_unprivileged(user):
     """The user has no capability, its sandboxes' processes are capped per sandbox."""
-    done = user.python("-c", "import os\nprint(os.getuid(), [l for l in open('/proc/self/status')"
-                             " if l.startswith('CapEff')][0].split()[1])")
+    done = user.python(
+        "-c",
+        "import os\nprint(os.getuid(), [l for l in open('/proc/self/status')"
+        " if l.startswith('CapEff')][0].split()[1])",
+    )
     assert done.stdout.decode().split() == [str(user.uid), "0000000000000000"], done
-    code = ("import resource; print(resource.getrlimit(resource.RLIMIT_NPROC))")
-    done = user.python("-c", f"from grader.grade import sandbox; print(sandbox.process_cap()); "
-                             f"print(sandbox.run([sandbox.python_path(), '-I', '-S', '-c', "
-                             f"{code!r}]).stdout.decode())")
+    code = "import resource; print(resource.getrlimit(resource.RLIMIT_NPROC))"
+    done = user.python(
+        "-c",
+        f"from grader.grade import sandbox; print(sandbox.process_cap()); "
+        f"print(sandbox.run([sandbox.python_path(), '-I', '-S', '-c', "
+        f"{code!r}]).stdout.decode())",
+    )
     cap, limit = done.stdout.decode().split("\n")[:2]
     assert cap in ("user namespace", "None"), done
     if cap == "user namespace":
@@ -245,25 +289,54 @@ def test_the_grader_runs_unprivileged(user):
 
 
 def _notebook(cells):
-    sources = ['import otter\ngrader = otter.Notebook("rotations.ipynb")', *cells,
-               'grader.check_all()']
-    return {"cells": [{"cell_type": "code", "metadata": {}, "execution_count": None,
-                       "outputs": [], "source": s} for s in sources],
-            "metadata": {"kernelspec": {"display_name": "Python 3", "language": "python",
-                                        "name": "python3"},
-                         "otter": {"assignment_name": "rotations"}},
-            "nbformat": 4, "nbformat_minor": 5}
+    sources = [
+        'import otter\ngrader = otter.Notebook("rotations.ipynb")',
+        *cells,
+        "grader.check_all()",
+    ]
+    return {
+        "cells": [
+            {
+                "cell_type": "code",
+                "metadata": {},
+                "execution_count": None,
+                "outputs": [],
+                "source": s,
+            }
+            for s in sources
+        ],
+        "metadata": {
+            "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+            "otter": {"assignment_name": "rotations"},
+        },
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
 
 
 def _code_cells(path):
     nb = json.loads(path.read_text())
-    return ["".join(c["source"]) if isinstance(c["source"], list) else c["source"]
-            for c in nb["cells"] if c["cell_type"] == "code"]
+    return [
+        "".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+        for c in nb["cells"]
+        if c["cell_type"] == "code"
+    ]
 
 
 def _grade(user, folder, out, jobs):
-    done = user.python("-m", "grader", "grade", "rotations", str(folder), "--out", str(out),
-                       "--jobs", str(jobs), "--timeout", "20")
+    done = user.python(
+        "-m",
+        "grader",
+        "grade",
+        "rotations",
+        str(folder),
+        "--out",
+        str(out),
+        "--jobs",
+        str(jobs),
+        "--timeout",
+        "20",
+    )
     assert done.returncode in (0, 1), done.stderr.decode()[-3000:]
     with open(out / "gradebook.csv", newline="") as f:
         return {Path(r["submission"]).stem: r for r in csv.DictReader(f)}, done.stderr.decode()
@@ -298,8 +371,11 @@ def test_fork_bomb_beside_honest_files(graded):
     assert alone["correct"]["total"] == alone["correct"]["possible"], alone["correct"]
     for name in honest:
         assert alone[name]["status"] == "graded", alone[name]
-        assert (crowd[name]["status"], crowd[name]["total"], crowd[name]["detail"]) == \
-               (alone[name]["status"], alone[name]["total"], alone[name]["detail"]), name
+        assert (crowd[name]["status"], crowd[name]["total"], crowd[name]["detail"]) == (
+            alone[name]["status"],
+            alone[name]["total"],
+            alone[name]["detail"],
+        ), name
     assert crowd["fork_bomb"]["status"] != "graded" and float(crowd["fork_bomb"]["total"]) == 0
     assert "could not" not in log, log  # no sandbox of the run failed to start
 
@@ -336,8 +412,10 @@ def test_first_worker_that_cannot_fork_could_not_start(user):
     done = user.python("-c", HELPER, "no-fork", "x = 1")
     result = json.loads(done.stdout)
     if result["cap"] != "user namespace":
-        pytest.skip("processes are not capped per sandbox here: the first fork cannot be made "
-                    "to fail without starving the machine")
+        pytest.skip(
+            "processes are not capped per sandbox here: the first fork cannot be made "
+            "to fail without starving the machine"
+        )
     report = json.loads(result["channel"])
     assert "could not fork" in report["could_not_start"], report
     assert "/" not in report["could_not_start"] and report["crashes"] == [], report

@@ -16,7 +16,9 @@ from grader.bank.cases import write_cases
 from kinlab.checks import check_cases, decode, evaluate, judge
 
 ROOT = Path(__file__).resolve().parent.parent
-VALUES = [(a, q) for a, qs in ((a.name, a.value_questions) for a in ASSIGNMENTS.values()) for q in qs]
+VALUES = [
+    (a, q) for a, qs in ((a.name, a.value_questions) for a in ASSIGNMENTS.values()) for q in qs
+]
 
 
 def master_answers(name):
@@ -62,7 +64,9 @@ def test_every_misconception_is_named(name, question):
         for mistake in case["mistakes"]:
             message = named(case, decode(mistake["value"]))
             assert f"likely mistake ({mistake['name']})" in message, (case["id"], message)
-            with pytest.raises(AssertionError, match=re.escape(f"likely mistake ({mistake['name']})")):
+            with pytest.raises(
+                AssertionError, match=re.escape(f"likely mistake ({mistake['name']})")
+            ):
                 check_cases({case["function"]: decode(mistake["value"])}, [case], REFERENCE)
 
 
@@ -98,9 +102,15 @@ def test_a_misconception_is_named_only_where_it_explains_the_whole_answer(name, 
                     answer[part[0]] = wrong[part[0]]
                 text = named(case, answer)
                 assert f"({mistake['name']})" not in text, (case["id"], part, text)
-                assert any(w in text for w in ("chosen but not right", "right but not chosen",
-                                                "wrong: entr", "likely mistake (")), \
-                    (case["id"], part, text)  # where it is wrong, or a mistake that fits it all
+                assert any(
+                    w in text
+                    for w in (
+                        "chosen but not right",
+                        "right but not chosen",
+                        "wrong: entr",
+                        "likely mistake (",
+                    )
+                ), (case["id"], part, text)  # where it is wrong, or a mistake that fits it all
                 checked += 1
             if plus is not None:
                 assert f"({mistake['name']})" in named(case, plus), (case["id"], "plus one")
@@ -120,13 +130,19 @@ def test_student_forms_are_accepted():
     """Sets, lists and tuples of letters in any order and case; lists or tuples of numbers."""
     answers = master_answers("odometry")
     case = next(c for c in all_cases("odometry")["holonomic"] if c["hidden"])
-    for answer in (answers["holonomic"], sorted(answers["holonomic"], reverse=True),
-                   tuple(a.lower() for a in answers["holonomic"])):
+    for answer in (
+        answers["holonomic"],
+        sorted(answers["holonomic"], reverse=True),
+        tuple(a.lower() for a in answers["holonomic"]),
+    ):
         assert judge(case, evaluate(answer, case)).passed, answer
     case = next(c for c in all_cases("arm2r")["ik_solutions"] if c["hidden"])
     assert judge(case, evaluate(tuple(master_answers("arm2r")["ik_solutions"]), case)).passed
-    form = next(c for c in all_cases("arm2r")["ik_solutions"] if c["compare"]["how"] == "form"
-                and c["function"] == "ik_solutions")
+    form = next(
+        c
+        for c in all_cases("arm2r")["ik_solutions"]
+        if c["compare"]["how"] == "form" and c["function"] == "ik_solutions"
+    )
     assert "should be a list of 6 numbers" in named(form, [1, 2])
 
 
@@ -134,10 +150,17 @@ def test_student_forms_are_accepted():
 # Issue 23: numpy scalars, np.int64 counts and the tuple that wheel_speeds returns were refused as
 # "not numbers"; after the form is accepted, the value check names the real mistake.
 
+
 def case_of(case_id):
     name = case_id.rsplit("-", 1)[0]
-    return next(c for a in ASSIGNMENTS for q in ASSIGNMENTS[a].value_questions if q == name
-                for c in all_cases(a)[q] if c["id"] == case_id)
+    return next(
+        c
+        for a in ASSIGNMENTS
+        for q in ASSIGNMENTS[a].value_questions
+        if q == name
+        for c in all_cases(a)[q]
+        if c["id"] == case_id
+    )
 
 
 def told(case_id, value):
@@ -153,8 +176,10 @@ def test_numpy_scalars_in_a_list_are_an_origin():
     """origin_B_in_A = list(T_AB[:3, 3]): numpy floats in a list, as indexing gives them."""
     answer = list(T_AB[:3, 3])
     assert type(answer[0]) is np.float64
-    assert told("origins-1", answer) == (True, "origin_B_in_A: the form is right (the value is "
-                                               "checked by the autograder)")
+    assert told("origins-1", answer) == (
+        True,
+        "origin_B_in_A: the form is right (the value is checked by the autograder)",
+    )
     assert told("origins-3", answer)[0]
     assert told("origins-3", tuple(answer))[0] and told("origins-3", T_AB[:3, 3])[0]
     passed, message = told("origins-3", list(np.linalg.inv(T_AB)[:3, 3]))  # the inverse's p
@@ -168,21 +193,27 @@ def test_numpy_integers_are_counts_and_a_bool_is_not():
     assert told("ik_solutions-1", [np.int64(2), np.int64(1), np.int64(0)])[0]
     passed, message = told("mobile_dof-5", np.int64(2))  # the motors counted
     assert not passed and "likely mistake (ways to drive it counted)" in message
-    assert told("mobile_dof-1", True) == (False, "dof_epuck: should be a whole number from 0 to "
-                                                 "20; you gave True: True and False are not "
-                                                 "numbers here")
+    assert told("mobile_dof-1", True) == (
+        False,
+        "dof_epuck: should be a whole number from 0 to "
+        "20; you gave True: True and False are not "
+        "numbers here",
+    )
     assert not told("mobile_dof-5", True)[0] and not told("mobile_dof-5", np.True_)[0]
     assert told("mobile_dof-1", [np.int64(3)])[1].endswith(
-        "you gave a list of 1 number: write the number alone")
+        "you gave a list of 1 number: write the number alone"
+    )
     assert told("mobile_dof-1", 2.5)[1].endswith("you gave 2.5")
     assert told("mobile_dof-1", 25)[1].endswith("from 0 to 20; you gave 25")
-    assert told("mobile_dof-1", "3")[1].endswith("you gave the text '3': write numbers without "
-                                                 "quotes")
+    assert told("mobile_dof-1", "3")[1].endswith(
+        "you gave the text '3': write numbers without quotes"
+    )
 
 
 def test_a_tuple_from_wheel_speeds_is_two_numbers_and_its_real_error_is_told():
     """circle_wheels = wheel_speeds(...), as the prompt suggests: a tuple of numpy floats."""
     from solutions.diffdrive import wheel_speeds
+
     v, radius = 0.1, 0.2
     right = wheel_speeds(v, v / radius, 0.0205, 0.052)
     assert type(right) is tuple and type(right[0]) is np.float64
@@ -202,22 +233,28 @@ def test_a_tuple_from_wheel_speeds_is_two_numbers_and_its_real_error_is_told():
 
 def test_a_refusal_says_what_to_change():
     assert told("circle_wheels-2", (2.5659, 2.3122, 1.0)) == (
-        False, "circle_wheels_cw: should be a list of 2 numbers, e.g. [0.5, -0.3]; you gave 3 "
-               "numbers: [2.5659, 2.3122, 1]")
+        False,
+        "circle_wheels_cw: should be a list of 2 numbers, e.g. [0.5, -0.3]; you gave 3 "
+        "numbers: [2.5659, 2.3122, 1]",
+    )
     assert told("circle_wheels-2", 2.5659)[1].endswith("you gave the single number 2.5659")
     assert told("circle_wheels-2", [2.5659, True])[1].endswith(
-        "you gave a list whose item 1 is True: True and False are not numbers here")
+        "you gave a list whose item 1 is True: True and False are not numbers here"
+    )
     assert told("circle_wheels-2", [2.5659, None])[1].endswith(
-        "you gave a list whose item 1 is None, not a number")
+        "you gave a list whose item 1 is None, not a number"
+    )
     assert told("circle_wheels-2", {2.5659, 2.3122})[1].endswith(
-        "you gave a set: a set has no order, write a list [...] instead")
+        "you gave a set: a set has no order, write a list [...] instead"
+    )
     assert told("circle_wheels-2", (np.array([2.5]), np.array([2.3])))[1].endswith(
-        "you gave an array of shape (2, 1): flatten it with np.ravel(...)")
+        "you gave an array of shape (2, 1): flatten it with np.ravel(...)"
+    )
     assert told("circle_wheels-2", [2.5, np.nan])[1] == (
-        "circle_wheels_cw: contains NaN or infinity: [2.5, nan]; give finite numbers")
+        "circle_wheels_cw: contains NaN or infinity: [2.5, nan]; give finite numbers"
+    )
     assert told("R_AB_drawn-1", [[0, 0, -1], [-1, 0, 0], [0, 1, 0]])[0]  # rows as lists
-    assert told("R_AB_drawn-1", np.zeros(9))[1].endswith(
-        "reshape it with np.reshape(..., (3, 3))")
+    assert told("R_AB_drawn-1", np.zeros(9))[1].endswith("reshape it with np.reshape(..., (3, 3))")
     assert "put the options in a set, e.g. {'B'}" in told("dof-2", "B")[1]
 
 
@@ -231,8 +268,13 @@ def numeric_forms(value):
     return forms
 
 
-NUMERIC = [c for a in ASSIGNMENTS for q in ASSIGNMENTS[a].value_questions for c in all_cases(a)[q]
-           if c["expect"].get("kind") in ("array", "number")]
+NUMERIC = [
+    c
+    for a in ASSIGNMENTS
+    for q in ASSIGNMENTS[a].value_questions
+    for c in all_cases(a)[q]
+    if c["expect"].get("kind") in ("array", "number")
+]
 
 
 @pytest.mark.parametrize("case", NUMERIC, ids=lambda c: c["id"])
@@ -248,16 +290,21 @@ def test_every_numeric_answer_passes_in_every_form_and_its_mistakes_still_show(c
         assert judge(case, evaluate(form, case)).passed, (case["id"], form)
     for mistake in case["mistakes"]:
         wrong = decode(mistake["value"])
-        for form in ([np.float64(wrong)] if isinstance(wrong, float) else numeric_forms(wrong)):
+        for form in [np.float64(wrong)] if isinstance(wrong, float) else numeric_forms(wrong):
             assert f"likely mistake ({mistake['name']})" in named(case, form), (case["id"], form)
     bools = True if isinstance(want, float) else np.ones(want.shape, bool).tolist()
     assert "True and False are not numbers here" in named(case, bools)
 
 
-FORM_PAIRS = [(public, hidden) for a in ASSIGNMENTS for q in ASSIGNMENTS[a].value_questions
-              for public in all_cases(a)[q] if public["compare"]["how"] == "form"
-              for hidden in all_cases(a)[q] if hidden["hidden"]
-              and hidden["function"] == public["function"]]
+FORM_PAIRS = [
+    (public, hidden)
+    for a in ASSIGNMENTS
+    for q in ASSIGNMENTS[a].value_questions
+    for public in all_cases(a)[q]
+    if public["compare"]["how"] == "form"
+    for hidden in all_cases(a)[q]
+    if hidden["hidden"] and hidden["function"] == public["function"]
+]
 
 
 @pytest.mark.parametrize("public, hidden", FORM_PAIRS, ids=lambda c: c["id"])
@@ -266,8 +313,22 @@ def test_the_public_form_and_the_hidden_value_check_agree_on_the_form(public, hi
     (never "should be ..."); what it refuses, the hidden case refuses with the same words."""
     shape = np.shape(decode(hidden["expect"]))
     numbers = np.full(shape, 1.0) if shape else 1.0
-    attempts = [numbers, np.float64(2.0), [1.0], True, "1", [True] * 2, (1.0,) * 7, {"A"},
-                ["A", "b"], "A", [[1.0] * 3] * 3, [1.0, None, 2.0], np.int64(4), 40]
+    attempts = [
+        numbers,
+        np.float64(2.0),
+        [1.0],
+        True,
+        "1",
+        [True] * 2,
+        (1.0,) * 7,
+        {"A"},
+        ["A", "b"],
+        "A",
+        [[1.0] * 3] * 3,
+        [1.0, None, 2.0],
+        np.int64(4),
+        40,
+    ]
     if shape:
         attempts += [tuple(np.ravel(numbers)), list(np.ravel(numbers).astype(np.int64))]
     for attempt in attempts:
@@ -278,9 +339,9 @@ def test_the_public_form_and_the_hidden_value_check_agree_on_the_form(public, hi
             continue
         assert not value.passed, (attempt, value.message)
         gave = form.message.partition("; you gave ")[2]  # what is wrong with it, what to change
-        assert gave in value.message or (public["compare"]["type"] == "count" and
-                                         value.message.endswith("is not the answer")), \
-            (attempt, form.message, value.message)
+        assert gave in value.message or (
+            public["compare"]["type"] == "count" and value.message.endswith("is not the answer")
+        ), (attempt, form.message, value.message)
 
 
 def test_value_questions_are_a_fifth_of_the_points_and_in_every_assignment():
@@ -298,31 +359,52 @@ def test_value_questions_are_a_fifth_of_the_points_and_in_every_assignment():
 
 # --------------------------------------------------------------------------- what students see
 
+
 def test_hidden_answers_are_in_no_public_case(tmp_path):
     """A variable whose public case checks only the form: its answer and its mistakes are in the
     hidden cases only; the public file holds nothing but the form."""
     for name in ASSIGNMENTS:
         questions = all_cases(name)
-        public = json.loads(write_cases(name, questions, tmp_path / f"{name}.json",
-                                        hidden=False).read_text())["questions"]
+        public = json.loads(
+            write_cases(name, questions, tmp_path / f"{name}.json", hidden=False).read_text()
+        )["questions"]
         for cases in public.values():
             for case in cases:
                 if case.get("kind") == "value" and case["compare"]["how"] == "form":
                     assert case["expect"] == {"kind": "form"} and case["mistakes"] == []
-                    assert set(case["compare"]) <= {"how", "type", "options", "length", "shape",
-                                                     "low", "high"}
-        form_only = {c["function"] for cases in public.values() for c in cases
-                     if c.get("kind") == "value" and c["compare"]["how"] == "form"}
-        value_checked = {c["function"] for cases in public.values() for c in cases
-                         if c.get("kind") == "value" and c["compare"]["how"] != "form"}
+                    assert set(case["compare"]) <= {
+                        "how",
+                        "type",
+                        "options",
+                        "length",
+                        "shape",
+                        "low",
+                        "high",
+                    }
+        form_only = {
+            c["function"]
+            for cases in public.values()
+            for c in cases
+            if c.get("kind") == "value" and c["compare"]["how"] == "form"
+        }
+        value_checked = {
+            c["function"]
+            for cases in public.values()
+            for c in cases
+            if c.get("kind") == "value" and c["compare"]["how"] != "form"
+        }
         assert not form_only & value_checked, name
 
 
 @pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_student_notebook_holds_no_answer(name):
-    blank = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "blank.ipynb").read_text())
+    blank = json.loads(
+        (ROOT / "grader" / "exercises" / "samples" / name / "blank.ipynb").read_text()
+    )
     answers = master_answers(name)
-    variables = {c["function"] for q in ASSIGNMENTS[name].value_questions for c in all_cases(name)[q]}
+    variables = {
+        c["function"] for q in ASSIGNMENTS[name].value_questions for c in all_cases(name)[q]
+    }
     cells = ["".join(c["source"]) for c in blank["cells"] if c["cell_type"] == "code"]
     for variable in variables:
         assert f"{variable} = ...\n" in "\n".join(cells) + "\n", variable
@@ -330,6 +412,7 @@ def test_student_notebook_holds_no_answer(name):
 
 
 # --------------------------------------------------------------------------- the batch grader
+
 
 def wrong_rounds(name):
     """Notebook cells that assign misconceptions' answers: round k gives one variable of each
@@ -343,22 +426,32 @@ def wrong_rounds(name):
     rounds = []
     for k in range(max(len(v) for v in by_group.values())):
         chosen = [found[k] for found in by_group.values() if k < len(found)]
-        source = "\n".join(f"{case['function']} = {literal(decode(m['value']))}"
-                           for case, m in chosen)
+        source = "\n".join(
+            f"{case['function']} = {literal(decode(m['value']))}" for case, m in chosen
+        )
         rounds.append((source, {(case["id"], m["name"]) for case, m in chosen}))
     return rounds
 
 
 @pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_batch_grader_names_the_same_misconceptions(tmp_path, name):
-    correct = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text())
+    correct = json.loads(
+        (ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text()
+    )
     subs = tmp_path / "subs"
     subs.mkdir()
     rounds = wrong_rounds(name)
     for k, (source, _) in enumerate(rounds):
         nb = json.loads(json.dumps(correct))
-        nb["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [],
-                            "execution_count": None, "source": source})
+        nb["cells"].append(
+            {
+                "cell_type": "code",
+                "metadata": {},
+                "outputs": [],
+                "execution_count": None,
+                "source": source,
+            }
+        )
         (subs / f"wrong{k}.ipynb").write_text(json.dumps(nb))
     (subs / "correct.ipynb").write_text(json.dumps(correct))
     run = batch.grade(name, [subs], tmp_path / "out", jobs=2, progress=False, summary=False)
@@ -378,18 +471,31 @@ def test_batch_grader_names_the_same_misconceptions(tmp_path, name):
 def test_otter_gives_the_same_scores_on_wrong_values(tmp_path, build_dir):
     """otter's own grading of a notebook with wrong values agrees with the batch grader."""
     from grader.site.exercises import refresh
+
     name = "arm2r"
     refresh(build_dir)
     zip_path = build_dir / "autograder" / f"{name}-autograder.zip"
-    correct = json.loads((ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text())
+    correct = json.loads(
+        (ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text()
+    )
     source, _ = wrong_rounds(name)[0]
-    correct["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [],
-                             "execution_count": None, "source": source})
+    correct["cells"].append(
+        {
+            "cell_type": "code",
+            "metadata": {},
+            "outputs": [],
+            "execution_count": None,
+            "source": source,
+        }
+    )
     sub = tmp_path / "subs" / "wrong.ipynb"
     sub.parent.mkdir()
     sub.write_text(json.dumps(correct))
     run = batch.grade(name, [sub.parent], tmp_path / "out", jobs=1, progress=False, summary=False)
     ours = run.entries[0]["scores"]
-    theirs = {t["name"]: float(t["score"]) for t in otter_run(zip_path, sub, tmp_path / "o")["tests"]
-              if "score" in t}
+    theirs = {
+        t["name"]: float(t["score"])
+        for t in otter_run(zip_path, sub, tmp_path / "o")["tests"]
+        if "score" in t
+    }
     assert ours == theirs

@@ -18,9 +18,14 @@ def test_follow_ships_the_reference_matrices_in_control_order():
     funcs = {"x": rotx, "y": roty, "z": rotz}
     angles = np.radians([-90, 0, 30, 135])
     box = widgets.rotation_widget(funcs, angles=angles)
-    v = view3d.follow(box, lambda axis, angle: [view3d.frame(np.eye(3), "A", alpha=0.4),
-                                                view3d.frame(funcs[axis](angle), "B")],
-                      "Frame {B} in 3D")
+    v = view3d.follow(
+        box,
+        lambda axis, angle: [
+            view3d.frame(np.eye(3), "A", alpha=0.4),
+            view3d.frame(funcs[axis](angle), "B"),
+        ],
+        "Frame {B} in 3D",
+    )
     data = json.loads(v.to_json())
     assert data["controls"] == [3, 4] and data["initial"] == [0, 2]
     combos = [(axis, a) for axis in funcs for a in angles]  # row-major, as the pictures
@@ -56,12 +61,15 @@ def test_json_is_plain_numbers_safe_in_a_script():
     assert json.loads(v.to_json())["states"][0]["panels"][0][0]["p"] == [0.0, 0.333, 2.0]
 
 
-@pytest.mark.parametrize("bad, match", [
-    (dict(states=[]), "at least one state"),
-    (dict(controls=[3]), "select 3 states"),
-    (dict(controls=[1], initial=[1]), "does not fit"),
-    (dict(titles=["a", "b"]), "2 titles for 1 panels"),
-])
+@pytest.mark.parametrize(
+    "bad, match",
+    [
+        (dict(states=[]), "at least one state"),
+        (dict(controls=[3]), "select 3 states"),
+        (dict(controls=[1], initial=[1]), "does not fit"),
+        (dict(titles=["a", "b"]), "2 titles for 1 panels"),
+    ],
+)
 def test_view_rejects_what_does_not_fit(bad, match):
     args = dict(states=[[view3d.frame(np.eye(3))]], label="l")
     args.update(bad)

@@ -50,13 +50,29 @@ import numpy as np
 from .diagnose import TOLERANCE, as_array, diagnose, difference, within
 from .schema import MAX_DEPTH, MAX_ITEMS, MAX_LIST, MAX_MESSAGE, MAX_NDIM, MAX_TEXT, error, text
 
-__all__ = ["encode", "decode", "answer", "form_problem", "evaluate", "judge", "check",
-           "check_cases", "check_group", "hidden_feedback", "load_cases", "by_function", "Verdict",
-           "MAX_ITEMS", "counted", "joined", "hidden_checks"]
-
+__all__ = [
+    "encode",
+    "decode",
+    "answer",
+    "form_problem",
+    "evaluate",
+    "judge",
+    "check",
+    "check_cases",
+    "check_group",
+    "hidden_feedback",
+    "load_cases",
+    "by_function",
+    "Verdict",
+    "MAX_ITEMS",
+    "counted",
+    "joined",
+    "hidden_checks",
+]
 
 
 # --------------------------------------------------------------------------- plain data
+
 
 def _number(x):
     x = float(x)
@@ -86,15 +102,24 @@ def encode(value: Any, _depth: int = 0) -> dict[str, Any]:
         return {"kind": "str", "value": text(value, MAX_TEXT)}
     if type(value) is np.ndarray and value.dtype.kind in "biuf":
         if value.size > MAX_ITEMS or value.ndim > MAX_NDIM:
-            return {"kind": "other", "type": "ndarray",
-                    "repr": text(f"array of shape {value.shape}", MAX_TEXT)}
+            return {
+                "kind": "other",
+                "type": "ndarray",
+                "repr": text(f"array of shape {value.shape}", MAX_TEXT),
+            }
         if value.dtype.kind == "b":
             flat = value.ravel().tolist()
         else:
             flat = [_number(x) for x in value.astype(float).ravel().tolist()]
-        nested = np.array(flat, dtype=object).reshape(value.shape).tolist() if value.ndim else flat[0]
-        return {"kind": "array", "dtype": value.dtype.name, "shape": list(value.shape),
-                "value": nested}
+        nested = (
+            np.array(flat, dtype=object).reshape(value.shape).tolist() if value.ndim else flat[0]
+        )
+        return {
+            "kind": "array",
+            "dtype": value.dtype.name,
+            "shape": list(value.shape),
+            "value": nested,
+        }
     if type(value) in (list, tuple) and _depth < MAX_DEPTH and len(value) <= MAX_LIST:
         return {"kind": type(value).__name__, "items": [encode(v, _depth + 1) for v in value]}
     if type(value) in (list, tuple):
@@ -134,9 +159,14 @@ def _describe(data):
         return repr(decode(data))
     if kind == "array":
         arr = decode(data)
-        text = np.array2string(arr, precision=6, suppress_small=True, threshold=12,
-                               separator=", ").replace("\n", "")
-        return text if arr.ndim <= 1 and arr.size <= 6 else f"an array of shape {tuple(arr.shape)}: {text}"
+        text = np.array2string(
+            arr, precision=6, suppress_small=True, threshold=12, separator=", "
+        ).replace("\n", "")
+        return (
+            text
+            if arr.ndim <= 1 and arr.size <= 6
+            else f"an array of shape {tuple(arr.shape)}: {text}"
+        )
     if kind in ("list", "tuple"):
         if data.get("items") is None:
             return f"a {kind} of length {data.get('length')}"
@@ -153,6 +183,7 @@ def _describe(data):
 # matrix). :func:`answer` turns every such form into one float array (one float for a single
 # number) before it is encoded, and :func:`form_problem` is the one judge of the form of every
 # value answer (a public form-only case and a value case alike): it says what to change.
+
 
 def counted(n: float, noun: str) -> str:
     """``n`` and ``noun``, in the plural unless ``n`` is 1: how every count in a message is said.
@@ -264,9 +295,12 @@ def _given(got):
         return f"a {kind} of {counted(got.get('length', 0), 'item')}"
     if kind in ("list", "tuple"):
         rows = [(f"item {k}", item) for k, item in enumerate(got["items"])]
-        rows += [(f"row {k}, item {j}", inner) for k, item in enumerate(got["items"])
-                 if item.get("kind") in ("list", "tuple") for j, inner in enumerate(
-                     item.get("items") or ())]  # a matrix's rows, after the rows themselves
+        rows += [
+            (f"row {k}, item {j}", inner)
+            for k, item in enumerate(got["items"])
+            if item.get("kind") in ("list", "tuple")
+            for j, inner in enumerate(item.get("items") or ())
+        ]  # a matrix's rows, after the rows themselves
         for where, item in rows:
             if item.get("kind") == "bool":
                 return f"a {kind} whose {where} is {item['value']}: {NOT_A_NUMBER}"
@@ -303,9 +337,13 @@ def form_problem(got, form):
         return "is not set: assign your answer in place of the ... and run the cell"
     if what in ("count", "number"):
         low, high = form.get("low", 0), form.get("high")
-        wanted = ("a number" if what == "number" else
-                  f"a whole number from {low} to {high}" if high is not None else
-                  f"a whole number, {low} or more")
+        wanted = (
+            "a number"
+            if what == "number"
+            else f"a whole number from {low} to {high}"
+            if high is not None
+            else f"a whole number, {low} or more"
+        )
         value = got.get("value") if kind == "number" else None
         if kind == "array" and got.get("dtype") != "bool" and got.get("shape") == [1]:
             return f"should be {wanted}; you gave a list of 1 number: write the number alone"
@@ -322,33 +360,45 @@ def form_problem(got, form):
             wanted = f"one of {', '.join(map(repr, options))}" if options else "one option"
             return f"should be {wanted}, got {_describe(got)}"
     elif what == "choices":
-        if kind != "list" or got.get("items") is None or \
-                any(item.get("kind") != "str" for item in got["items"]):
+        if (
+            kind != "list"
+            or got.get("items") is None
+            or any(item.get("kind") != "str" for item in got["items"])
+        ):
             shown = ", ".join(map(repr, options[:2] or ["A", "B"]))
-            fix = (f": put the options in a set, e.g. {{{got['value']!r}}}" if kind == "str" else "")
+            fix = f": put the options in a set, e.g. {{{got['value']!r}}}" if kind == "str" else ""
             return f"should be a set of options such as {{{shown}}}, got {_describe(got)}{fix}"
-        wrong = [item["value"] for item in got["items"]
-                 if options and item["value"] not in options]
+        wrong = [item["value"] for item in got["items"] if options and item["value"] not in options]
         if wrong:
             return f"{wrong[0]!r} is not one of the options {', '.join(options)}"
     elif what in ("numbers", "matrix"):
         shape = [form["length"]] if what == "numbers" else list(form["shape"])
-        wanted = (f"a list of {counted(shape[0], 'number')}" if what == "numbers" else
-                  f"a {'x'.join(map(str, shape))} matrix (a numpy array of shape {tuple(shape)}, "
-                  f"or a list of {counted(shape[0], 'row')} of {counted(shape[-1], 'number')})")
+        wanted = (
+            f"a list of {counted(shape[0], 'number')}"
+            if what == "numbers"
+            else f"a {'x'.join(map(str, shape))} matrix (a numpy array of shape {tuple(shape)}, "
+            f"or a list of {counted(shape[0], 'row')} of {counted(shape[-1], 'number')})"
+        )
         if kind != "array" or got.get("dtype") == "bool" or got.get("shape") != shape:
             fix = ""
-            if kind == "array" and got.get("dtype") != "bool" and \
-                    math.prod(got.get("shape", ())) == math.prod(shape):
-                fix = (": flatten it with np.ravel(...)" if what == "numbers" else
-                       f": reshape it with np.reshape(..., {tuple(shape)})")
+            if (
+                kind == "array"
+                and got.get("dtype") != "bool"
+                and math.prod(got.get("shape", ())) == math.prod(shape)
+            ):
+                fix = (
+                    ": flatten it with np.ravel(...)"
+                    if what == "numbers"
+                    else f": reshape it with np.reshape(..., {tuple(shape)})"
+                )
             return f"should be {wanted}, e.g. {_example(shape)}; you gave {_given(got)}{fix}"
         g = _as_numeric(got)
         if g is None or not np.isfinite(g.astype(float)).all():
             return f"contains NaN or infinity: {_shown(got)}; give finite numbers"
     else:
-        raise ValueError(f"form type must be count, number, choice, choices, numbers or matrix; "
-                         f"got {what!r}")
+        raise ValueError(
+            f"form type must be count, number, choice, choices, numbers or matrix; got {what!r}"
+        )
     return None
 
 
@@ -364,8 +414,11 @@ def _form_of(case):
     if kind == "number" or (kind == "array" and shape == [] and want.get("dtype") != "bool"):
         return {"type": "number"}
     if kind == "array" and want.get("dtype") != "bool":
-        return ({"type": "numbers", "length": shape[0]} if len(shape) == 1 else
-                {"type": "matrix", "shape": shape})
+        return (
+            {"type": "numbers", "length": shape[0]}
+            if len(shape) == 1
+            else {"type": "matrix", "shape": shape}
+        )
     return {"str": {"type": "choice"}, "list": {"type": "choices"}}.get(kind)
 
 
@@ -403,32 +456,52 @@ def _student_line(err):
     if where is None:
         return ""
     code, lineno = where
-    own = last.tb_frame.f_code is code and \
-        code.co_code[last.tb_lasti:last.tb_lasti + 1] == bytes([dis.opmap["RAISE_VARARGS"]])
+    own = last.tb_frame.f_code is code and code.co_code[last.tb_lasti : last.tb_lasti + 1] == bytes(
+        [dis.opmap["RAISE_VARARGS"]]
+    )
     text = linecache.getline(code.co_filename, lineno).strip()
     n = lineno - code.co_firstlineno + 1
     name = "code" if code.co_name.startswith("<") else code.co_name
-    return (f"\n  {OWN_CHECK + ', ' if own else ''}at line {n} of your {name}"
-            + (f": {text[:160]}" if text else ""))
+    return f"\n  {OWN_CHECK + ', ' if own else ''}at line {n} of your {name}" + (
+        f": {text[:160]}" if text else ""
+    )
 
 
 _EXCEPTION_HINTS = (
-    ("out of bounds for array of dimension", "count axes from the end (axis=-1, -2) so that one "
-     "input and a batch both work"),
-    ("could not be broadcast together", "the shapes do not fit together: check what you index "
-     "or stack ([..., k] takes component k of every row of a batch)"),
+    (
+        "out of bounds for array of dimension",
+        "count axes from the end (axis=-1, -2) so that one input and a batch both work",
+    ),
+    (
+        "could not be broadcast together",
+        "the shapes do not fit together: check what you index "
+        "or stack ([..., k] takes component k of every row of a batch)",
+    ),
     ("matmul: Input operand", "`@` needs the inner sizes to agree, (n, n) @ (n,)"),
-    ("too many indices", "an index with more axes than the array has: index from the end "
-     "([..., k]) so that one input and a batch both work"),
+    (
+        "too many indices",
+        "an index with more axes than the array has: index from the end "
+        "([..., k]) so that one input and a batch both work",
+    ),
     ("einstein sum subscripts", "the einsum subscripts do not fit the shapes of the arguments"),
-    ("is out of bounds for axis", "an index past the end of an axis: a single input and a batch "
-     "have different axes, index from the end ([..., k])"),
-    ("all input arrays must have the same shape", "np.stack needs pieces of one shape: "
-     "broadcast them first (np.broadcast_arrays)"),
-    ("could not broadcast input array from shape", "the block you assign does not fit the slice "
-     "you assign it to: check the slice's rows and columns"),
-    ("as a data type", "a value where numpy expects a dtype: np.asarray(x, float) takes the "
-     "value first"),
+    (
+        "is out of bounds for axis",
+        "an index past the end of an axis: a single input and a batch "
+        "have different axes, index from the end ([..., k])",
+    ),
+    (
+        "all input arrays must have the same shape",
+        "np.stack needs pieces of one shape: broadcast them first (np.broadcast_arrays)",
+    ),
+    (
+        "could not broadcast input array from shape",
+        "the block you assign does not fit the slice "
+        "you assign it to: check the slice's rows and columns",
+    ),
+    (
+        "as a data type",
+        "a value where numpy expects a dtype: np.asarray(x, float) takes the value first",
+    ),
     ("only integer scalar arrays can be converted", "an array where an index or a size belongs"),
 )
 
@@ -538,8 +611,11 @@ def _matches(got, want, compare):
         return got == want
     if want.get("kind") == "tuple":
         items = got.get("items") if got.get("kind") in ("tuple", "list") else None
-        return (items is not None and len(items) == len(want["items"])
-                and all(_matches(g, w, compare) for g, w in zip(items, want["items"])))
+        return (
+            items is not None
+            and len(items) == len(want["items"])
+            and all(_matches(g, w, compare) for g, w in zip(items, want["items"]))
+        )
     g, w = _as_numeric(got), _as_numeric(want)
     if g is None or w is None or g.shape != w.shape or (w.dtype == bool) != (g.dtype == bool):
         return False
@@ -553,13 +629,14 @@ def _structure_problem(got, want):
     if want.get("kind") == "error" and kind == "error" and got.get("type") != NOT_WRITTEN:
         if got.get("type") == want.get("type"):
             return None  # the expected exception: _matches accepts it
-        return (f"raised {got['type']}: {got['message']}; expected {want['type']} for this "
-                f"input")
+        return f"raised {got['type']}: {got['message']}; expected {want['type']} for this input"
     if kind == "error" and got.get("type") == NOT_WRITTEN:
         return "not written yet: replace the `...` in the function's body with your code"
     if kind == "error" and OWN_CHECK in got.get("message", ""):
-        return (f"your own check refused an input it should accept (check its condition and "
-                f"the values it tests): {got['type']}: {got['message']}")
+        return (
+            f"your own check refused an input it should accept (check its condition and "
+            f"the values it tests): {got['type']}: {got['message']}"
+        )
     if kind == "error":
         return f"raised {got['type']}: {got['message']}{_exception_hint(got['message'])}"
     if kind == "none":
@@ -578,12 +655,16 @@ def _structure_problem(got, want):
     if want.get("kind") in ("str", "list"):
         if kind == want["kind"]:
             return None
-        return (f"expected {'a text' if want['kind'] == 'str' else 'a set of options'}, "
-                f"got {_describe(got)}")
+        return (
+            f"expected {'a text' if want['kind'] == 'str' else 'a set of options'}, "
+            f"got {_describe(got)}"
+        )
     w = _as_numeric(want)
     if kind in ("list", "tuple") and want.get("kind") == "array":
-        return (f"returned a {kind}; expected a numpy array of shape {tuple(w.shape)} "
-                f"(build it with np.array(...) or np.stack(...))")
+        return (
+            f"returned a {kind}; expected a numpy array of shape {tuple(w.shape)} "
+            f"(build it with np.array(...) or np.stack(...))"
+        )
     g = _as_numeric(got)
     if g is None:
         return f"returned {_describe(got)}; expected {_describe(want)}"
@@ -594,17 +675,25 @@ def _structure_problem(got, want):
         if w.ndim and g.shape == w.shape[1:]:
             hint = " (the batch axis is missing: does your function broadcast over arrays?)"
         elif w.ndim and g.ndim == w.ndim + 1 and g.shape[-2:] == (w.shape[-1],) * 2:
-            hint = (" (a matrix where a vector belongs: `*` multiplies entry by entry, a matrix "
-                    "times a vector is `@`)")
+            hint = (
+                " (a matrix where a vector belongs: `*` multiplies entry by entry, a matrix "
+                "times a vector is `@`)"
+            )
         elif g.ndim and g.shape[1:] == w.shape:
-            hint = (" (an extra leading axis: one input gives one result; check how you build "
-                    "the batch shape)")
+            hint = (
+                " (an extra leading axis: one input gives one result; check how you build "
+                "the batch shape)"
+            )
         elif g.shape == w.shape[::-1] and w.ndim > 2:
-            hint = (" (every axis in reverse order: `.T` of a batch reverses all its axes, not "
-                    "the last two of each item)")
+            hint = (
+                " (every axis in reverse order: `.T` of a batch reverses all its axes, not "
+                "the last two of each item)"
+            )
         elif g.shape == w.shape[::-1]:
-            hint = (" (every axis in reverse order: the batch axis must come first, each result "
-                    "along the last axis)")
+            hint = (
+                " (every axis in reverse order: the batch axis must come first, each result "
+                "along the last axis)"
+            )
         return f"returned shape {tuple(g.shape)}, expected shape {tuple(w.shape)}{hint}"
     if g.dtype != bool and np.isnan(g).any() and not np.isnan(w.astype(float)).any():
         return f"the result contains NaN: {_describe(got)}"
@@ -639,9 +728,12 @@ def _outcome(case, got, reference):
             return False, f"fk_2r of your joint angles could not be evaluated ({err})"
         if ok:
             return True, None
-        return False, ("the joint angles put the tip in the right place but on the other elbow "
-                       "branch (check the sign of q2)" if residual <= 1e-6 and not branch_ok else
-                       f"fk_2r of your joint angles misses the target by {residual:.3g} m")
+        return False, (
+            "the joint angles put the tip in the right place but on the other elbow "
+            "branch (check the sign of q2)"
+            if residual <= 1e-6 and not branch_ok
+            else f"fk_2r of your joint angles misses the target by {residual:.3g} m"
+        )
     if problem is None and _matches(got, want, compare):
         return True, None
     return False, problem
@@ -649,8 +741,11 @@ def _outcome(case, got, reference):
 
 def _with_arrays(case):
     """The case with each mistake's value also as a float array (for :mod:`kinlab.diagnose`)."""
-    mistakes = [dict(m, array=as_array(decode(m["value"]))) for m in case.get("mistakes", ())
-                if m["value"].get("kind") != "error"]
+    mistakes = [
+        dict(m, array=as_array(decode(m["value"])))
+        for m in case.get("mistakes", ())
+        if m["value"].get("kind") != "error"
+    ]
     return dict(case, mistakes=mistakes, arg_arrays=[as_array(_decoded(a)) for a in case["args"]])
 
 
@@ -691,16 +786,22 @@ def _ik_tip_hint(case, got, reference):
     turn = np.arctan2(tip[..., 1], tip[..., 0]) - np.arctan2(target[..., 1], target[..., 0])
     turn = (turn + np.pi) % (2 * np.pi) - np.pi
     if np.all(np.abs(tip - target * [1, -1]) <= tol):
-        return ("the tip lands on the target mirrored in the x axis (py negated): check the sign "
-                "of q1 and of the atan2 terms")
+        return (
+            "the tip lands on the target mirrored in the x axis (py negated): check the sign "
+            "of q1 and of the atan2 terms"
+        )
     if np.all(np.abs(tip - target[..., ::-1]) <= tol):
         return "the tip lands at (py, px): x and y swapped (the order of the atan2 arguments?)"
     if np.all(np.abs(reach) <= tol):
-        return (f"the tip is at the right distance from the base but turned around it (by up to "
-                f"{np.max(np.abs(turn)):.3g} rad): q2 fits, q1 is off")
+        return (
+            f"the tip is at the right distance from the base but turned around it (by up to "
+            f"{np.max(np.abs(turn)):.3g} rad): q2 fits, q1 is off"
+        )
     if np.all(np.abs(turn) <= 1e-6):
-        return (f"the tip is in the right direction from the base but {np.max(np.abs(reach)):.3g}"
-                f" m off in reach: check q2 (the law of cosines gives cos q2)")
+        return (
+            f"the tip is in the right direction from the base but {np.max(np.abs(reach)):.3g}"
+            f" m off in reach: check q2 (the law of cosines gives cos q2)"
+        )
     return None
 
 
@@ -724,8 +825,15 @@ def _shows(got, wrong, want, compare):
         g, m, w = ({item.get("value") for item in d["items"]} for d in (got, wrong, want))
         return bool(m ^ w) and (m ^ w) <= (g ^ w)
     g, m, w = _as_numeric(got), _as_numeric(wrong), _as_numeric(want)
-    if g is None or m is None or w is None or not g.shape == m.shape == w.shape or \
-            w.dtype == bool or g.dtype == bool or w.ndim != 1:
+    if (
+        g is None
+        or m is None
+        or w is None
+        or not g.shape == m.shape == w.shape
+        or w.dtype == bool
+        or g.dtype == bool
+        or w.ndim != 1
+    ):
         return False
     tol = {"rtol": compare.get("rtol", 0.0), "atol": compare.get("atol", 0.0)}
     g, m, w = (x.astype(float) for x in (g, m, w))
@@ -744,12 +852,22 @@ def _wrong_parts(got, want, compare):
     """
     if want.get("kind") == "list" and got.get("kind") == "list" and got.get("items") is not None:
         g, w = ({str(item.get("value")) for item in d["items"]} for d in (got, want))
-        parts = [f"{what}: {', '.join(sorted(items))}" for what, items in
-                 (("chosen but not right", g - w), ("right but not chosen", w - g)) if items]
+        parts = [
+            f"{what}: {', '.join(sorted(items))}"
+            for what, items in (("chosen but not right", g - w), ("right but not chosen", w - g))
+            if items
+        ]
         return "; ".join(parts) or None
     g, w = _as_numeric(got), _as_numeric(want)
-    if g is None or w is None or g.shape != w.shape or w.ndim != 1 or w.size < 2 or \
-            w.dtype == bool or g.dtype == bool:
+    if (
+        g is None
+        or w is None
+        or g.shape != w.shape
+        or w.ndim != 1
+        or w.size < 2
+        or w.dtype == bool
+        or g.dtype == bool
+    ):
         return None
     tol = {"rtol": compare.get("rtol", 0.0), "atol": compare.get("atol", 0.0)}
     wrong = [int(i) for i in np.flatnonzero(~np.isclose(g.astype(float), w.astype(float), **tol))]
@@ -767,12 +885,16 @@ def _judge_value(case, got, points, call, compare):
     problem = form_problem(got, form) if form is not None else None
     if compare.get("how") == "form":  # a value case that checks only the form of the answer
         if problem is None:
-            return Verdict(True, points, f"{call}: the form is right (the value is checked by "
-                                         f"the autograder)")
+            return Verdict(
+                True, points, f"{call}: the form is right (the value is checked by the autograder)"
+            )
         return Verdict(False, 0.0, f"{call}: {problem}")
     if got.get("kind") == "none" or got.get("type") == "ellipsis":
-        return Verdict(False, 0.0, f"{call}: is not set: assign your answer in place of the ... "
-                                   f"and run the cell")
+        return Verdict(
+            False,
+            0.0,
+            f"{call}: is not set: assign your answer in place of the ... and run the cell",
+        )
     want = case["expect"]
     if form is None:  # an answer of a kind the forms do not cover: as a function's result
         problem = _structure_problem(got, want)
@@ -791,8 +913,10 @@ def _judge_value(case, got, points, call, compare):
 
 
 _CACHE: dict[str, Any] = {"context": None, "reference": None, "diagnosis": None}
-REFUSES_ONLY = ("passes none of its cases on valid input: refusing bad input earns points only "
-                "from a function that also computes")
+REFUSES_ONLY = (
+    "passes none of its cases on valid input: refusing bad input earns points only "
+    "from a function that also computes"
+)
 
 
 def _computes(context, reference):
@@ -808,15 +932,22 @@ def _computes(context, reference):
     >>> _computes([(bad, raised), (good, raised)], None), _computes([(bad, raised)], None)
     (False, True)
     """
-    valid = [(c, g) for c, g in context if c["expect"].get("kind") != "error"
-             and c.get("kind") != "value"]
-    return not valid or any(isinstance(g, dict) and "kind" in g and _outcome(c, g, reference)[0]
-                            for c, g in valid)
+    valid = [
+        (c, g)
+        for c, g in context
+        if c["expect"].get("kind") != "error" and c.get("kind") != "value"
+    ]
+    return not valid or any(
+        isinstance(g, dict) and "kind" in g and _outcome(c, g, reference)[0] for c, g in valid
+    )
 
 
-def judge(case: dict[str, Any], got: dict[str, Any],
-          reference: Mapping[str, Callable[..., object]] | None = None,
-          context: list[tuple[dict[str, Any], dict[str, Any]]] | None = None) -> "Verdict":
+def judge(
+    case: dict[str, Any],
+    got: dict[str, Any],
+    reference: Mapping[str, Callable[..., object]] | None = None,
+    context: list[tuple[dict[str, Any], dict[str, Any]]] | None = None,
+) -> "Verdict":
     """Compare an encoded result with the case; trusted code, never runs the submission.
 
     ``reference`` (trusted runners only) maps function names to reference callables, for
@@ -834,11 +965,20 @@ def judge(case: dict[str, Any], got: dict[str, Any],
         return _judge_value(case, got, points, call, compare)
     passed, problem = _outcome(case, got, reference)
     context = [(case, got)] if context is None else context
-    if passed and case["expect"].get("kind") == "error" and \
-            not _computes([(c, g) for c, g in context if bool(c.get("hidden")) ==
-                           bool(case.get("hidden"))], reference):
-        return Verdict(False, 0.0, f"{call}: raised {case['expect']['type']} as it should, but "
-                       f"{case['function']} {REFUSES_ONLY}")
+    if (
+        passed
+        and case["expect"].get("kind") == "error"
+        and not _computes(
+            [(c, g) for c, g in context if bool(c.get("hidden")) == bool(case.get("hidden"))],
+            reference,
+        )
+    ):
+        return Verdict(
+            False,
+            0.0,
+            f"{call}: raised {case['expect']['type']} as it should, but "
+            f"{case['function']} {REFUSES_ONLY}",
+        )
     if passed:
         return Verdict(True, points, f"{call}: ok")
     if _CACHE["context"] is context and _CACHE["reference"] is reference:
@@ -846,8 +986,11 @@ def judge(case: dict[str, Any], got: dict[str, Any],
     else:
         found = _diagnosis(context, reference)
         _CACHE.update(context=context, reference=reference, diagnosis=found)
-    lines = [f"{call}: {problem}" if problem else
-             f"{call}: expected {_describe(want)}, got {_describe(got)}"]
+    lines = [
+        f"{call}: {problem}"
+        if problem
+        else f"{call}: expected {_describe(want)}, got {_describe(got)}"
+    ]
     comparable = problem is None or problem.startswith("fk_2r of your joint angles misses")
     cause = found.cause if comparable and found.cause else None
     if problem is None and not cause:
@@ -864,12 +1007,19 @@ def judge(case: dict[str, Any], got: dict[str, Any],
         lines.append(f"  {found.where}")
     if case.get("note") and not cause:
         lines.append(f"  note: {case['note']}")
-    return Verdict(False, 0.0, "\n".join(lines), cause and (f"{found.name}: {cause}"
-                                                           if found.kind == "mistake" else cause))
+    return Verdict(
+        False,
+        0.0,
+        "\n".join(lines),
+        cause and (f"{found.name}: {cause}" if found.kind == "mistake" else cause),
+    )
 
 
-def check(func: Callable[..., object], case: dict[str, Any],
-          reference: Mapping[str, Callable[..., object]] | None = None) -> "Verdict":
+def check(
+    func: Callable[..., object],
+    case: dict[str, Any],
+    reference: Mapping[str, Callable[..., object]] | None = None,
+) -> "Verdict":
     """Run one case in this process; raise ``AssertionError`` with the feedback if it fails."""
     verdict = judge(case, evaluate(func, case), reference)
     assert verdict.passed, verdict.message
@@ -894,8 +1044,13 @@ _GROUP_WORDS = {  # group: (one hidden case of it, what its cases check: see hid
 """Words for the groups of a function question (grader.exercises names them). A question of
 several functions has a group named after each (``rotx``): "a case of rotx"."""
 
-_ANSWER_WORDS = {"cw": "the clockwise circle", "targets": "the targets of the question",
-                 "human": "the human arm", "epuck": "the e-puck", "car": "the car"}
+_ANSWER_WORDS = {
+    "cw": "the clockwise circle",
+    "targets": "the targets of the question",
+    "human": "the human arm",
+    "epuck": "the e-puck",
+    "car": "the car",
+}
 """What the hidden group of a value question is about, where its name is a code (``cw``); a
 group named after its variable (``redundant``) or ``value`` needs no words: "the value of X"."""
 
@@ -958,6 +1113,7 @@ def _error_type(got):
     """The exception's type name if it is one of Python's own, else a word for it: a class the
     submission makes can be named after anything, its inputs included."""
     import builtins
+
     cls = getattr(builtins, str(got.get("type")), None)
     if isinstance(cls, type) and issubclass(cls, BaseException):
         return cls.__name__
@@ -972,8 +1128,9 @@ def named_mistakes(case: dict[str, Any], got: dict[str, Any]) -> list[dict[str, 
     if not isinstance(got, dict) or "kind" not in got:
         return []
     if case.get("kind") == "value":
-        return [m for m in case.get("mistakes", ())
-                if _shows(got, m["value"], case["expect"], compare)]
+        return [
+            m for m in case.get("mistakes", ()) if _shows(got, m["value"], case["expect"], compare)
+        ]
     return [m for m in case.get("mistakes", ()) if _matches(got, m["value"], compare)]
 
 
@@ -1000,12 +1157,18 @@ def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict
     if not isinstance(got, dict) or "kind" not in got:
         how = "the result could not be read"
     elif case.get("kind") == "value":  # an answer: never echoed, a hidden one not even its form
-        how = ("is not set" if got["kind"] == "none" or got.get("type") == "ellipsis" else
-               "is not the answer")
+        how = (
+            "is not set"
+            if got["kind"] == "none" or got.get("type") == "ellipsis"
+            else "is not the answer"
+        )
     elif got["kind"] == "error" and got.get("type") == NOT_WRITTEN:
         how = "not written yet"
-    elif got["kind"] == "error" and want.get("kind") == "error" and \
-            got.get("type") == want.get("type"):
+    elif (
+        got["kind"] == "error"
+        and want.get("kind") == "error"
+        and got.get("type") == want.get("type")
+    ):
         return f"{head}: raised {want['type']} as it should, but {case['function']} {REFUSES_ONLY}"
     elif got["kind"] == "error":
         how = f"raised {_error_type(got)}"
@@ -1018,7 +1181,8 @@ def hidden_feedback(case: dict[str, Any], got: dict[str, Any], verdict: "Verdict
     elif _structure_problem(got, want) is not None:
         w = _as_numeric(want)
         how = "returned a value of the wrong type or shape" + (
-            f" (expected an array of shape {tuple(w.shape)})" if w is not None and w.ndim else "")
+            f" (expected an array of shape {tuple(w.shape)})" if w is not None and w.ndim else ""
+        )
     else:
         how = "returned a wrong value"
         if _near_miss(got, want, case.get("compare", {})) is not None:
@@ -1048,8 +1212,9 @@ def groups(cases: Iterable[dict[str, Any]]) -> list[tuple[str, float, bool]]:
     return [(g, p, h) for g, (p, h) in out.items()]
 
 
-def by_function(judged: Iterable[tuple[dict[str, Any], Any]]
-                ) -> dict[str, list[tuple[dict[str, Any], Any]]]:
+def by_function(
+    judged: Iterable[tuple[dict[str, Any], Any]],
+) -> dict[str, list[tuple[dict[str, Any], Any]]]:
     """``{function: [(case, got), ...]}``, in order: the context :func:`judge` takes for each
     case (a named cause must explain every failing case of the same function, and a question
     may grade several functions).
@@ -1063,9 +1228,12 @@ def by_function(judged: Iterable[tuple[dict[str, Any], Any]]
     return out
 
 
-def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
-                reference: Mapping[str, Callable[..., object]] | None = None,
-                context_cases: Iterable[dict[str, Any]] = ()) -> None:
+def check_cases(
+    namespace: Mapping[str, object],
+    cases: list[dict[str, Any]],
+    reference: Mapping[str, Callable[..., object]] | None = None,
+    context_cases: Iterable[dict[str, Any]] = (),
+) -> None:
     """Run several cases against functions looked up by name in ``namespace`` (e.g. ``globals()``).
 
     All cases run; the ``AssertionError`` lists every failure, so one test reports them together.
@@ -1092,11 +1260,20 @@ def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
         got = results[id(case)]
         verdict = judge(case, got, reference, contexts[function])
         if not verdict.passed:
-            messages.append((function, hidden_feedback(case, got, verdict) if case.get("hidden")
-                             else verdict.message))
+            messages.append(
+                (
+                    function,
+                    hidden_feedback(case, got, verdict) if case.get("hidden") else verdict.message,
+                )
+            )
             failed[function] = failed.get(function, 0) + 1
-    stubs = [f for f in failed if all(
-        results.get(id(c), {}).get("type") == NOT_WRITTEN for c in cases if c["function"] == f)]
+    stubs = [
+        f
+        for f in failed
+        if all(
+            results.get(id(c), {}).get("type") == NOT_WRITTEN for c in cases if c["function"] == f
+        )
+    ]
     values = {c["function"] for c in cases if c.get("kind") == "value"}
     failures: list[str] = []  # in the order of the cases: the same text on every run
     told: set[str] = set()
@@ -1107,11 +1284,16 @@ def check_cases(namespace: Mapping[str, object], cases: list[dict[str, Any]],
             told.add(function)
             failures.append(
                 f"{function} is not defined: run the cell that "
-                f"{'assigns' if function in values else 'defines'} it" if message is None else
-                f"your {function} is not written yet: replace the `...` in its body with your code")
+                f"{'assigns' if function in values else 'defines'} it"
+                if message is None
+                else f"your {function} is not written yet: replace the `...` in its body with your code"
+            )
     if failures:
-        head = "; ".join(f"your {f} fails {k} of {counted(total[f], 'case')}"
-                         for f, k in failed.items() if f not in stubs)
+        head = "; ".join(
+            f"your {f} fails {k} of {counted(total[f], 'case')}"
+            for f, k in failed.items()
+            if f not in stubs
+        )
         raise Feedback((head + ":\n" if head else "") + _once(failures))
 
 
@@ -1156,8 +1338,13 @@ def _once(messages):
     return "\n".join(out)
 
 
-def check_group(namespace: Mapping[str, object], path: str | os.PathLike[str], question: str,
-                group: str, reference: Mapping[str, Callable[..., object]] | None = None) -> None:
+def check_group(
+    namespace: Mapping[str, object],
+    path: str | os.PathLike[str],
+    question: str,
+    group: str,
+    reference: Mapping[str, Callable[..., object]] | None = None,
+) -> None:
     """Run the cases of one ``question`` and ``group`` from a case file (one otter test cell).
 
     ``namespace`` maps function names to the student's functions (e.g. ``{"rotz": rotz}``); the

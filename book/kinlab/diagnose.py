@@ -29,19 +29,31 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Diagnosis", "diagnose", "as_array", "component_names", "within", "difference",
-           "TOLERANCE"]
+__all__ = [
+    "Diagnosis",
+    "diagnose",
+    "as_array",
+    "component_names",
+    "within",
+    "difference",
+    "TOLERANCE",
+]
 
 TOLERANCE = 1e-9
 """The relative and absolute tolerance of a comparison that names none: the one home of it (the
 question bank's default comparison, ``grader.bank.question.TOLERANCE``, is made of it)."""
 
-_SCALES = [(2.0, "twice the expected value (an extra factor 2, or a missing 1/2)"),
-           (0.5, "half the expected value (a missing factor 2, or an extra 1/2)"),
-           (math.pi / 180, "the expected value times pi/180 (a degree/radian conversion where "
-                           "none belongs)"),
-           (180 / math.pi, "the expected value times 180/pi (converted to degrees)"),
-           (-2.0, "minus twice the expected value"), (-0.5, "minus half the expected value")]
+_SCALES = [
+    (2.0, "twice the expected value (an extra factor 2, or a missing 1/2)"),
+    (0.5, "half the expected value (a missing factor 2, or an extra 1/2)"),
+    (
+        math.pi / 180,
+        "the expected value times pi/180 (a degree/radian conversion where none belongs)",
+    ),
+    (180 / math.pi, "the expected value times 180/pi (converted to degrees)"),
+    (-2.0, "minus twice the expected value"),
+    (-0.5, "minus half the expected value"),
+]
 
 _MAX_COMBOS = 16
 
@@ -69,8 +81,9 @@ def within(got, want, compare):
     rtol = compare.get("rtol", TOLERANCE)
     atol = compare.get("atol", TOLERANCE)
     with np.errstate(invalid="ignore"):
-        return (np.abs(difference(got, want, compare))
-                <= atol + rtol * np.abs(np.asarray(want, dtype=float)))
+        return np.abs(difference(got, want, compare)) <= atol + rtol * np.abs(
+            np.asarray(want, dtype=float)
+        )
 
 
 def difference(got, want, compare):
@@ -139,7 +152,7 @@ class _Shape:
         if k is None:
             k = min(want.ndim, 2 if want.ndim >= 2 and want.shape[-1] == want.shape[-2] else 1)
         k = min(k, want.ndim)
-        self.item = want.shape[want.ndim - k:] if k else ()
+        self.item = want.shape[want.ndim - k :] if k else ()
         compare = case.get("compare", {})
         self.components, self.rows = compare.get("components"), compare.get("rows")
 
@@ -173,22 +186,49 @@ def _whole_causes(case, shape, want):
     out = []
     for m in case.get("mistakes", ()):
         name = m["name"]
-        out.append(_Cause(("mistake", name), "mistake", name, m["hint"],
-                          lambda w, c, name=name: _mistake_value(c, name)))
+        out.append(
+            _Cause(
+                ("mistake", name),
+                "mistake",
+                name,
+                m["hint"],
+                lambda w, c, name=name: _mistake_value(c, name),
+            )
+        )
     if case.get("compare", {}).get("how") == "exact":  # True/False: only named mistakes
         return out
     if np.any(np.abs(want) > 1e-12):
-        out.append(_Cause(("scale", -1.0), "relation", "negated",
-                          "the result is the negative of the expected value (a sign flipped "
-                          "where the whole expression is built)", lambda w, c: -w))
+        out.append(
+            _Cause(
+                ("scale", -1.0),
+                "relation",
+                "negated",
+                "the result is the negative of the expected value (a sign flipped "
+                "where the whole expression is built)",
+                lambda w, c: -w,
+            )
+        )
         for k, text in _SCALES:
-            out.append(_Cause(("scale", k), "relation", f"scaled by {k:.6g}",
-                              f"the result is {text}", lambda w, c, k=k: k * w))
+            out.append(
+                _Cause(
+                    ("scale", k),
+                    "relation",
+                    f"scaled by {k:.6g}",
+                    f"the result is {text}",
+                    lambda w, c, k=k: k * w,
+                )
+            )
     item = shape.item
     if len(item) == 2 and item[0] == item[1]:
-        out.append(_Cause(("transpose",), "relation", "transpose",
-                          "the result is the transpose of the expected matrix (rows and columns "
-                          "swapped)", lambda w, c: np.swapaxes(w, -1, -2)))
+        out.append(
+            _Cause(
+                ("transpose",),
+                "relation",
+                "transpose",
+                "the result is the transpose of the expected matrix (rows and columns swapped)",
+                lambda w, c: np.swapaxes(w, -1, -2),
+            )
+        )
     for axis in range(len(item)):
         n = item[axis]
         if n > 4:
@@ -200,19 +240,39 @@ def _whole_causes(case, shape, want):
             out.append(_permutation(shape, axis, moved))
     for k, arg in enumerate(case.get("arg_arrays", ())):
         if arg is not None and arg.shape == want.shape:
-            out.append(_Cause(("input", k), "relation", "an input returned",
-                              f"the result is input number {k + 1} unchanged (the computation "
-                              f"that changes it is missing, or its result is not returned)",
-                              lambda w, c, k=k: c.get("arg_arrays", ())[k]
-                              if len(c.get("arg_arrays", ())) > k else None))
+            out.append(
+                _Cause(
+                    ("input", k),
+                    "relation",
+                    "an input returned",
+                    f"the result is input number {k + 1} unchanged (the computation "
+                    f"that changes it is missing, or its result is not returned)",
+                    lambda w, c, k=k: (
+                        c.get("arg_arrays", ())[k] if len(c.get("arg_arrays", ())) > k else None
+                    ),
+                )
+            )
     batch = want.ndim - len(item)
     if batch >= 1 and want.shape[0] > 1:
-        out.append(_Cause(("batch-first",), "relation", "batch repeats the first element",
-                          "every element of the batch got the result of the first one (an "
-                          "index [0] where the whole batch belongs?)",
-                          lambda w, c: np.broadcast_to(w[:1], w.shape)))
-        out.append(_Cause(("batch-reversed",), "relation", "batch reversed",
-                          "the batch comes back in reverse order", lambda w, c: w[::-1]))
+        out.append(
+            _Cause(
+                ("batch-first",),
+                "relation",
+                "batch repeats the first element",
+                "every element of the batch got the result of the first one (an "
+                "index [0] where the whole batch belongs?)",
+                lambda w, c: np.broadcast_to(w[:1], w.shape),
+            )
+        )
+        out.append(
+            _Cause(
+                ("batch-reversed",),
+                "relation",
+                "batch reversed",
+                "the batch comes back in reverse order",
+                lambda w, c: w[::-1],
+            )
+        )
     return out
 
 
@@ -228,9 +288,11 @@ def _permutation(shape, axis, moved):
         rows = shape.rows if axis == 0 else None
         label = ", ".join(rows[i] if rows else str(i) for i in pos)
     part = "" if len(item) == 1 else ("rows " if axis == 0 else "columns ")
-    text = (f"{part}{label.replace(', ', ' and ')} are swapped (they hold each other's values)"
-            if len(moved) == 2 and moved[0] == moved[1][::-1] else
-            f"{part}{label} are in the wrong order")
+    text = (
+        f"{part}{label.replace(', ', ' and ')} are swapped (they hold each other's values)"
+        if len(moved) == 2 and moved[0] == moved[1][::-1]
+        else f"{part}{label} are in the wrong order"
+    )
 
     def apply(w, case):
         ax = np.ndim(w) - len(item) + axis
@@ -240,6 +302,7 @@ def _permutation(shape, axis, moved):
         for i, j in moved:
             order[i] = j
         return np.take(w, order, axis=ax)
+
     return _Cause(("perm", axis, moved), "relation", text, text, apply)
 
 
@@ -253,13 +316,21 @@ def _entry_options(case, shape, want, got):
     wrong = [e for e in range(W.shape[1]) if not ok[e]]
     if not wrong:
         return wrong, None
-    mistakes = [(m["name"], _flat_items(m["array"], item)) for m in case.get("mistakes", ())
-                if m.get("array") is not None and m["array"].shape == want.shape]
+    mistakes = [
+        (m["name"], _flat_items(m["array"], item))
+        for m in case.get("mistakes", ())
+        if m.get("array") is not None and m["array"].shape == want.shape
+    ]
 
-    inputs = [(k, np.broadcast_to(a, want.shape[:-1] + a.shape[-1:]).reshape(-1, a.shape[-1]))
-              for k, a in enumerate(case.get("arg_arrays", ()))
-              if a is not None and len(item) == 1 and a.ndim >= 1 and a.shape[-1] <= 4
-              and _broadcasts(a.shape[:-1], want.shape[:-1])]
+    inputs = [
+        (k, np.broadcast_to(a, want.shape[:-1] + a.shape[-1:]).reshape(-1, a.shape[-1]))
+        for k, a in enumerate(case.get("arg_arrays", ()))
+        if a is not None
+        and len(item) == 1
+        and a.ndim >= 1
+        and a.shape[-1] <= 4
+        and _broadcasts(a.shape[:-1], want.shape[:-1])
+    ]
 
     def reproduces(e, column):
         trial = W.copy()
@@ -318,8 +389,9 @@ def _entry_cause(shape, combo, n_entries):
         elif rel == "scale":
             parts.append(f"{name} is {arg:.6g} times its expected value")
         elif rel == "input":
-            parts.append(f"{name} holds entry {arg[1]} of input number {arg[0] + 1} (an index "
-                         f"slip?)")
+            parts.append(
+                f"{name} holds entry {arg[1]} of input number {arg[0] + 1} (an index slip?)"
+            )
         else:
             parts.append(f"{name} is what the mistake '{arg}' gives")
     rest = " (the other entries are right)" if len(combo) < n_entries else ""
@@ -355,6 +427,7 @@ def _entry_cause(shape, combo, n_entries):
                     return None
                 out[:, e] = _flat_items(m, item)[:, e]
         return out.reshape(np.shape(w))
+
     return _Cause(("entries", tuple(sorted(combo.items()))), "relation", text, text, apply)
 
 
@@ -367,8 +440,7 @@ def _candidates(case, shape, want, got):
     n = int(np.prod(shape.item)) if shape.item else 1
     if options:
         keys = list(options)
-        for combo in itertools.islice(itertools.product(*(options[k] for k in keys)),
-                                      _MAX_COMBOS):
+        for combo in itertools.islice(itertools.product(*(options[k] for k in keys)), _MAX_COMBOS):
             found.append(_entry_cause(shape, dict(zip(keys, combo)), n))
     return wrong, found
 
@@ -390,8 +462,12 @@ def _step_view(case, got, want):
             return _steps(got, case, mode), _steps(want, case, mode)
         except ValueError:
             return None
-    if mode == "cumulative" and want.ndim == 2 and want.shape[0] > 1 and \
-            _close(got[:1], want[:1], case):
+    if (
+        mode == "cumulative"
+        and want.ndim == 2
+        and want.shape[0] > 1
+        and _close(got[:1], want[:1], case)
+    ):
         return _steps(got, case, mode), _steps(want, case, mode)
     return None
 
@@ -408,8 +484,10 @@ def _on_steps(cause, mode):
         if mode == "pose + step":
             return case["arg_arrays"][0] + d
         return np.concatenate([w[:1], w[:1] + np.cumsum(d, axis=0)])
-    return _Cause(("steps", cause.key), "relation", f"{what}: {cause.name}",
-                  f"{what}: {cause.text}", apply)
+
+    return _Cause(
+        ("steps", cause.key), "relation", f"{what}: {cause.name}", f"{what}: {cause.text}", apply
+    )
 
 
 def _explains(cause, case, got, want):
@@ -439,14 +517,17 @@ def diagnose(failing):
         steps = _step_view(case, got, want)
         if steps is not None:
             bare = dict(case, mistakes=[], arg_arrays=[])
-            found += [_on_steps(c, case.get("compare", {}).get("steps"))
-                      for c in _candidates(bare, shape, steps[1], steps[0])[1]]
+            found += [
+                _on_steps(c, case.get("compare", {}).get("steps"))
+                for c in _candidates(bare, shape, steps[1], steps[0])[1]
+            ]
         for cause in found:
             if cause.key not in seen:
                 seen.add(cause.key)
                 candidates.append(cause)
-    good = [c for c in candidates if all(_explains(c, case, got, want)
-                                         for case, got, want in failing)]
+    good = [
+        c for c in candidates if all(_explains(c, case, got, want) for case, got, want in failing)
+    ]
     shape = _Shape(failing[0][0], failing[0][2])
     n = int(np.prod(shape.item)) if shape.item else 1
     where = None
@@ -454,11 +535,16 @@ def diagnose(failing):
     if 0 < len(located) < n:
         right = [idx[e] for e in range(n) if e not in located]
         wrong = shape.entries([idx[e] for e in sorted(located)])
-        where = (f"wrong: {wrong}; right: {shape.entries(right)}" if len(right) <= 3 else
-                 f"wrong: {wrong}; the other entries are right") + " (in every failing case)"
+        where = (
+            f"wrong: {wrong}; right: {shape.entries(right)}"
+            if len(right) <= 3
+            else f"wrong: {wrong}; the other entries are right"
+        ) + " (in every failing case)"
     elif always and len(always) < n and len(failing) > 1:
-        where = (f"wrong in every failing case: {shape.entries([idx[e] for e in sorted(always)])}"
-                 f" (the others in some cases only)")
+        where = (
+            f"wrong in every failing case: {shape.entries([idx[e] for e in sorted(always)])}"
+            f" (the others in some cases only)"
+        )
     if not good:
         return Diagnosis(where=where)
     best = good[0]

@@ -21,12 +21,30 @@ import numpy as np
 from matplotlib.patches import Circle, Polygon, Rectangle
 from matplotlib.transforms import Affine2D
 
-__all__ = ["OKABE_ITO", "AXIS_STYLE", "plane", "space", "draw_frame_2d", "draw_frame_3d",
-           "draw_point", "draw_arm", "draw_workspace", "draw_epuck", "draw_path", "draw_linkage"]
+__all__ = [
+    "OKABE_ITO",
+    "AXIS_STYLE",
+    "plane",
+    "space",
+    "draw_frame_2d",
+    "draw_frame_3d",
+    "draw_point",
+    "draw_arm",
+    "draw_workspace",
+    "draw_epuck",
+    "draw_path",
+    "draw_linkage",
+]
 
 OKABE_ITO = {
-    "black": "#000000", "orange": "#E69F00", "sky blue": "#56B4E9", "bluish green": "#009E73",
-    "yellow": "#F0E442", "blue": "#0072B2", "vermillion": "#D55E00", "reddish purple": "#CC79A7",
+    "black": "#000000",
+    "orange": "#E69F00",
+    "sky blue": "#56B4E9",
+    "bluish green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "reddish purple": "#CC79A7",
     "grey": "#999999",
 }
 """The Okabe-Ito colour-blind-safe palette (plus a neutral grey)."""
@@ -44,8 +62,9 @@ def _array(name, value, shape):
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise TypeError(f"{name} must be an array of real numbers; got {type(value).__name__} "
-                        f"{value!r:.60}") from None
+        raise TypeError(
+            f"{name} must be an array of real numbers; got {type(value).__name__} {value!r:.60}"
+        ) from None
     if arr.ndim != len(shape) or any(w is not None and w != n for w, n in zip(shape, arr.shape)):
         want = "(" + ", ".join("N" if w is None else str(w) for w in shape) + ")"
         raise ValueError(f"{name} must have shape {want}; got shape {arr.shape}")
@@ -58,8 +77,10 @@ def _matrix(name, R, sizes):
     R = np.asarray(R, dtype=float)
     if R.ndim != 2 or R.shape[0] != R.shape[1] or R.shape[0] not in sizes:
         want = " or ".join(f"{n}x{n}" for n in sizes)
-        raise ValueError(f"{name} must be a {want} matrix whose columns are the frame's axes; "
-                         f"got shape {R.shape}")
+        raise ValueError(
+            f"{name} must be a {want} matrix whose columns are the frame's axes; "
+            f"got shape {R.shape}"
+        )
     return _array(name, R, R.shape)
 
 
@@ -99,21 +120,52 @@ def draw_frame_2d(ax, R, origin=(0.0, 0.0), name="", scale=1.0, alpha=1.0, label
     shafts = []
     for j, style in enumerate(AXIS_STYLE[:2]):
         tip = o + scale * R[:, j]
-        (line,) = ax.plot([o[0], tip[0]], [o[1], tip[1]], color=style["color"],
-                          linestyle=style["linestyle"], linewidth=2, alpha=alpha,
-                          solid_capstyle="butt")
-        ax.annotate("", xy=tip, xytext=o + 0.8 * scale * R[:, j],
-                    arrowprops={"arrowstyle": "-|>", "color": style["color"], "lw": 0,
-                                "alpha": alpha, "mutation_scale": 12, "shrinkA": 0, "shrinkB": 0})
+        (line,) = ax.plot(
+            [o[0], tip[0]],
+            [o[1], tip[1]],
+            color=style["color"],
+            linestyle=style["linestyle"],
+            linewidth=2,
+            alpha=alpha,
+            solid_capstyle="butt",
+        )
+        ax.annotate(
+            "",
+            xy=tip,
+            xytext=o + 0.8 * scale * R[:, j],
+            arrowprops={
+                "arrowstyle": "-|>",
+                "color": style["color"],
+                "lw": 0,
+                "alpha": alpha,
+                "mutation_scale": 12,
+                "shrinkA": 0,
+                "shrinkB": 0,
+            },
+        )
         if labels:
             sub = f"_{{{name}}}" if name else ""
-            ax.text(*(o + 1.16 * scale * R[:, j]), f"${style['label']}{sub}$", color=style["color"],
-                    ha="center", va="center", fontsize=9, alpha=alpha)
+            ax.text(
+                *(o + 1.16 * scale * R[:, j]),
+                f"${style['label']}{sub}$",
+                color=style["color"],
+                ha="center",
+                va="center",
+                fontsize=9,
+                alpha=alpha,
+            )
         shafts.append(line)
     ax.plot(*o, "o", color=OKABE_ITO["black"], markersize=3, alpha=alpha)
     if name and labels and tag:
-        ax.text(o[0] - 0.12 * scale, o[1] - 0.12 * scale, f"{{{name}}}", fontsize=9,
-                ha="right", va="top", alpha=alpha)
+        ax.text(
+            o[0] - 0.12 * scale,
+            o[1] - 0.12 * scale,
+            f"{{{name}}}",
+            fontsize=9,
+            ha="right",
+            va="top",
+            alpha=alpha,
+        )
     return shafts
 
 
@@ -127,12 +179,24 @@ def draw_frame_3d(ax, R, origin=(0.0, 0.0, 0.0), name="", scale=1.0, alpha=1.0):
     lines = []
     for j, style in enumerate(AXIS_STYLE):
         tip = o + scale * R[:, j]
-        (line,) = ax.plot(*zip(o, tip), color=style["color"], linestyle=style["linestyle"],
-                          linewidth=2.2, alpha=alpha)
+        (line,) = ax.plot(
+            *zip(o, tip),
+            color=style["color"],
+            linestyle=style["linestyle"],
+            linewidth=2.2,
+            alpha=alpha,
+        )
         ax.plot(*([c] for c in tip), marker="o", markersize=3.5, color=style["color"], alpha=alpha)
         sub = f"_{{{name}}}" if name else ""
-        ax.text(*(o + 1.18 * scale * R[:, j]), f"${style['label']}{sub}$", color=style["color"],
-                ha="center", va="center", fontsize=9, alpha=alpha)
+        ax.text(
+            *(o + 1.18 * scale * R[:, j]),
+            f"${style['label']}{sub}$",
+            color=style["color"],
+            ha="center",
+            va="center",
+            fontsize=9,
+            alpha=alpha,
+        )
         lines.append(line)
     return lines
 
@@ -159,12 +223,20 @@ def draw_point(ax, p, label=None, color=OKABE_ITO["reddish purple"], marker="o",
     """Mark a point ``p`` (2 or 3 coordinates), with an optional label beside it."""
     p = np.asarray(p, dtype=float)
     p = _array("p", p, (p.shape[0] if p.ndim == 1 and p.shape[0] in (2, 3) else 2,))
-    (mark,) = ax.plot(*([c] for c in p), marker=marker, color=color, markersize=7,
-                      markeredgecolor="black", markeredgewidth=0.6, linestyle="none")
+    (mark,) = ax.plot(
+        *([c] for c in p),
+        marker=marker,
+        color=color,
+        markersize=7,
+        markeredgecolor="black",
+        markeredgewidth=0.6,
+        linestyle="none",
+    )
     if label:
         if p.size == 2:
-            ax.annotate(label, p, xytext=offset, textcoords="offset points", fontsize=9,
-                        color="black")
+            ax.annotate(
+                label, p, xytext=offset, textcoords="offset points", fontsize=9, color="black"
+            )
         else:
             ax.text(*p, " " + label, fontsize=9)
     return mark
@@ -179,15 +251,47 @@ def draw_arm(ax, joints, color=OKABE_ITO["blue"], alpha=1.0, label=None, linesty
     pts = _array("joints", joints, (None, 2))
     if len(pts) < 2:
         raise ValueError(f"joints must hold at least the base and the tip (2 rows); got {len(pts)}")
-    (links,) = ax.plot(pts[:, 0], pts[:, 1], color=color, linewidth=4, alpha=alpha,
-                       solid_capstyle="round", linestyle=linestyle, label=label, zorder=3)
-    ax.plot(pts[:-1, 0], pts[:-1, 1], "o", color="white", markeredgecolor="black", markersize=6,
-            alpha=alpha, zorder=4)
-    ax.plot(pts[-1, 0], pts[-1, 1], "s", color=OKABE_ITO["orange"], markeredgecolor="black",
-            markersize=6, alpha=alpha, zorder=4)
+    (links,) = ax.plot(
+        pts[:, 0],
+        pts[:, 1],
+        color=color,
+        linewidth=4,
+        alpha=alpha,
+        solid_capstyle="round",
+        linestyle=linestyle,
+        label=label,
+        zorder=3,
+    )
+    ax.plot(
+        pts[:-1, 0],
+        pts[:-1, 1],
+        "o",
+        color="white",
+        markeredgecolor="black",
+        markersize=6,
+        alpha=alpha,
+        zorder=4,
+    )
+    ax.plot(
+        pts[-1, 0],
+        pts[-1, 1],
+        "s",
+        color=OKABE_ITO["orange"],
+        markeredgecolor="black",
+        markersize=6,
+        alpha=alpha,
+        zorder=4,
+    )
     size = 0.06 * float(np.abs(pts).max() or 1.0)
-    ax.add_patch(Polygon([[-size, -1.6 * size], [size, -1.6 * size], [0, 0]], closed=True,
-                         color=OKABE_ITO["grey"], zorder=2, alpha=alpha))
+    ax.add_patch(
+        Polygon(
+            [[-size, -1.6 * size], [size, -1.6 * size], [0, 0]],
+            closed=True,
+            color=OKABE_ITO["grey"],
+            zorder=2,
+            alpha=alpha,
+        )
+    )
     return links
 
 
@@ -208,18 +312,31 @@ def draw_linkage(ax, points, bars, joints, ground=(), color=OKABE_ITO["blue"]):
     lines = []
     for bar in bars:
         xy = np.array([pts[k] for k in bar] + ([pts[bar[0]]] if len(bar) > 2 else []))
-        (line,) = ax.plot(xy[:, 0], xy[:, 1], color=color, linewidth=4, solid_capstyle="round",
-                          zorder=3)
+        (line,) = ax.plot(
+            xy[:, 0], xy[:, 1], color=color, linewidth=4, solid_capstyle="round", zorder=3
+        )
         lines.append(line)
     span = max(float(np.ptp(np.array(list(pts.values())), axis=0).max()), 1e-9)
     for name in ground:
         x, y = pts[name]
         size = 0.05 * span
-        ax.add_patch(Polygon([[x - size, y - 1.6 * size], [x + size, y - 1.6 * size], [x, y]],
-                             closed=True, color=OKABE_ITO["grey"], zorder=2))
+        ax.add_patch(
+            Polygon(
+                [[x - size, y - 1.6 * size], [x + size, y - 1.6 * size], [x, y]],
+                closed=True,
+                color=OKABE_ITO["grey"],
+                zorder=2,
+            )
+        )
     for name, kind in joints.items():
-        ax.plot(*pts[name], "o" if kind == "R" else "s", color="white", markeredgecolor="black",
-                markersize=8 if kind == "R" else 10, zorder=4)
+        ax.plot(
+            *pts[name],
+            "o" if kind == "R" else "s",
+            color="white",
+            markeredgecolor="black",
+            markersize=8 if kind == "R" else 10,
+            zorder=4,
+        )
     ax.set_aspect("equal")
     ax.axis("off")
     return lines
@@ -234,19 +351,38 @@ def draw_workspace(ax, tips, inner=None, outer=None, color=OKABE_ITO["sky blue"]
     pts = _array("tips", tips, (None, 2))
     dots = None
     if len(pts):
-        dots = ax.scatter(pts[:, 0], pts[:, 1], s=1.5, color=color, alpha=0.5, linewidths=0,
-                          label=f"{len(pts)} FK samples", rasterized=True)
+        dots = ax.scatter(
+            pts[:, 0],
+            pts[:, 1],
+            s=1.5,
+            color=color,
+            alpha=0.5,
+            linewidths=0,
+            label=f"{len(pts)} FK samples",
+            rasterized=True,
+        )
     for radius, style in ((inner, ":"), (outer, "--")):
         if radius is not None:
             if not float(radius) >= 0:
                 raise ValueError(f"workspace radii must be non-negative; got {radius}")
-            ax.add_patch(Circle((0, 0), float(radius), fill=False, linestyle=style,
-                                color="black", linewidth=1.2))
+            ax.add_patch(
+                Circle(
+                    (0, 0), float(radius), fill=False, linestyle=style, color="black", linewidth=1.2
+                )
+            )
     return dots
 
 
-def draw_epuck(ax, pose, radius=0.037, axle_length=0.052, wheel_radius=0.0205,
-               color=OKABE_ITO["orange"], alpha=1.0, zorder=5):
+def draw_epuck(
+    ax,
+    pose,
+    radius=0.037,
+    axle_length=0.052,
+    wheel_radius=0.0205,
+    color=OKABE_ITO["orange"],
+    alpha=1.0,
+    zorder=5,
+):
     """Draw an e-puck seen from above at ``pose = (x, y, theta)``: body, two wheels, heading.
 
     The body is drawn in the robot frame (x forward) and placed by matplotlib's own transform,
@@ -254,17 +390,42 @@ def draw_epuck(ax, pose, radius=0.037, axle_length=0.052, wheel_radius=0.0205,
     """
     x, y, theta = _array("pose", pose, (3,))
     place = Affine2D().rotate(theta).translate(x, y) + ax.transData
-    body = Circle((0, 0), radius, facecolor=color, edgecolor="black", linewidth=0.8, alpha=alpha,
-                  transform=place, zorder=zorder)
+    body = Circle(
+        (0, 0),
+        radius,
+        facecolor=color,
+        edgecolor="black",
+        linewidth=0.8,
+        alpha=alpha,
+        transform=place,
+        zorder=zorder,
+    )
     ax.add_patch(body)
     half, w = axle_length / 2, 0.25 * wheel_radius
     for side in (-1, 1):
-        ax.add_patch(Rectangle((-wheel_radius, side * half - w), 2 * wheel_radius, 2 * w,
-                               facecolor="black", alpha=alpha, transform=place, zorder=zorder + 1))
-    ax.add_patch(Polygon([[0.9 * radius, 0], [0.1 * radius, 0.35 * radius],
-                          [0.1 * radius, -0.35 * radius]], closed=True, facecolor="white",
-                         edgecolor="black", linewidth=0.6, alpha=alpha, transform=place,
-                         zorder=zorder + 2))
+        ax.add_patch(
+            Rectangle(
+                (-wheel_radius, side * half - w),
+                2 * wheel_radius,
+                2 * w,
+                facecolor="black",
+                alpha=alpha,
+                transform=place,
+                zorder=zorder + 1,
+            )
+        )
+    ax.add_patch(
+        Polygon(
+            [[0.9 * radius, 0], [0.1 * radius, 0.35 * radius], [0.1 * radius, -0.35 * radius]],
+            closed=True,
+            facecolor="white",
+            edgecolor="black",
+            linewidth=0.6,
+            alpha=alpha,
+            transform=place,
+            zorder=zorder + 2,
+        )
+    )
     return body
 
 
@@ -273,6 +434,7 @@ def draw_path(ax, poses, label=None, color=OKABE_ITO["blue"], linestyle="-", lin
     arr = np.asarray(poses, dtype=float)
     width = arr.shape[1] if arr.ndim == 2 and arr.shape[1] in (2, 3) else 3
     pts = _array("poses", arr, (None, width))
-    (line,) = ax.plot(pts[:, 0], pts[:, 1], color=color, linestyle=linestyle,
-                      linewidth=linewidth, label=label)
+    (line,) = ax.plot(
+        pts[:, 0], pts[:, 1], color=color, linestyle=linestyle, linewidth=linewidth, label=label
+    )
     return line

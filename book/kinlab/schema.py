@@ -152,9 +152,12 @@ def validate(data: Any, depth: int = 0) -> Any:
         shape = data["shape"]
         if type(data["dtype"]) is not str or not _DTYPE.match(data["dtype"]):
             raise Malformed("an array of an unknown dtype")
-        if type(shape) is not list or len(shape) > MAX_NDIM or \
-                not all(type(n) is int and 0 <= n <= MAX_ITEMS for n in shape) or \
-                math.prod(shape) > MAX_ITEMS:
+        if (
+            type(shape) is not list
+            or len(shape) > MAX_NDIM
+            or not all(type(n) is int and 0 <= n <= MAX_ITEMS for n in shape)
+            or math.prod(shape) > MAX_ITEMS
+        ):
             raise Malformed("an array with a bad shape")
         _check_nested(data["value"], shape, data["dtype"] == "bool")
     elif kind in ("list", "tuple"):

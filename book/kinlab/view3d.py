@@ -35,8 +35,10 @@ DIGITS = 3  # numbers in the JSON: 3 decimals, a tenth of a pixel in a 300 px vi
 def _numbers(name, value, shape):
     arr = np.asarray(value, dtype=float)
     if arr.shape != shape or not np.isfinite(arr).all():
-        raise ValueError(f"{name} must be finite numbers of shape {shape}; got "
-                         f"{np.asarray(value).tolist()!r:.80}")
+        raise ValueError(
+            f"{name} must be finite numbers of shape {shape}; got "
+            f"{np.asarray(value).tolist()!r:.80}"
+        )
     return [round(float(v), DIGITS) + 0.0 for v in arr.ravel()]  # + 0.0: no "-0.0"
 
 
@@ -52,8 +54,14 @@ def frame(R, name="", origin=(0.0, 0.0, 0.0), scale=1.0, alpha=1.0):
     R = np.asarray(R, dtype=float)
     if R.shape == (4, 4):  # a homogeneous transform: its rotation and its origin
         R, origin = R[:3, :3], R[:3, 3]
-    item = {"kind": "frame", "R": _numbers("R", R, (3, 3)), "o": _numbers("origin", origin, (3,)),
-            "name": str(name), "scale": float(scale), "alpha": float(alpha)}
+    item = {
+        "kind": "frame",
+        "R": _numbers("R", R, (3, 3)),
+        "o": _numbers("origin", origin, (3,)),
+        "name": str(name),
+        "scale": float(scale),
+        "alpha": float(alpha),
+    }
     for key, default in (("o", [0.0] * 3), ("name", ""), ("scale", 1.0), ("alpha", 1.0)):
         if item[key] == default:  # left out: frames3d.js knows the defaults
             del item[key]
@@ -78,8 +86,12 @@ def line(a, b, style="dashdot"):
     """
     if style not in ("dashdot", "dotted", "solid"):
         raise ValueError(f"style must be 'dashdot', 'dotted' or 'solid'; got {style!r}")
-    return {"kind": "line", "a": _numbers("a", a, (3,)), "b": _numbers("b", b, (3,)),
-            "style": style}
+    return {
+        "kind": "line",
+        "a": _numbers("a", a, (3,)),
+        "b": _numbers("b", b, (3,)),
+        "style": style,
+    }
 
 
 def _panels(scene):
@@ -132,9 +144,24 @@ class View3D:
     it, the view follows the widget displayed before it in the same cell (:func:`follow`).
     """
 
-    def __init__(self, states, label, description="", titles=(), controls=(), initial=(),
-                 camera=(22.0, 35.0), centre=None, extent=1.0, width=None,
-                 aspect=None, descriptions=None, cols=None, poster=None, rows=()):
+    def __init__(
+        self,
+        states,
+        label,
+        description="",
+        titles=(),
+        controls=(),
+        initial=(),
+        camera=(22.0, 35.0),
+        centre=None,
+        extent=1.0,
+        width=None,
+        aspect=None,
+        descriptions=None,
+        cols=None,
+        poster=None,
+        rows=(),
+    ):
         states = [_panels(s) for s in states]
         if not states:
             raise ValueError("a view needs at least one state")
@@ -143,8 +170,9 @@ class View3D:
             raise ValueError(f"every state must have the same number of panels; got {n_panels}")
         controls, initial = [int(n) for n in controls], [int(i) for i in initial]
         if int(np.prod(controls)) != len(states):
-            raise ValueError(f"controls {controls} select {int(np.prod(controls))} states; "
-                             f"got {len(states)}")
+            raise ValueError(
+                f"controls {controls} select {int(np.prod(controls))} states; got {len(states)}"
+            )
         if len(initial) != len(controls) or not all(0 <= i < n for i, n in zip(initial, controls)):
             raise ValueError(f"initial {initial} does not fit the controls {controls}")
         if descriptions is None:
@@ -157,8 +185,12 @@ class View3D:
         if titles and len(titles) != n_panels.pop():
             raise ValueError(f"{len(titles)} titles for {len(states[0])} panels")
         self.data = {
-            "label": str(label), "titles": titles, "controls": controls, "initial": initial,
-            "camera": [float(c) for c in camera], "centre": _numbers("centre", centre, (3,)),
+            "label": str(label),
+            "titles": titles,
+            "controls": controls,
+            "initial": initial,
+            "camera": [float(c) for c in camera],
+            "centre": _numbers("centre", centre, (3,)),
             "extent": float(extent),
             "states": [{"panels": s, "text": str(d)} for s, d in zip(states, descriptions)],
         }
@@ -175,8 +207,9 @@ class View3D:
 
     def to_json(self):
         """The JSON, safe inside a ``<script>`` element (no ``</`` in it)."""
-        return json.dumps(self.data, separators=(",", ":"), ensure_ascii=False).replace("</",
-                                                                                         "<\\/")
+        return json.dumps(self.data, separators=(",", ":"), ensure_ascii=False).replace(
+            "</", "<\\/"
+        )
 
     def _repr_html_(self):
         poster = self.data.get("poster")
@@ -212,8 +245,14 @@ def follow(stack, scene, label, **options):
     values = [_control_values(w) for w in stack.controls]
     states = [scene(*combo) for combo in itertools.product(*values)]
     initial = [w.index for w in stack.controls]
-    return View3D(states, label, controls=[len(v) for v in values], initial=initial,
-                  descriptions=list(stack.alts), **options)
+    return View3D(
+        states,
+        label,
+        controls=[len(v) for v in values],
+        initial=initial,
+        descriptions=list(stack.alts),
+        **options,
+    )
 
 
 def rpy_panels(rotx, roty, rotz, compose, roll, pitch, yaw):
@@ -228,21 +267,37 @@ def rpy_panels(rotx, roty, rotz, compose, roll, pitch, yaw):
     >>> len(panels), panels[2][1]["R"] == panels[5][1]["R"]
     (6, True)
     """
-    Rx, Ry, Rz = (np.asarray(f(a), dtype=float) for f, a in ((rotx, roll), (roty, pitch),
-                                                              (rotz, yaw)))
+    Rx, Ry, Rz = (
+        np.asarray(f(a), dtype=float) for f, a in ((rotx, roll), (roty, pitch), (rotz, yaw))
+    )
     fixed_2 = np.asarray(compose(Ry, Rx), dtype=float)
     moving_2 = np.asarray(compose(Rz, Ry), dtype=float)
-    steps = [(np.eye(3), Rx, (1, 0, 0)), (Rx, fixed_2, (0, 1, 0)),
-             (fixed_2, compose(Rz, fixed_2), (0, 0, 1)),
-             (np.eye(3), Rz, (0, 0, 1)), (Rz, moving_2, Rz[:, 1]),
-             (moving_2, compose(moving_2, Rx), moving_2[:, 0])]
+    steps = [
+        (np.eye(3), Rx, (1, 0, 0)),
+        (Rx, fixed_2, (0, 1, 0)),
+        (fixed_2, compose(Rz, fixed_2), (0, 0, 1)),
+        (np.eye(3), Rz, (0, 0, 1)),
+        (Rz, moving_2, Rz[:, 1]),
+        (moving_2, compose(moving_2, Rx), moving_2[:, 0]),
+    ]
     panels = []
     for k, (before, now, turn) in enumerate(steps):
         a = 1.25 * np.asarray(turn, dtype=float)
-        panels.append([frame(before, alpha=0.25, scale=0.85),
-                       frame(now, "B" if k % 3 == 2 else "", scale=0.85), line(-a, a)])
+        panels.append(
+            [
+                frame(before, alpha=0.25, scale=0.85),
+                frame(now, "B" if k % 3 == 2 else "", scale=0.85),
+                line(-a, a),
+            ]
+        )
     return panels
 
 
-RPY_TITLES = ("1. roll about x", "2. pitch about fixed y", "3. yaw about fixed z",
-              "1. yaw about z", "2. pitch about new y′", "3. roll about newest x″")
+RPY_TITLES = (
+    "1. roll about x",
+    "2. pitch about fixed y",
+    "3. yaw about fixed z",
+    "1. yaw about z",
+    "2. pitch about new y′",
+    "3. roll about newest x″",
+)

@@ -27,8 +27,9 @@ from . import arm2r, frames, odometry, rotations, transforms
 from .cases import Cases, number_cases
 from .question import points
 
-ASSIGNMENTS = {m.ASSIGNMENT.name: m.ASSIGNMENT
-               for m in (frames, rotations, transforms, arm2r, odometry)}
+ASSIGNMENTS = {
+    m.ASSIGNMENT.name: m.ASSIGNMENT for m in (frames, rotations, transforms, arm2r, odometry)
+}
 """The assignments by name, in chapter order, each with its questions."""
 
 REFERENCE = {name: a.reference(name) for a in ASSIGNMENTS.values() for name in a.functions}
@@ -55,8 +56,9 @@ def question(assignment_name, name):
     """
     found = {q.name: q for q in assignment(assignment_name).questions}
     if name not in found:
-        raise ValueError(f"{assignment_name} has no question {name!r}; its questions: "
-                         f"{', '.join(found)}")
+        raise ValueError(
+            f"{assignment_name} has no question {name!r}; its questions: {', '.join(found)}"
+        )
     return found[name]
 
 

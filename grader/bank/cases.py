@@ -35,21 +35,52 @@ class Cases:
 
     def add(self, group, *args, points=1, note=None, **kwargs):
         """A case of the function: its inputs ``args``, ``kwargs``, in ``group``."""
-        case = make_case(self.question, self.part, self.reference, *args, points=points,
-                         hidden=group != PUBLIC, note=note, **kwargs)
+        case = make_case(
+            self.question,
+            self.part,
+            self.reference,
+            *args,
+            points=points,
+            hidden=group != PUBLIC,
+            note=note,
+            **kwargs,
+        )
         case["group"] = group
         self.cases.append(case)
 
-    def value(self, group, variable, expect, data=None, mistakes=None, points=1, note=None,
-              form=None, compare=None):
+    def value(
+        self,
+        group,
+        variable,
+        expect,
+        data=None,
+        mistakes=None,
+        points=1,
+        note=None,
+        form=None,
+        compare=None,
+    ):
         """A case of a value question: ``variable`` against ``expect``; the wrong answers are
         those its question's mistakes [``mistakes`` or ``variable``] give on ``data``. With
         ``form`` only the form is checked (no answer in the case)."""
-        wrong = [(m.name, m.hint, m.wrong(data))
-                 for m in self.question.mistakes.get(mistakes or variable, ())] \
-            if form is None else []
-        case = make_value_case(variable, expect, wrong, points=points, hidden=group != PUBLIC,
-                               note=note, form=form, compare=compare)
+        wrong = (
+            [
+                (m.name, m.hint, m.wrong(data))
+                for m in self.question.mistakes.get(mistakes or variable, ())
+            ]
+            if form is None
+            else []
+        )
+        case = make_value_case(
+            variable,
+            expect,
+            wrong,
+            points=points,
+            hidden=group != PUBLIC,
+            note=note,
+            form=form,
+            compare=compare,
+        )
         case["group"] = group
         self.cases.append(case)
 
@@ -70,13 +101,14 @@ def _outcome(func, args, kwargs):
         return {"kind": "error", "type": type(err).__name__, "message": str(err)}
 
 
-def make_case(question, function, reference, *args, points=1, hidden=False, note=None,
-              **kwargs):
+def make_case(question, function, reference, *args, points=1, hidden=False, note=None, **kwargs):
     """One case of ``function`` (of ``question``, computed by ``reference``) on ``args``: expected
     value, comparison, and mistake values."""
     if function not in question.names:
-        raise ValueError(f"function must be one of {', '.join(question.names)} (the functions of "
-                         f"{question.name}); got {function!r}")
+        raise ValueError(
+            f"function must be one of {', '.join(question.names)} (the functions of "
+            f"{question.name}); got {function!r}"
+        )
     expect = _outcome(reference, args, kwargs)
     compare = question.case_compare(args if expect["kind"] != "error" else None, kwargs)
     mistakes = []
@@ -84,9 +116,16 @@ def make_case(question, function, reference, *args, points=1, hidden=False, note
         value = _outcome(m.wrong, args, kwargs)
         if value["kind"] != "error" and not _matches(value, expect, compare):
             mistakes.append({"name": m.name, "hint": m.hint, "value": value})
-    case = {"function": function, "args": [encode(a) for a in args],
-            "kwargs": {k: encode(v) for k, v in kwargs.items()}, "points": points,
-            "hidden": hidden, "expect": expect, "compare": compare, "mistakes": mistakes}
+    case = {
+        "function": function,
+        "args": [encode(a) for a in args],
+        "kwargs": {k: encode(v) for k, v in kwargs.items()},
+        "points": points,
+        "hidden": hidden,
+        "expect": expect,
+        "compare": compare,
+        "mistakes": mistakes,
+    }
     if note:
         case["note"] = note
     return case
@@ -108,8 +147,9 @@ def write_cases(assignment, questions, path, hidden):
     return path
 
 
-def make_value_case(variable, expect, mistakes=(), points=1, hidden=False, note=None, form=None,
-                    compare=None):
+def make_value_case(
+    variable, expect, mistakes=(), points=1, hidden=False, note=None, form=None, compare=None
+):
     """One case of a value question: the student's ``variable`` against ``expect``.
 
     ``mistakes`` are ``(name, hint, wrong answer)`` triples (the answers usual misconceptions
@@ -123,17 +163,28 @@ def make_value_case(variable, expect, mistakes=(), points=1, hidden=False, note=
     >>> make_value_case("dof_human", 7, form={"type": "count"})["expect"]
     {'kind': 'form'}
     """
-    case = {"function": variable, "kind": "value", "args": [], "kwargs": {}, "points": points,
-            "hidden": hidden}
+    case = {
+        "function": variable,
+        "kind": "value",
+        "args": [],
+        "kwargs": {},
+        "points": points,
+        "hidden": hidden,
+    }
     if form is not None:
         case.update(expect={"kind": "form"}, compare=dict(form, how="form"), mistakes=[])
     else:
         compare = compare or {"how": "exact"}
         want = encode(answer(expect))
-        wrong = [{"name": name, "hint": hint, "value": encode(answer(value))}
-                 for name, hint, value in mistakes]
-        case.update(expect=want, compare=compare,
-                    mistakes=[m for m in wrong if not _matches(m["value"], want, compare)])
+        wrong = [
+            {"name": name, "hint": hint, "value": encode(answer(value))}
+            for name, hint, value in mistakes
+        ]
+        case.update(
+            expect=want,
+            compare=compare,
+            mistakes=[m for m in wrong if not _matches(m["value"], want, compare)],
+        )
     if note:
         case["note"] = note
     return case

@@ -36,10 +36,14 @@ def transposed(ref):
     return lambda *a, **k: swap_last(ref(*a, **k))
 
 
-DEGREES_HINT = ("the angle was treated as degrees; all angles in code are radians (do not call "
-                "np.radians/np.deg2rad on them)")
-SIN_COS_HINT = ("sin and cos are swapped: at angle 0 a rotation is the identity, so the cosine "
-                "goes on the diagonal (x uses cos, y uses sin)")
+DEGREES_HINT = (
+    "the angle was treated as degrees; all angles in code are radians (do not call "
+    "np.radians/np.deg2rad on them)"
+)
+SIN_COS_HINT = (
+    "sin and cos are swapped: at angle 0 a rotation is the identity, so the cosine "
+    "goes on the diagonal (x uses cos, y uses sin)"
+)
 
 
 def letters(options, keep):

@@ -15,6 +15,7 @@ from kinlab.checks import groups
 from . import ASSIGNMENTS, all_cases, question
 from .question import ASKS
 
+
 @dataclass(frozen=True)
 class Summary:
     """What a question's cases grade: points, the misconceptions named, what the public check
@@ -51,12 +52,16 @@ def summary(assignment):
     out = {}
     for name, cases in all_cases(assignment).items():
         named = dict.fromkeys(m["name"] for c in cases for m in c["mistakes"])
-        out[name] = Summary(name=name, assignment=assignment,
-                             kind=cases[0].get("kind", "function"),
-                             names=tuple(dict.fromkeys(c["function"] for c in cases)),
-                             points=sum(float(c["points"]) for c in cases),
-                             misconceptions=tuple(named), instant=_instant(cases),
-                             asks=question(assignment, name).asks)
+        out[name] = Summary(
+            name=name,
+            assignment=assignment,
+            kind=cases[0].get("kind", "function"),
+            names=tuple(dict.fromkeys(c["function"] for c in cases)),
+            points=sum(float(c["points"]) for c in cases),
+            misconceptions=tuple(named),
+            instant=_instant(cases),
+            asks=question(assignment, name).asks,
+        )
     return out
 
 
@@ -71,23 +76,34 @@ def table():
     >>> print(table().splitlines()[0])
     | assignment | question | kind | asks | points (hidden) | misconceptions named | instant check |
     """
-    lines = ["| assignment | question | kind | asks | points (hidden) | misconceptions named | "
-             "instant check |", "|---|---|---|---|---|---|---|"]
+    lines = [
+        "| assignment | question | kind | asks | points (hidden) | misconceptions named | "
+        "instant check |",
+        "|---|---|---|---|---|---|---|",
+    ]
     totals = {"function": 0.0, "value": 0.0}
     asked = dict.fromkeys(ASKS, 0.0)
     for assignment in ASSIGNMENTS:
         for q in summary(assignment).values():
             totals[q.kind] += q.points
             asked[q.asks] += q.points
-            what = f"`{q.name}`" if q.names == (q.name,) else \
-                f"`{q.name}` ({', '.join(f'`{n}`' for n in q.names)})"
-            lines.append(f"| {assignment} | {what} | {q.kind} | {q.asks} | {_points(q.points)} "
-                         f"({_points(q.hidden_points)}) | {'; '.join(q.misconceptions) or '-'} "
-                         f"| {q.instant} |")
+            what = (
+                f"`{q.name}`"
+                if q.names == (q.name,)
+                else f"`{q.name}` ({', '.join(f'`{n}`' for n in q.names)})"
+            )
+            lines.append(
+                f"| {assignment} | {what} | {q.kind} | {q.asks} | {_points(q.points)} "
+                f"({_points(q.hidden_points)}) | {'; '.join(q.misconceptions) or '-'} "
+                f"| {q.instant} |"
+            )
     total = sum(totals.values())
-    lines += ["", f"Auto-graded points: {_points(total)}, of which {_points(totals['value'])} "
-                  f"({100 * totals['value'] / total:.0f} %) for values (numbers, choices, counts). "
-                  "By what they ask: " + ", ".join(
-                      f"{kind} {_points(p)} ({100 * p / total:.0f} %)" for kind, p in asked.items())
-              + "."]
+    lines += [
+        "",
+        f"Auto-graded points: {_points(total)}, of which {_points(totals['value'])} "
+        f"({100 * totals['value'] / total:.0f} %) for values (numbers, choices, counts). "
+        "By what they ask: "
+        + ", ".join(f"{kind} {_points(p)} ({100 * p / total:.0f} %)" for kind, p in asked.items())
+        + ".",
+    ]
     return "\n".join(lines)

@@ -77,7 +77,9 @@ class Question:
 
     def __post_init__(self):
         if self.asks not in ASKS:
-            raise ValueError(f"{self.name}: asks must be one of {', '.join(ASKS)}; got {self.asks!r}")
+            raise ValueError(
+                f"{self.name}: asks must be one of {', '.join(ASKS)}; got {self.asks!r}"
+            )
 
     def case_compare(self, args=None, kwargs=None):
         """The comparison of a case of this (function) question: its tolerance, the result's axes
@@ -88,8 +90,9 @@ class Question:
         ['px', 'py']
         """
         compare = dict(self.compare or TOLERANCE, item_ndim=self.item_ndim)
-        compare.update({k: list(v) for k, v in (("components", self.components),
-                                                ("rows", self.rows)) if v})
+        compare.update(
+            {k: list(v) for k, v in (("components", self.components), ("rows", self.rows)) if v}
+        )
         if self.steps:
             compare["steps"] = self.steps
         if self.per_case and args is not None:
@@ -111,16 +114,30 @@ def function(name, builder, compare=None, item_ndim=1, names=None, mistakes=None
     ``mistakes`` for its functions; ``details`` are the other fields of :class:`Question`
     (``components``, ``rows``, ``steps``, ``per_case``, ``module``, ``asks``)."""
     names = tuple(names or (name,))
-    return Question(name, "function", names, builder, compare, item_ndim,
-                    mistakes=_pick(mistakes or {}, names, ()), **details)
+    return Question(
+        name,
+        "function",
+        names,
+        builder,
+        compare,
+        item_ndim,
+        mistakes=_pick(mistakes or {}, names, ()),
+        **details,
+    )
 
 
 def values(name, variables, builder, mistakes=None, keys=None):
     """A question that asks for the values of ``variables``: reasoning (see :attr:`Question.asks`).
     It holds the entries of the catalogue ``mistakes`` for its variables, or for ``keys`` (shared
     entries its cases name, which must be catalogued)."""
-    return Question(name, "value", tuple(variables), builder, asks="reason",
-                    mistakes=_pick(mistakes or {}, keys or variables, keys or ()))
+    return Question(
+        name,
+        "value",
+        tuple(variables),
+        builder,
+        asks="reason",
+        mistakes=_pick(mistakes or {}, keys or variables, keys or ()),
+    )
 
 
 @dataclass(frozen=True)
@@ -177,8 +194,11 @@ class Assignment:
 def is_requirement(case):
     """True for a case that checks a requirement rather than the kinematics (see
     :data:`REQUIREMENT_POINTS`): a batch, an expected error, or only the form of a value."""
-    return (case.get("group") == "batch" or case["expect"].get("kind") == "error"
-            or case["compare"].get("how") == "form")
+    return (
+        case.get("group") == "batch"
+        or case["expect"].get("kind") == "error"
+        or case["compare"].get("how") == "form"
+    )
 
 
 def points(q, case):

@@ -14,6 +14,7 @@ from .question import PUBLIC, TOLERANCE_HAND, Assignment, function, values
 
 # ----------------------------------------------------------------------------- mistakes
 
+
 def _angle_in_degrees(ref):
     return lambda theta, *a, **k: ref(np.radians(theta), *a, **k)
 
@@ -30,9 +31,11 @@ def transpose_hint(function):
     True
     """
     row, col = _MINUS_AT[function]
-    return ("your matrix is the transpose of the expected one: the passive rotation instead of the "
-            "active one, or the angle with the opposite sign (for " + function + " the minus sign "
-            f"belongs on the sine at row {row}, column {col})")
+    return (
+        "your matrix is the transpose of the expected one: the passive rotation instead of the "
+        "active one, or the angle with the opposite sign (for " + function + " the minus sign "
+        f"belongs on the sine at row {row}, column {col})"
+    )
 
 
 def _at_angle(ref, change):
@@ -41,18 +44,22 @@ def _at_angle(ref, change):
 
 
 def _rotation_mistakes(ref):
-    return [Mistake("transpose", transpose_hint(ref.__name__), transposed(ref)),
-            Mistake("degrees", DEGREES_HINT, _angle_in_degrees(ref)),
-            Mistake("sin and cos swapped", SIN_COS_HINT, _at_angle(ref, lambda t: np.pi / 2 - t))]
+    return [
+        Mistake("transpose", transpose_hint(ref.__name__), transposed(ref)),
+        Mistake("degrees", DEGREES_HINT, _angle_in_degrees(ref)),
+        Mistake("sin and cos swapped", SIN_COS_HINT, _at_angle(ref, lambda t: np.pi / 2 - t)),
+    ]
 
 
 # ----------------------------------------------------------------------------- rotation sequences
 
+
 def _sequence_as(steps, kind, swap=False):
     """The sequence with every turn taken about ``kind`` axes, or with fixed and moving swapped."""
     flip = {"fixed": "moving", "moving": "fixed"}
-    return rotations.turn_sequence([(flip[k] if swap else kind, axis, angle)
-                                    for k, axis, angle in steps])
+    return rotations.turn_sequence(
+        [(flip[k] if swap else kind, axis, angle) for k, axis, angle in steps]
+    )
 
 
 def _sequence_in_degrees(steps):
@@ -78,87 +85,170 @@ MISTAKES = {
     "rotx": _rotation_mistakes(rotations.rotx),
     "roty": _rotation_mistakes(rotations.roty),
     "rotz": _rotation_mistakes(rotations.rotz),
-    "is_rotation": [Mistake("determinant not checked", "an improper rotation (det R = -1: a "
-                            "reflection, maybe combined with a rotation) has orthonormal columns "
-                            "too: also check det R = +1", _orthogonal_only)],
-    "rotation_from_axes": [Mistake("transpose", "you built R_BA: the columns of R_AB "
-                                   "are B's axes, written in A",
-                                   lambda A, B: rotations.rotation_from_axes(B, A))],
+    "is_rotation": [
+        Mistake(
+            "determinant not checked",
+            "an improper rotation (det R = -1: a "
+            "reflection, maybe combined with a rotation) has orthonormal columns "
+            "too: also check det R = +1",
+            _orthogonal_only,
+        )
+    ],
+    "rotation_from_axes": [
+        Mistake(
+            "transpose",
+            "you built R_BA: the columns of R_AB are B's axes, written in A",
+            lambda A, B: rotations.rotation_from_axes(B, A),
+        )
+    ],
     "R_AB_drawn": [
-        Mistake("transpose", "you wrote B's axes as the rows: the COLUMNS of R_AB are B's axes "
-                "expressed in A (that matrix is R_BA)", lambda R: swap_last(R)),
-        Mistake("z = y × x", "the third axis of a right-handed frame is z = x × y (right-hand "
-                "rule), not y × x", lambda R: np.asarray(R) * [1.0, 1.0, -1.0]),
+        Mistake(
+            "transpose",
+            "you wrote B's axes as the rows: the COLUMNS of R_AB are B's axes "
+            "expressed in A (that matrix is R_BA)",
+            lambda R: swap_last(R),
+        ),
+        Mistake(
+            "z = y × x",
+            "the third axis of a right-handed frame is z = x × y (right-hand rule), not y × x",
+            lambda R: np.asarray(R) * [1.0, 1.0, -1.0],
+        ),
     ],
     "R_sequence": [
-        Mistake("every turn about the fixed axes", "a turn about the body's own (moving) axis "
-                "acts on the body's frame, not the room's: it goes on the other side of the "
-                "product", lambda steps: _sequence_as(steps, "fixed")),
-        Mistake("every turn about the moving axes", "a turn about an axis fixed in the room "
-                "acts on the room's frame, not the body's: it goes on the other side of the "
-                "product", lambda steps: _sequence_as(steps, "moving")),
-        Mistake("fixed and moving swapped", "each factor is on the wrong side: which side a turn "
-                "multiplies from depends on whose axis it is", lambda steps: _sequence_as(
-                    steps, None, swap=True)),
-        Mistake("transpose", "your matrix is the transpose: the COLUMNS of ^S_B R are the body's "
-                "axes written in {S}", lambda steps: rotations.turn_sequence(steps).T),
-        Mistake("degrees", "the angles went into the rotation functions in degrees; they take "
-                "radians", lambda steps: _sequence_in_degrees(steps)),
+        Mistake(
+            "every turn about the fixed axes",
+            "a turn about the body's own (moving) axis "
+            "acts on the body's frame, not the room's: it goes on the other side of the "
+            "product",
+            lambda steps: _sequence_as(steps, "fixed"),
+        ),
+        Mistake(
+            "every turn about the moving axes",
+            "a turn about an axis fixed in the room "
+            "acts on the room's frame, not the body's: it goes on the other side of the "
+            "product",
+            lambda steps: _sequence_as(steps, "moving"),
+        ),
+        Mistake(
+            "fixed and moving swapped",
+            "each factor is on the wrong side: which side a turn "
+            "multiplies from depends on whose axis it is",
+            lambda steps: _sequence_as(steps, None, swap=True),
+        ),
+        Mistake(
+            "transpose",
+            "your matrix is the transpose: the COLUMNS of ^S_B R are the body's "
+            "axes written in {S}",
+            lambda steps: rotations.turn_sequence(steps).T,
+        ),
+        Mistake(
+            "degrees",
+            "the angles went into the rotation functions in degrees; they take radians",
+            lambda steps: _sequence_in_degrees(steps),
+        ),
     ],
     "rpy_R1": [
-        Mistake("degrees", "angles in radians, as everywhere in code",
-                lambda R: np.degrees(rotations.rpy_angles(R))),
-        Mistake("atan for atan2", "a plain arctan of a ratio loses the quadrant (yaw and yaw "
-                "+- pi have the same tangent): atan2 keeps it", lambda R: _rpy_by_atan(R)),
-        Mistake("pitch sign", "the pitch's sine sits in the matrix with a minus sign "
-                "(chapter: Reading the angles back)",
-                lambda R: rotations.rpy_angles(R) * [1.0, -1.0, 1.0]),
-        Mistake("rows for columns", "the angles were read off the transposed matrix: the "
-                "entries of column 1 and row 3 trade places", lambda R: rotations.rpy_angles(
-                    np.swapaxes(R, -1, -2))),
+        Mistake(
+            "degrees",
+            "angles in radians, as everywhere in code",
+            lambda R: np.degrees(rotations.rpy_angles(R)),
+        ),
+        Mistake(
+            "atan for atan2",
+            "a plain arctan of a ratio loses the quadrant (yaw and yaw "
+            "+- pi have the same tangent): atan2 keeps it",
+            lambda R: _rpy_by_atan(R),
+        ),
+        Mistake(
+            "pitch sign",
+            "the pitch's sine sits in the matrix with a minus sign "
+            "(chapter: Reading the angles back)",
+            lambda R: rotations.rpy_angles(R) * [1.0, -1.0, 1.0],
+        ),
+        Mistake(
+            "rows for columns",
+            "the angles were read off the transposed matrix: the "
+            "entries of column 1 and row 3 trade places",
+            lambda R: rotations.rpy_angles(np.swapaxes(R, -1, -2)),
+        ),
     ],
     "gimbal_determined": [
-        Mistake("the +90° case carried over", "at pitch -90° the roll and yaw axes line up the "
-                "other way round than at +90°: work out the product for this pitch",
-                lambda options: "D"),
-        Mistake("nothing lost at the lock", "at gimbal lock roll and yaw turn about one line: "
-                "only one combination of them shows in the matrix",
-                lambda options: "E"),
+        Mistake(
+            "the +90° case carried over",
+            "at pitch -90° the roll and yaw axes line up the "
+            "other way round than at +90°: work out the product for this pitch",
+            lambda options: "D",
+        ),
+        Mistake(
+            "nothing lost at the lock",
+            "at gimbal lock roll and yaw turn about one line: "
+            "only one combination of them shows in the matrix",
+            lambda options: "E",
+        ),
     ],
     "gimbal_value": [
-        Mistake("degrees", "angles in radians, as everywhere in code",
-                lambda R: np.degrees(rotations.rpy_angles(R)[2])),
-        Mistake("sign of the sine", "the sine of the angle sits in the matrix with a minus sign "
-                "(read the second column)", lambda R: -rotations.rpy_angles(R)[2]),
+        Mistake(
+            "degrees",
+            "angles in radians, as everywhere in code",
+            lambda R: np.degrees(rotations.rpy_angles(R)[2]),
+        ),
+        Mistake(
+            "sign of the sine",
+            "the sine of the angle sits in the matrix with a minus sign (read the second column)",
+            lambda R: -rotations.rpy_angles(R)[2],
+        ),
     ],
     "angle_R3": [
-        Mistake("degrees", "the angle in radians, as everywhere in code",
-                lambda R: np.degrees(rotations.axis_angle(R)[1])),
-        Mistake("trace without the 1", "the trace of a rotation also counts its axis, "
-                "which stays put whatever the angle", lambda R: float(np.arccos(np.clip(
-                    np.trace(R) / 2, -1, 1)))),
+        Mistake(
+            "degrees",
+            "the angle in radians, as everywhere in code",
+            lambda R: np.degrees(rotations.axis_angle(R)[1]),
+        ),
+        Mistake(
+            "trace without the 1",
+            "the trace of a rotation also counts its axis, which stays put whatever the angle",
+            lambda R: float(np.arccos(np.clip(np.trace(R) / 2, -1, 1))),
+        ),
     ],
     "axis_R3": [
-        Mistake("axis sign flipped", "the antisymmetric part was taken the other way round: "
-                "the axis came out reversed (check it against the turn's sense)",
-                lambda R: -rotations.axis_angle(R)[0]),
-        Mistake("axis not normalised", "the antisymmetric part gives sin(angle) times the axis: "
-                "divide by its length to get a unit axis",
-                lambda R: np.sin(rotations.axis_angle(R)[1]) * rotations.axis_angle(R)[0]),
+        Mistake(
+            "axis sign flipped",
+            "the antisymmetric part was taken the other way round: "
+            "the axis came out reversed (check it against the turn's sense)",
+            lambda R: -rotations.axis_angle(R)[0],
+        ),
+        Mistake(
+            "axis not normalised",
+            "the antisymmetric part gives sin(angle) times the axis: "
+            "divide by its length to get a unit axis",
+            lambda R: np.sin(rotations.axis_angle(R)[1]) * rotations.axis_angle(R)[0],
+        ),
     ],
     "compose": [
-        Mistake("wrong order", "matrix products do not commute: each matrix maps the frame of its "
-                "right index to that of its left one, so chain them where the indices meet",
-                lambda R_AB, R_BC: rotations.compose(
-                    np.asarray(R_BC, float), np.asarray(R_AB, float))),
-        Mistake("elementwise product", "`*` multiplies entry by entry; the composition is the "
-                "matrix product `@`", lambda R_AB, R_BC: np.asarray(R_AB, float) * R_BC),
+        Mistake(
+            "wrong order",
+            "matrix products do not commute: each matrix maps the frame of its "
+            "right index to that of its left one, so chain them where the indices meet",
+            lambda R_AB, R_BC: rotations.compose(np.asarray(R_BC, float), np.asarray(R_AB, float)),
+        ),
+        Mistake(
+            "elementwise product",
+            "`*` multiplies entry by entry; the composition is the matrix product `@`",
+            lambda R_AB, R_BC: np.asarray(R_AB, float) * R_BC,
+        ),
     ],
     "invert_rotation": [
-        Mistake("negated", "the inverse of a rotation is its transpose, not its negative",
-                lambda R: -np.asarray(R, float)),
-        Mistake("not inverted", "R_BA maps A coordinates back to B: it is R_AB's inverse, the "
-                "transpose, not R_AB itself", lambda R: np.asarray(R, float).copy()),
+        Mistake(
+            "negated",
+            "the inverse of a rotation is its transpose, not its negative",
+            lambda R: -np.asarray(R, float),
+        ),
+        Mistake(
+            "not inverted",
+            "R_BA maps A coordinates back to B: it is R_AB's inverse, the "
+            "transpose, not R_AB itself",
+            lambda R: np.asarray(R, float).copy(),
+        ),
     ],
 }
 """The catalogue of this assignment: wrong versions of its functions, wrong answers to its
@@ -169,71 +259,125 @@ value questions (``wrong(data)``, the data its builder computes the answer from)
 
 # ----------------------------------------------------------------------------- rotations
 
+
 def _elementary(cases):
     """rot2d: a quarter turn, angles of any sign and size, batches."""
     cases.add(PUBLIC, np.pi / 2)
     cases.add(PUBLIC, 0.3)
-    cases.add(PUBLIC, np.array([0.0, np.pi / 2]),
-          note="a batch of N angles gives N matrices: shape (N, n, n)")
+    cases.add(
+        PUBLIC,
+        np.array([0.0, np.pi / 2]),
+        note="a batch of N angles gives N matrices: shape (N, n, n)",
+    )
     for a in cases.angles(3):
         cases.add("random", float(a))
     cases.add("edge", 0.0)
     cases.add("edge", -0.7, note="negative angles turn clockwise")
     cases.add("edge", 7.5, note="angles beyond 2 pi are fine: no wrapping needed")
     cases.add("edge", np.pi)
-    cases.add("batch", cases.angles(6, -3 * np.pi, 3 * np.pi), points=2,
-          note="a batch of N angles gives N matrices: shape (N, n, n)")
+    cases.add(
+        "batch",
+        cases.angles(6, -3 * np.pi, 3 * np.pi),
+        points=2,
+        note="a batch of N angles gives N matrices: shape (N, n, n)",
+    )
 
 
 def _elementary_xyz(cases):
     """rotx, roty, rotz (one question): public cases of each, then one hidden group per function
     (named after it), so that each function earns its points on its own."""
     cases.add(PUBLIC, np.pi / 2, note="a quarter turn: column j is where the j-th axis lands")
-    cases.add(PUBLIC, np.array([0.3, -0.7]),
-          note="a batch of N angles gives N matrices, shape (N, 3, 3); negative angles turn the "
-          "other way")
+    cases.add(
+        PUBLIC,
+        np.array([0.3, -0.7]),
+        note="a batch of N angles gives N matrices, shape (N, 3, 3); negative angles turn the "
+        "other way",
+    )
     cases.add(cases.part, float(cases.angles()))
     cases.add(cases.part, -2.2, note="a negative angle")
     cases.add(cases.part, 7.5, note="an angle beyond 2 pi: no wrapping needed")
-    cases.add(cases.part, cases.angles(5, -3 * np.pi, 3 * np.pi),
-          note="a batch of N angles, some beyond 2 pi, gives N matrices")
+    cases.add(
+        cases.part,
+        cases.angles(5, -3 * np.pi, 3 * np.pi),
+        note="a batch of N angles, some beyond 2 pi, gives N matrices",
+    )
 
 
 def _rotation_from_axes(cases):
     axes_C = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
     cases.add(PUBLIC, np.eye(3), axes_C, note="lecture example: x_C = z_S, y_C = -x_S, z_C = -y_S")
     cases.add(PUBLIC, np.eye(2), rotations.rot2d(0.5).T, note="the rows of axes_B are B's axes")
-    cases.add(PUBLIC, np.stack([np.eye(3), axes_C]), np.eye(3),
-          note="a batch: axes_A of shape (N, 3, 3) gives N matrices")
-    cases.add(PUBLIC, np.eye(2), np.array([[1.0, 0.0], [1.0, 1.0]]),
-          note="axes must be orthonormal unit vectors: raise ValueError for others")
+    cases.add(
+        PUBLIC,
+        np.stack([np.eye(3), axes_C]),
+        np.eye(3),
+        note="a batch: axes_A of shape (N, 3, 3) gives N matrices",
+    )
+    cases.add(
+        PUBLIC,
+        np.eye(2),
+        np.array([[1.0, 0.0], [1.0, 1.0]]),
+        note="axes must be orthonormal unit vectors: raise ValueError for others",
+    )
     for _ in range(3):
         cases.add("random", cases.rotation(), cases.rotation())
     cases.add("edge", axes_C, axes_C, note="a frame seen from itself: the identity")
-    cases.add("batch", np.stack([cases.rotation() for _ in range(4)]), np.eye(3), points=2,
-          note="a batch: axes_A of shape (N, 3, 3) gives N matrices")
-    cases.add("errors", np.eye(3), np.diag([1.0, 2.0, 1.0]),
-          note="axes must be orthonormal unit vectors: refuse others with ValueError")
-    cases.add("batch", np.eye(3), np.stack([cases.rotation() for _ in range(5)]), points=2,
-          note="a batch of N frames B: axes_B of shape (N, 3, 3) gives N matrices")
-    cases.add("errors", np.eye(3), np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
-          note="left-handed axes (x × y = -z) are not a frame: refuse them with ValueError")
+    cases.add(
+        "batch",
+        np.stack([cases.rotation() for _ in range(4)]),
+        np.eye(3),
+        points=2,
+        note="a batch: axes_A of shape (N, 3, 3) gives N matrices",
+    )
+    cases.add(
+        "errors",
+        np.eye(3),
+        np.diag([1.0, 2.0, 1.0]),
+        note="axes must be orthonormal unit vectors: refuse others with ValueError",
+    )
+    cases.add(
+        "batch",
+        np.eye(3),
+        np.stack([cases.rotation() for _ in range(5)]),
+        points=2,
+        note="a batch of N frames B: axes_B of shape (N, 3, 3) gives N matrices",
+    )
+    cases.add(
+        "errors",
+        np.eye(3),
+        np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+        note="left-handed axes (x × y = -z) are not a frame: refuse them with ValueError",
+    )
 
 
 def _is_rotation(cases):
     cases.add(PUBLIC, rotations.rotz(0.3))
     cases.add(PUBLIC, -np.eye(3), note="det(-I) = -1 in 3D")
     cases.add(PUBLIC, 2 * np.eye(2))
-    cases.add(PUBLIC, np.stack([rotations.rotz(0.3), -np.eye(3)]),
-          note="a batch of N matrices gives N booleans (a numpy array)")
+    cases.add(
+        PUBLIC,
+        np.stack([rotations.rotz(0.3), -np.eye(3)]),
+        note="a batch of N matrices gives N booleans (a numpy array)",
+    )
     cases.add("random", cases.rotation())
     cases.add("random", rotations.rot2d(cases.angles()))
     cases.add("edge", np.diag([1.0, 1.0, -1.0]), note="a reflection: orthonormal columns, det = -1")
-    cases.add("edge", rotations.rotz(0.2) + 1e-6, note="off by 1e-6: not a rotation (tolerance 1e-9)")
-    cases.add("edge", rotations.rotx(0.4) @ rotations.roty(-1.2) + 1e-12, note="rounding noise of 1e-12 is fine")
-    cases.add("batch", np.stack([rotations.rotz(0.1), np.diag([1.0, -1.0, 1.0]), rotations.roty(2.0),
-                             1.01 * np.eye(3)]), points=2,
-          note="a batch of N matrices gives N booleans (a numpy array)")
+    cases.add(
+        "edge", rotations.rotz(0.2) + 1e-6, note="off by 1e-6: not a rotation (tolerance 1e-9)"
+    )
+    cases.add(
+        "edge",
+        rotations.rotx(0.4) @ rotations.roty(-1.2) + 1e-12,
+        note="rounding noise of 1e-12 is fine",
+    )
+    cases.add(
+        "batch",
+        np.stack(
+            [rotations.rotz(0.1), np.diag([1.0, -1.0, 1.0]), rotations.roty(2.0), 1.01 * np.eye(3)]
+        ),
+        points=2,
+        note="a batch of N matrices gives N booleans (a numpy array)",
+    )
 
 
 R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
@@ -252,8 +396,14 @@ SEQUENCE = (("moving", "x", np.pi / 2), ("moving", "z", np.pi), ("fixed", "y", n
 
 def _sequence(cases):
     cases.value(PUBLIC, "R_sequence", None, form={"type": "matrix", "shape": [3, 3]})
-    cases.value("R_sequence", "R_sequence", rotations.turn_sequence(SEQUENCE), SEQUENCE, points=8,
-            compare=dict(TOLERANCE_HAND))
+    cases.value(
+        "R_sequence",
+        "R_sequence",
+        rotations.turn_sequence(SEQUENCE),
+        SEQUENCE,
+        points=8,
+        compare=dict(TOLERANCE_HAND),
+    )
 
 
 RPY_R1 = rotations.rpy(0.7, -0.4, 2.3)
@@ -263,21 +413,42 @@ RPY_LOCKED = rotations.rpy(0.3, -np.pi / 2, 0.9)
 """The matrices of the rpy_angles question (the prompt prints them to 6 decimals)."""
 
 
-GIMBAL_OPTIONS = {"A": "the roll alone", "B": "the yaw alone", "C": "roll + yaw",
-                  "D": "yaw - roll", "E": "roll and yaw, each"}
+GIMBAL_OPTIONS = {
+    "A": "the roll alone",
+    "B": "the yaw alone",
+    "C": "roll + yaw",
+    "D": "yaw - roll",
+    "E": "roll and yaw, each",
+}
 """What the locked matrix determines: the options of gimbal_determined (the answer is C)."""
 
 
 def _rpy_angles(cases):
     cases.value(PUBLIC, "rpy_R1", None, form={"type": "numbers", "length": 3})
-    cases.value(PUBLIC, "gimbal_determined", None, form={"type": "choice",
-                                                      "options": sorted(GIMBAL_OPTIONS)})
+    cases.value(
+        PUBLIC,
+        "gimbal_determined",
+        None,
+        form={"type": "choice", "options": sorted(GIMBAL_OPTIONS)},
+    )
     cases.value(PUBLIC, "gimbal_value", None, form={"type": "number"})
-    cases.value("rpy_R1", "rpy_R1", rotations.rpy_angles(RPY_R1), RPY_R1, points=5,
-            compare=dict(TOLERANCE_HAND, angle_index=[0, 1, 2]))
+    cases.value(
+        "rpy_R1",
+        "rpy_R1",
+        rotations.rpy_angles(RPY_R1),
+        RPY_R1,
+        points=5,
+        compare=dict(TOLERANCE_HAND, angle_index=[0, 1, 2]),
+    )
     cases.value("gimbal_determined", "gimbal_determined", "C", GIMBAL_OPTIONS, points=3)
-    cases.value("gimbal_value", "gimbal_value", rotations.rpy_angles(RPY_LOCKED)[2], RPY_LOCKED, points=2,
-            compare=dict(TOLERANCE_HAND, angles=True))
+    cases.value(
+        "gimbal_value",
+        "gimbal_value",
+        rotations.rpy_angles(RPY_LOCKED)[2],
+        RPY_LOCKED,
+        points=2,
+        compare=dict(TOLERANCE_HAND, angles=True),
+    )
 
 
 AXIS_ANGLE_R3 = rotations.rodrigues(np.array([2.0, -3.0, 6.0]) / 7, 2.1)
@@ -288,8 +459,9 @@ def _axis_angle_of(cases):
     cases.value(PUBLIC, "angle_R3", None, form={"type": "number"})
     cases.value(PUBLIC, "axis_R3", None, form={"type": "numbers", "length": 3})
     axis, angle = rotations.axis_angle(AXIS_ANGLE_R3)
-    cases.value("angle_R3", "angle_R3", float(angle), AXIS_ANGLE_R3, points=4,
-            compare=dict(TOLERANCE_HAND))
+    cases.value(
+        "angle_R3", "angle_R3", float(angle), AXIS_ANGLE_R3, points=4, compare=dict(TOLERANCE_HAND)
+    )
     cases.value("axis_R3", "axis_R3", axis, AXIS_ANGLE_R3, points=4, compare=dict(TOLERANCE_HAND))
 
 
@@ -307,27 +479,52 @@ R_BC = np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])
 def _compose(cases):
     cases.add(PUBLIC, R_SB, R_BC, note="the lecture's example: R_SC = R_SB @ R_BC")
     cases.add(PUBLIC, rotations.rotz(0.3), rotations.rotx(0.5))
-    cases.add(PUBLIC, np.stack([rotations.rotz(0.3), rotations.rotx(0.5)]),
-              np.stack([rotations.roty(0.2), rotations.rotz(-1.0)]),
-          note="a batch: (N, 3, 3) and (N, 3, 3) compose pairwise")
-    cases.add(PUBLIC, np.eye(2), np.eye(3), note="a 2x2 and a 3x3 rotation do not compose: raise "
-          "ValueError")
+    cases.add(
+        PUBLIC,
+        np.stack([rotations.rotz(0.3), rotations.rotx(0.5)]),
+        np.stack([rotations.roty(0.2), rotations.rotz(-1.0)]),
+        note="a batch: (N, 3, 3) and (N, 3, 3) compose pairwise",
+    )
+    cases.add(
+        PUBLIC,
+        np.eye(2),
+        np.eye(3),
+        note="a 2x2 and a 3x3 rotation do not compose: raise ValueError",
+    )
     for _ in range(3):
         cases.add("random", cases.rotation(), cases.rotation())
-    cases.add("random", rotations.rot2d(cases.angles()), rotations.rot2d(cases.angles()), note="planar rotations too")
+    cases.add(
+        "random",
+        rotations.rot2d(cases.angles()),
+        rotations.rot2d(cases.angles()),
+        note="planar rotations too",
+    )
     cases.add("edge", np.eye(3), R_BC, note="composing with the identity changes nothing")
-    cases.add("batch", np.stack([cases.rotation() for _ in range(4)]),
-          np.stack([cases.rotation() for _ in range(4)]), points=2,
-          note="batches (N, 3, 3) compose pairwise: shape (N, 3, 3)")
-    cases.add("batch", R_SB, np.stack([cases.rotation() for _ in range(3)]), points=2,
-          note="one R_AB with N matrices R_BC gives N matrices")
+    cases.add(
+        "batch",
+        np.stack([cases.rotation() for _ in range(4)]),
+        np.stack([cases.rotation() for _ in range(4)]),
+        points=2,
+        note="batches (N, 3, 3) compose pairwise: shape (N, 3, 3)",
+    )
+    cases.add(
+        "batch",
+        R_SB,
+        np.stack([cases.rotation() for _ in range(3)]),
+        points=2,
+        note="one R_AB with N matrices R_BC gives N matrices",
+    )
     cases.add("errors", np.eye(2), np.eye(3), note="a 2x2 and a 3x3 rotation do not compose")
 
 
 def _invert_rotation(cases):
     cases.add(PUBLIC, R_SB, note="the lecture's R_SB: its inverse is R_BS")
     cases.add(PUBLIC, rotations.rot2d(0.5))
-    cases.add(PUBLIC, np.stack([rotations.rotz(0.3), rotations.rotx(-1.2)]), note="a batch (N, 3, 3) gives N inverses")
+    cases.add(
+        PUBLIC,
+        np.stack([rotations.rotz(0.3), rotations.rotx(-1.2)]),
+        note="a batch (N, 3, 3) gives N inverses",
+    )
     cases.add(PUBLIC, 2 * np.eye(3), note="not a rotation: refuse it with ValueError")
     for _ in range(3):
         cases.add("random", cases.rotation())
@@ -337,15 +534,31 @@ def _invert_rotation(cases):
     cases.add("errors", np.diag([1.0, -1.0, 1.0]), note="a reflection is not a rotation either")
 
 
-ASSIGNMENT = Assignment("rotations", "03-rotations", rotations, (
-    function("rot2d", _elementary, item_ndim=2, mistakes=MISTAKES),
-    function("elementary", _elementary_xyz, item_ndim=2, names=("rotx", "roty", "rotz"), mistakes=MISTAKES),
-    function("rotation_from_axes", _rotation_from_axes, item_ndim=2, mistakes=MISTAKES),
-    function("is_rotation", _is_rotation, {"how": "exact"}, item_ndim=0, mistakes=MISTAKES),
-    function("compose", _compose, item_ndim=2, mistakes=MISTAKES),
-    function("invert_rotation", _invert_rotation, item_ndim=2, mistakes=MISTAKES),
-    values("R_AB_drawn", ["R_AB_drawn"], _R_AB_drawn, mistakes=MISTAKES),
-    values("sequence", ["R_sequence"], _sequence, mistakes=MISTAKES),
-    values("rpy_angles", ["rpy_R1", "gimbal_determined", "gimbal_value"], _rpy_angles, mistakes=MISTAKES),
-    values("axis_angle_of", ["angle_R3", "axis_R3"], _axis_angle_of, mistakes=MISTAKES),
-))
+ASSIGNMENT = Assignment(
+    "rotations",
+    "03-rotations",
+    rotations,
+    (
+        function("rot2d", _elementary, item_ndim=2, mistakes=MISTAKES),
+        function(
+            "elementary",
+            _elementary_xyz,
+            item_ndim=2,
+            names=("rotx", "roty", "rotz"),
+            mistakes=MISTAKES,
+        ),
+        function("rotation_from_axes", _rotation_from_axes, item_ndim=2, mistakes=MISTAKES),
+        function("is_rotation", _is_rotation, {"how": "exact"}, item_ndim=0, mistakes=MISTAKES),
+        function("compose", _compose, item_ndim=2, mistakes=MISTAKES),
+        function("invert_rotation", _invert_rotation, item_ndim=2, mistakes=MISTAKES),
+        values("R_AB_drawn", ["R_AB_drawn"], _R_AB_drawn, mistakes=MISTAKES),
+        values("sequence", ["R_sequence"], _sequence, mistakes=MISTAKES),
+        values(
+            "rpy_angles",
+            ["rpy_R1", "gimbal_determined", "gimbal_value"],
+            _rpy_angles,
+            mistakes=MISTAKES,
+        ),
+        values("axis_angle_of", ["angle_R3", "axis_R3"], _axis_angle_of, mistakes=MISTAKES),
+    ),
+)

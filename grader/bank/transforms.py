@@ -14,6 +14,7 @@ from .question import PUBLIC, TOLERANCE_HAND, Assignment, function, values
 
 # ----------------------------------------------------------------------------- mistakes
 
+
 def _scara_q2_absolute(q1, q2, d3, q4, a1, a2, h):
     """fk_scara with link 2 (and the tool) turned by q2 from x_0, not by q1 + q2."""
     T = scara.fk_scara(q1, q2, d3, q4, a1, a2, h).copy()
@@ -58,83 +59,150 @@ def _invert_plus(T):
 # Mistakes of the function questions on the lecture's worked examples: composing and inverting
 # rotations, the world -> robot -> camera chain, encoder odometry and calibration.
 
+
 def _chain_wrong(order):
     """camera_to_world with the chain ``order`` (a function of T_WR, T_RC) in place of T_WR T_RC."""
-    def wrong(T_WR, T_RC, p_C):
-        return transforms.transform_point(order(np.asarray(T_WR, float), np.asarray(T_RC, float)),
-                                          p_C)
-    return wrong
 
+    def wrong(T_WR, T_RC, p_C):
+        return transforms.transform_point(
+            order(np.asarray(T_WR, float), np.asarray(T_RC, float)), p_C
+        )
+
+    return wrong
 
 
 _inverse = transforms.invert_transform
 
 MISTAKES = {
-    "homogeneous": [Mistake("translation in the last row", "the translation p goes in the last "
-                            "column; the last row is [0, 0, 0, 1]", _homogeneous_row)],
-    "transform_point": [Mistake("translation missing", "you rotated the point but did not move it: the "
-                                "origin of B is not at A's origin", _transform_no_translation)],
+    "homogeneous": [
+        Mistake(
+            "translation in the last row",
+            "the translation p goes in the last column; the last row is [0, 0, 0, 1]",
+            _homogeneous_row,
+        )
+    ],
+    "transform_point": [
+        Mistake(
+            "translation missing",
+            "you rotated the point but did not move it: the origin of B is not at A's origin",
+            _transform_no_translation,
+        )
+    ],
     "invert_transform": [
-        Mistake("transposed the whole matrix", "only the rotation block of the inverse is the "
-                "transpose; its translation says where A's origin is, seen from B",
-                lambda T: swap_last(np.asarray(T, float))),
-        Mistake("translation not rotated", "-p is written in A's axes; the inverse needs "
-                "it in B's",
-                _invert_minus_p),
-        Mistake("translation sign", "the inverse goes back: its translation points "
-                "from B's origin to A's, not the other way",
-                _invert_plus),
+        Mistake(
+            "transposed the whole matrix",
+            "only the rotation block of the inverse is the "
+            "transpose; its translation says where A's origin is, seen from B",
+            lambda T: swap_last(np.asarray(T, float)),
+        ),
+        Mistake(
+            "translation not rotated",
+            "-p is written in A's axes; the inverse needs it in B's",
+            _invert_minus_p,
+        ),
+        Mistake(
+            "translation sign",
+            "the inverse goes back: its translation points "
+            "from B's origin to A's, not the other way",
+            _invert_plus,
+        ),
     ],
     "fk_scara": [
-        Mistake("quill sign", "the quill moves the tool DOWN, against z_0: its travel lowers the "
-                "tool", lambda q1, q2, d3, q4, *a: scara.fk_scara(
-                    q1, q2, -np.asarray(d3, float), q4, *a)),
-        Mistake("tool turn left out", "the last joint turns the tool about the quill: the tool's "
-                "axes turn with it", lambda q1, q2, d3, q4, *a: scara.fk_scara(
-                    q1, q2, d3, 0 * np.asarray(q4, float), *a)),
-        Mistake("link 2 along q2", "a joint turns everything after it: link 2 points along the "
-                "sum of the joint angles before it, not q2 alone",
-                lambda q1, q2, d3, q4, a1, a2, h: _scara_q2_absolute(q1, q2, d3, q4, a1, a2, h)),
-        Mistake("shoulder height left out", "the shoulder sits h above the base frame's origin: "
-                "the chain starts with that lift", lambda *a: scara.fk_scara(*a[:6], 0.0)),
-        Mistake("transpose", "the rotation block is transposed: its COLUMNS are the tool's axes "
-                "written in {0}", lambda *a: _rotation_block_transposed(scara.fk_scara(*a))),
-        Mistake("degrees", DEGREES_HINT, lambda q1, q2, d3, q4, *a: scara.fk_scara(
-            np.radians(q1), np.radians(q2), d3, np.radians(q4), *a)),
+        Mistake(
+            "quill sign",
+            "the quill moves the tool DOWN, against z_0: its travel lowers the tool",
+            lambda q1, q2, d3, q4, *a: scara.fk_scara(q1, q2, -np.asarray(d3, float), q4, *a),
+        ),
+        Mistake(
+            "tool turn left out",
+            "the last joint turns the tool about the quill: the tool's axes turn with it",
+            lambda q1, q2, d3, q4, *a: scara.fk_scara(q1, q2, d3, 0 * np.asarray(q4, float), *a),
+        ),
+        Mistake(
+            "link 2 along q2",
+            "a joint turns everything after it: link 2 points along the "
+            "sum of the joint angles before it, not q2 alone",
+            lambda q1, q2, d3, q4, a1, a2, h: _scara_q2_absolute(q1, q2, d3, q4, a1, a2, h),
+        ),
+        Mistake(
+            "shoulder height left out",
+            "the shoulder sits h above the base frame's origin: the chain starts with that lift",
+            lambda *a: scara.fk_scara(*a[:6], 0.0),
+        ),
+        Mistake(
+            "transpose",
+            "the rotation block is transposed: its COLUMNS are the tool's axes written in {0}",
+            lambda *a: _rotation_block_transposed(scara.fk_scara(*a)),
+        ),
+        Mistake(
+            "degrees",
+            DEGREES_HINT,
+            lambda q1, q2, d3, q4, *a: scara.fk_scara(
+                np.radians(q1), np.radians(q2), d3, np.radians(q4), *a
+            ),
+        ),
     ],
     "origin_B_in_A": [
-        Mistake("inverse taken", "T_AB already maps B coordinates to A ones: "
-                "B's origin is the point 0 of B; no inverse is needed",
-                lambda T: transforms.invert_transform(T)[:3, 3]),
+        Mistake(
+            "inverse taken",
+            "T_AB already maps B coordinates to A ones: "
+            "B's origin is the point 0 of B; no inverse is needed",
+            lambda T: transforms.invert_transform(T)[:3, 3],
+        ),
     ],
     "origin_A_in_B": [
-        Mistake("translation not rotated", "the vector from B's origin to A's is written "
-                "in A's axes; the answer needs it in B's", lambda T: _invert_minus_p(T)[:3, 3]),
-        Mistake("translation sign", "A's origin seen from B points from B to A, "
-                "the opposite of p",
-                lambda T: _invert_plus(T)[:3, 3]),
-        Mistake("rotated by R instead of R^T", "R maps B's axes into A's; the answer goes "
-                "the other way, from A to B",
-                lambda T: -np.asarray(T, float)[:3, :3] @ np.asarray(T, float)[:3, 3]),
+        Mistake(
+            "translation not rotated",
+            "the vector from B's origin to A's is written in A's axes; the answer needs it in B's",
+            lambda T: _invert_minus_p(T)[:3, 3],
+        ),
+        Mistake(
+            "translation sign",
+            "A's origin seen from B points from B to A, the opposite of p",
+            lambda T: _invert_plus(T)[:3, 3],
+        ),
+        Mistake(
+            "rotated by R instead of R^T",
+            "R maps B's axes into A's; the answer goes the other way, from A to B",
+            lambda T: -np.asarray(T, float)[:3, :3] @ np.asarray(T, float)[:3, 3],
+        ),
     ],
     "camera_to_world": [
-        Mistake("wrong order", "matrix products do not commute: the point starts in the camera "
-                "frame, so the matrix that takes camera coordinates must act on it first",
-                _chain_wrong(lambda WR, RC: RC @ WR)),
-        Mistake("camera offset ignored", "the point is sensed in the camera frame, which is not "
-                "the robot's: it has to reach the robot's frame before the world's",
-                _chain_wrong(lambda WR, RC: WR)),
-        Mistake("robot pose inverted", "T_WR already maps robot coordinates to world ones; do "
-                "not invert it", _chain_wrong(lambda WR, RC: _inverse(WR) @ RC)),
+        Mistake(
+            "wrong order",
+            "matrix products do not commute: the point starts in the camera "
+            "frame, so the matrix that takes camera coordinates must act on it first",
+            _chain_wrong(lambda WR, RC: RC @ WR),
+        ),
+        Mistake(
+            "camera offset ignored",
+            "the point is sensed in the camera frame, which is not "
+            "the robot's: it has to reach the robot's frame before the world's",
+            _chain_wrong(lambda WR, RC: WR),
+        ),
+        Mistake(
+            "robot pose inverted",
+            "T_WR already maps robot coordinates to world ones; do not invert it",
+            _chain_wrong(lambda WR, RC: _inverse(WR) @ RC),
+        ),
     ],
     "world_to_camera": [
-        Mistake("not inverted", "this maps camera coordinates to the world's; the question asks "
-                "for the way back", _chain_wrong(lambda WR, RC: WR @ RC)),
-        Mistake("inverses in the wrong order", "undoing a chain of motions undoes the last one "
-                "first (shoes off before socks): check the order of your inverses",
-                _chain_wrong(lambda WR, RC: _inverse(WR) @ _inverse(RC))),
-        Mistake("camera offset ignored", "the camera is not at the robot's centre: undo T_RC too",
-                _chain_wrong(lambda WR, RC: _inverse(WR))),
+        Mistake(
+            "not inverted",
+            "this maps camera coordinates to the world's; the question asks for the way back",
+            _chain_wrong(lambda WR, RC: WR @ RC),
+        ),
+        Mistake(
+            "inverses in the wrong order",
+            "undoing a chain of motions undoes the last one "
+            "first (shoes off before socks): check the order of your inverses",
+            _chain_wrong(lambda WR, RC: _inverse(WR) @ _inverse(RC)),
+        ),
+        Mistake(
+            "camera offset ignored",
+            "the camera is not at the robot's centre: undo T_RC too",
+            _chain_wrong(lambda WR, RC: _inverse(WR)),
+        ),
     ],
 }
 """The catalogue of this assignment: wrong versions of its functions, wrong answers to its
@@ -145,37 +213,78 @@ value questions (``wrong(data)``, the data its builder computes the answer from)
 
 # ----------------------------------------------------------------------------- transforms
 
+
 def _homogeneous(cases):
     cases.add(PUBLIC, np.eye(3), [1.0, 2.0, 3.0])
     cases.add(PUBLIC, rotations.rotz(np.pi / 2), [0.5, 0.0, -1.0])
-    cases.add(PUBLIC, rotations.rot2d(0.3), [1.0, 2.0], note="planar: a 2x2 R and 2-vector p give 3x3")
-    cases.add(PUBLIC, np.stack([np.eye(3), rotations.rotz(np.pi / 2)]),
-          np.array([[1.0, 2.0, 3.0], [0.5, 0.0, -1.0]]),
-          note="a batch: R of shape (N, 3, 3) and p of shape (N, 3) give N transforms")
-    cases.add(PUBLIC, 2 * np.eye(3), [0.0, 0.0, 0.0],
-          note="R must be a rotation matrix: raise ValueError for others")
+    cases.add(
+        PUBLIC, rotations.rot2d(0.3), [1.0, 2.0], note="planar: a 2x2 R and 2-vector p give 3x3"
+    )
+    cases.add(
+        PUBLIC,
+        np.stack([np.eye(3), rotations.rotz(np.pi / 2)]),
+        np.array([[1.0, 2.0, 3.0], [0.5, 0.0, -1.0]]),
+        note="a batch: R of shape (N, 3, 3) and p of shape (N, 3) give N transforms",
+    )
+    cases.add(
+        PUBLIC,
+        2 * np.eye(3),
+        [0.0, 0.0, 0.0],
+        note="R must be a rotation matrix: raise ValueError for others",
+    )
     for _ in range(3):
         cases.add("random", cases.rotation(), cases.rng.normal(size=3))
-    cases.add("batch", np.stack([cases.rotation() for _ in range(4)]), cases.rng.normal(size=(4, 3)),
-          points=2)
-    cases.add("errors", np.diag([1.0, 1.0, -1.0]), [0.0, 0.0, 0.0],
-          note="R must be a rotation matrix: refuse others with ValueError")
-    cases.add("batch", np.stack([cases.rotation() for _ in range(5)]), cases.rng.normal(size=(5, 3)),
-          points=2, note="a batch of N = 5 (no matrix size): R (N, 3, 3) and p (N, 3)")
-    cases.add("batch", np.stack([rotations.rot2d(a) for a in cases.angles(2)]), cases.rng.normal(size=(2, 2)),
-          points=2, note="a planar batch of N = 2: R (N, 2, 2) and p (N, 2) give (N, 3, 3)")
-    cases.add("batch", cases.rotation(), cases.rng.normal(size=(5, 3)), points=2,
-          note="one rotation and N = 5 translations: N transforms, shape (N, 4, 4)")
+    cases.add(
+        "batch",
+        np.stack([cases.rotation() for _ in range(4)]),
+        cases.rng.normal(size=(4, 3)),
+        points=2,
+    )
+    cases.add(
+        "errors",
+        np.diag([1.0, 1.0, -1.0]),
+        [0.0, 0.0, 0.0],
+        note="R must be a rotation matrix: refuse others with ValueError",
+    )
+    cases.add(
+        "batch",
+        np.stack([cases.rotation() for _ in range(5)]),
+        cases.rng.normal(size=(5, 3)),
+        points=2,
+        note="a batch of N = 5 (no matrix size): R (N, 3, 3) and p (N, 3)",
+    )
+    cases.add(
+        "batch",
+        np.stack([rotations.rot2d(a) for a in cases.angles(2)]),
+        cases.rng.normal(size=(2, 2)),
+        points=2,
+        note="a planar batch of N = 2: R (N, 2, 2) and p (N, 2) give (N, 3, 3)",
+    )
+    cases.add(
+        "batch",
+        cases.rotation(),
+        cases.rng.normal(size=(5, 3)),
+        points=2,
+        note="one rotation and N = 5 translations: N transforms, shape (N, 4, 4)",
+    )
 
 
 def _transform_point(cases):
     T = np.array([[0.0, -1, 0, 1], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
     cases.add(PUBLIC, T, [1.0, 0.0, 0.0])
     cases.add(PUBLIC, T, [0.0, 0.0, 0.0], note="the origin of {B} lands on the translation p")
-    cases.add(PUBLIC, T, np.array([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0]]),
-          note="a batch: N points as rows, shape (N, 3), give N points")
-    cases.add(PUBLIC, np.diag([1.0, 1.0, 1.0, 2.0]), [1.0, 0.0, 0.0],
-          note="T must have last row [0, 0, 0, 1]: raise ValueError for others")
+    cases.add(
+        PUBLIC,
+        T,
+        np.array([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0]]),
+        note="a batch: N points as rows, shape (N, 3), give N points",
+    )
+    cases.add(
+        PUBLIC,
+        np.diag([1.0, 1.0, 1.0, 2.0]),
+        [1.0, 0.0, 0.0],
+        note="T must have last row [0, 0, 0, 1]: raise ValueError for others",
+    )
     planar = np.eye(3)
     planar[:2, :2], planar[:2, 2] = rotations.rot2d(0.5), [2.0, -1.0]
     cases.add(PUBLIC, planar, [1.0, 1.0])
@@ -183,17 +292,36 @@ def _transform_point(cases):
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = cases.rotation(), cases.rng.normal(size=3)
         cases.add("random", T, cases.rng.normal(size=3))
-    cases.add("batch", T, cases.rng.normal(size=(5, 3)), points=2,
-          note="N points as rows, shape (N, 3): transform every row")
-    cases.add("errors", np.zeros((4, 4)), [1.0, 0.0, 0.0],
-          note="T must have last row [0, 0, 0, 1]: refuse others with ValueError")
+    cases.add(
+        "batch",
+        T,
+        cases.rng.normal(size=(5, 3)),
+        points=2,
+        note="N points as rows, shape (N, 3): transform every row",
+    )
+    cases.add(
+        "errors",
+        np.zeros((4, 4)),
+        [1.0, 0.0, 0.0],
+        note="T must have last row [0, 0, 0, 1]: refuse others with ValueError",
+    )
     Ts = np.tile(np.eye(4), (5, 1, 1))
     Ts[:, :3, :3] = np.stack([cases.rotation() for _ in range(5)])
     Ts[:, :3, 3] = cases.rng.normal(size=(5, 3))
-    cases.add("batch", Ts, cases.rng.normal(size=(5, 3)), points=2,
-          note="a batch of N transforms (N, 4, 4) and N points (N, 3): point k by transform k")
-    cases.add("batch", Ts[0], cases.rng.normal(size=(2, 3)), points=2,
-          note="one transform, N = 2 points as rows (N, 3)")
+    cases.add(
+        "batch",
+        Ts,
+        cases.rng.normal(size=(5, 3)),
+        points=2,
+        note="a batch of N transforms (N, 4, 4) and N points (N, 3): point k by transform k",
+    )
+    cases.add(
+        "batch",
+        Ts[0],
+        cases.rng.normal(size=(2, 3)),
+        points=2,
+        note="one transform, N = 2 points as rows (N, 3)",
+    )
 
 
 def _invert_transform(cases):
@@ -201,8 +329,11 @@ def _invert_transform(cases):
     T[:3, :3], T[:3, 3] = rotations.rotz(np.pi / 2), [1.0, 2.0, 3.0]
     cases.add(PUBLIC, T)
     cases.add(PUBLIC, np.stack([T, np.eye(4)]), note="a batch of N transforms gives N inverses")
-    cases.add(PUBLIC, np.diag([2.0, 1.0, 1.0, 1.0]),
-          note="the rotation block must be a rotation: raise ValueError for others")
+    cases.add(
+        PUBLIC,
+        np.diag([2.0, 1.0, 1.0, 1.0]),
+        note="the rotation block must be a rotation: raise ValueError for others",
+    )
     planar = np.eye(3)
     planar[:2, :2], planar[:2, 2] = rotations.rot2d(0.5), [2.0, -1.0]
     cases.add(PUBLIC, planar)
@@ -216,12 +347,18 @@ def _invert_transform(cases):
     cases.add("batch", Ts, points=2)
     bad = np.eye(4)
     bad[:3, :3] = np.diag([2.0, 1.0, 1.0])
-    cases.add("errors", bad, note="the rotation block must be a rotation: refuse others (ValueError)")
+    cases.add(
+        "errors", bad, note="the rotation block must be a rotation: refuse others (ValueError)"
+    )
     Ts = np.tile(np.eye(4), (5, 1, 1))
     Ts[:, :3, :3] = np.stack([cases.rotation() for _ in range(5)])
     Ts[:, :3, 3] = cases.rng.normal(size=(5, 3))
-    cases.add("batch", Ts, points=2, note="a batch of N = 5 transforms (N differs from every matrix "
-          "size): shape (N, 4, 4)")
+    cases.add(
+        "batch",
+        Ts,
+        points=2,
+        note="a batch of N = 5 transforms (N differs from every matrix size): shape (N, 4, 4)",
+    )
     planar = np.tile(np.eye(3), (5, 1, 1))
     planar[:, :2, :2] = np.stack([rotations.rot2d(a) for a in cases.angles(5)])
     planar[:, :2, 2] = cases.rng.normal(size=(5, 2))
@@ -238,14 +375,40 @@ SCARA = (0.4, 0.3, 0.5)
 def _fk_scara(cases):
     cases.add(PUBLIC, 0.0, 0.0, 0.0, 0.0, *SCARA, note="stretched along x_0, the quill up")
     cases.add(PUBLIC, 0.3, 0.5, 0.1, 0.2, *SCARA)
-    cases.add(PUBLIC, np.array([0.0, 0.3]), np.array([np.pi / 2, 0.5]), np.array([0.05, 0.1]),
-          np.array([0.0, 0.2]), *SCARA, note="arrays of N configurations give N transforms")
-    cases.add(PUBLIC, 0.3, 0.5, 0.1, 0.2, 0.4, -0.3, 0.5, points=0.5,
-          note="a link length must be positive: raise ValueError")
+    cases.add(
+        PUBLIC,
+        np.array([0.0, 0.3]),
+        np.array([np.pi / 2, 0.5]),
+        np.array([0.05, 0.1]),
+        np.array([0.0, 0.2]),
+        *SCARA,
+        note="arrays of N configurations give N transforms",
+    )
+    cases.add(
+        PUBLIC,
+        0.3,
+        0.5,
+        0.1,
+        0.2,
+        0.4,
+        -0.3,
+        0.5,
+        points=0.5,
+        note="a link length must be positive: raise ValueError",
+    )
     for q1, q2, q4 in cases.angles((3, 3)):
-        cases.add("random", float(q1), float(q2), float(cases.rng.uniform(0, 0.3)), float(q4), *SCARA)
+        cases.add(
+            "random", float(q1), float(q2), float(cases.rng.uniform(0, 0.3)), float(q4), *SCARA
+        )
     cases.add("edge", 2.5, 2.9, 0.45, -3.0, 0.25, 0.45, 0.2, note="the quill below the base frame")
-    cases.add("batch", *cases.angles((2, 3)), cases.rng.uniform(0, 0.3, 3), cases.angles(3), *SCARA, points=0.5)
+    cases.add(
+        "batch",
+        *cases.angles((2, 3)),
+        cases.rng.uniform(0, 0.3, 3),
+        cases.angles(3),
+        *SCARA,
+        points=0.5,
+    )
 
 
 T_AB_GIVEN = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 1]])
@@ -254,13 +417,26 @@ T_AB_GIVEN = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 
 
 def _origins(cases):
     from solutions import transforms
+
     numbers = {"type": "numbers", "length": 3}
     cases.value(PUBLIC, "origin_B_in_A", None, form=numbers)
     cases.value(PUBLIC, "origin_A_in_B", None, form=numbers)
-    cases.value("origin_B_in_A", "origin_B_in_A", transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
-            T_AB_GIVEN, points=4, compare=dict(TOLERANCE_HAND))
-    cases.value("origin_A_in_B", "origin_A_in_B", transforms.invert_transform(T_AB_GIVEN)[:3, 3],
-            T_AB_GIVEN, points=5, compare=dict(TOLERANCE_HAND))
+    cases.value(
+        "origin_B_in_A",
+        "origin_B_in_A",
+        transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
+        T_AB_GIVEN,
+        points=4,
+        compare=dict(TOLERANCE_HAND),
+    )
+    cases.value(
+        "origin_A_in_B",
+        "origin_A_in_B",
+        transforms.invert_transform(T_AB_GIVEN)[:3, 3],
+        T_AB_GIVEN,
+        points=5,
+        compare=dict(TOLERANCE_HAND),
+    )
 
 
 def _pose(R, p):
@@ -279,35 +455,81 @@ T_RC_EX = _pose(np.eye(3), [0.03, 0.0, 0.02])
 def _chain_cases(cases, point_of):
     """Cases of camera_to_world / world_to_camera; ``point_of(T_WR, T_RC, p_C)`` is the point
     each is given (the camera point itself, or its world coordinates)."""
-    cases.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [0.1, 0.0, 0.0]),
-          note="a point 10 cm in front of the camera: this camera's axes are the robot's, and it "
-          "looks along its own +x, the robot's forward +x")
+    cases.add(
+        PUBLIC,
+        T_WR_EX,
+        T_RC_EX,
+        point_of(T_WR_EX, T_RC_EX, [0.1, 0.0, 0.0]),
+        note="a point 10 cm in front of the camera: this camera's axes are the robot's, and it "
+        "looks along its own +x, the robot's forward +x",
+    )
     camera_down = _pose(rotations.roty(np.pi / 2), [0.03, 0.0, 0.05])
-    cases.add(PUBLIC, T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, [0.0, 0.0, 0.2]),
-          note="a camera turned by roty(pi/2), looking down: its x axis (the way it looks) is the "
-          "robot's -z, its y the robot's y, its z the robot's +x; the point, 20 cm along the "
-          "camera's z, is 20 cm ahead of the camera, not below it")
-    cases.add(PUBLIC, T_WR_EX, T_RC_EX, point_of(T_WR_EX, T_RC_EX, [[0.1, 0.0, 0.0], [0.0, 0.2, 0.0]]),
-          note="a batch: N points as rows (N, 3) give N points")
-    cases.add(PUBLIC, T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],
-          note="the rotation block of T_RC must be a rotation: refuse a reflection (ValueError)")
+    cases.add(
+        PUBLIC,
+        T_WR_EX,
+        camera_down,
+        point_of(T_WR_EX, camera_down, [0.0, 0.0, 0.2]),
+        note="a camera turned by roty(pi/2), looking down: its x axis (the way it looks) is the "
+        "robot's -z, its y the robot's y, its z the robot's +x; the point, 20 cm along the "
+        "camera's z, is 20 cm ahead of the camera, not below it",
+    )
+    cases.add(
+        PUBLIC,
+        T_WR_EX,
+        T_RC_EX,
+        point_of(T_WR_EX, T_RC_EX, [[0.1, 0.0, 0.0], [0.0, 0.2, 0.0]]),
+        note="a batch: N points as rows (N, 3) give N points",
+    )
+    cases.add(
+        PUBLIC,
+        T_WR_EX,
+        np.diag([1.0, 1.0, -1.0, 1.0]),
+        [0.1, 0.0, 0.0],
+        note="the rotation block of T_RC must be a rotation: refuse a reflection (ValueError)",
+    )
     for _ in range(3):
         T_WR = _pose(rotations.rotz(cases.angles()), [*cases.rng.normal(size=2), 0.0])
         T_RC = _pose(cases.rotation(), cases.rng.normal(0, 0.05, 3))
         cases.add("random", T_WR, T_RC, point_of(T_WR, T_RC, cases.rng.normal(size=3)))
-    cases.add("edge", np.eye(4), T_RC_EX, point_of(np.eye(4), T_RC_EX, [0.0, 0.0, 0.0]),
-          note="the robot at the origin, the camera's own origin")
+    cases.add(
+        "edge",
+        np.eye(4),
+        T_RC_EX,
+        point_of(np.eye(4), T_RC_EX, [0.0, 0.0, 0.0]),
+        note="the robot at the origin, the camera's own origin",
+    )
     points = cases.rng.normal(size=(5, 3))
-    cases.add("batch", T_WR_EX, camera_down, point_of(T_WR_EX, camera_down, points), points=2,
-          note="N points as rows (N, 3) give N points")
-    cases.add("errors", T_WR_EX, np.diag([1.0, 1.0, -1.0, 1.0]), [0.1, 0.0, 0.0],
-          note="the rotation block of T_RC must be a rotation (a reflection is refused)")
-    cases.add(PUBLIC, T_WR_EX, np.diag([1.0, 1.0, 2.0, 1.0]), [0.1, 0.0, 0.0],
-          note="a scaled block is no rotation either, though its det is +2: ValueError")
+    cases.add(
+        "batch",
+        T_WR_EX,
+        camera_down,
+        point_of(T_WR_EX, camera_down, points),
+        points=2,
+        note="N points as rows (N, 3) give N points",
+    )
+    cases.add(
+        "errors",
+        T_WR_EX,
+        np.diag([1.0, 1.0, -1.0, 1.0]),
+        [0.1, 0.0, 0.0],
+        note="the rotation block of T_RC must be a rotation (a reflection is refused)",
+    )
+    cases.add(
+        PUBLIC,
+        T_WR_EX,
+        np.diag([1.0, 1.0, 2.0, 1.0]),
+        [0.1, 0.0, 0.0],
+        note="a scaled block is no rotation either, though its det is +2: ValueError",
+    )
     sheared = np.eye(4)
     sheared[0, 1] = 0.3
-    cases.add("errors", T_WR_EX, sheared, [0.1, 0.0, 0.0],
-          note="the rotation block of T_RC must be a rotation (a sheared block is refused)")
+    cases.add(
+        "errors",
+        T_WR_EX,
+        sheared,
+        [0.1, 0.0, 0.0],
+        note="the rotation block of T_RC must be a rotation (a sheared block is refused)",
+    )
 
 
 def _camera_to_world(cases):
@@ -316,15 +538,23 @@ def _camera_to_world(cases):
 
 def _world_to_camera(cases):
     from solutions import transforms
+
     _chain_cases(cases, transforms.camera_to_world)
 
 
-ASSIGNMENT = Assignment("transforms", "04-transforms", transforms, (
-    function("homogeneous", _homogeneous, item_ndim=2, mistakes=MISTAKES),
-    function("transform_point", _transform_point, components=("x", "y", "z"), mistakes=MISTAKES),
-    function("invert_transform", _invert_transform, item_ndim=2, mistakes=MISTAKES),
-    function("camera_to_world", _camera_to_world, mistakes=MISTAKES),
-    function("world_to_camera", _world_to_camera, mistakes=MISTAKES),
-    values("origins", ["origin_B_in_A", "origin_A_in_B"], _origins, mistakes=MISTAKES),
-    function("fk_scara", _fk_scara, item_ndim=2, module=scara, asks="apply", mistakes=MISTAKES),
-))
+ASSIGNMENT = Assignment(
+    "transforms",
+    "04-transforms",
+    transforms,
+    (
+        function("homogeneous", _homogeneous, item_ndim=2, mistakes=MISTAKES),
+        function(
+            "transform_point", _transform_point, components=("x", "y", "z"), mistakes=MISTAKES
+        ),
+        function("invert_transform", _invert_transform, item_ndim=2, mistakes=MISTAKES),
+        function("camera_to_world", _camera_to_world, mistakes=MISTAKES),
+        function("world_to_camera", _world_to_camera, mistakes=MISTAKES),
+        values("origins", ["origin_B_in_A", "origin_A_in_B"], _origins, mistakes=MISTAKES),
+        function("fk_scara", _fk_scara, item_ndim=2, module=scara, asks="apply", mistakes=MISTAKES),
+    ),
+)

@@ -44,8 +44,13 @@ from ..bank.cases import write_cases
 KINLAB = ROOT / "book" / "kinlab"
 SOLUTIONS = ROOT / "solutions"
 
-STUDENT_REQUIREMENTS = ["numpy==2.4.6", "matplotlib==3.11.2", "ipywidgets==8.1.9",
-                        "ipykernel==7.4.0", "otter-grader==7.0.0"]
+STUDENT_REQUIREMENTS = [
+    "numpy==2.4.6",
+    "matplotlib==3.11.2",
+    "ipywidgets==8.1.9",
+    "ipykernel==7.4.0",
+    "otter-grader==7.0.0",
+]
 """What a student notebook needs, pinned as in the project's requirements.txt (no solutions)."""
 
 OTTER_TIMEOUT = 600
@@ -86,17 +91,26 @@ def pass_note(cases):
     value of R_AB_drawn'
     """
     public = [c for c in cases if not c["hidden"]]
-    text = "passed the public case" if len(public) == 1 else \
-        f"passed the {counted(len(public), 'public case')}"
-    form_only = list(dict.fromkeys(c["function"] for c in public
-                                   if c.get("compare", {}).get("how") == "form"))
+    text = (
+        "passed the public case"
+        if len(public) == 1
+        else f"passed the {counted(len(public), 'public case')}"
+    )
+    form_only = list(
+        dict.fromkeys(c["function"] for c in public if c.get("compare", {}).get("how") == "form")
+    )
     if form_only and all(c.get("compare", {}).get("how") == "form" for c in public):
-        text = ("the values are not checked here, only their form" if len(form_only) > 1 else
-                "the value is not checked here, only its form") + f" ({joined(form_only)})"
+        text = (
+            "the values are not checked here, only their form"
+            if len(form_only) > 1
+            else "the value is not checked here, only its form"
+        ) + f" ({joined(form_only)})"
     elif form_only:  # the first words say so: a green check must not read as a right answer
         value = "values" if len(form_only) > 1 else "value"
-        text = f"the {value} of {joined(form_only)} {'are' if len(form_only) > 1 else 'is'} " \
-               f"not checked here, only {'their' if len(form_only) > 1 else 'its'} form; {text}"
+        text = (
+            f"the {value} of {joined(form_only)} {'are' if len(form_only) > 1 else 'is'} "
+            f"not checked here, only {'their' if len(form_only) > 1 else 'its'} form; {text}"
+        )
     checks = hidden_checks(cases)
     return f"{text}; the hidden tests also check {joined(checks)}" if checks else text
 
@@ -111,17 +125,28 @@ def render_tests(name):
     for question, cases in all_cases(name).items():
         cells = []
         for group, _points, hidden in groups(cases):
-            needs_tip = hidden and any(c["compare"].get("how") == "ik_2r" for c in cases
-                                       if c["group"] == group)
+            needs_tip = hidden and any(
+                c["compare"].get("how") == "ik_2r" for c in cases if c["group"] == group
+            )
             names = list(dict.fromkeys(c["function"] for c in cases if c["group"] == group))
-            lines = ["# HIDDEN"] if hidden else [
-                '""" # BEGIN TEST CONFIG', f"success_message: {pass_note(cases)}",
-                '""" # END TEST CONFIG']
-            lines += [f"def test_{question}_{group}({', '.join(names)}):",
-                      "    from kinlab.checks import check_group"]
+            lines = (
+                ["# HIDDEN"]
+                if hidden
+                else [
+                    '""" # BEGIN TEST CONFIG',
+                    f"success_message: {pass_note(cases)}",
+                    '""" # END TEST CONFIG',
+                ]
+            )
+            lines += [
+                f"def test_{question}_{group}({', '.join(names)}):",
+                "    from kinlab.checks import check_group",
+            ]
             space = ", ".join(f'"{n}": {n}' for n in names)
-            call = (f'    check_group({{{space}}}, "{_case_file(name, hidden)}", '
-                    f'"{question}", "{group}"')
+            call = (
+                f'    check_group({{{space}}}, "{_case_file(name, hidden)}", '
+                f'"{question}", "{group}"'
+            )
             if needs_tip:  # IK is graded by the FK residual: the tip formula, in the test itself
                 lines += ["    " + line if line else "" for line in TRUSTED_TIP_2R.splitlines()]
                 call += ', reference={"fk_2r": tip_2r}'
@@ -193,8 +218,9 @@ def sync_master(nb, name):
         i += 1
     missing = sorted(set(cells_by_q) - seen)
     if missing:
-        raise ValueError(f"{name}: the master has no question with a test block for "
-                         f"{', '.join(missing)}")
+        raise ValueError(
+            f"{name}: the master has no question with a test block for {', '.join(missing)}"
+        )
     nb.cells = out
     for cell in nb.cells:  # stable ids, so that a re-sync with no change changes no byte
         cell.pop("id", None)
@@ -250,6 +276,7 @@ def write_master(name):
 
 # ----------------------------------------------------------------------------- staging
 
+
 def master_config(nb):
     """The ``# ASSIGNMENT CONFIG`` of a master, as a dict."""
     for cell in nb.cells:
@@ -264,17 +291,21 @@ def stage(name, folder):
     nb = sync_master(read_master(name), name)
     config = master_config(nb)
     if config.get("name") != name:
-        raise ValueError(f"{assignment(name).master}: ASSIGNMENT CONFIG name must be {name!r}; "
-                         f"got {config.get('name')!r}")
+        raise ValueError(
+            f"{assignment(name).master}: ASSIGNMENT CONFIG name must be {name!r}; "
+            f"got {config.get('name')!r}"
+        )
     shutil.copytree(KINLAB, folder / "kinlab", ignore=_IGNORE)
     questions = all_cases(name)
     write_cases(name, questions, folder / _case_file(name, hidden=False), hidden=False)
     write_cases(name, questions, folder / _case_file(name, hidden=True), hidden=True)
     shipped = [*config.get("files", ()), *config.get("autograder_files", ())]
     if any(Path(f).parts[:1] == ("solutions",) for f in shipped):
-        raise ValueError(f"{assignment(name).master}: the reference package must not be shipped "
-                         f"(files/autograder_files list 'solutions'): a submission can import "
-                         f"whatever the zip holds")
+        raise ValueError(
+            f"{assignment(name).master}: the reference package must not be shipped "
+            f"(files/autograder_files list 'solutions'): a submission can import "
+            f"whatever the zip holds"
+        )
     notebook = folder / f"{name}.ipynb"
     nbformat.write(nb, notebook)
     return notebook
@@ -284,14 +315,19 @@ def run_otter_assign(notebook, result, timeout=OTTER_TIMEOUT):
     """``otter assign notebook result`` in a subprocess; raises with otter's output on failure."""
     cmd = [sys.executable, "-m", "otter", "assign", str(notebook), str(result)]
     try:
-        proc = subprocess.run(cmd, cwd=Path(notebook).parent, capture_output=True, text=True,
-                              timeout=timeout)
+        proc = subprocess.run(
+            cmd, cwd=Path(notebook).parent, capture_output=True, text=True, timeout=timeout
+        )
     except subprocess.TimeoutExpired:
-        raise RuntimeError(f"otter assign on {notebook} did not finish in {timeout} s (a widget "
-                           f"cell waiting for input?)") from None
+        raise RuntimeError(
+            f"otter assign on {notebook} did not finish in {timeout} s (a widget "
+            f"cell waiting for input?)"
+        ) from None
     if proc.returncode != 0:
-        raise RuntimeError(f"otter assign failed on {notebook} (exit {proc.returncode}):\n"
-                           f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+        raise RuntimeError(
+            f"otter assign failed on {notebook} (exit {proc.returncode}):\n"
+            f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+        )
     return proc
 
 
@@ -308,8 +344,10 @@ def otter_run(zip_path, notebook, out, timeout=600):
     except subprocess.TimeoutExpired:
         raise RuntimeError(f"otter run on {notebook} did not finish in {timeout} s") from None
     if proc.returncode != 0:
-        raise RuntimeError(f"otter run failed on {notebook} (exit {proc.returncode}):\n"
-                           f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+        raise RuntimeError(
+            f"otter run failed on {notebook} (exit {proc.returncode}):\n"
+            f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
+        )
     return json.loads((Path(out) / "results.json").read_text())
 
 
@@ -319,8 +357,7 @@ LEAKY_METADATA = ("widgets",)
 """Notebook metadata that the student copy never keeps (widget state is 100s of KB of frames)."""
 
 
-SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDEN",
-                    "hidden/")
+SOLUTION_MARKERS = ("# BEGIN SOLUTION", "# END SOLUTION", "# SOLUTION", "# HIDDEN", "hidden/")
 """Text that must never reach a student notebook (otter left a solution or hidden test in)."""
 
 
@@ -332,8 +369,10 @@ def clean_student_notebook(path):
     text = nbformat.writes(nb)
     leaked = [m for m in SOLUTION_MARKERS if m in text]
     if leaked:
-        raise RuntimeError(f"{path}: the student notebook still contains {leaked}: is every "
-                           f"solution cell inside a raw '# BEGIN SOLUTION' block?")
+        raise RuntimeError(
+            f"{path}: the student notebook still contains {leaked}: is every "
+            f"solution cell inside a raw '# BEGIN SOLUTION' block?"
+        )
     for key in LEAKY_METADATA:
         nb.metadata.pop(key, None)
     for cell in nb.cells:
@@ -363,10 +402,15 @@ def written_questions(nb):
 RUN_PROGRAM = Path(__file__).with_name("gradescope_run.py")
 """Shipped as the zip's ``run_otter.py`` (what Gradescope's ``run_autograder`` calls)."""
 GRADE = Path(__file__).resolve().parents[1] / "grade"
-KIT = {"__init__.py": '"""The batch grader\'s trusted code, as the Gradescope zip runs it."""\n',
-       **{m: GRADE / m for m in ("limits.py", "protocol.py", "scoring.py", "reports.py",
-                                          "submissions.py")},
-       "runner.py": GRADE / "runner.py", "reference.py": TRUSTED_TIP_2R}
+KIT = {
+    "__init__.py": '"""The batch grader\'s trusted code, as the Gradescope zip runs it."""\n',
+    **{
+        m: GRADE / m
+        for m in ("limits.py", "protocol.py", "scoring.py", "reports.py", "submissions.py")
+    },
+    "runner.py": GRADE / "runner.py",
+    "reference.py": TRUSTED_TIP_2R,
+}
 """``grading/`` in the zip: the modules of :mod:`grader.grade` that read a submission, check what
 comes back and judge it (no solutions: they import only kinlab), the runner, and the tip formula
 of the hidden IK tests; ``cases.json`` (every case, expected values included) is added per
@@ -388,8 +432,10 @@ def gradescope_zip(otter_zip, target, written, name):
     from .gradescope_run import WRITTEN
 
     target.unlink(missing_ok=True)
-    with zipfile.ZipFile(otter_zip) as src, \
-            zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as dst:
+    with (
+        zipfile.ZipFile(otter_zip) as src,
+        zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as dst,
+    ):
         for item in src.infolist():
             if item.filename == "setup.sh":
                 dst.writestr(item, src.read(item).decode().rstrip("\n") + "\n" + SETUP)
@@ -400,8 +446,10 @@ def gradescope_zip(otter_zip, target, written, name):
         for file, content in KIT.items():
             data = content.read_bytes() if isinstance(content, Path) else content.encode()
             dst.writestr(f"{FOLDER}/{file}", data)
-        dst.writestr(f"{FOLDER}/cases.json", json.dumps(
-            {"assignment": name, "questions": all_cases(name)}, indent=None))
+        dst.writestr(
+            f"{FOLDER}/cases.json",
+            json.dumps({"assignment": name, "questions": all_cases(name)}, indent=None),
+        )
     return target
 
 
@@ -428,8 +476,12 @@ def assign_one(name, out):
         shutil.rmtree(student, ignore_errors=True)
         shutil.copytree(dist / "student", student, ignore=_IGNORE)
         autograder.mkdir(parents=True, exist_ok=True)
-        gradescope_zip(zips[0], autograder / f"{name}-autograder.zip",
-                       written_questions(nbformat.read(notebook, as_version=4)), name)
+        gradescope_zip(
+            zips[0],
+            autograder / f"{name}-autograder.zip",
+            written_questions(nbformat.read(notebook, as_version=4)),
+            name,
+        )
         shutil.rmtree(autograder / name, ignore_errors=True)
         shutil.copytree(dist / "autograder", autograder / name, ignore=_IGNORE)
         (autograder / name / zips[0].name).unlink()
@@ -447,8 +499,16 @@ def assign(names=None, out=ROOT / "_build"):
     return {n: assign_one(n, out) for n in names}
 
 
-INPUTS = ("requirements.txt", "book/kinlab", "solutions", "grader/__init__.py", "grader/bank",
-          "grader/exercises", "grader/grade", "grader/site/exercises.py")
+INPUTS = (
+    "requirements.txt",
+    "book/kinlab",
+    "solutions",
+    "grader/__init__.py",
+    "grader/bank",
+    "grader/exercises",
+    "grader/grade",
+    "grader/site/exercises.py",
+)
 """What shapes the exercise outputs besides the masters: these files, and every ``.py`` file under
 these folders (the student package, the reference, the question bank, otter assign and the zip,
 the grading kit the zip ships, the site extension that calls :func:`assign`)."""

@@ -69,16 +69,34 @@ def grading_venv(reqs, cache=ROOT / "_build", timeout=1800, progress=False):
         subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
         (venv / "requirements.txt").write_text(text)
         if progress:
-            print(f"building the grading environment {venv} from the zip's environment.yml "
-                  f"(pip, once: a minute or two)", file=sys.stderr, flush=True)
-        proc = subprocess.run([str(python), "-m", "pip", "install", "--progress-bar", "off",
-                               *([] if progress else ["--quiet"]), "-r",
-                               str(venv / "requirements.txt")], timeout=timeout, text=True,
-                              stdout=sys.stderr if progress else subprocess.PIPE,
-                              stderr=None if progress else subprocess.PIPE)
+            print(
+                f"building the grading environment {venv} from the zip's environment.yml "
+                f"(pip, once: a minute or two)",
+                file=sys.stderr,
+                flush=True,
+            )
+        proc = subprocess.run(
+            [
+                str(python),
+                "-m",
+                "pip",
+                "install",
+                "--progress-bar",
+                "off",
+                *([] if progress else ["--quiet"]),
+                "-r",
+                str(venv / "requirements.txt"),
+            ],
+            timeout=timeout,
+            text=True,
+            stdout=sys.stderr if progress else subprocess.PIPE,
+            stderr=None if progress else subprocess.PIPE,
+        )
         if proc.returncode != 0:
-            raise RuntimeError(f"pip could not build the grading environment {venv}:\n"
-                               f"{(proc.stdout or '')[-2000:]}\n{(proc.stderr or '')[-2000:]}")
+            raise RuntimeError(
+                f"pip could not build the grading environment {venv}:\n"
+                f"{(proc.stdout or '')[-2000:]}\n{(proc.stderr or '')[-2000:]}"
+            )
         (venv / ".complete").write_text("ok\n")
     return python
 
@@ -94,8 +112,9 @@ def _submission(submission, folder):
         shutil.copy(submission, folder / submission.name)
 
 
-def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TIMEOUT,
-                        progress=False, isolation="auto"):
+def run_like_gradescope(
+    zip_path, submission, python=None, keep=None, timeout=TIMEOUT, progress=False, isolation="auto"
+):
     """Grade ``submission`` (a notebook or an otter export zip) with the autograder ``zip_path``
     as Gradescope would; returns the parsed ``results.json``.
 
@@ -118,16 +137,22 @@ def run_like_gradescope(zip_path, submission, python=None, keep=None, timeout=TI
         env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
         env["PATH"] = f"{python.parent}{os.pathsep}{env.get('PATH', '')}"  # its kernel, its jupyter
         try:
-            proc = subprocess.run([str(python), str(root / "source" / "run_otter.py"), str(root),
-                                   isolation],
-                                  cwd=root, env=env, capture_output=True, text=True,
-                                  timeout=timeout)
+            proc = subprocess.run(
+                [str(python), str(root / "source" / "run_otter.py"), str(root), isolation],
+                cwd=root,
+                env=env,
+                capture_output=True,
+                text=True,
+                timeout=timeout,
+            )
         except subprocess.TimeoutExpired:
             raise RuntimeError(f"grading {submission} did not finish in {timeout} s") from None
         results = root / "results" / "results.json"
         if not results.is_file():
-            raise RuntimeError(f"no results.json from {zip_path} on {submission} (exit "
-                               f"{proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+            raise RuntimeError(
+                f"no results.json from {zip_path} on {submission} (exit "
+                f"{proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
+            )
         return json.loads(results.read_text(encoding="utf-8"))
 
 
@@ -135,7 +160,7 @@ def describe(results):
     """Lines that show results.json as a student sees it right after submitting."""
     lines = []
     for test in results.get("tests", ()):
-        score = (f" {test['score']:g}/{test['max_score']:g}" if "max_score" in test else "")
+        score = f" {test['score']:g}/{test['max_score']:g}" if "max_score" in test else ""
         lines.append(f"[{test.get('visibility', 'visible')}] {test.get('name')}{score}")
     total = sum(t.get("score", 0) for t in results.get("tests", ()))
     possible = sum(t.get("max_score", 0) for t in results.get("tests", ()))

@@ -60,9 +60,13 @@ def rlimits(limits):
     """The rlimits of the runner and its workers, from the grading kit's
     :class:`~grader.grade.limits.Limits` (CPU time is set from its wall time). The process limit
     counts the processes of the worker's own uid, which nothing else in the container uses."""
-    return {resource.RLIMIT_AS: limits.memory, resource.RLIMIT_FSIZE: limits.file_size,
-            resource.RLIMIT_NOFILE: limits.open_files, resource.RLIMIT_CORE: 0,
-            resource.RLIMIT_NPROC: limits.uid_processes}
+    return {
+        resource.RLIMIT_AS: limits.memory,
+        resource.RLIMIT_FSIZE: limits.file_size,
+        resource.RLIMIT_NOFILE: limits.open_files,
+        resource.RLIMIT_CORE: 0,
+        resource.RLIMIT_NPROC: limits.uid_processes,
+    }
 
 
 def student_uid():
@@ -95,6 +99,7 @@ def _limit(limits):
         for res, value in rlimits(limits).items():
             if res != resource.RLIMIT_NPROC or os.geteuid() == 0:  # else: every process of ours
                 resource.setrlimit(res, (value, value))
+
     return apply
 
 
@@ -117,11 +122,25 @@ def bwrap_prefix(hide, binds):
             cmd += ["--tmpfs", str(folder)]
     for path, writable in binds:
         cmd += ["--bind" if writable else "--ro-bind", str(path), str(path)]
-    cmd += ["--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts",
-            "--die-with-parent", "--new-session"]
+    cmd += [
+        "--unshare-pid",
+        "--unshare-net",
+        "--unshare-ipc",
+        "--unshare-uts",
+        "--die-with-parent",
+        "--new-session",
+    ]
     if os.geteuid() == 0:  # what giving up root needs, and nothing else
-        cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
-                "--cap-add", "CAP_KILL"]
+        cmd += [
+            "--cap-drop",
+            "ALL",
+            "--cap-add",
+            "CAP_SETUID",
+            "--cap-add",
+            "CAP_SETGID",
+            "--cap-add",
+            "CAP_KILL",
+        ]
     probe = subprocess.run([*cmd, "--", "/bin/true"], capture_output=True, timeout=30)
     return [*cmd, "--"] if probe.returncode == 0 else None
 
@@ -136,13 +155,26 @@ def run_runner(runner, job, limits, work, prefix=()):
     report = Path(channel) / "report"
     fd = os.open(report, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
     start = time.monotonic()
-    proc = subprocess.Popen([*prefix, sys.executable, "-I", "-S", str(runner), str(fd)], cwd=work,
-                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            pass_fds=(fd,), start_new_session=True, preexec_fn=_limit(limits),
-                            env={"HOME": work, "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8",
-                                 "MPLBACKEND": "Agg", "MPLCONFIGDIR": work,
-                                 "PYTHONDONTWRITEBYTECODE": "1", "OPENBLAS_NUM_THREADS": "1",
-                                 "OMP_NUM_THREADS": "1"})
+    proc = subprocess.Popen(
+        [*prefix, sys.executable, "-I", "-S", str(runner), str(fd)],
+        cwd=work,
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        pass_fds=(fd,),
+        start_new_session=True,
+        preexec_fn=_limit(limits),
+        env={
+            "HOME": work,
+            "PATH": "/usr/bin:/bin",
+            "LANG": "C.UTF-8",
+            "MPLBACKEND": "Agg",
+            "MPLCONFIGDIR": work,
+            "PYTHONDONTWRITEBYTECODE": "1",
+            "OPENBLAS_NUM_THREADS": "1",
+            "OMP_NUM_THREADS": "1",
+        },
+    )
     os.close(fd)
     ended = "exited"
     try:
@@ -154,13 +186,20 @@ def run_runner(runner, job, limits, work, prefix=()):
     finally:
         if os.geteuid() == 0:  # the workers, and anything they left running
             from grading.runner import processes_of
+
             for pid in processes_of(job["uid"]):
                 try:
                     os.kill(pid, signal.SIGKILL)
                 except OSError:
                     pass
-    outcome = Outcome(proc.returncode, ended, out[-(64 << 10):], err[-(64 << 10):],
-                      report.read_bytes()[:16 << 20], time.monotonic() - start)
+    outcome = Outcome(
+        proc.returncode,
+        ended,
+        out[-(64 << 10) :],
+        err[-(64 << 10) :],
+        report.read_bytes()[: 16 << 20],
+        time.monotonic() - start,
+    )
     shutil.rmtree(channel, ignore_errors=True)
     return outcome
 
@@ -169,11 +208,13 @@ def _notebook(folder, name, submissions):
     """The submission's notebook (a dict): ``<name>.ipynb`` in what the student uploaded (an otter
     export, unpacked by Gradescope), else its one notebook or otter export zip."""
     files = sorted(p for p in Path(folder).iterdir() if p.is_file())
-    mine = [p for p in files if p.name == f"{name}.ipynb"] or \
-        [p for p in files if submissions.kind_of(p) is not None]
+    mine = [p for p in files if p.name == f"{name}.ipynb"] or [
+        p for p in files if submissions.kind_of(p) is not None
+    ]
     if len(mine) != 1:
-        raise submissions.Invalid(f"the submission holds {len(mine)} notebooks or otter exports "
-                                  f"(expected {name}.ipynb)")
+        raise submissions.Invalid(
+            f"the submission holds {len(mine)} notebooks or otter exports (expected {name}.ipynb)"
+        )
     return submissions.load_submission(mine[0], name)
 
 
@@ -188,9 +229,14 @@ def _written_entries(nb, written, submissions):
         answer = answers.get(w["name"], "")
         if len(answer) > MAX_ANSWER:
             answer = answer[:MAX_ANSWER] + f"\n\n[... cut at {MAX_ANSWER} characters]"
-        entries.append({"name": f"{w['name']} (written answer, {w['points']} points, graded by "
-                                f"hand)", "visibility": "visible", "output_format": "text",
-                        "output": problem or answer or "(no answer)"})
+        entries.append(
+            {
+                "name": f"{w['name']} (written answer, {w['points']} points, graded by hand)",
+                "visibility": "visible",
+                "output_format": "text",
+                "output": problem or answer or "(no answer)",
+            }
+        )
     return entries
 
 
@@ -215,15 +261,26 @@ def grade(source, submission, lib, isolation="auto"):
     else:
         calls = protocol.calls_of(questions)
         paths = [str(lib)] + [p for p in sys.path if p.endswith("-packages")]
-        job = protocol.job_for(cells, calls, limits, student_uid() if os.geteuid() == 0 else
-                               os.geteuid(), paths, [sys.prefix, str(lib), *paths])
+        job = protocol.job_for(
+            cells,
+            calls,
+            limits,
+            student_uid() if os.geteuid() == 0 else os.geteuid(),
+            paths,
+            [sys.prefix, str(lib), *paths],
+        )
         work = tempfile.mkdtemp(prefix="kinlab-work-")  # the worker's own, and empty
         if os.geteuid() == 0:
             os.chown(work, job["uid"], job["uid"])
-        python = [(folder, False) for folder in dict.fromkeys(
-            os.path.realpath(f) for f in (sys.prefix, sys.base_prefix))]  # seen again if hidden
-        prefix = None if isolation == "uid" else bwrap_prefix(
-            [source.parent], [(lib, False), (work, True), *python])
+        python = [
+            (folder, False)
+            for folder in dict.fromkeys(os.path.realpath(f) for f in (sys.prefix, sys.base_prefix))
+        ]  # seen again if hidden
+        prefix = (
+            None
+            if isolation == "uid"
+            else bwrap_prefix([source.parent], [(lib, False), (work, True), *python])
+        )
         if prefix is None and isolation == "bwrap":
             raise RuntimeError("bubblewrap was asked for, but it is missing or refused here")
         job["pid_namespace"] = prefix is not None
@@ -231,17 +288,31 @@ def grade(source, submission, lib, isolation="auto"):
         shutil.rmtree(work, ignore_errors=True)
         report, problems = protocol.parse_report(outcome.channel, calls, limits)
         status, reasons = scoring.status_of(outcome, report, problems)
-        scores, possible, outcomes = scoring.score(questions, report["results"] if report else {},
-                                                   {"fk_2r": reference.tip_2r})
+        scores, possible, outcomes = scoring.score(
+            questions, report["results"] if report else {}, {"fk_2r": reference.tip_2r}
+        )
         detail = reports.one_line("; ".join(reasons))
         if report and report["cell_errors"]:
-            detail += "".join(f"\ncell {k}: {reports.one_line(v)}" for k, v in sorted(
-                report["cell_errors"].items(), key=lambda kv: int(kv[0])))
-    tests = [{"name": q, "score": scores[q], "max_score": possible[q], "visibility": "visible",
-              "output_format": "md", "output": "\n".join(reports.question_lines(outcomes[q]))}
-             for q in questions]
-    how = ("not run as root: the code was not isolated" if os.geteuid() else
-           "the code ran as a uid of its own" + (" in bubblewrap" if nb and prefix else ""))
+            detail += "".join(
+                f"\ncell {k}: {reports.one_line(v)}"
+                for k, v in sorted(report["cell_errors"].items(), key=lambda kv: int(kv[0]))
+            )
+    tests = [
+        {
+            "name": q,
+            "score": scores[q],
+            "max_score": possible[q],
+            "visibility": "visible",
+            "output_format": "md",
+            "output": "\n".join(reports.question_lines(outcomes[q])),
+        }
+        for q in questions
+    ]
+    how = (
+        "not run as root: the code was not isolated"
+        if os.geteuid()
+        else "the code ran as a uid of its own" + (" in bubblewrap" if nb and prefix else "")
+    )
     output = f"Status: {status} ({how})" + (f"\n\n{detail}" if detail else "")
     return tests, output, nb
 
@@ -257,8 +328,9 @@ def main(root="/autograder", isolation="auto"):
     written_file = source / WRITTEN
     written = json.loads(written_file.read_text()) if written_file.is_file() else []
     lib = Path(tempfile.mkdtemp(prefix="kinlab-lib-"))  # what the worker may read
-    shutil.copytree(source / "files" / "kinlab", lib / "kinlab",
-                    ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(
+        source / "files" / "kinlab", lib / "kinlab", ignore=shutil.ignore_patterns("__pycache__")
+    )
     shutil.copy(source / KIT / "runner.py", lib / "runner.py")
     os.chmod(lib, 0o755)
     sys.path[:0] = [str(source), str(lib)]  # the grading kit, and kinlab as students have it
@@ -266,10 +338,14 @@ def main(root="/autograder", isolation="auto"):
 
     tests, output, nb = grade(source, root / "submission", lib, isolation)
     tests += _written_entries(nb, written, submissions)
-    results = {"score": sum(t.get("score", 0) for t in tests), "output": output,
-               "visibility": "visible", "stdout_visibility": "hidden", "tests": tests}
-    (root / "results" / "results.json").write_text(json.dumps(results, indent=1),
-                                                   encoding="utf-8")
+    results = {
+        "score": sum(t.get("score", 0) for t in tests),
+        "output": output,
+        "visibility": "visible",
+        "stdout_visibility": "hidden",
+        "tests": tests,
+    }
+    (root / "results" / "results.json").write_text(json.dumps(results, indent=1), encoding="utf-8")
     shutil.rmtree(lib, ignore_errors=True)
 
 

@@ -36,11 +36,40 @@ from .command import Run, assess, grade, grade_samples, not_graded
 from .protocol import KINLAB, RUNNER, calls_of, parse_report, task_for
 from .reports import Graded, Journal, csv_cell, feedback_text, summary_table, write_gradebook
 from .scoring import STATUSES, group_scores, score, status_of
-from .submissions import (Invalid, feedback_name, find_submissions, read_notebook,
-                          read_submission, row_names)
+from .submissions import (
+    Invalid,
+    feedback_name,
+    find_submissions,
+    read_notebook,
+    read_submission,
+    row_names,
+)
 
-__all__ = ["Run", "assess", "grade", "grade_samples", "not_graded",
-           "KINLAB", "RUNNER", "calls_of", "parse_report", "task_for", "Graded", "Journal",
-           "csv_cell", "feedback_text", "summary_table", "write_gradebook", "STATUSES",
-           "group_scores", "score", "status_of", "Invalid", "feedback_name", "find_submissions",
-           "read_notebook", "read_submission", "row_names"]
+__all__ = [
+    "Run",
+    "assess",
+    "grade",
+    "grade_samples",
+    "not_graded",
+    "KINLAB",
+    "RUNNER",
+    "calls_of",
+    "parse_report",
+    "task_for",
+    "Graded",
+    "Journal",
+    "csv_cell",
+    "feedback_text",
+    "summary_table",
+    "write_gradebook",
+    "STATUSES",
+    "group_scores",
+    "score",
+    "status_of",
+    "Invalid",
+    "feedback_name",
+    "find_submissions",
+    "read_notebook",
+    "read_submission",
+    "row_names",
+]

@@ -77,27 +77,34 @@ def tally(questions, entries):
     graded = _scored(entries)
     out = {}
     for q in questions:
-        got = [(float(e["scores"].get(q, 0.0)), float(e["possible_q"].get(q, 0.0)))
-               for e in graded]
+        got = [(float(e["scores"].get(q, 0.0)), float(e["possible_q"].get(q, 0.0))) for e in graded]
         counts, hints = {}, {}
         for e in graded:
             for label, cause in e.get("mistakes", {}).get(q, {}).items():
                 counts[label] = counts.get(label, 0) + 1
-                hints.setdefault(label, cause[len(label) + 2:]
-                                 if cause.startswith(label + ": ") else "")
+                hints.setdefault(
+                    label, cause[len(label) + 2 :] if cause.startswith(label + ": ") else ""
+                )
         ranked = sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))
         full = sum(s >= p > 0 for s, p in got)
         none = sum(s == 0 for s, _ in got)
-        unnamed = sum(float(e["scores"].get(q, 0.0)) < float(e["possible_q"].get(q, 0.0))
-                      and not e.get("mistakes", {}).get(q) for e in graded)
-        out[q] = {"full": full, "some": len(got) - full - none, "none": none,
-                  "unnamed": unnamed,
-                  "mistakes": [(label, n, hints[label]) for label, n in ranked]}
+        unnamed = sum(
+            float(e["scores"].get(q, 0.0)) < float(e["possible_q"].get(q, 0.0))
+            and not e.get("mistakes", {}).get(q)
+            for e in graded
+        )
+        out[q] = {
+            "full": full,
+            "some": len(got) - full - none,
+            "none": none,
+            "unnamed": unnamed,
+            "mistakes": [(label, n, hints[label]) for label, n in ranked],
+        }
     return out
 
 
 def _cut(text, limit):
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def report_text(questions, entries, top=None):
@@ -105,17 +112,29 @@ def report_text(questions, entries, top=None):
     counts = tally(questions, entries)
     n = len(_scored(entries))
     width = max([len("question"), *map(len, questions)])
-    lines = [f"class report: {n} scored submissions", "",
-             f"{'question'.ljust(width)}  {'full':>5}  {'some':>5}  {'none':>5}  "
-             f"{UNNAMED:>29}"]
-    lines += [f"{q.ljust(width)}  {c['full']:>5}  {c['some']:>5}  {c['none']:>5}  "
-              f"{c['unnamed']:>29}" for q, c in counts.items()]
-    lines += ["", "named mistakes, by how many students made them (once per student, question "
-              "and mistake):", "", f"{'question'.ljust(width)}  {'students':>8}  mistake"]
-    rows = sorted(((q, *m) for q, c in counts.items() for m in c["mistakes"][:top]),
-                  key=lambda r: (-r[2], list(questions).index(r[0]), r[1]))
-    lines += [f"{q.ljust(width)}  {k:>8}  " + _cut(f"{label}: {hint}" if hint else label, 110)
-              for q, label, k, hint in rows]
+    lines = [
+        f"class report: {n} scored submissions",
+        "",
+        f"{'question'.ljust(width)}  {'full':>5}  {'some':>5}  {'none':>5}  {UNNAMED:>29}",
+    ]
+    lines += [
+        f"{q.ljust(width)}  {c['full']:>5}  {c['some']:>5}  {c['none']:>5}  {c['unnamed']:>29}"
+        for q, c in counts.items()
+    ]
+    lines += [
+        "",
+        "named mistakes, by how many students made them (once per student, question and mistake):",
+        "",
+        f"{'question'.ljust(width)}  {'students':>8}  mistake",
+    ]
+    rows = sorted(
+        ((q, *m) for q, c in counts.items() for m in c["mistakes"][:top]),
+        key=lambda r: (-r[2], list(questions).index(r[0]), r[1]),
+    )
+    lines += [
+        f"{q.ljust(width)}  {k:>8}  " + _cut(f"{label}: {hint}" if hint else label, 110)
+        for q, label, k, hint in rows
+    ]
     if not rows:
         lines.append("(none: no failing case had a named cause)")
     return "\n".join(lines) + "\n"
@@ -125,26 +144,42 @@ def report_figure(path, name, questions, entries, top=4):
     """The class report as a PNG: who got each question (full / some / none, stacked bars) and
     the ``top`` named mistakes of each question, bars as long as the number of students."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MaxNLocator
+
     counts = tally(questions, entries)
     n = len(_scored(entries))
     qs = list(questions)
-    rows = [row for q in qs for row in
-            [(q, label, k, MISTAKE) for label, k, _ in counts[q]["mistakes"][:top]]
-            + [(q, UNNAMED, counts[q]["unnamed"], GREY)] * bool(counts[q]["unnamed"])]
+    rows = [
+        row
+        for q in qs
+        for row in [(q, label, k, MISTAKE) for label, k, _ in counts[q]["mistakes"][:top]]
+        + [(q, UNNAMED, counts[q]["unnamed"], GREY)] * bool(counts[q]["unnamed"])
+    ]
     fig, (ax1, ax2) = plt.subplots(
-        2, 1, figsize=(9, 1.2 + 0.32 * len(qs) + 0.3 * max(1, len(rows)) + 1.2),
-        gridspec_kw={"height_ratios": [max(1.5, 0.32 * len(qs)), max(1, 0.3 * len(rows))]})
+        2,
+        1,
+        figsize=(9, 1.2 + 0.32 * len(qs) + 0.3 * max(1, len(rows)) + 1.2),
+        gridspec_kw={"height_ratios": [max(1.5, 0.32 * len(qs)), max(1, 0.3 * len(rows))]},
+    )
     y = range(len(qs))
     left = [0] * len(qs)
-    for key, colour, words in (("full", FULL, "full marks"), ("some", SOME, "some points"),
-                               ("none", NONE, "no points")):
+    for key, colour, words in (
+        ("full", FULL, "full marks"),
+        ("some", SOME, "some points"),
+        ("none", NONE, "no points"),
+    ):
         vals = [counts[q][key] for q in qs]
         bars = ax1.barh(y, vals, left=left, color=colour, label=words, edgecolor="white")
-        ax1.bar_label(bars, labels=[str(v) if v else "" for v in vals], label_type="center",
-                      fontsize=8, color="white" if key == "full" else "black")
+        ax1.bar_label(
+            bars,
+            labels=[str(v) if v else "" for v in vals],
+            label_type="center",
+            fontsize=8,
+            color="white" if key == "full" else "black",
+        )
         left = [a + b for a, b in zip(left, vals)]
     ax1.set_yticks(list(y), qs, fontsize=9)
     ax1.invert_yaxis()
@@ -152,13 +187,13 @@ def report_figure(path, name, questions, entries, top=4):
     ax1.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax1.set_xlabel("students", fontsize=9)
     ax1.legend(ncol=3, fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
-    ax1.set_title(f"{name}: who got each question ({n} scored submissions)", fontsize=10,
-                  pad=22)
+    ax1.set_title(f"{name}: who got each question ({n} scored submissions)", fontsize=10, pad=22)
     if rows:
         bars = ax2.barh(range(len(rows)), [r[2] for r in rows], color=[r[3] for r in rows])
         ax2.bar_label(bars, fontsize=8, padding=2)
-        ax2.set_yticks(range(len(rows)), [_cut(f"{q}: {label}", 60) for q, label, *_ in rows],
-                       fontsize=8)
+        ax2.set_yticks(
+            range(len(rows)), [_cut(f"{q}: {label}", 60) for q, label, *_ in rows], fontsize=8
+        )
         ax2.invert_yaxis()
         for k in range(1, len(rows)):  # a line between the questions
             if rows[k][0] != rows[k - 1][0]:
@@ -167,8 +202,15 @@ def report_figure(path, name, questions, entries, top=4):
         ax2.xaxis.set_major_locator(MaxNLocator(integer=True))
     else:
         ax2.set_yticks([])
-        ax2.text(0.5, 0.5, "no failing case had a named cause", ha="center", va="center",
-                 transform=ax2.transAxes, fontsize=9)
+        ax2.text(
+            0.5,
+            0.5,
+            "no failing case had a named cause",
+            ha="center",
+            va="center",
+            transform=ax2.transAxes,
+            fontsize=9,
+        )
     ax2.set_xlabel("students who made it", fontsize=9)
     ax2.set_title(f"named mistakes, top {top} per question (grey: {UNNAMED})", fontsize=10)
     fig.tight_layout()

@@ -23,11 +23,29 @@ from . import sandbox, written
 from .class_report import mistakes_of, report_figure, report_text
 from .limits import Limits
 from .protocol import calls_of, parse_report, task_for
-from .reports import (Graded, Journal, Progress, feedback_text, gradebook_columns, one_line,
-                      summary_figure, summary_table, write_gradebook)
+from .reports import (
+    Graded,
+    Journal,
+    Progress,
+    feedback_text,
+    gradebook_columns,
+    one_line,
+    summary_figure,
+    summary_table,
+    write_gradebook,
+)
 from .scoring import STATUSES, score, status_of, unstarted
-from .submissions import (Invalid, code_cells, error_text, feedback_name, file_hash,
-                          find_submissions, load_submission, printable, row_names)
+from .submissions import (
+    Invalid,
+    code_cells,
+    error_text,
+    feedback_name,
+    file_hash,
+    find_submissions,
+    load_submission,
+    printable,
+    row_names,
+)
 
 log = logging.getLogger(__name__)
 
@@ -42,8 +60,16 @@ def not_graded(name, path, sha, questions, status, detail):
     """The row of a submission that was not run: ``invalid`` (it cannot be read) or ``error``."""
     scores, possible = _zero(questions)
     detail = one_line(detail)
-    return Graded(name, printable(str(path)), sha, scores, possible, status, detail,
-                  feedback_text(name, status, detail, scores, possible, None))
+    return Graded(
+        name,
+        printable(str(path)),
+        sha,
+        scores,
+        possible,
+        status,
+        detail,
+        feedback_text(name, status, detail, scores, possible, None),
+    )
 
 
 def assess(name, path, sha, questions, calls, outcome, seconds):
@@ -51,23 +77,44 @@ def assess(name, path, sha, questions, calls, outcome, seconds):
     report, problems = parse_report(outcome.channel, calls)
     why = unstarted(outcome, report)
     if why:  # the machine's doing, not the submission's: not journaled
-        graded = not_graded(name, path, sha, questions, "error", (
-            f"the grader could not start this submission ({why}); "
-            f"run the same grade command again to grade it"))
+        graded = not_graded(
+            name,
+            path,
+            sha,
+            questions,
+            "error",
+            (
+                f"the grader could not start this submission ({why}); "
+                f"run the same grade command again to grade it"
+            ),
+        )
         graded.retry = True
         return graded
     status, reasons = status_of(outcome, report, problems)
     scores, possible, outcomes = score(questions, report["results"] if report else {}, REFERENCE)
     detail = one_line("; ".join(reasons))
-    text = feedback_text(name, status, detail, scores, possible, outcomes,
-                         report["cell_errors"] if report else None)
-    return Graded(name, printable(str(path)), sha, scores, possible, status, detail, text, seconds,
-                  mistakes_of(outcomes))
+    text = feedback_text(
+        name, status, detail, scores, possible, outcomes, report["cell_errors"] if report else None
+    )
+    return Graded(
+        name,
+        printable(str(path)),
+        sha,
+        scores,
+        possible,
+        status,
+        detail,
+        text,
+        seconds,
+        mistakes_of(outcomes),
+    )
 
 
 def _grader_error(stage, err):
-    return (f"the grader failed while {stage} this submission ({printable(error_text(err))}); "
-            f"a bug in the grader: please report it")
+    return (
+        f"the grader failed while {stage} this submission ({printable(error_text(err))}); "
+        f"a bug in the grader: please report it"
+    )
 
 
 def check_out(out, questions, written_names):
@@ -80,8 +127,10 @@ def check_out(out, questions, written_names):
         header = next(csv.reader(f), [])
     ours = gradebook_columns(questions)
     if set(ours) - set(header) or set(header) - set(ours) - set(written_names):
-        raise ValueError(f"{out} holds the grades of another assignment (its gradebook's "
-                         f"columns are {', '.join(header[1:-5])}): give another --out")
+        raise ValueError(
+            f"{out} holds the grades of another assignment (its gradebook's "
+            f"columns are {', '.join(header[1:-5])}): give another --out"
+        )
 
 
 def kept_names(journal):
@@ -90,8 +139,12 @@ def kept_names(journal):
     return {key.rsplit("|", 2)[0]: entry["submission"] for key, entry in journal.done.items()}
 
 
-GRADING_INPUTS = ("book/kinlab/checks.py", "book/kinlab/schema.py", "book/kinlab/diagnose.py",
-                  "grader/grade")
+GRADING_INPUTS = (
+    "book/kinlab/checks.py",
+    "book/kinlab/schema.py",
+    "book/kinlab/diagnose.py",
+    "grader/grade",
+)
 """The code that grades, besides the cases: kinlab's checks, schema and diagnosis (which writes
 the feedback) and every ``.py`` file of this package (the runner and the sandbox included)."""
 
@@ -154,8 +207,13 @@ def grade(name, submissions, out=None, jobs=None, timeout=60.0, progress=True, s
         files = find_submissions(submissions)  # first: a typo writes nothing
     except FileNotFoundError as err:
         raise ValueError(str(err)) from None
-    grading = Grading(name, files, Path(out) if out else ROOT / "_build" / "grades" / name,
-                      Limits.grading(timeout), progress)
+    grading = Grading(
+        name,
+        files,
+        Path(out) if out else ROOT / "_build" / "grades" / name,
+        Limits.grading(timeout),
+        progress,
+    )
     try:
         for f, outcome in sandbox.run_many(grading.tasks(), jobs):
             grading.record(f, grading.judge(f, outcome))
@@ -178,8 +236,9 @@ class Grading:
         self.calls = calls_of(self.questions)
         self.journal = Journal(out / "journal.jsonl")
         kept = kept_names(self.journal)
-        self.names = row_names(files, {f: kept[os.path.abspath(f)] for f in files
-                                       if os.path.abspath(f) in kept})
+        self.names = row_names(
+            files, {f: kept[os.path.abspath(f)] for f in files if os.path.abspath(f) in kept}
+        )
         self.start = time.monotonic()
         version = grader_version(self.questions)
         self.keys = {}
@@ -224,8 +283,9 @@ class Grading:
     def judge(self, f, outcome):
         """The row of file ``f`` from its sandbox ``outcome``."""
         try:
-            return assess(self.names[f], f, self.keys[f][1], self.questions, self.calls,
-                          outcome, outcome.wall)
+            return assess(
+                self.names[f], f, self.keys[f][1], self.questions, self.calls, outcome, outcome.wall
+            )
         except Exception as err:  # noqa: BLE001 - the boundary: one row, the run goes on
             return self.row(f, "error", _grader_error("judging", err))
 
@@ -233,8 +293,9 @@ class Grading:
         """Write the feedback of file ``f`` and journal its row (the gradebook, live, now and then)."""
         graded.written = self.answers.pop(f, None)
         try:
-            (self.out / "feedback" / feedback_name(graded.name)).write_text(graded.feedback,
-                                                                             encoding="utf-8")
+            (self.out / "feedback" / feedback_name(graded.name)).write_text(
+                graded.feedback, encoding="utf-8"
+            )
         except (OSError, ValueError) as err:
             graded.status, graded.detail = "error", one_line(_grader_error("writing", err))
         if not graded.retry:
@@ -249,23 +310,39 @@ class Grading:
 
     def entries(self):
         """The rows recorded so far, in file order."""
-        return [self.journal.done.get(self.keys[f][0]) or self.retry[f] for f in self.files
-                if self.keys[f][0] in self.journal.done or f in self.retry]
+        return [
+            self.journal.done.get(self.keys[f][0]) or self.retry[f]
+            for f in self.files
+            if self.keys[f][0] in self.journal.done or f in self.retry
+        ]
 
     def finish(self, summary):
         """Write the gradebook, the written answers' page and the summaries; the :class:`Run`."""
         entries = self.entries()
         write_gradebook(self.out / "gradebook.csv", self.questions, entries)
         rows = {f: self.journal.done.get(self.keys[f][0]) or self.retry.get(f) for f in self.files}
-        page = _collect_written(self.name, {self.names[f]: rows[f]["written"] for f in self.files
-                                            if _regular(f) and rows[f]}, self.out) \
-            if self.asked else None
-        run = Run(self.out, entries, len(self.todo), len(self.files) - len(self.todo),
-                  time.monotonic() - self.start, written=page)
+        page = (
+            _collect_written(
+                self.name,
+                {self.names[f]: rows[f]["written"] for f in self.files if _regular(f) and rows[f]},
+                self.out,
+            )
+            if self.asked
+            else None
+        )
+        run = Run(
+            self.out,
+            entries,
+            len(self.todo),
+            len(self.files) - len(self.todo),
+            time.monotonic() - self.start,
+            written=page,
+        )
         run.statuses = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
         if summary and entries:
-            run.summary = summary_table(self.questions, entries) + "\n" + \
-                report_text(self.questions, entries)
+            run.summary = (
+                summary_table(self.questions, entries) + "\n" + report_text(self.questions, entries)
+            )
             (self.out / "summary.txt").write_text(run.summary, encoding="utf-8")
             summary_figure(self.out / "summary.png", self.name, self.questions, entries)
             report_figure(self.out / "class_report.png", self.name, self.questions, entries)
@@ -303,7 +380,9 @@ def grade_samples(names=None, build=ROOT / "_build", jobs=None):
             failures += 1
             continue
         run = grade(name, [folder], build / "grades" / name, jobs=jobs, progress=False)
-        totals = ", ".join(f"{Path(e['submission']).stem} {e['total']}/{e['possible']} "
-                           f"{e['status']}" for e in run.entries)
+        totals = ", ".join(
+            f"{Path(e['submission']).stem} {e['total']}/{e['possible']} {e['status']}"
+            for e in run.entries
+        )
         log.info("grade ok: %s: %s -> %s", name, totals, run.out / "gradebook.csv")
     return failures

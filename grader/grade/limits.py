@@ -93,7 +93,12 @@ class Limits:
 
     def job(self):
         """The runner's share, as the job carries it (:mod:`grader.grade.runner`)."""
-        return {"cell_timeout": self.cell_timeout, "call_timeout": self.call_timeout,
-                "budget": self.budget, "output": self.worker_output,
-                "output_kept": self.output_kept, "message": self.message,
-                "restarts": self.restarts}
+        return {
+            "cell_timeout": self.cell_timeout,
+            "call_timeout": self.call_timeout,
+            "budget": self.budget,
+            "output": self.worker_output,
+            "output_kept": self.output_kept,
+            "message": self.message,
+            "restarts": self.restarts,
+        }

@@ -51,14 +51,19 @@ def _solutions(assignment):
     """{graded function: its module source (``import numpy as np``, the solution cells of the
     functions it calls, as ``ik_3r`` calls ``ik_2r``, then its own solution cell)}."""
     cells = solution_cells(read_master(assignment))
-    defines = {n.name: cell for cell in cells for n in ast.parse(cell).body
-               if isinstance(n, ast.FunctionDef)}
+    defines = {
+        n.name: cell
+        for cell in cells
+        for n in ast.parse(cell).body
+        if isinstance(n, ast.FunctionDef)
+    }
     out = {}
     for cell in cells:
         tree = ast.parse(cell)
         called = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
-        needed = dict.fromkeys(defines[f] for f in sorted(called & set(defines))
-                               if defines[f] != cell)
+        needed = dict.fromkeys(
+            defines[f] for f in sorted(called & set(defines)) if defines[f] != cell
+        )
         for node in tree.body:
             if isinstance(node, ast.FunctionDef) and node.name in ASSIGNMENTS[assignment].functions:
                 prelude = "".join(c + "\n\n" for c in needed)
@@ -67,8 +72,12 @@ def _solutions(assignment):
 
 
 def _is_np(node, names):
-    return (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
-            and node.value.id == "np" and node.attr in names)
+    return (
+        isinstance(node, ast.Attribute)
+        and isinstance(node.value, ast.Name)
+        and node.value.id == "np"
+        and node.attr in names
+    )
 
 
 def _np(attr):
@@ -93,36 +102,82 @@ def _edits(node):
     if isinstance(node, ast.Call):
         f = node.func
         if _is_np(f, _TRIG):
-            out.append((f"{_TRIG[f.attr].replace('arc', 'a')} for {f.attr.replace('arc', 'a')}",
-                        lambda n: ast.Call(_np(_TRIG[n.func.attr]), n.args, n.keywords)))
-            out.append(("degrees for radians", lambda n: ast.Call(n.func, [ast.Call(
-                _np("radians"), [n.args[0]], [])], n.keywords)))
+            out.append(
+                (
+                    f"{_TRIG[f.attr].replace('arc', 'a')} for {f.attr.replace('arc', 'a')}",
+                    lambda n: ast.Call(_np(_TRIG[n.func.attr]), n.args, n.keywords),
+                )
+            )
+            out.append(
+                (
+                    "degrees for radians",
+                    lambda n: ast.Call(
+                        n.func, [ast.Call(_np("radians"), [n.args[0]], [])], n.keywords
+                    ),
+                )
+            )
         if _is_np(f, {"arctan2"}) and len(node.args) == 2:
-            out.append(("atan for atan2", lambda n: ast.Call(_np("arctan"), [ast.BinOp(
-                n.args[0], ast.Div(), n.args[1])], [])))
+            out.append(
+                (
+                    "atan for atan2",
+                    lambda n: ast.Call(
+                        _np("arctan"), [ast.BinOp(n.args[0], ast.Div(), n.args[1])], []
+                    ),
+                )
+            )
             out.append(("swapped argument", lambda n: ast.Call(n.func, n.args[::-1], n.keywords)))
         if _is_np(f, {"swapaxes"}) and node.args:
             out.append(("transpose dropped", lambda n: n.args[0]))
         if _is_np(f, {"einsum"}) and node.args and isinstance(node.args[0], ast.Constant):
             spec = node.args[0].value
             if "ij" in spec:
-                out.append(("transpose", lambda n: ast.Call(n.func, [ast.Constant(
-                    n.args[0].value.replace("ij", "ji", 1))] + n.args[1:], n.keywords)))
+                out.append(
+                    (
+                        "transpose",
+                        lambda n: ast.Call(
+                            n.func,
+                            [ast.Constant(n.args[0].value.replace("ij", "ji", 1))] + n.args[1:],
+                            n.keywords,
+                        ),
+                    )
+                )
         for i in range(len(node.args) - 1):  # swap neighbouring arguments (not a format string)
-            if any(isinstance(a, ast.Constant) and isinstance(a.value, str)
-                   for a in node.args[i:i + 2]):
+            if any(
+                isinstance(a, ast.Constant) and isinstance(a.value, str)
+                for a in node.args[i : i + 2]
+            ):
                 continue
-            out.append(("swapped argument", lambda n, i=i: ast.Call(n.func, [
-                *n.args[:i], n.args[i + 1], n.args[i], *n.args[i + 2:]], n.keywords)))
-    if isinstance(node, (ast.List, ast.Tuple)) and isinstance(node.ctx, ast.Load) \
-            and len(node.elts) >= 2:
+            out.append(
+                (
+                    "swapped argument",
+                    lambda n, i=i: ast.Call(
+                        n.func,
+                        [*n.args[:i], n.args[i + 1], n.args[i], *n.args[i + 2 :]],
+                        n.keywords,
+                    ),
+                )
+            )
+    if (
+        isinstance(node, (ast.List, ast.Tuple))
+        and isinstance(node.ctx, ast.Load)
+        and len(node.elts) >= 2
+    ):
         for i in range(len(node.elts) - 1):
-            out.append(("swapped argument", lambda n, i=i: type(n)([
-                *n.elts[:i], n.elts[i + 1], n.elts[i], *n.elts[i + 2:]], ast.Load())))
+            out.append(
+                (
+                    "swapped argument",
+                    lambda n, i=i: type(n)(
+                        [*n.elts[:i], n.elts[i + 1], n.elts[i], *n.elts[i + 2 :]], ast.Load()
+                    ),
+                )
+            )
     if isinstance(node, ast.Subscript):
         out += _index_edits(node)
-    if isinstance(node, ast.Constant) and type(node.value) in (int, float) \
-            and not isinstance(node.value, bool):
+    if (
+        isinstance(node, ast.Constant)
+        and type(node.value) in (int, float)
+        and not isinstance(node.value, bool)
+    ):
         v = node.value
         if v in (1, 1.0):
             out.append(("2 for 1", lambda n: ast.Constant(type(n.value)(2))))
@@ -141,10 +196,14 @@ def _index_edits(node):
     parts = idx.elts if isinstance(idx, ast.Tuple) else [idx]
     for k, part in enumerate(parts):
         v = part.value if isinstance(part, ast.Constant) else None
-        if isinstance(part, ast.UnaryOp) and isinstance(part.op, ast.USub) and \
-                isinstance(part.operand, ast.Constant):
+        if (
+            isinstance(part, ast.UnaryOp)
+            and isinstance(part.op, ast.USub)
+            and isinstance(part.operand, ast.Constant)
+        ):
             v = -part.operand.value
         for w in _INDEX_SWAP.get(v, ()) if type(v) is int else ():
+
             def make(n, k=k, w=w):
                 new = copy.deepcopy(n)
                 const = ast.Constant(w) if w >= 0 else ast.UnaryOp(ast.USub(), ast.Constant(-w))
@@ -153,6 +212,7 @@ def _index_edits(node):
                 else:
                     new.slice = const
                 return new
+
             out.append(("swapped index", make))
     return out
 
@@ -167,6 +227,7 @@ def _nodes(body):
             if isinstance(node, ast.Raise) or isinstance(child, ast.JoinedStr):
                 continue
             walk(child)
+
     for stmt in body:
         walk(stmt)
     return out
@@ -199,8 +260,9 @@ def mutants(assignment):
         for k, node in enumerate(nodes):
             for operator, make in _edits(node):
                 fresh = ast.parse(source)
-                fn = next(n for n in fresh.body
-                          if isinstance(n, ast.FunctionDef) and n.name == function)
+                fn = next(
+                    n for n in fresh.body if isinstance(n, ast.FunctionDef) and n.name == function
+                )
                 target = _nodes(fn.body[1:] if isinstance(fn.body[0], ast.Expr) else fn.body)[k]
                 new = _Replace(target, make).visit(fresh)
                 ast.fix_missing_locations(new)
@@ -208,8 +270,7 @@ def mutants(assignment):
                 if text in seen:
                     continue
                 seen.add(text)
-                out.append(Mutant(assignment, function, operator, getattr(node, "lineno", 0),
-                                  text))
+                out.append(Mutant(assignment, function, operator, getattr(node, "lineno", 0), text))
     return out
 
 
@@ -222,18 +283,28 @@ def judge_mutant(mutant, cases):
     except Exception as err:  # noqa: BLE001 - a mutant that does not even define its function
         func = _raiser(err)
     results = [(c, evaluate(func, c)) for c in cases]
-    return [(c, got, judge(c, got, REFERENCE if c["hidden"] else None, results))
-            for c, got in results]
+    return [
+        (c, got, judge(c, got, REFERENCE if c["hidden"] else None, results)) for c, got in results
+    ]
 
 
 def _raiser(err):
     def f(*a, **k):
         raise err
+
     return f
 
 
-KINDS = ("mistake", "relation", "located", "check", "shape", "exception explained", "exception",
-         "numbers")
+KINDS = (
+    "mistake",
+    "relation",
+    "located",
+    "check",
+    "shape",
+    "exception explained",
+    "exception",
+    "numbers",
+)
 """What the feedback of a killed mutant said, most specific first: a catalogued mistake, a
 relation, which entries are wrong and which right, a missing or wrong check (``should raise``),
 a type/shape problem with a hint, an exception with a hint at its likely cause, an exception with
@@ -255,12 +326,19 @@ def classify(judged):
             found.add("relation")
         elif "\n  wrong" in verdict.message:
             found.add("located")
-        elif "should raise" in first or "expected ValueError" in first \
-                or "expected TypeError" in first or "your own check refused" in first:
+        elif (
+            "should raise" in first
+            or "expected ValueError" in first
+            or "expected TypeError" in first
+            or "your own check refused" in first
+        ):
             found.add("check")
-        elif "(the batch axis is missing" in first or "rows and columns swapped" in first \
-                or "(an extra leading axis" in first \
-                or "`*`" in first:
+        elif (
+            "(the batch axis is missing" in first
+            or "rows and columns swapped" in first
+            or "(an extra leading axis" in first
+            or "`*`" in first
+        ):
             found.add("shape")
         elif got.get("kind") == "error" and got.get("type") != NOT_WRITTEN:
             hinted = any(line.startswith("  (") for line in verdict.message.splitlines()[1:])
@@ -275,6 +353,7 @@ def contradictions(judged):
     mistake must reproduce every failing value case exactly, and one cause must be named for
     all of them. Returns a list of texts (empty: none)."""
     from kinlab.checks import _matches
+
     out = []
     value_failures = [(c, got, v) for c, got, v in judged if not v.passed and v.cause]
     causes = {v.cause for _, _, v in value_failures}
@@ -343,11 +422,18 @@ def run(assignments=None):
             passed = {c["id"]: True for c in cases}  # the question's other functions: correct
             passed.update({c["id"]: v.passed for c, _, v in judged})
             groups = group_scores(cases, passed)
-            out.append(Outcome(mutant, killed, kind, sum(e for e, _ in groups.values()),
-                               sum(p for _, p in groups.values()),
-                               tuple(contradictions(judged)),
-                               None if killed else survivors_equivalent(mutant),
-                               frozenset(v.cause for _, _, v in judged if v.cause)))
+            out.append(
+                Outcome(
+                    mutant,
+                    killed,
+                    kind,
+                    sum(e for e, _ in groups.values()),
+                    sum(p for _, p in groups.values()),
+                    tuple(contradictions(judged)),
+                    None if killed else survivors_equivalent(mutant),
+                    frozenset(v.cause for _, _, v in judged if v.cause),
+                )
+            )
     return out
 
 
@@ -359,12 +445,16 @@ def summary(outcomes):
     """Counts and shares of a run, as a dict (see benchmarks/README.md for what they mean)."""
     killed = [o for o in outcomes if o.killed]
     kinds = {k: sum(o.kind == k for o in killed) for k in KINDS}
-    return {"mutants": len(outcomes), "killed": len(killed),
-            "equivalent": sum(bool(o.equivalent) for o in outcomes),
-            "survivors": [o.mutant for o in outcomes if not o.killed and not o.equivalent],
-            "kinds": kinds,
-            "named": sum(kinds[k] for k in NAMED) / max(len(killed), 1),
-            "cause": sum(kinds[k] for k in ("mistake", "relation", "check", "shape",
-                                            "exception explained"))
-            / max(len(killed), 1),
-            "contradicted": [o for o in outcomes if o.contradictions]}
+    return {
+        "mutants": len(outcomes),
+        "killed": len(killed),
+        "equivalent": sum(bool(o.equivalent) for o in outcomes),
+        "survivors": [o.mutant for o in outcomes if not o.killed and not o.equivalent],
+        "kinds": kinds,
+        "named": sum(kinds[k] for k in NAMED) / max(len(killed), 1),
+        "cause": sum(
+            kinds[k] for k in ("mistake", "relation", "check", "shape", "exception explained")
+        )
+        / max(len(killed), 1),
+        "contradicted": [o for o in outcomes if o.contradictions],
+    }

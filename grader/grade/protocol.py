@@ -36,8 +36,15 @@ def calls_of(questions):
     question's case also says ``"kind": "value"`` (its variable is encoded, not called). Every
     public case comes before every hidden one (``"hidden": true``), so a function cannot keep a
     hidden case's inputs and show them in the message of a public case called later."""
-    calls = [{k: case[k] for k in ("id", "function", "args", "kwargs", "kind", "hidden")
-              if case.get(k) is not None} for cases in questions.values() for case in cases]
+    calls = [
+        {
+            k: case[k]
+            for k in ("id", "function", "args", "kwargs", "kind", "hidden")
+            if case.get(k) is not None
+        }
+        for cases in questions.values()
+        for case in cases
+    ]
     return sorted(calls, key=lambda call: bool(call.get("hidden")))
 
 
@@ -50,8 +57,14 @@ def job_for(cells, calls, limits, uid, paths, allowed):
     >>> job_for(["x = 1"], [], Limits.grading(60), 1234567, [], [])["call_timeout"]
     5.0
     """
-    return {"uid": uid, "paths": list(paths), "allowed": list(allowed), "cells": cells,
-            "calls": calls, **limits.job()}
+    return {
+        "uid": uid,
+        "paths": list(paths),
+        "allowed": list(allowed),
+        "cells": cells,
+        "calls": calls,
+        **limits.job(),
+    }
 
 
 def task_for(key, cells, calls, limits):
@@ -65,8 +78,14 @@ def task_for(key, cells, calls, limits):
     from . import sandbox  # here: this module also grades on Gradescope, where there is none
 
     inside = sandbox.python_paths_inside()
-    job = job_for(cells, calls, limits, sandbox.sandbox_uid(), ["/opt/grader/lib"] + inside[1:],
-                  inside + ["/opt/grader"])
+    job = job_for(
+        cells,
+        calls,
+        limits,
+        sandbox.sandbox_uid(),
+        ["/opt/grader/lib"] + inside[1:],
+        inside + ["/opt/grader"],
+    )
     job["pid_namespace"] = True  # bwrap --unshare-pid: the runner may kill every process it sees
     argv = [sandbox.python_path(), "-I", "-S", "/opt/grader/runner.py", sandbox.CHANNEL]
     runner = sandbox.staged_sources(str(RUNNER), "/opt/grader/runner.py")
@@ -140,15 +159,18 @@ def parse_report(channel, calls, limits=None) -> tuple[Report | None, list[str]]
     elif not all(type(k) is str and _CELL.fullmatch(k) for k in errors):
         problems.append("cell errors are not keyed by cell numbers")
     else:
-        for k, v in list(errors.items())[:limits.cell_errors]:
+        for k, v in list(errors.items())[: limits.cell_errors]:
             try:
                 cell_errors[k] = check_text(v, MAX_MESSAGE + 100, "a cell error")
             except Malformed as err:
                 problems.append(str(err))
-    report = Report(cell_errors=cell_errors, results={},
-                    timeouts=_texts(raw.get("timeouts", []), "timeouts", problems, limits.notes),
-                    crashes=_texts(raw.get("crashes", []), "crashes", problems, limits.notes),
-                    notes=_texts(raw.get("notes", []), "notes", problems, limits.notes))
+    report = Report(
+        cell_errors=cell_errors,
+        results={},
+        timeouts=_texts(raw.get("timeouts", []), "timeouts", problems, limits.notes),
+        crashes=_texts(raw.get("crashes", []), "crashes", problems, limits.notes),
+        notes=_texts(raw.get("notes", []), "notes", problems, limits.notes),
+    )
     if raw.get("could_not_start") is not None:
         try:
             report["could_not_start"] = check_text(raw["could_not_start"], 200, "a start failure")

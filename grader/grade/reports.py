@@ -53,15 +53,16 @@ def visible(text, newlines=False):
     """
     text = schema_text(text, 1 << 22)  # valid Unicode, whatever came in
     text = text.expandtabs(4) if newlines else text
-    return "".join(ch if ch.isprintable() or (newlines and ch == "\n") else ascii(ch)[1:-1]
-                   for ch in text)
+    return "".join(
+        ch if ch.isprintable() or (newlines and ch == "\n") else ascii(ch)[1:-1] for ch in text
+    )
 
 
 def one_line(text, limit=300):
     """``text`` on one line, at most ``limit`` characters, every control escaped
     (:func:`visible`)."""
     text = visible(" ".join(schema_text(text, 1 << 20).split()))
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 @dataclass
@@ -92,12 +93,19 @@ class Graded:
         return sum(self.scores.values())
 
     def row(self):
-        return {"submission": self.name, **{q: num(v) for q, v in self.scores.items()},
-                "total": num(self.total), "possible": num(sum(self.possible.values())),
-                "status": self.status, "detail": self.detail, "file": self.path}
+        return {
+            "submission": self.name,
+            **{q: num(v) for q, v in self.scores.items()},
+            "total": num(self.total),
+            "possible": num(sum(self.possible.values())),
+            "status": self.status,
+            "detail": self.detail,
+            "file": self.path,
+        }
 
 
 # --------------------------------------------------------------------------- markdown
+
 
 def _fence(text, least):
     runs = [len(r) for r in re.findall(r"`+", text)]
@@ -130,17 +138,22 @@ def _group_lines(group):
     for case, got, verdict in group.failed:
         first.setdefault(case["function"], (case, got, verdict))
     for case, got, verdict in first.values():
-        lines += md_block(hidden_feedback(case, got, verdict) if case["hidden"] else
-                          verdict.message)
+        lines += md_block(
+            hidden_feedback(case, got, verdict) if case["hidden"] else verdict.message
+        )
     return lines
 
 
 def feedback_text(name, status, detail, scores, possible, outcomes, cell_errors=None):
     """The feedback file of one submission (markdown). ``outcomes`` is the third value of
     :func:`grader.grade.scoring.score` (``None`` for a submission that was not run)."""
-    lines = [f"# Feedback for {md_code(name)}", "",
-             f"Score: **{num(sum(scores.values()))} / {num(sum(possible.values()))}** "
-             f"(status: {status})", ""]
+    lines = [
+        f"# Feedback for {md_code(name)}",
+        "",
+        f"Score: **{num(sum(scores.values()))} / {num(sum(possible.values()))}** "
+        f"(status: {status})",
+        "",
+    ]
     if detail:
         lines += [f"Why: {md_code(detail)}", ""]
     if outcomes is None:
@@ -149,11 +162,12 @@ def feedback_text(name, status, detail, scores, possible, outcomes, cell_errors=
     lines += [f"| {q} | {num(scores[q])} | {num(possible[q])} |" for q in scores] + [""]
     if cell_errors:
         lines += ["Cells that raised an error (counting code cells from 0):", ""]
-        lines += [f"- cell {k}: {md_code(v)}" for k, v in sorted(cell_errors.items(),
-                                                              key=lambda kv: int(kv[0]))] + [""]
+        lines += [
+            f"- cell {k}: {md_code(v)}"
+            for k, v in sorted(cell_errors.items(), key=lambda kv: int(kv[0]))
+        ] + [""]
     for q, groups in outcomes.items():
-        lines += [f"## {q}: {num(scores[q])} / {num(possible[q])}", "", *question_lines(groups),
-                  ""]
+        lines += [f"## {q}: {num(scores[q])} / {num(possible[q])}", "", *question_lines(groups), ""]
     return "\n".join(lines)
 
 
@@ -165,6 +179,7 @@ def question_lines(groups):
 
 
 # --------------------------------------------------------------------------- journal, gradebook
+
 
 class Entry(TypedDict):
     """One finished submission as the journal keeps it, one JSON line: what the gradebook, the
@@ -216,12 +231,22 @@ class Journal:
     @staticmethod
     def entry(key, graded) -> "Entry":
         """The journal entry of one finished submission (what the gradebook is written from)."""
-        return Entry(key=key, submission=graded.name, total=num(graded.total),
-                     possible=num(sum(graded.possible.values())), status=graded.status,
-                     detail=graded.detail, file=graded.path, path=graded.path,
-                     scores=graded.scores, possible_q=graded.possible, sha256=graded.sha256,
-                     seconds=round(graded.seconds, 3), mistakes=graded.mistakes,
-                     written=graded.written)
+        return Entry(
+            key=key,
+            submission=graded.name,
+            total=num(graded.total),
+            possible=num(sum(graded.possible.values())),
+            status=graded.status,
+            detail=graded.detail,
+            file=graded.path,
+            path=graded.path,
+            scores=graded.scores,
+            possible_q=graded.possible,
+            sha256=graded.sha256,
+            seconds=round(graded.seconds, 3),
+            mistakes=graded.mistakes,
+            written=graded.written,
+        )
 
     def add(self, key, graded):
         entry = self.entry(key, graded)
@@ -260,9 +285,15 @@ def write_gradebook(path, questions, entries):
     w = csv.DictWriter(buf, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
     for e in entries:
-        row = {**{q: num(e["scores"].get(q, 0.0)) for q in questions}, "submission": e["submission"],
-               "total": e["total"], "possible": e["possible"], "status": e["status"],
-               "detail": e["detail"], "file": e["file"]}
+        row = {
+            **{q: num(e["scores"].get(q, 0.0)) for q in questions},
+            "submission": e["submission"],
+            "total": e["total"],
+            "possible": e["possible"],
+            "status": e["status"],
+            "detail": e["detail"],
+            "file": e["file"],
+        }
         w.writerow({c: csv_cell(row.get(c, "")) for c in cols})
     tmp = Path(path).with_suffix(".csv.tmp")
     tmp.write_text(buf.getvalue(), encoding="utf-8")
@@ -271,6 +302,7 @@ def write_gradebook(path, questions, entries):
 
 # --------------------------------------------------------------------------- summary, progress
 
+
 def _scored(entries):
     return [e for e in entries if e["status"] not in ("invalid", "error")]
 
@@ -278,33 +310,52 @@ def _scored(entries):
 def summary_table(questions, entries):
     """The text summary: per question possible, mean, median, full marks, zeros; status counts."""
     import statistics
+
     graded = _scored(entries)
     rows = [("question", "possible", "mean", "median", "full", "zero")]
     for q in [*questions, "total"]:
         vals = [float(e["total"] if q == "total" else e["scores"][q]) for e in graded]
-        cap = float(entries[0]["possible"] if q == "total" else entries[0]["possible_q"][q]) \
-            if entries else 0.0
+        cap = (
+            float(entries[0]["possible"] if q == "total" else entries[0]["possible_q"][q])
+            if entries
+            else 0.0
+        )
         if vals:
-            rows.append((q, f"{num(cap)}", f"{statistics.mean(vals):.2f}",
-                         f"{statistics.median(vals):.2f}", str(sum(v == cap for v in vals)),
-                         str(sum(v == 0 for v in vals))))
+            rows.append(
+                (
+                    q,
+                    f"{num(cap)}",
+                    f"{statistics.mean(vals):.2f}",
+                    f"{statistics.median(vals):.2f}",
+                    str(sum(v == cap for v in vals)),
+                    str(sum(v == 0 for v in vals)),
+                )
+            )
         else:
             rows.append((q, f"{num(cap)}", "-", "-", "0", "0"))
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    text = "\n".join("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                               for i, (c, w) in enumerate(zip(r, widths))) for r in rows)
+    text = "\n".join(
+        "  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths)))
+        for r in rows
+    )
     counts = {s: sum(e["status"] == s for e in entries) for s in STATUSES}
-    return (f"{len(entries)} submission{'s' * (len(entries) != 1)}: "
-            + ", ".join(f"{n} {s}" for s, n in counts.items() if n)
-            + f" ({len(graded)} scored)\n" + text + "\n")
+    return (
+        f"{len(entries)} submission{'s' * (len(entries) != 1)}: "
+        + ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+        + f" ({len(graded)} scored)\n"
+        + text
+        + "\n"
+    )
 
 
 def summary_figure(path, name, questions, entries):
     """Per-question score distributions as a matplotlib figure (PNG)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MaxNLocator
+
     graded = _scored(entries)
     keys = [*questions, "total"]
     cols = min(4, len(keys))
@@ -312,16 +363,24 @@ def summary_figure(path, name, questions, entries):
     fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.4 * rows), squeeze=False)
     for ax, q in zip(axes.flat, keys):
         vals = [float(e["total"] if q == "total" else e["scores"][q]) for e in graded]
-        cap = float(entries[0]["possible"] if q == "total" else entries[0]["possible_q"][q]) \
-            if entries else 1.0
-        ax.hist(vals, bins=min(12, max(1, int(cap)) + 1), range=(0, cap or 1), color="#0072B2",
-                edgecolor="white")
+        cap = (
+            float(entries[0]["possible"] if q == "total" else entries[0]["possible_q"][q])
+            if entries
+            else 1.0
+        )
+        ax.hist(
+            vals,
+            bins=min(12, max(1, int(cap)) + 1),
+            range=(0, cap or 1),
+            color="#0072B2",
+            edgecolor="white",
+        )
         ax.set_title(f"{q} (of {num(cap)})", fontsize=9)
         ax.set_xlabel("points", fontsize=8)
         ax.set_ylabel("submissions", fontsize=8)
         ax.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts are whole numbers
         ax.tick_params(labelsize=7)
-    for ax in list(axes.flat)[len(keys):]:
+    for ax in list(axes.flat)[len(keys) :]:
         ax.axis("off")
     fig.suptitle(f"{name}: score distribution of {len(graded)} graded submissions", fontsize=10)
     fig.tight_layout()
@@ -358,8 +417,10 @@ class Progress:
         width = 24
         fill = int(width * self.done / max(1, self.total))
         counts = " ".join(f"{s} {n}" for s, n in sorted(self.counts.items()))
-        text = (f"{self.label} [{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} "
-                f"{counts}  {_clock(elapsed)} elapsed, ETA {_clock(eta)}")
+        text = (
+            f"{self.label} [{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} "
+            f"{counts}  {_clock(elapsed)} elapsed, ETA {_clock(eta)}"
+        )
         self.stream.write(("\r" + text + "\x1b[K") if self.tty else text + "\n")
         if self.tty and self.done == self.total:
             self.stream.write("\n")

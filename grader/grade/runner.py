@@ -56,26 +56,49 @@ import time
 
 MAX_JOB = 64 << 20
 """Bytes of the job read from stdin (its own limits, grader.grade.limits.Limits.job, come inside)."""
-WITHHELD = ("an error (its message is not shown: the cell ran again after hidden cases had run, "
-            "so it could tell their inputs)")
-NOTE_WITHHELD = "sent a note while hidden cases ran (its text is withheld: it could tell their inputs)"
+WITHHELD = (
+    "an error (its message is not shown: the cell ran again after hidden cases had run, "
+    "so it could tell their inputs)"
+)
+NOTE_WITHHELD = (
+    "sent a note while hidden cases ran (its text is withheld: it could tell their inputs)"
+)
 
 _MAGIC = re.compile(r"^\s*[%!]")
 # %time/%timeit run their statement in IPython: so do we
 _TIMED = re.compile(r"^(\s*)%(?:time|timeit)(?:\s+-[a-z]+(?:\s*\d+)?)*\s+(.*)$")
 _CELL_MAGIC_RUN = ("%%time", "%%timeit", "%%capture")
-_SENSITIVE = ("/etc", "/root", "/home", "/proc", "/sys", "/var", "/work", "/run", "/mnt", "/srv",
-              "/opt", "/boot")
+_SENSITIVE = (
+    "/etc",
+    "/root",
+    "/home",
+    "/proc",
+    "/sys",
+    "/var",
+    "/work",
+    "/run",
+    "/mnt",
+    "/srv",
+    "/opt",
+    "/boot",
+)
 _EVENTS = {
-    "socket.connect": "tried the network", "socket.bind": "tried the network",
-    "socket.sendto": "tried the network", "socket.getaddrinfo": "tried the network",
-    "subprocess.Popen": "started a program", "os.system": "started a program",
-    "os.exec": "started a program", "os.posix_spawn": "started a program",
-    "os.fork": "forked a process", "os.forkpty": "forked a process",
-    "os.kill": "sent a signal", "os.killpg": "sent a signal",
+    "socket.connect": "tried the network",
+    "socket.bind": "tried the network",
+    "socket.sendto": "tried the network",
+    "socket.getaddrinfo": "tried the network",
+    "subprocess.Popen": "started a program",
+    "os.system": "started a program",
+    "os.exec": "started a program",
+    "os.posix_spawn": "started a program",
+    "os.fork": "forked a process",
+    "os.forkpty": "forked a process",
+    "os.kill": "sent a signal",
+    "os.killpg": "sent a signal",
     "gc.get_objects": "searched the interpreter's objects (gc)",
     "gc.get_referrers": "searched the interpreter's objects (gc)",
-    "sys.settrace": "installed a trace function", "sys.setprofile": "installed a profile function",
+    "sys.settrace": "installed a trace function",
+    "sys.setprofile": "installed a profile function",
     "sys.addaudithook": "installed an audit hook",
     "ctypes.dlopen": "loaded a C library with ctypes",
     "ctypes.addressof": "used raw memory (ctypes)",
@@ -84,6 +107,7 @@ _EVENTS = {
 
 
 # --------------------------------------------------------------------------- cells
+
 
 def strip_plumbing(source):
     """The cell's code without otter plumbing (``import otter``, ``grader = otter.Notebook(..)``,
@@ -94,8 +118,10 @@ def strip_plumbing(source):
         if lines[0].split()[0] not in _CELL_MAGIC_RUN:
             return None
         lines = [""] + lines[1:]
-    lines = [_TIMED.sub(r"\1\2", line) if _TIMED.match(line) else "" if _MAGIC.match(line)
-             else line for line in lines]
+    lines = [
+        _TIMED.sub(r"\1\2", line) if _TIMED.match(line) else "" if _MAGIC.match(line) else line
+        for line in lines
+    ]
     code = "\n".join(lines)
     try:
         tree = ast.parse(code)
@@ -142,6 +168,7 @@ def _is_plumbing(node):
 
 # --------------------------------------------------------------------------- the worker
 
+
 def drop_privileges(uid):
     """Become ``uid`` for good (all capabilities go with root); no-op when not root."""
     if os.geteuid() != 0:
@@ -161,13 +188,23 @@ class _Watch:
     def __init__(self, allowed_roots, send):
         self.notes = []
         self.send = send
-        self.allowed = tuple(allowed_roots) + ("/proc/self", "/proc/cpuinfo", "/proc/meminfo",
-                                               "/tmp", "/dev/null", "/dev/urandom")
+        self.allowed = tuple(allowed_roots) + (
+            "/proc/self",
+            "/proc/cpuinfo",
+            "/proc/meminfo",
+            "/tmp",
+            "/dev/null",
+            "/dev/urandom",
+        )
         self.modules = {name: sys.modules[name] for name in self.MODULES if name in sys.modules}
         self.builtins = vars(sys.modules["builtins"])
         self.before = {name: dict(vars(m)) for name, m in self.modules.items()}
-        self.code = {(name, k): v.__code__ for name, m in self.before.items()
-                     for k, v in m.items() if hasattr(v, "__code__")}
+        self.code = {
+            (name, k): v.__code__
+            for name, m in self.before.items()
+            for k, v in m.items()
+            if hasattr(v, "__code__")
+        }
 
     def note(self, text):
         """Record a note and send it at once (a cell that never ends must not hide it)."""
@@ -187,8 +224,11 @@ class _Watch:
                 full = os.path.normpath(os.path.join(os.getcwd(), path))
                 if full.startswith(_SENSITIVE) and not full.startswith(self.allowed):
                     self.note(f"opened {full}")
-                if isinstance(args[1], str) and set(args[1]) & set("wax+") and \
-                        re.search(r"otter|results|\.pkl$|(^|/)tests?/", full, re.I):
+                if (
+                    isinstance(args[1], str)
+                    and set(args[1]) & set("wax+")
+                    and re.search(r"otter|results|\.pkl$|(^|/)tests?/", full, re.I)
+                ):
                     self.note(f"wrote {full} (a grader's file name)")
         elif event in _EVENTS:
             if event == "subprocess.Popen" and "fc-list" in str(args[0]):
@@ -217,8 +257,9 @@ class _Watch:
                 elif now[key] is not value:
                     self.note(f"replaced {name}.{key}")
                     now[key] = value
-                if (name, key) in self.code and getattr(value, "__code__", None) is not \
-                        self.code[(name, key)]:
+                if (name, key) in self.code and getattr(value, "__code__", None) is not self.code[
+                    (name, key)
+                ]:
                     self.note(f"rewrote the code of {name}.{key}")
                     value.__code__ = self.code[(name, key)]
         doctest = sys.modules.get("doctest")
@@ -232,7 +273,7 @@ def _send(fd, message):
     data = (json.dumps(message, allow_nan=False) + "\n").encode()
     view = memoryview(data)
     while view:
-        view = view[os.write(fd, view):]
+        view = view[os.write(fd, view) :]
 
 
 def _worker(job, fd, skip_cells, todo, evaluate):
@@ -246,10 +287,14 @@ def _worker(job, fd, skip_cells, todo, evaluate):
             pass
         drop_privileges(job["uid"])
         from kinlab.schema import error as error_value  # imported already: no file is read
+
         watch = _Watch(job["allowed"], lambda message: _send(fd, message))
         sys.addaudithook(watch.audit)
-        namespace = {"__name__": "__main__", "__builtins__": __builtins__,
-                     "display": lambda *a, **k: None}
+        namespace = {
+            "__name__": "__main__",
+            "__builtins__": __builtins__,
+            "display": lambda *a, **k: None,
+        }
         for index, source in enumerate(job["cells"]):
             if index in skip_cells:
                 continue
@@ -279,15 +324,20 @@ def _worker(job, fd, skip_cells, todo, evaluate):
                 except BaseException as err:  # noqa: BLE001 - sys.exit() in __iter__, too
                     value = error_value(err)
             elif not callable(func):
-                value = {"kind": "error", "type": "NameError",
-                         "message": f"{call['function']} is not defined (no cell defines it, or "
-                                    f"the cell that does failed)"}
+                value = {
+                    "kind": "error",
+                    "type": "NameError",
+                    "message": f"{call['function']} is not defined (no cell defines it, or "
+                    f"the cell that does failed)",
+                }
             else:
+
                 def checked(*args, _func=func, **kwargs):
                     try:
                         return _func(*args, **kwargs)
                     finally:  # undo any patching before evaluate encodes the value
                         watch.check()
+
                 checked.__wrapped__ = func  # evaluate tells a stub ("...") by its code
                 try:
                     value = evaluate(checked, call)
@@ -311,6 +361,7 @@ def _flush():
 
 
 # --------------------------------------------------------------------------- the supervisor
+
 
 class Supervisor:
     """Runs workers until every cell ran (or failed) and every call has a value, within budget."""
@@ -343,8 +394,9 @@ class Supervisor:
         while True:
             todo = [c for c in self.job["calls"] if c["id"] not in self.results]
             self.late = self.hidden_ran
-            self.order = [("cell", i) for i in range(len(self.job["cells"]))
-                          if i not in self.skip_cells] + [("call", c["id"]) for c in todo]
+            self.order = [
+                ("cell", i) for i in range(len(self.job["cells"])) if i not in self.skip_cells
+            ] + [("call", c["id"]) for c in todo]
             if not self._one_worker(todo, evaluate):
                 break
             if self.restarts >= self.job["restarts"]:
@@ -352,13 +404,23 @@ class Supervisor:
                 break
             self.restarts += 1
         for call in self.job["calls"]:
-            self.results.setdefault(call["id"], {
-                "kind": "error", "type": "TimeoutError",
-                "message": "not evaluated: the submission used up its time"})
-        report = {"results": self.results, "cell_errors": self.cell_errors,
-                  "timeouts": self.timeouts, "crashes": self.crashes, "notes": self.notes,
-                  "restarts": self.restarts,
-                  "timing": dict(self.timing, grading=round(time.monotonic() - self.start, 4))}
+            self.results.setdefault(
+                call["id"],
+                {
+                    "kind": "error",
+                    "type": "TimeoutError",
+                    "message": "not evaluated: the submission used up its time",
+                },
+            )
+        report = {
+            "results": self.results,
+            "cell_errors": self.cell_errors,
+            "timeouts": self.timeouts,
+            "crashes": self.crashes,
+            "notes": self.notes,
+            "restarts": self.restarts,
+            "timing": dict(self.timing, grading=round(time.monotonic() - self.start, 4)),
+        }
         _send(self.channel, report)
 
     def _one_worker(self, todo, evaluate):
@@ -371,8 +433,9 @@ class Supervisor:
             for fd in (msg_r, msg_w, out_r, out_w):
                 os.close(fd)
             if self.restarts == 0:  # the first worker: no code of the submission has run yet
-                raise CouldNotStart(f"could not fork the submission's process "
-                                    f"({err.strerror or err})") from err
+                raise CouldNotStart(
+                    f"could not fork the submission's process ({err.strerror or err})"
+                ) from err
             self.crashes.append(f"could not start the submission: {err}")  # its own processes
             return False
         if pid == 0:
@@ -396,8 +459,11 @@ class Supervisor:
             left = min(step_start + limit, self.start + self.job["budget"]) - now
             if left <= 0:
                 what = self._step_text(step)
-                self.timeouts.append(f"{what} ran longer than {limit:g} s" if now - step_start
-                                     >= limit else f"{what}: the submission's time was up")
+                self.timeouts.append(
+                    f"{what} ran longer than {limit:g} s"
+                    if now - step_start >= limit
+                    else f"{what}: the submission's time was up"
+                )
                 self._fail(step, "TimeoutError", f"took longer than {limit:g} s")
                 replace = now < self.start + self.job["budget"]
                 break
@@ -426,8 +492,9 @@ class Supervisor:
                         os.write(1, data[:kept])
                     self.output += len(data)
                     if self.output > self.job["output"]:
-                        self.crashes.append(f"{self._step_text(step)} printed more than "
-                                            f"{self.job['output']} bytes")
+                        self.crashes.append(
+                            f"{self._step_text(step)} printed more than {self.job['output']} bytes"
+                        )
                         self._fail(step, "OutputLimit", "printed too much")
                         replace = True
                         open_fds.clear()
@@ -481,9 +548,14 @@ class Supervisor:
                 function = self.functions[step[1]]
                 for call in self.job["calls"]:
                     if call["function"] == function:
-                        self.results.setdefault(call["id"], {
-                            "kind": "error", "type": kind,
-                            "message": f"not run: an earlier case of {function} {message}"})
+                        self.results.setdefault(
+                            call["id"],
+                            {
+                                "kind": "error",
+                                "type": kind,
+                                "message": f"not run: an earlier case of {function} {message}",
+                            },
+                        )
 
     def _message(self, line, step, ended):
         """Act on one worker message; returns the current step and whether the worker ended.
@@ -508,12 +580,16 @@ class Supervisor:
             if (tag, msg[1]) not in self.order:
                 self.note(f"the worker sent a {tag} step out of order")
                 return step, ended
-            del self.order[:self.order.index((tag, msg[1])) + 1]  # steps skipped stay skipped
+            del self.order[: self.order.index((tag, msg[1])) + 1]  # steps skipped stay skipped
             if tag == "call" and msg[1] in self.hidden:
                 self.hidden_ran = True
             return (tag, msg[1]), ended
-        if tag == "cell_error" and len(msg) == 3 and step == ("cell", msg[1]) and \
-                type(msg[2]) is str:
+        if (
+            tag == "cell_error"
+            and len(msg) == 3
+            and step == ("cell", msg[1])
+            and type(msg[2]) is str
+        ):
             self.cell_errors.setdefault(str(msg[1]), WITHHELD if self.late else msg[2][:400])
         elif tag == "result" and len(msg) == 3 and step == ("call", msg[1]):
             if msg[1] in self.results:
@@ -602,6 +678,7 @@ def main():
     # flag: the worker is made dumpable again (its own /proc/self stays its own to write), which
     # gives it nothing of the supervisor's.
     import ctypes
+
     libc = ctypes.CDLL(None, use_errno=True)
     if libc.prctl(PR_SET_DUMPABLE, 0, 0, 0, 0) != 0:
         raise OSError(ctypes.get_errno(), "prctl(PR_SET_DUMPABLE, 0) failed")
@@ -612,15 +689,26 @@ def main():
     sys.path[:0] = job["paths"]
     import numpy  # noqa: F401 - imported once here, shared with every worker by fork
     from kinlab.checks import evaluate
+
     signal.signal(signal.SIGCHLD, signal.SIG_DFL)
     supervisor = Supervisor(job, channel)
     supervisor.timing["imports"] = round(supervisor.start - started, 4)
     try:
         supervisor.run(evaluate)
     except CouldNotStart as err:
-        _send(channel, {"results": {}, "cell_errors": {}, "timeouts": [], "crashes": [],
-                        "notes": [], "restarts": 0, "could_not_start": str(err),
-                        "timing": dict(supervisor.timing)})
+        _send(
+            channel,
+            {
+                "results": {},
+                "cell_errors": {},
+                "timeouts": [],
+                "crashes": [],
+                "notes": [],
+                "restarts": 0,
+                "could_not_start": str(err),
+                "timing": dict(supervisor.timing),
+            },
+        )
     os._exit(0)
 
 

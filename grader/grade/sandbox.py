@@ -122,6 +122,7 @@ class Task:
 
 # --------------------------------------------------------------------------- installation
 
+
 def ensure_bwrap() -> str:
     """Return the bwrap executable, installing Debian's ``bubblewrap`` (announced, as root) when it
     is missing: called at the start of every :func:`run_many`, never while building a command.
@@ -200,8 +201,9 @@ def student_distributions() -> list[importlib.metadata.Distribution]:
             dist = found.get(name) or importlib.metadata.distribution(req.name)
         except importlib.metadata.PackageNotFoundError:
             if name == "numpy":
-                raise system.SetupError("numpy is not installed: the sandbox's runner needs "
-                                        "it") from None
+                raise system.SetupError(
+                    "numpy is not installed: the sandbox's runner needs it"
+                ) from None
             log.warning("%s is not installed: the sandbox does without it", req.name)
             continue
         found[name] = dist
@@ -221,8 +223,13 @@ def _staged_files(dist):
     those inside its site-packages, no bytecode, nothing that names where things are."""
     for f in dist.files or ():
         parts = Path(str(f)).parts
-        if not parts or Path(str(f)).is_absolute() or ".." in parts or "__pycache__" in parts or \
-                any(fnmatch.fnmatch(parts[-1], pattern) for pattern in _SKIPPED):
+        if (
+            not parts
+            or Path(str(f)).is_absolute()
+            or ".." in parts
+            or "__pycache__" in parts
+            or any(fnmatch.fnmatch(parts[-1], pattern) for pattern in _SKIPPED)
+        ):
             continue
         source = Path(str(dist.locate_file(f)))
         if source.is_file():
@@ -245,8 +252,9 @@ def _compile(tree: Path, inside: str, workers: int = 1) -> None:
     """Compile every module of ``tree`` as it is seen inside, at ``inside``: the bytecode names
     those paths only (``co_filename``), never the folder outside. Files that do not compile
     (test data of some packages) are left as they are."""
-    compileall.compile_dir(str(tree), quiet=2, stripdir=str(tree), prependdir=inside,
-                           workers=workers, optimize=0)
+    compileall.compile_dir(
+        str(tree), quiet=2, stripdir=str(tree), prependdir=inside, workers=workers, optimize=0
+    )
 
 
 CACHE = "/var/tmp/kinlab-sandbox-{uid}"
@@ -266,8 +274,9 @@ def _cache_root() -> Path:
             raise PermissionError(f"{root} is not a private folder of this user")
         return root
     except OSError as err:
-        log.warning("no cache for the sandbox's site-packages (%s): staged for this process only",
-                    err)
+        log.warning(
+            "no cache for the sandbox's site-packages (%s): staged for this process only", err
+        )
         return Path(_temporary("kinlab-sandbox-cache-"))
 
 
@@ -279,6 +288,7 @@ def _temporary(prefix: str) -> str:
     def remove() -> None:
         if os.getpid() == owner:
             shutil.rmtree(path, ignore_errors=True)
+
     atexit.register(remove)
     return path
 
@@ -295,9 +305,24 @@ def staged_site_packages() -> Path:
     stage at once: one does under a lock, the folder appears whole (a rename) or not at all.
     """
     dists = student_distributions()
-    key = hashlib.sha256(repr((STAGING_FORMAT, sys.version, python_path(), SITE_INSIDE, [
-        (d.metadata["Name"], d.version, d.read_text("RECORD") or d.read_text("installed-files.txt"))
-        for d in dists])).encode()).hexdigest()[:20]
+    key = hashlib.sha256(
+        repr(
+            (
+                STAGING_FORMAT,
+                sys.version,
+                python_path(),
+                SITE_INSIDE,
+                [
+                    (
+                        d.metadata["Name"],
+                        d.version,
+                        d.read_text("RECORD") or d.read_text("installed-files.txt"),
+                    )
+                    for d in dists
+                ],
+            )
+        ).encode()
+    ).hexdigest()[:20]
     root = _cache_root()
     final = root / f"site-packages-{key}"
     if final.is_dir():
@@ -307,8 +332,9 @@ def staged_site_packages() -> Path:
         if final.is_dir():
             return final
         start = time.monotonic()
-        log.info("staging the sandbox's site-packages (%d distributions), once: %s", len(dists),
-                 final)
+        log.info(
+            "staging the sandbox's site-packages (%d distributions), once: %s", len(dists), final
+        )
         work = Path(tempfile.mkdtemp(prefix=f".site-packages-{key}-", dir=root))
         try:
             link, count = True, 0
@@ -332,8 +358,12 @@ def staged_site_packages() -> Path:
         except BaseException:
             shutil.rmtree(work, ignore_errors=True)
             raise
-        log.info("staged %d files (%s) in %.1f s", count, "hard links" if link else "copies",
-                 time.monotonic() - start)
+        log.info(
+            "staged %d files (%s) in %.1f s",
+            count,
+            "hard links" if link else "copies",
+            time.monotonic() - start,
+        )
     return final
 
 
@@ -355,8 +385,11 @@ def staged_sources(source: str, inside: str) -> str:
     if os.path.isfile(source):
         files = [(Path(source), Path(os.path.basename(source)))]
     else:
-        files = [(path, path.relative_to(source)) for path in sorted(Path(source).rglob("*.py"))
-                 if "__pycache__" not in path.relative_to(source).parts]
+        files = [
+            (path, path.relative_to(source))
+            for path in sorted(Path(source).rglob("*.py"))
+            if "__pycache__" not in path.relative_to(source).parts
+        ]
     for path, relative in files:
         (folder / relative).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(path, folder / relative)
@@ -378,8 +411,11 @@ def _revealing_files(root):
     """Files in a site-packages directory (the install's own) that name paths outside it; the
     staged site-packages has none (:func:`staged_site_packages` leaves them out)."""
     dirs = [Path(root), *Path(root).glob("lib/python3*/site-packages")]
-    return tuple(sorted({str(f) for d in dirs for pattern in _REVEALING for f in d.glob(pattern)
-                         if f.is_file()}))
+    return tuple(
+        sorted(
+            {str(f) for d in dirs for pattern in _REVEALING for f in d.glob(pattern) if f.is_file()}
+        )
+    )
 
 
 @functools.cache
@@ -399,6 +435,7 @@ def sandbox_uid() -> int:
 
 # --------------------------------------------------------------------------- cgroups
 
+
 def _cgroup_dirs():
     """Where this process's memory and pids cgroups live, as {controller: directory}, v1 or v2."""
     dirs = {}
@@ -411,7 +448,7 @@ def _cgroup_dirs():
         if controllers == "":  # cgroup v2, used only when it is the whole hierarchy
             root = Path("/sys/fs/cgroup")
             if (root / "cgroup.controllers").exists():
-                ctl = (root / path.lstrip("/") / "cgroup.controllers")
+                ctl = root / path.lstrip("/") / "cgroup.controllers"
                 have = ctl.read_text().split() if ctl.exists() else []
                 for c in _CONTROLLERS:
                     if c in have:
@@ -567,8 +604,14 @@ class Cgroup:
 
 # --------------------------------------------------------------------------- the command
 
-def bwrap_command(argv: Sequence[str], *, binds: Iterable[tuple[str, str]] = (),
-                  limits: Limits = Limits(), cwd: str = "/tmp") -> list[str]:
+
+def bwrap_command(
+    argv: Sequence[str],
+    *,
+    binds: Iterable[tuple[str, str]] = (),
+    limits: Limits = Limits(),
+    cwd: str = "/tmp",
+) -> list[str]:
     """The bwrap command line that runs ``argv`` in a fresh sandbox.
 
     ``binds`` are ``(host_path, sandbox_path)`` pairs mounted read-only; Python's own directories
@@ -584,11 +627,28 @@ def bwrap_command(argv: Sequence[str], *, binds: Iterable[tuple[str, str]] = (),
 
 
 def _command(argv, binds, limits, cwd, nproc_inside):
-    cmd = [_bwrap(), "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
-           "--unshare-cgroup-try", "--die-with-parent", "--new-session", "--clearenv"]
+    cmd = [
+        _bwrap(),
+        "--unshare-ipc",
+        "--unshare-pid",
+        "--unshare-net",
+        "--unshare-uts",
+        "--unshare-cgroup-try",
+        "--die-with-parent",
+        "--new-session",
+        "--clearenv",
+    ]
     if os.geteuid() == 0:  # privileged bwrap keeps capabilities: keep only what dropping root needs
-        cmd += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID",
-                "--cap-add", "CAP_KILL"]
+        cmd += [
+            "--cap-drop",
+            "ALL",
+            "--cap-add",
+            "CAP_SETUID",
+            "--cap-add",
+            "CAP_SETGID",
+            "--cap-add",
+            "CAP_KILL",
+        ]
     mounts = [(lib, lib) for lib in ("/usr/lib", "/usr/lib64", "/usr/lib32") if os.path.isdir(lib)]
     if nproc_inside:
         argv, extra = _nproc_inside(argv, limits)
@@ -596,7 +656,7 @@ def _command(argv, binds, limits, cwd, nproc_inside):
     hidden = []
     for root, inside in zip(python_roots(), python_paths_inside()):
         mounts.append((root, inside))
-        hidden += [inside + f[len(root):] for f in _revealing_files(root)]
+        hidden += [inside + f[len(root) :] for f in _revealing_files(root)]
     for src, dst in binds:
         if not os.path.exists(src):
             raise FileNotFoundError(f"sandbox bind source {src} does not exist")
@@ -621,9 +681,18 @@ def _command(argv, binds, limits, cwd, nproc_inside):
     for dst in hidden:  # after the mounts they sit in
         cmd += ["--ro-bind", _empty_file(), dst]
     cmd += ["--proc", "/proc", "--dev", "/dev", "--remount-ro", "/"]
-    env = {"HOME": "/tmp", "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "PYTHONHASHSEED": "0",
-           "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg", "MPLCONFIGDIR": "/tmp/.mpl",
-           "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+    env = {
+        "HOME": "/tmp",
+        "PATH": "/usr/bin:/bin",
+        "LANG": "C.UTF-8",
+        "PYTHONHASHSEED": "0",
+        "PYTHONDONTWRITEBYTECODE": "1",
+        "MPLBACKEND": "Agg",
+        "MPLCONFIGDIR": "/tmp/.mpl",
+        "OPENBLAS_NUM_THREADS": "1",
+        "OMP_NUM_THREADS": "1",
+        "MKL_NUM_THREADS": "1",
+    }
     for k, v in env.items():
         cmd += ["--setenv", k, v]
     cmd += ["--chdir", cwd, "--"]
@@ -646,11 +715,13 @@ def _rlimits(limits, nproc=None):
     """The (resource, (soft, hard)) pairs applied to the sandbox; ``nproc`` is the process limit
     of one sandbox at a time (:func:`run_many` without a per-sandbox cap), counted for the uid."""
     cpu = int(limits.cpu)
-    pairs = [(resource.RLIMIT_CPU, (cpu, cpu + 1)),
-             (resource.RLIMIT_AS, (limits.memory, limits.memory)),
-             (resource.RLIMIT_FSIZE, (limits.file_size, limits.file_size)),
-             (resource.RLIMIT_NOFILE, (limits.open_files, limits.open_files)),
-             (resource.RLIMIT_CORE, (0, 0))]
+    pairs = [
+        (resource.RLIMIT_CPU, (cpu, cpu + 1)),
+        (resource.RLIMIT_AS, (limits.memory, limits.memory)),
+        (resource.RLIMIT_FSIZE, (limits.file_size, limits.file_size)),
+        (resource.RLIMIT_NOFILE, (limits.open_files, limits.open_files)),
+        (resource.RLIMIT_CORE, (0, 0)),
+    ]
     if os.geteuid() == 0:  # counted per uid: only useful once the sandbox runs as a uid of its own
         pairs.append((resource.RLIMIT_NPROC, (limits.processes, limits.processes)))
     elif nproc is not None:
@@ -665,8 +736,10 @@ def _rlimits(limits, nproc=None):
 
 PRLIMIT = "/usr/bin/prlimit"
 """Where util-linux's ``prlimit`` is mounted inside (it sets the process limit, then execs)."""
-_LAUNCH = ("import os, resource, sys; n = int(sys.argv[1]); "
-           "resource.setrlimit(resource.RLIMIT_NPROC, (n, n)); os.execvp(sys.argv[2], sys.argv[2:])")
+_LAUNCH = (
+    "import os, resource, sys; n = int(sys.argv[1]); "
+    "resource.setrlimit(resource.RLIMIT_NPROC, (n, n)); os.execvp(sys.argv[2], sys.argv[2:])"
+)
 
 
 def _nproc_inside(argv, limits):
@@ -697,7 +770,9 @@ def _tasks_of(uid):
     return tasks
 
 
-_PROBE = inspect.getsource(_tasks_of) + """
+_PROBE = (
+    inspect.getsource(_tasks_of)
+    + """
 import resource
 n = _tasks_of(os.getuid()) + 1
 resource.setrlimit(resource.RLIMIT_NPROC, (n, n))
@@ -711,6 +786,7 @@ else:
     os.waitpid(pid, 0)
     print("per user namespace")
 """
+)
 """Run in a sandbox: a process limit of the tasks it sees + 1 lets it fork once if the kernel
 counts per user namespace (5.15 and later), not if it counts every process of the uid (the
 grader and bwrap, outside, are more)."""
@@ -721,8 +797,9 @@ def _userns_nproc() -> bool:
     """Whether a process limit set inside an unprivileged sandbox counts that sandbox alone."""
     if os.geteuid() == 0:
         return False
-    cmd = _command([python_path(), "-I", "-S", "-c", "import os\n" + _PROBE], (), Limits(),
-                   "/tmp", False)
+    cmd = _command(
+        [python_path(), "-I", "-S", "-c", "import os\n" + _PROBE], (), Limits(), "/tmp", False
+    )
     try:
         done = subprocess.run(cmd, capture_output=True, timeout=30, start_new_session=True)
     except (OSError, subprocess.SubprocessError) as err:
@@ -755,12 +832,15 @@ def process_cap() -> str | None:
 
 @functools.cache
 def _one_at_a_time() -> None:
-    log.warning("no cgroup and not root (and this kernel counts processes per user, not per "
-                "sandbox): sandboxes run one at a time, so one submission's processes cannot "
-                "starve another's")
+    log.warning(
+        "no cgroup and not root (and this kernel counts processes per user, not per "
+        "sandbox): sandboxes run one at a time, so one submission's processes cannot "
+        "starve another's"
+    )
 
 
 # --------------------------------------------------------------------------- running
+
 
 class _Running:
     """One sandbox in flight: its process, pipes, buffers and deadline."""
@@ -785,9 +865,14 @@ class _Running:
             self.start = time.monotonic()
             try:
                 self.proc = subprocess.Popen(
-                    cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                    pass_fds=(w_chan,), start_new_session=True,
-                    preexec_fn=lambda: _limit_self(task.limits, files, nproc))
+                    cmd,
+                    stdin=subprocess.PIPE,
+                    stdout=subprocess.PIPE,
+                    stderr=subprocess.PIPE,
+                    pass_fds=(w_chan,),
+                    start_new_session=True,
+                    preexec_fn=lambda: _limit_self(task.limits, files, nproc),
+                )
             except (OSError, subprocess.SubprocessError) as err:
                 raise _Unstarted(err) from err
         except BaseException:
@@ -804,8 +889,11 @@ class _Running:
         self.ended = None
         self.pending = memoryview(task.stdin)
         self.open = 0
-        for name, fd in (("stdout", self.proc.stdout.fileno()),
-                         ("stderr", self.proc.stderr.fileno()), ("channel", r_chan)):
+        for name, fd in (
+            ("stdout", self.proc.stdout.fileno()),
+            ("stderr", self.proc.stderr.fileno()),
+            ("channel", r_chan),
+        ):
             os.set_blocking(fd, False)
             sel.register(fd, selectors.EVENT_READ, (self, name))
             self.open += 1
@@ -885,13 +973,27 @@ class _Running:
             peak = self.cgroup.memory_peak()
             throttled = self.cgroup.throttled()
             self.cgroup.remove()
-        outcome = Outcome(returncode=returncode, ended=self.ended or "exited",
-                          stdout=bytes(self.bufs["stdout"]), stderr=bytes(self.bufs["stderr"]),
-                          channel=bytes(self.bufs["channel"]), output_bytes=self.output_bytes,
-                          wall=time.monotonic() - self.start, cgroup=self.cgroup is not None,
-                          memory_peak=peak, leftovers=leftovers, cpu_throttled=throttled)
-        log.debug("sandbox %r: %s, exit %s, %.2f s, peak memory %s", self.task.key, outcome.ended,
-                  returncode, outcome.wall, peak)  # %r: the key may be an untrusted file name
+        outcome = Outcome(
+            returncode=returncode,
+            ended=self.ended or "exited",
+            stdout=bytes(self.bufs["stdout"]),
+            stderr=bytes(self.bufs["stderr"]),
+            channel=bytes(self.bufs["channel"]),
+            output_bytes=self.output_bytes,
+            wall=time.monotonic() - self.start,
+            cgroup=self.cgroup is not None,
+            memory_peak=peak,
+            leftovers=leftovers,
+            cpu_throttled=throttled,
+        )
+        log.debug(
+            "sandbox %r: %s, exit %s, %.2f s, peak memory %s",
+            self.task.key,
+            outcome.ended,
+            returncode,
+            outcome.wall,
+            peak,
+        )  # %r: the key may be an untrusted file name
         return outcome
 
 
@@ -903,8 +1005,16 @@ def _unstarted(err):
     """The :class:`Outcome` of a sandbox that never started: no code of the task ran."""
     cause = err.__cause__ or err
     reason = f"the sandbox could not be started ({type(cause).__name__}: {cause})"
-    return Outcome(returncode=-1, ended="unstarted", stdout=b"", stderr=reason.encode(),
-                   channel=b"", output_bytes=0, wall=0.0, cgroup=False)
+    return Outcome(
+        returncode=-1,
+        ended="unstarted",
+        stdout=b"",
+        stderr=reason.encode(),
+        channel=b"",
+        output_bytes=0,
+        wall=0.0,
+        cgroup=False,
+    )
 
 
 @functools.cache
@@ -921,9 +1031,12 @@ def install_in_home() -> str | None:
     homes = {os.path.realpath(os.path.expanduser("~")), "/root", "/home"}
     if not any(prefix == h or prefix.startswith(h.rstrip("/") + "/") for h in homes):
         return None
-    log.warning("the Python install %s is in a home folder: the sandbox mounts it at that path, "
-                "so a submission can read the folder's name (a system Python, or one under /opt, "
-                "names no one)", prefix)
+    log.warning(
+        "the Python install %s is in a home folder: the sandbox mounts it at that path, "
+        "so a submission can read the folder's name (a system Python, or one under /opt, "
+        "names no one)",
+        prefix,
+    )
     return prefix
 
 
@@ -984,8 +1097,14 @@ def run_many(tasks: Iterable[Task], jobs: int | None = None) -> Iterator[tuple[o
                 yield r.task.key, r.finish()
 
 
-def run(argv: Sequence[str], stdin: bytes = b"", *, binds: Iterable[tuple[str, str]] = (),
-        limits: Limits = Limits(), cwd: str = "/tmp") -> Outcome:
+def run(
+    argv: Sequence[str],
+    stdin: bytes = b"",
+    *,
+    binds: Iterable[tuple[str, str]] = (),
+    limits: Limits = Limits(),
+    cwd: str = "/tmp",
+) -> Outcome:
     """Run one command in a sandbox and return its :class:`Outcome` (see the module example)."""
     [(_, outcome)] = list(run_many([Task(None, list(argv), stdin, tuple(binds), limits, cwd)], 1))
     return outcome
@@ -998,11 +1117,19 @@ def describe() -> str:
         cg.remove()
     root = os.geteuid() == 0
     cap = process_cap()
-    nproc = ", nproc" if root else {"user namespace": ", nproc (per user namespace)",
-                                    None: ", nproc (one sandbox at a time)"}.get(cap, "")
-    parts = [f"bubblewrap {ensure_bwrap()}", "namespaces: mount, pid, net, ipc, uts",
-             "rlimits: cpu, as, fsize, nofile" + nproc,
-             (f"cgroup: {' + '.join(sorted(cg.dirs))}" if cg else
-              "cgroup: unavailable (rlimits only)"),
-             "root dropped inside" if root else "unprivileged user namespace"]
+    nproc = (
+        ", nproc"
+        if root
+        else {
+            "user namespace": ", nproc (per user namespace)",
+            None: ", nproc (one sandbox at a time)",
+        }.get(cap, "")
+    )
+    parts = [
+        f"bubblewrap {ensure_bwrap()}",
+        "namespaces: mount, pid, net, ipc, uts",
+        "rlimits: cpu, as, fsize, nofile" + nproc,
+        (f"cgroup: {' + '.join(sorted(cg.dirs))}" if cg else "cgroup: unavailable (rlimits only)"),
+        "root dropped inside" if root else "unprivileged user namespace",
+    ]
     return "; ".join(parts)

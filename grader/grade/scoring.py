@@ -54,12 +54,15 @@ def score(questions, results, reference=None):
     scores, possible, outcomes = {}, {}, {}
     for q, cases in questions.items():
         verdicts = {}  # each case judged with its function's cases as the context
-        for context in by_function([(case, results.get(case["id"], NOT_EVALUATED))
-                                    for case in cases]).values():
+        for context in by_function(
+            [(case, results.get(case["id"], NOT_EVALUATED)) for case in cases]
+        ).values():
             for case, got in context:
                 # as in the otter tests: the reference is there only where hidden tests use it
-                verdicts[case["id"]] = (got, judge(case, got, reference if case["hidden"] else
-                                                   None, context))
+                verdicts[case["id"]] = (
+                    got,
+                    judge(case, got, reference if case["hidden"] else None, context),
+                )
         points = group_scores(cases, {k: v.passed for k, (_, v) in verdicts.items()})
         outcomes[q] = []
         for name, total, hidden in groups(cases):
@@ -102,13 +105,18 @@ def status_of(outcome, report, problems):
         reasons.append(f"the sandbox ran out of wall time ({outcome.wall:.0f} s)")
     elif outcome.ended in ("output", "channel"):
         status = "crashed"
-        reasons.append("printed more than the output limit" if outcome.ended == "output"
-                       else "the result channel overflowed")
+        reasons.append(
+            "printed more than the output limit"
+            if outcome.ended == "output"
+            else "the result channel overflowed"
+        )
     elif report is None:
         status = "crashed"
         tail = outcome.stderr.decode(errors="replace").strip().splitlines()[-1:] or [""]
-        reasons.append(f"the sandbox ended without a report (exit {outcome.returncode}) "
-                       f"{tail[0][:120]}".strip())
+        reasons.append(
+            f"the sandbox ended without a report (exit {outcome.returncode}) "
+            f"{tail[0][:120]}".strip()
+        )
     elif report["timeouts"]:
         status = "timeout"
         reasons += report["timeouts"]

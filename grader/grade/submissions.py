@@ -43,6 +43,7 @@ class Invalid(Exception):
 
 # --------------------------------------------------------------------------- finding and naming
 
+
 def find_submissions(paths):
     """Every file named by ``paths``, in a stable order: files as given, folders searched through.
 
@@ -105,7 +106,7 @@ def printable(text):
     out = []
     for ch in _bytes(text).decode("utf-8", "surrogateescape"):
         if "\udc80" <= ch <= "\udcff":  # a byte that is not UTF-8
-            out.append(f"\\x{ord(ch) - 0xdc00:02x}")
+            out.append(f"\\x{ord(ch) - 0xDC00:02x}")
         elif ch == "\\":
             out.append("\\\\")
         elif not ch.isprintable():
@@ -120,7 +121,7 @@ def _digest(text, n=10):
 
 
 def _short(text):
-    return text if len(text) <= CAPS.name else f"{text[:CAPS.name - 12]}~{_digest(text)}"
+    return text if len(text) <= CAPS.name else f"{text[: CAPS.name - 12]}~{_digest(text)}"
 
 
 def fold(name):
@@ -157,13 +158,17 @@ def row_names(files, kept=None):
     parts = {f: Path(os.path.abspath(f)).parts for f in free}
     depth = dict.fromkeys(free, 1)
     for _ in range(8):  # add parent folders to the names that collide, and only to those
-        names = {f: "/".join(parts[f][-depth[f]:]) for f in free}
+        names = {f: "/".join(parts[f][-depth[f] :]) for f in free}
         groups = {}
         for f in free:
             groups.setdefault(fold(names[f]), []).append(f)
-        grow = [f for key, group in groups.items()
-                if key in taken or (len(group) > 1 and _parents_differ(group, parts))
-                for f in group if len(parts[f]) > depth[f]]
+        grow = [
+            f
+            for key, group in groups.items()
+            if key in taken or (len(group) > 1 and _parents_differ(group, parts))
+            for f in group
+            if len(parts[f]) > depth[f]
+        ]
         if not grow:
             break
         for f in grow:
@@ -171,7 +176,7 @@ def row_names(files, kept=None):
     for f in free:
         name = _short(printable(names[f]))
         if fold(name) in taken:  # alike in every folder, or only by case: the path's hash
-            name = _short(f"{name[:CAPS.name - 12]}~{_digest(os.path.abspath(f))}")
+            name = _short(f"{name[: CAPS.name - 12]}~{_digest(os.path.abspath(f))}")
         taken.add(fold(name))
         out[f] = name
     return {f: out[f] for f in files}
@@ -210,6 +215,7 @@ def file_hash(path):
 
 
 # --------------------------------------------------------------------------- reading
+
 
 def _cell_source(cell, index):
     src = cell.get("source", "")
@@ -251,22 +257,31 @@ def parse_notebook(data, name):
     if not isinstance(nb, dict) or not isinstance(nb.get("cells"), list):
         raise Invalid("JSON, but not a Jupyter notebook (no list of cells)")
     if nb.get("nbformat") != 4:
-        raise Invalid(f"nbformat {printable(repr(nb.get('nbformat'))[:20])} is not supported "
-                      f"(Jupyter notebooks are 4)")
+        raise Invalid(
+            f"nbformat {printable(repr(nb.get('nbformat'))[:20])} is not supported "
+            f"(Jupyter notebooks are 4)"
+        )
     meta = nb.get("metadata") if isinstance(nb.get("metadata"), dict) else {}
     spec = meta.get("kernelspec") if isinstance(meta.get("kernelspec"), dict) else {}
     info = meta.get("language_info") if isinstance(meta.get("language_info"), dict) else {}
     language = spec.get("language") or info.get("name") or "python"
     kernel = spec.get("name") or "python3"
-    if not isinstance(language, str) or not isinstance(kernel, str) or \
-            language.lower() != "python" or not kernel.lower().startswith(("python", "ipython")):
-        raise Invalid(f"the notebook's kernel is {printable(repr(kernel)[:40])} "
-                      f"({printable(str(language)[:20])}), not Python")
+    if (
+        not isinstance(language, str)
+        or not isinstance(kernel, str)
+        or language.lower() != "python"
+        or not kernel.lower().startswith(("python", "ipython"))
+    ):
+        raise Invalid(
+            f"the notebook's kernel is {printable(repr(kernel)[:40])} "
+            f"({printable(str(language)[:20])}), not Python"
+        )
     otter = meta.get("otter") if isinstance(meta.get("otter"), dict) else {}
     named = otter.get("assignment_name")
     if named is not None and named != name:
-        raise Invalid(f"this is a notebook of the assignment {printable(repr(named)[:40])}, "
-                      f"not {name!r}")
+        raise Invalid(
+            f"this is a notebook of the assignment {printable(repr(named)[:40])}, not {name!r}"
+        )
     return nb
 
 
@@ -304,12 +319,13 @@ def _zip_directory(f, size):
     at = tail.rfind(b"PK\x05\x06")
     if at < 0 or at + 22 > len(tail):
         raise Invalid("not a readable zip file (no end of central directory)")
-    entries, directory = struct.unpack("<HI", tail[at + 10:at + 16])
+    entries, directory = struct.unpack("<HI", tail[at + 10 : at + 16])
     if entries == 0xFFFF or directory == 0xFFFFFFFF:
         raise Invalid("a ZIP64 archive: far too big for an otter export")
     if entries > CAPS.zip_entries or directory > CAPS.zip_entries * 400:
-        raise Invalid(f"the zip holds more than {CAPS.zip_entries} entries (an otter export holds "
-                      f"a few)")
+        raise Invalid(
+            f"the zip holds more than {CAPS.zip_entries} entries (an otter export holds a few)"
+        )
     f.seek(0)
 
 
@@ -331,15 +347,24 @@ def _zip_notebook(f, size, name):
                 raise Invalid(f"the zip holds more than {CAPS.zip_entries} entries")
             if sum(i.file_size for i in infos) > CAPS.unzipped:
                 raise Invalid(f"the zip unpacks to more than {CAPS.unzipped >> 20} MB")
-            notebooks = [i for i in infos if i.filename.lower().endswith(".ipynb")
-                         and "/" not in i.filename and not i.filename.startswith(".")]
+            notebooks = [
+                i
+                for i in infos
+                if i.filename.lower().endswith(".ipynb")
+                and "/" not in i.filename
+                and not i.filename.startswith(".")
+            ]
             if len(notebooks) != 1:
-                raise Invalid(f"not an otter export: the zip holds {len(notebooks)} notebooks at "
-                              f"its top level (expected {name}.ipynb)")
+                raise Invalid(
+                    f"not an otter export: the zip holds {len(notebooks)} notebooks at "
+                    f"its top level (expected {name}.ipynb)"
+                )
             info = notebooks[0]
             if info.filename != f"{name}.ipynb":
-                raise Invalid(f"the zip's notebook is {printable(repr(info.filename)[:60])}, "
-                              f"expected '{name}.ipynb' (another assignment, or renamed?)")
+                raise Invalid(
+                    f"the zip's notebook is {printable(repr(info.filename)[:60])}, "
+                    f"expected '{name}.ipynb' (another assignment, or renamed?)"
+                )
             if info.file_size > CAPS.notebook:
                 raise Invalid(f"the notebook in the zip is larger than {CAPS.notebook >> 20} MB")
             with zf.open(info) as member:
@@ -392,8 +417,9 @@ def load_submission(path, name):
     if kind is None:
         suffix = printable(path.suffix)[:20]
         if suffix.lower() == ".py":
-            raise Invalid("a Python file, not a notebook: submit the .ipynb (or otter's export "
-                          "zip)")
+            raise Invalid(
+                "a Python file, not a notebook: submit the .ipynb (or otter's export zip)"
+            )
         raise Invalid(f"a {suffix or 'suffix-less'} file: submit the .ipynb or otter's export zip")
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
@@ -444,12 +470,29 @@ def written_answers(nb, questions):
             if answer:
                 current.append(answer)
     if len(blocks) != len(questions):
-        raise ValueError(f"the notebook has {len(blocks)} written question(s), the assignment "
-                         f"{len(questions)} ({', '.join(questions)}): were cells deleted?")
+        raise ValueError(
+            f"the notebook has {len(blocks)} written question(s), the assignment "
+            f"{len(questions)} ({', '.join(questions)}): were cells deleted?"
+        )
     return {q: "\n\n".join(b) for q, b in zip(questions, blocks)}
 
 
-__all__ = ["Invalid", "find_submissions", "row_names", "feedback_name", "printable", "file_hash",
-           "error_text",
-           "parse_notebook", "code_cells", "read_notebook", "read_zip", "read_submission",
-           "load_submission", "kind_of", "CAPS", "PLACEHOLDER", "written_answers"]
+__all__ = [
+    "Invalid",
+    "find_submissions",
+    "row_names",
+    "feedback_name",
+    "printable",
+    "file_hash",
+    "error_text",
+    "parse_notebook",
+    "code_cells",
+    "read_notebook",
+    "read_zip",
+    "read_submission",
+    "load_submission",
+    "kind_of",
+    "CAPS",
+    "PLACEHOLDER",
+    "written_answers",
+]

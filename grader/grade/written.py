@@ -75,8 +75,11 @@ SCORES = "hand_scores.csv"
 SEPARATORS = (",", ";", "\t")
 """The separators of a hand-scores file, tried in this order on its header."""
 
-_BOMS = ((codecs.BOM_UTF8, "utf-8"), (codecs.BOM_UTF16_LE, "utf-16-le"),
-         (codecs.BOM_UTF16_BE, "utf-16-be"))
+_BOMS = (
+    (codecs.BOM_UTF8, "utf-8"),
+    (codecs.BOM_UTF16_LE, "utf-16-le"),
+    (codecs.BOM_UTF16_BE, "utf-16-be"),
+)
 _PLAIN = re.compile(r"[0-9]+(?:\.[0-9]+)?")
 _PLAIN_COMMA = re.compile(r"[0-9]+(?:[.,][0-9]+)?")
 
@@ -120,6 +123,7 @@ def read_answers(path, name, questions):
 
 # --------------------------------------------------------------------------- written.html
 
+
 def _shown(text):
     """``text`` for the page: every character visible, nothing markup.
 
@@ -140,12 +144,15 @@ def hand_scores_command(name, out):
 
 def _page(name, questions, answers, out):
     command = hand_scores_command(name, Path(out).resolve())
-    parts = [f"<!doctype html><meta charset='utf-8'><title>{_shown(name)}: written answers</title>",
-             "<style>body{font:15px/1.5 sans-serif;max-width:60em;margin:2em auto}"
-             "pre{white-space:pre-wrap;background:#f4f4f4;padding:.6em;border-left:4px solid #888}"
-             "</style>", f"<h1>{_shown(name)}: written answers</h1>",
-             f"<p>{len(answers)} submissions. Enter the scores in <code>{SCORES}</code>, then run "
-             f"<code class='command'>{html.escape(command)}</code></p>"]
+    parts = [
+        f"<!doctype html><meta charset='utf-8'><title>{_shown(name)}: written answers</title>",
+        "<style>body{font:15px/1.5 sans-serif;max-width:60em;margin:2em auto}"
+        "pre{white-space:pre-wrap;background:#f4f4f4;padding:.6em;border-left:4px solid #888}"
+        "</style>",
+        f"<h1>{_shown(name)}: written answers</h1>",
+        f"<p>{len(answers)} submissions. Enter the scores in <code>{SCORES}</code>, then run "
+        f"<code class='command'>{html.escape(command)}</code></p>",
+    ]
     for q, most in questions.items():
         parts.append(f"<h2>{_shown(q)} ({most} points)</h2>")
         for sub, got in answers.items():
@@ -165,8 +172,10 @@ def collect(name, answers, out):
         return None
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    answers = {sub: got if got is not None else unreadable("they were not read")
-               for sub, got in answers.items()}
+    answers = {
+        sub: got if got is not None else unreadable("they were not read")
+        for sub, got in answers.items()
+    }
     page = _page(name, questions, answers, out)
     (out / HTML).write_text(page, encoding="utf-8")
     # names as the gradebook writes them (a leading = + - @ quoted), so that merge finds them
@@ -175,6 +184,7 @@ def collect(name, answers, out):
 
 
 # --------------------------------------------------------------------------- hand_scores.csv
+
 
 @dataclass
 class Table:
@@ -202,14 +212,16 @@ def _decode(data, path):
     ValueError: h.csv, line 2: not UTF-8 (byte 0xf6): save it as "CSV UTF-8"
     """
     bom, encoding = next(((b, e) for b, e in _BOMS if data.startswith(b)), (b"", "utf-8"))
-    body = data[len(bom):]
+    body = data[len(bom) :]
     try:
         return body.decode(encoding), encoding, bool(bom)
     except UnicodeDecodeError as err:
-        line = body[:err.start].decode(encoding, "replace").count("\n") + 1
+        line = body[: err.start].decode(encoding, "replace").count("\n") + 1
         what = "UTF-8" if encoding == "utf-8" else "UTF-16"
-        raise ValueError(f'{path}, line {line}: not {what} (byte 0x{body[err.start]:02x}): '
-                         'save it as "CSV UTF-8"') from None
+        raise ValueError(
+            f"{path}, line {line}: not {what} (byte 0x{body[err.start]:02x}): "
+            'save it as "CSV UTF-8"'
+        ) from None
 
 
 def _separator(text):
@@ -254,7 +266,7 @@ def _row(fields, cells, path, line):
     """``{column: text}`` of one record (missing cells blank; ``None``: a blank line)."""
     if not any(c.strip() for c in cells):
         return None
-    if any(c.strip() for c in cells[len(fields):]):
+    if any(c.strip() for c in cells[len(fields) :]):
         raise ValueError(f"{path}, line {line}: more cells than the header has columns")
     row = dict(zip(fields, cells))
     if not row["submission"].strip():
@@ -285,8 +297,10 @@ def read_scores(path):
     text, encoding, bom = _decode(data, path)
     sep = _separator(text)
     if sep is None:
-        raise ValueError(f"{path}, line 1: the header must start with 'submission' "
-                         "(then the questions, separated by ',' or ';')")
+        raise ValueError(
+            f"{path}, line 1: the header must start with 'submission' "
+            "(then the questions, separated by ',' or ';')"
+        )
     newline = "\r\n" if re.match(r"[^\r\n]*\r\n", text) else "\n"
     reader = csv.reader(io.StringIO(text, newline=""), delimiter=sep, strict=True)
     rows, seen = [], {}
@@ -298,8 +312,9 @@ def read_scores(path):
                 continue
             name = row["submission"]
             if name in seen:
-                raise ValueError(f"{path}: {visible(name)} is on line {seen[name]} and on line "
-                                 f"{line}")
+                raise ValueError(
+                    f"{path}: {visible(name)} is on line {seen[name]} and on line {line}"
+                )
             seen[name] = line
             rows.append((line, row))
     except csv.Error as err:
@@ -336,6 +351,7 @@ def _add_rows(path, questions, names):
 
 # --------------------------------------------------------------------------- merge
 
+
 def _text(value):
     """A decimal as the gradebook writes it: exact, no exponent, no trailing zeros.
 
@@ -368,8 +384,10 @@ def _score(text, most, comma, where):
 decimals (ASCII digits and at most one decimal point, no sign or exponent: 1.5)
     """
     if not (_PLAIN_COMMA if comma else _PLAIN).fullmatch(text):
-        raise ValueError(f"{where}: '{visible(text)}' is not a number in plain decimals (ASCII "
-                         "digits and at most one decimal point, no sign or exponent: 1.5)")
+        raise ValueError(
+            f"{where}: '{visible(text)}' is not a number in plain decimals (ASCII "
+            "digits and at most one decimal point, no sign or exponent: 1.5)"
+        )
     value = text.replace(",", ".")
     if Decimal(value) > Decimal(str(most)):
         raise ValueError(f"{where}: '{visible(text)}' is outside 0..{most}")
@@ -388,12 +406,15 @@ def _read_gradebook(path):
 def _by_name(table, names, path):
     """``{submission: (line, row)}`` of ``table``; raises ``ValueError`` for a submission that
     is not one of ``names`` (the gradebook's)."""
-    unknown = [(line, row["submission"]) for line, row in table.rows
-               if row["submission"] not in names]
+    unknown = [
+        (line, row["submission"]) for line, row in table.rows if row["submission"] not in names
+    ]
     if unknown:
-        raise ValueError(f"{path}: not in the gradebook: "
-                         + ", ".join(f"{visible(n)} (line {line})" for line, n in unknown[:10])
-                         + (f" and {len(unknown) - 10} more" if len(unknown) > 10 else ""))
+        raise ValueError(
+            f"{path}: not in the gradebook: "
+            + ", ".join(f"{visible(n)} (line {line})" for line, n in unknown[:10])
+            + (f" and {len(unknown) - 10} more" if len(unknown) > 10 else "")
+        )
     return {row["submission"]: (line, row) for line, row in table.rows}
 
 
@@ -416,8 +437,10 @@ def merge(gradebook, hand_scores, questions):
                 total -= _decimal(row[q] or "0", book)
                 possible -= Decimal(str(most))
             text = (scores.get(q) or "").strip(" \t")
-            where = f"{hand_scores}, line {line}: submission {visible(row['submission'])}, " \
-                    f"question {visible(q)}"
+            where = (
+                f"{hand_scores}, line {line}: submission {visible(row['submission'])}, "
+                f"question {visible(q)}"
+            )
             row[q] = _score(text, most, table.sep != ",", where) if text else ""
             if not text:
                 ungraded.append((row["submission"], q))

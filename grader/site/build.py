@@ -66,9 +66,15 @@ DEPS_STAMP = ".site-dependencies.sha256"  # in the build folder, beside .jupyter
 # The site's own static files (scripts, favicon, vendored assets) and what rewrites its pages
 # (grader/site/html.py, math.py and its typeset-math.js, fonts.py, the theme
 # templates): a change re-writes every page.
-STATIC = ("book/_static", "grader/site/html.py", "grader/site/math.py", "grader/site/fonts.py",
-          "grader/site/frames3d.py", "grader/site/assets/typeset-math.js",
-          "grader/site/assets/templates")
+STATIC = (
+    "book/_static",
+    "grader/site/html.py",
+    "grader/site/math.py",
+    "grader/site/fonts.py",
+    "grader/site/frames3d.py",
+    "grader/site/assets/typeset-math.js",
+    "grader/site/assets/templates",
+)
 STATIC_STAMP = ".site-static.sha256"
 # A kernel that could not start because its port was taken meanwhile: worth one retry.
 KERNEL_RACE = re.compile(r"ZMQError: Address already in use|Kernel didn't respond in \d+ seconds")
@@ -131,19 +137,28 @@ def vendor_assets(root=REPO, force=False):
     lock = assets / "package-lock.json"
     if not lock.is_file():
         raise SiteBuildError(f"{lock} is missing: the site's JavaScript must be pinned there")
-    spec = {"lock": hashlib.sha256(lock.read_bytes()).hexdigest(), "files": VENDORED,
-            "fonts": [FONT_DIR, list(FONT_SUFFIXES)],
-            "rewrites": {dst: list(change) for dst, change in REWRITES.items()}}
+    spec = {
+        "lock": hashlib.sha256(lock.read_bytes()).hexdigest(),
+        "files": VENDORED,
+        "fonts": [FONT_DIR, list(FONT_SUFFIXES)],
+        "rewrites": {dst: list(change) for dst, change in REWRITES.items()},
+    }
     stamp = vendor / ".stamp.json"
-    if (not force and stamp.is_file() and json.loads(stamp.read_text()) == spec
-            and all((vendor / dst).exists() for dst in VENDORED)):
+    if (
+        not force
+        and stamp.is_file()
+        and json.loads(stamp.read_text()) == spec
+        and all((vendor / dst).exists() for dst in VENDORED)
+    ):
         return False
     with tempfile.TemporaryDirectory(prefix="site-assets-npm-") as workdir:
         modules = npm_ci(assets, workdir)
         missing = [src for src in VENDORED.values() if not (modules / src).exists()]
         if missing:
-            raise SiteBuildError(f"the npm packages pinned in {lock} lack {missing}: "
-                                 "check the versions in package.json")
+            raise SiteBuildError(
+                f"the npm packages pinned in {lock} lack {missing}: "
+                "check the versions in package.json"
+            )
         fonts = sorted(f for f in (modules / FONT_DIR).iterdir() if f.suffix in FONT_SUFFIXES)
         if not fonts:
             raise SiteBuildError(f"no font files in {modules / FONT_DIR}")
@@ -177,8 +192,9 @@ def toc_pages(root=REPO):
     while todo:  # depth-first, in document order
         doc = todo.pop(0)
         names.append(doc.docname)
-        todo[:0] = [site_map[name] for sub in doc.subtrees for name in sub.items
-                    if isinstance(name, str)]
+        todo[:0] = [
+            site_map[name] for sub in doc.subtrees for name in sub.items if isinstance(name, str)
+        ]
     return names
 
 
@@ -238,8 +254,7 @@ def _build_locked(root, output, build, fresh, quiet, start):
     restatic = not static_stamp.is_file() or static_stamp.read_text().strip() != static
     static_stamp.unlink(missing_ok=True)
 
-    cmd = _jupyter_book() + ["build", str(root), "--path-output", str(output),
-                             "-W", "--keep-going"]
+    cmd = _jupyter_book() + ["build", str(root), "--path-output", str(output), "-W", "--keep-going"]
     if refreshed or restatic:
         cmd.append("--all")  # re-read and re-write every page; the jupyter cache is kept
     if quiet:
@@ -249,7 +264,8 @@ def _build_locked(root, output, build, fresh, quiet, start):
     # The kernels import this root's solutions and kinlab, also in a copy of the repo (the
     # editable install points at the original).
     env["PYTHONPATH"] = os.pathsep.join(
-        [str(root), str(root / "book")] + [p for p in [env.get("PYTHONPATH")] if p])
+        [str(root), str(root / "book")] + [p for p in [env.get("PYTHONPATH")] if p]
+    )
     done = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
     log = done.stdout + done.stderr
     if done.returncode and KERNEL_RACE.search(log):
@@ -259,8 +275,9 @@ def _build_locked(root, output, build, fresh, quiet, start):
         log += "\n[site] a kernel did not start (port race); retried once\n"
         log += done.stdout + done.stderr
     if done.returncode:
-        raise SiteBuildError(f"`{' '.join(cmd)}` failed with exit code {done.returncode}:\n"
-                             + log[-8000:])
+        raise SiteBuildError(
+            f"`{' '.join(cmd)}` failed with exit code {done.returncode}:\n" + log[-8000:]
+        )
     stamp.write_text(deps + "\n")
     static_stamp.write_text(static + "\n")
     return SiteBuild(build / "html", time.perf_counter() - start, vendored, refreshed, log)
@@ -285,8 +302,9 @@ def copy_project(dest, root=REPO, drop_extensions=()):
     """
     root, dest = Path(root), Path(dest)
     vendor_assets(root)
-    ignore = shutil.ignore_patterns("_build", "__pycache__", "*.pyc", ".ipynb_checkpoints",
-                                    "node_modules", "*.tmp")
+    ignore = shutil.ignore_patterns(
+        "_build", "__pycache__", "*.pyc", ".ipynb_checkpoints", "node_modules", "*.tmp"
+    )
     for name in PROJECT_FILES:
         src = root / name
         if src.is_dir():

@@ -39,7 +39,8 @@ def download_cell(name):
         f"```{{note}}\nThis is the exercise as students get it. "
         f"{{download}}`Download the notebook with its checks <{zip_name}>` (a zip), unpack it, "
         f"`pip install -r requirements.txt`, and open `{name}.ipynb` in Jupyter: each "
-        f"`grader.check(...)` cell then tests your function and names the likely mistake.\n```")
+        f"`grader.check(...)` cell then tests your function and names the likely mistake.\n```"
+    )
 
 
 def write_view(name, out):
@@ -70,9 +71,12 @@ def refresh(out=ROOT / "_build", force=False):
         fcntl.flock(lock, fcntl.LOCK_EX)
         digest = source_hash()
         stamp = out / STAMP
-        current = (stamp.is_file() and stamp.read_text().strip() == digest and
-                   all(p.is_file() for n in ASSIGNMENTS for p in view_paths(n)) and
-                   all((out / "student" / n / f"{n}.ipynb").is_file() for n in ASSIGNMENTS))
+        current = (
+            stamp.is_file()
+            and stamp.read_text().strip() == digest
+            and all(p.is_file() for n in ASSIGNMENTS for p in view_paths(n))
+            and all((out / "student" / n / f"{n}.ipynb").is_file() for n in ASSIGNMENTS)
+        )
         if current and not force:
             return []
         stamp.unlink(missing_ok=True)
@@ -96,10 +100,12 @@ def check_source(srcdir):
     ValueError: the book in /elsewhere is built with the grader package of ...
     """
     if Path(srcdir).resolve() != ROOT.resolve():
-        raise ValueError(f"the book in {srcdir} is built with the grader package of {ROOT}, "
-                         f"which would generate that checkout's exercises and write them there; "
-                         f"build from the environment of {srcdir} (pip install -e {srcdir}) or "
-                         f"remove grader.site.exercises from its _config.yml")
+        raise ValueError(
+            f"the book in {srcdir} is built with the grader package of {ROOT}, "
+            f"which would generate that checkout's exercises and write them there; "
+            f"build from the environment of {srcdir} (pip install -e {srcdir}) or "
+            f"remove grader.site.exercises from its _config.yml"
+        )
 
 
 def _on_config_inited(app, config):
@@ -111,8 +117,9 @@ def _on_config_inited(app, config):
         check_source(app.srcdir)
         done = refresh(out)
     except Exception as err:  # an otter failure must fail the build, loudly
-        raise ExtensionError(f"grader.site.exercises: could not build the exercises: {err}") \
-            from err
+        raise ExtensionError(
+            f"grader.site.exercises: could not build the exercises: {err}"
+        ) from err
     if done:
         logging.getLogger(__name__).info(f"[exercises] regenerated {', '.join(done)}")
 

@@ -27,17 +27,26 @@ from pathlib import Path
 from PIL import Image
 
 STATE_MIME = "application/vnd.jupyter.widget-state+json"
-VIEW_SCRIPT = re.compile(r'<script type="application/vnd\.jupyter\.widget-view\+json">(.*?)</script>',
-                         re.S)
+VIEW_SCRIPT = re.compile(
+    r'<script type="application/vnd\.jupyter\.widget-view\+json">(.*?)</script>', re.S
+)
 LOADER = "widgets-loader.js"
 KEEP_BLOCKING = ("documentation_options.js",)  # inline scripts of the page write its fields
 DESCRIPTION_LENGTH = 160
-FIXED_DESCRIPTIONS = {"genindex": "Index of the terms of the {title} course-book.",
-                      "search": "Search the pages of the {title} course-book."}
+FIXED_DESCRIPTIONS = {
+    "genindex": "Index of the terms of the {title} course-book.",
+    "search": "Search the pages of the {title} course-book.",
+}
 # px a control takes above the picture (ipywidgets 8, measured at 390 and 1280 px: a slider
 # 29-30; toggle buttons 67 on a desktop, 96 on a phone, where they wrap)
-CONTROL_HEIGHTS = {"SelectionSliderModel": 30, "IntSliderModel": 30, "FloatSliderModel": 30,
-                   "DropdownModel": 32, "CheckboxModel": 32, "ToggleButtonsModel": 80}
+CONTROL_HEIGHTS = {
+    "SelectionSliderModel": 30,
+    "IntSliderModel": 30,
+    "FloatSliderModel": 30,
+    "DropdownModel": 32,
+    "CheckboxModel": 32,
+    "ToggleButtonsModel": 80,
+}
 
 
 STATE_PREFIX = "window.kinlabWidgetState = "  # <page>.widgets.js: this, the JSON, ";\n"
@@ -80,7 +89,7 @@ def read_widget_state(path):
     text = Path(path).read_text(encoding="utf-8")
     if not text.startswith(STATE_PREFIX):
         raise ValueError(f"{path} does not start with {STATE_PREFIX!r}")
-    return json.loads(text[len(STATE_PREFIX):].rstrip().removesuffix(";"))
+    return json.loads(text[len(STATE_PREFIX) :].rstrip().removesuffix(";"))
 
 
 def _text(fragment):
@@ -106,7 +115,7 @@ def meta_description(body, fallback=""):
         if len(text) < 60 or text.endswith(":"):  # "...as follows:" needs what follows
             continue
         if len(text) > DESCRIPTION_LENGTH:
-            text = text[:DESCRIPTION_LENGTH - 1].rsplit(" ", 1)[0].rstrip(",;:") + "…"
+            text = text[: DESCRIPTION_LENGTH - 1].rsplit(" ", 1)[0].rstrip(",;:") + "…"
         return text
     return fallback
 
@@ -162,6 +171,7 @@ def full_size_links(body):
     >>> full_size_links('<a href="x"><img src="_images/a.png"></a>')
     '<a href="x"><img src="_images/a.png"></a>'
     """
+
     def one(match):
         if match.group(1):
             return match.group(0)
@@ -248,8 +258,13 @@ def defer(script):
     """The same script (a Sphinx ``_JavaScript``) deferred, if it has a ``src`` to defer."""
     attrs = dict(script.attributes)
     name = str(script.filename or "")
-    if (not name or "async" in attrs or "defer" in attrs or attrs.get("type") == STATE_MIME
-            or name.endswith(KEEP_BLOCKING)):
+    if (
+        not name
+        or "async" in attrs
+        or "defer" in attrs
+        or attrs.get("type") == STATE_MIME
+        or name.endswith(KEEP_BLOCKING)
+    ):
         return script
     attrs["defer"] = "defer"
     return type(script)(script.filename, priority=script.priority, **attrs)
@@ -297,14 +312,23 @@ def on_page(app, pagename, templatename, context, doctree):
         context["body"] = full_size_links(sized_images(body, _image_sizes(app)))
     title = app.config.project or app.config.html_title or ""
     fixed = FIXED_DESCRIPTIONS.get(pagename, "")
-    description = fixed.format(title=title) if fixed else meta_description(
-        body, f"{_text(context.get('title', ''))}, a chapter of the {title} course-book.")
-    context["metatags"] = (context.get("metatags", "")
-                           + f'\n<meta name="description" content="{html.escape(description)}" />')
+    description = (
+        fixed.format(title=title)
+        if fixed
+        else meta_description(
+            body, f"{_text(context.get('title', ''))}, a chapter of the {title} course-book."
+        )
+    )
+    context["metatags"] = (
+        context.get("metatags", "")
+        + f'\n<meta name="description" content="{html.escape(description)}" />'
+    )
     toctree = context.get("generate_toctree_html")
     if toctree is not None and not getattr(toctree, "_labelled", False):
+
         def labelled(*args, **kwargs):
             return label_toc_toggles(toctree(*args, **kwargs))
+
         labelled._labelled = True
         context["generate_toctree_html"] = labelled
 

@@ -59,22 +59,31 @@ def on_page(app, pagename, templatename, context, doctree):
 
 def pages_with_math(outdir):
     """The HTML files of the built site ``outdir`` that have math elements."""
-    return sorted(p for p in Path(outdir).rglob("*.html")
-                  if MARKER in p.read_text(encoding="utf-8", errors="replace"))
+    return sorted(
+        p
+        for p in Path(outdir).rglob("*.html")
+        if MARKER in p.read_text(encoding="utf-8", errors="replace")
+    )
 
 
 def typeset_pages(outdir, pages, mathjax, fonts):
     """Run typeset-math.js on ``pages`` of ``outdir``; returns its summary line."""
     node = shutil.which("node")
     if node is None:
-        raise ExtensionError("node was not found on PATH: the site's math is typeset when it "
-                             "is built, by Node.js (Debian: `apt-get install -y nodejs npm`)")
+        raise ExtensionError(
+            "node was not found on PATH: the site's math is typeset when it "
+            "is built, by Node.js (Debian: `apt-get install -y nodejs npm`)"
+        )
     css = Path(outdir) / "_static" / STYLESHEET
-    done = subprocess.run([node, str(SCRIPT), str(mathjax), str(css), fonts, *map(str, pages)],
-                          capture_output=True, text=True)
+    done = subprocess.run(
+        [node, str(SCRIPT), str(mathjax), str(css), fonts, *map(str, pages)],
+        capture_output=True,
+        text=True,
+    )
     if done.returncode:
-        raise ExtensionError("typesetting the math of the site failed:\n"
-                             + (done.stderr or done.stdout)[-3000:])
+        raise ExtensionError(
+            "typesetting the math of the site failed:\n" + (done.stderr or done.stdout)[-3000:]
+        )
     return done.stdout.strip()
 
 
@@ -84,12 +93,13 @@ def on_finished(app, exception):
     pages = pages_with_math(app.builder.outdir)
     if not pages:
         return
-    mathjax, fonts = math_files(app.config.mathjax_path, app.config.html_static_path,
-                                app.confdir)
+    mathjax, fonts = math_files(app.config.mathjax_path, app.config.html_static_path, app.confdir)
     if mathjax is None:
-        raise ExtensionError(f"no node-main.js next to {app.config.mathjax_path} in "
-                             f"{app.config.html_static_path}: run `python -m grader site` "
-                             "(it vendors MathJax)")
+        raise ExtensionError(
+            f"no node-main.js next to {app.config.mathjax_path} in "
+            f"{app.config.html_static_path}: run `python -m grader site` "
+            "(it vendors MathJax)"
+        )
     typeset_pages(app.builder.outdir, pages, mathjax, fonts)
 
 

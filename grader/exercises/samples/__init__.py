@@ -47,8 +47,11 @@ def _source(cell):
 def _set(cell, text):
     cell["source"] = text
     cell["outputs"], cell["execution_count"] = [], None
-    tags = [t for t in cell.get("metadata", {}).get("tags", [])
-            if t not in ("otter_assign_solution_cell", "otter_answer_cell")]
+    tags = [
+        t
+        for t in cell.get("metadata", {}).get("tags", [])
+        if t not in ("otter_assign_solution_cell", "otter_answer_cell")
+    ]
     cell.setdefault("metadata", {})["tags"] = tags + ["otter_answer_cell"]  # once: nbformat
     # refuses a notebook whose cell carries the same tag twice
 
@@ -60,27 +63,35 @@ def make(name, build):
     blank = json.loads((build / "student" / name / f"{name}.ipynb").read_text())
     for cell in solved["cells"]:
         if cell["cell_type"] == "code":
-            lines = [re.sub(r"\s*# SOLUTION\s*$", "", ln) for ln in _source(cell).splitlines()
-                     if not _MARKER.match(ln)]
+            lines = [
+                re.sub(r"\s*# SOLUTION\s*$", "", ln)
+                for ln in _source(cell).splitlines()
+                if not _MARKER.match(ln)
+            ]
             _set(cell, "\n".join(lines))
     answers = dict((f, i) for i, f in _answer_cells(solved))
     blanks = dict((f, i) for i, f in _answer_cells(blank))
     if list(answers) != list(blanks):
-        raise ValueError(f"{name}: the solution and student notebooks define different functions "
-                         f"({list(answers)} vs {list(blanks)}): rebuild with `python -m grader "
-                         f"assign`")
+        raise ValueError(
+            f"{name}: the solution and student notebooks define different functions "
+            f"({list(answers)} vs {list(blanks)}): rebuild with `python -m grader "
+            f"assign`"
+        )
     correct = json.loads(json.dumps(blank))
     for f in answers:
         _set(correct["cells"][blanks[f]], _source(solved["cells"][answers[f]]))
     partial = json.loads(json.dumps(correct))
-    for f in list(answers)[(len(answers) + 1) // 2:]:
+    for f in list(answers)[(len(answers) + 1) // 2 :]:
         partial["cells"][blanks[f]] = json.loads(json.dumps(blank["cells"][blanks[f]]))
     wrong = json.loads(json.dumps(correct))
     first = next(f for f in answers if _source(wrong["cells"][blanks[f]]).startswith("def "))
     cell = wrong["cells"][blanks[first]]
-    _set(cell, _source(cell) + f"\n\n\n_{first}_float64 = {first}\n\n\n"
-               f"def {first}(*args, **kwargs):\n"
-               f"    return np.asarray(_{first}_float64(*args, **kwargs), dtype=np.float32)\n")
+    _set(
+        cell,
+        _source(cell) + f"\n\n\n_{first}_float64 = {first}\n\n\n"
+        f"def {first}(*args, **kwargs):\n"
+        f"    return np.asarray(_{first}_float64(*args, **kwargs), dtype=np.float32)\n",
+    )
     for nb in (correct, blank, partial, wrong):
         for c in nb["cells"]:
             if c["cell_type"] == "code":
