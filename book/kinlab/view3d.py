@@ -262,8 +262,9 @@ def rpy_panels(rotx, roty, rotz, compose, roll, pitch, yaw):
     z, pitch about the new y', roll about the newest x''. Each panel: the frame before the turn
     (pale), after it (strong), and the axis of the turn (dash-dotted).
 
-    >>> from solutions.rotations import rotx, roty, rotz, compose
-    >>> panels = rpy_panels(rotx, roty, rotz, compose, 0.1, 0.2, 0.3)
+    >>> from scipy.spatial.transform import Rotation
+    >>> rot = {a: (lambda t, a=a: Rotation.from_euler(a, t).as_matrix()) for a in "xyz"}
+    >>> panels = rpy_panels(rot["x"], rot["y"], rot["z"], np.matmul, 0.1, 0.2, 0.3)
     >>> len(panels), panels[2][1]["R"] == panels[5][1]["R"]
     (6, True)
     """
