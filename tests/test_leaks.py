@@ -6,10 +6,12 @@ exercise views and downloads, or the built site (HTML with its markup stripped, 
 ``_sources`` if any, ``searchindex.js``), nor in notebook metadata.
 """
 
+import ast
 import html
 import inspect
 import json
 import re
+import textwrap
 import zipfile
 
 import nbformat
@@ -37,6 +39,7 @@ def _code_lines(source):
         if len(l) >= MIN_CODE
         and not l.startswith(("#", '"""', "'''"))
         and not _BOILERPLATE.match(l)
+        and not l.endswith(("(", "[", "{"))  # the head of a call split over lines says nothing
     }
 
 
@@ -59,8 +62,23 @@ def solution_block_lines():
     return out
 
 
+def _statements(source):
+    """The simple statements of ``source`` (a function), each on one line, whitespace collapsed:
+    what a line of code says, however a formatter splits it over lines."""
+    tree = ast.parse(textwrap.dedent(source))
+    compound = (ast.FunctionDef, ast.If, ast.For, ast.While, ast.With, ast.Try, ast.ClassDef)
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.stmt) and not isinstance(node, compound):
+            if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant):
+                continue  # a docstring
+            out.add(" ".join(ast.get_source_segment(textwrap.dedent(source), node).split()))
+    return out
+
+
 def reference_body_lines():
-    """Lines of the bodies of every function in the ``solutions`` package."""
+    """The statements of the bodies of every function in the ``solutions`` package, each on one
+    line (:func:`_statements`; matched with the whitespace left out, :func:`_leaks`)."""
     out = set()
     for module in (
         solutions.frames,
@@ -74,9 +92,11 @@ def reference_body_lines():
     ):  # not _validate: input checks only
         for _, func in inspect.getmembers(module, inspect.isfunction):
             if func.__module__ == module.__name__:
-                src = inspect.getsource(func)
-                doc = func.__doc__ or ""
-                out |= _code_lines(src.replace(doc, "")) - {l.strip() for l in src.splitlines()[:1]}
+                out |= {
+                    line
+                    for line in _statements(inspect.getsource(func))
+                    if len(line) >= MIN_CODE and not _BOILERPLATE.match(line)
+                }
     return out
 
 
@@ -151,7 +171,10 @@ def _texts(path):
     if path.suffix == ".zip":
         with zipfile.ZipFile(path) as zf:
             for member in zf.namelist():
-                yield f"{path}!{member}", zf.read(member).decode("utf-8", "ignore")
+                text = zf.read(member).decode("utf-8", "ignore")
+                if member.endswith(".ipynb"):  # as a notebook: JSON escapes quotes and newlines
+                    text = "\n".join(c.source for c in nbformat.reads(text, as_version=4).cells)
+                yield f"{path}!{member}", text
         return
     if path.suffix in (
         ".png",
@@ -189,11 +212,18 @@ def public(build_dir, site_built):
     return public_files(build_dir, include_site=True)
 
 
-def _leaks(files, needles):
+def _leaks(files, needles, squash=False):
+    """Where a needle is found in a file; with ``squash``, whitespace left out on both sides."""
     found = []
     for path in files:
         for label, text in _texts(path):
-            found += [f"{label}: {n!r}" for n in needles if n in text]
+            if squash:
+                text = re.sub(r"\s+", "", text)
+            found += [
+                f"{label}: {n!r}"
+                for n in needles
+                if (re.sub(r"\s+", "", n) if squash else n) in text
+            ]
     return found
 
 
@@ -232,7 +262,7 @@ def test_no_solution_line_in_public_outputs(public):
 
 
 def test_no_reference_body_line_in_public_outputs(public):
-    assert not _leaks(public, reference_body_lines())
+    assert not _leaks(public, reference_body_lines(), squash=True)
 
 
 def test_no_hidden_test_in_public_outputs(public):
@@ -261,3 +291,12 @@ def test_student_notebook_metadata_holds_nothing_private(public):
             assert set(cell.metadata) <= allowed_cell_keys, (path, dict(cell.metadata))
             assert not cell.get("outputs")
         assert json.dumps(nb.metadata).find("hidden") < 0
+
+
+def test_a_reference_statement_is_found_however_it_is_split(tmp_path):
+    """A statement of a reference body, pasted with other line breaks and spaces, is found."""
+    line = max((s for s in reference_body_lines() if ", " in s), key=len)
+    cell = nbformat.v4.new_code_cell("x = 1\n" + line.replace(", ", ",\n    ") + "\n")
+    nbformat.write(nbformat.v4.new_notebook(cells=[cell]), tmp_path / "x.ipynb")
+    assert _leaks([tmp_path / "x.ipynb"], [line], squash=True)
+    assert not _leaks([tmp_path / "x.ipynb"], [line])  # the plain match would miss it
