@@ -308,23 +308,23 @@ class Grading:
         if self.bar:
             self.bar.update(graded.status)
 
+    def entry(self, f):
+        """The row recorded for file ``f`` (journaled, or to grade again), or None."""
+        return self.journal.done.get(self.keys[f][0]) or self.retry.get(f)
+
     def entries(self):
         """The rows recorded so far, in file order."""
-        return [
-            self.journal.done.get(self.keys[f][0]) or self.retry[f]
-            for f in self.files
-            if self.keys[f][0] in self.journal.done or f in self.retry
-        ]
+        return [e for e in map(self.entry, self.files) if e]
 
     def finish(self, summary):
         """Write the gradebook, the written answers' page and the summaries; the :class:`Run`."""
         entries = self.entries()
         write_gradebook(self.out / "gradebook.csv", self.questions, entries)
-        rows = {f: self.journal.done.get(self.keys[f][0]) or self.retry.get(f) for f in self.files}
+        rows = {f: self.entry(f) for f in self.files if _regular(f)}
         page = (
             _collect_written(
                 self.name,
-                {self.names[f]: rows[f]["written"] for f in self.files if _regular(f) and rows[f]},
+                {self.names[f]: e["written"] for f, e in rows.items() if e},
                 self.out,
             )
             if self.asked
