@@ -435,15 +435,21 @@ def test_pass_notes_say_what_the_hidden_tests_check_in_words():
 
     notes = {q: pass_note(cases) for a in ASSIGNMENTS for q, cases in all_cases(a).items()}
     assert notes["R_AB_drawn"] == (
-        "the value is not checked here, only its form (R_AB_drawn); "
+        "the value of R_AB_drawn is not checked here, only its form; R_AB_practice is right; "
         "the hidden tests also check the value of R_AB_drawn"
     )
     assert notes["circle_wheels"] == (
         "the value of circle_wheels_cw is not checked here, only its "
-        "form; passed the 2 public cases; the hidden tests also "
+        "form; circle_wheels_practice is right; the hidden tests also "
         "check the value of circle_wheels_cw (the clockwise circle)"
     )
-    assert notes["axis_angle_of"].startswith("the values are not checked here, only their form")
+    assert notes["axis_angle_of"].startswith(
+        "the values of angle_R3 and axis_R3 are not checked here, only their form; "
+        "angle_practice and axis_practice are right;"
+    )
+    assert notes["tricycle_constraints"].startswith(
+        "the values are not checked here, only their form"
+    )
     for q, cases in ((q, c) for a in ASSIGNMENTS for q, c in all_cases(a).items()):
         if any(c["compare"].get("how") == "form" for c in cases if not c["hidden"]):
             assert notes[q].startswith("the value"), notes[q]  # the first words say so
@@ -453,7 +459,7 @@ def test_pass_notes_say_what_the_hidden_tests_check_in_words():
         "and controls_car (the car)"
     )
     assert notes["odometry_step"].endswith("bad input (ValueError) and method='midpoint'")
-    assert notes["right_handed"] == "passed the public case"
+    assert notes["right_handed"].startswith("the value of right_handed is not checked here")
     for question, note in notes.items():
         assert yaml.safe_load(f"success_message: {note}") == {"success_message": note}, question
         assert not re.search(
@@ -512,9 +518,9 @@ def test_no_hint_hands_over_the_line_that_fixes_it():
 def test_a_message_keeps_its_closing_quote():
     """A message that ends with a quoted answer (``got 'ACD'``) ends with its quote: the text is
     shown as it is (otter's own rendering stripped quotes from both ends)."""
-    case = next(c for c in all_cases("frames")["right_handed"] if not c["hidden"])
+    case = next(c for c in all_cases("frames")["right_handed"] if c.get("practice"))
     with pytest.raises(AssertionError) as err:
-        check_cases({"right_handed": "ACD"}, [case])
+        check_cases({"right_handed_practice": "ACD"}, [case])
     assert type(err.value).__name__ == "Feedback" and "'ACD'" in str(err.value)
 
 

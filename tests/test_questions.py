@@ -44,7 +44,7 @@ def test_every_question_is_listed_with_its_points_and_what_it_names():
         for q in listed.values():
             assert q.points == sum(c["points"] for c in all_cases(name)[q.name]) > 0
             assert q.misconceptions, f"{q.name} names no misconception"
-            assert q.instant in ("value (public inputs)", "value", "form", "value (example) + form")
+            assert q.instant in ("value (public inputs)", "value", "form", "practice + form")
 
 
 def _question_blocks(nb):

@@ -151,21 +151,28 @@ def test_student_forms_are_accepted():
 # "not numbers"; after the form is accepted, the value check names the real mistake.
 
 
-def case_of(case_id):
-    name = case_id.rsplit("-", 1)[0]
+def case_of(spec):
+    """The value case ``"<variable>:<form|hidden|practice>"`` (practice when only the variable is
+    named): looked up by what it checks, not by its number, which a new case would shift."""
+    variable, _, which = spec.partition(":")
+
+    def kind(c):
+        return (
+            "form" if c["compare"].get("how") == "form" else "hidden" if c["hidden"] else "practice"
+        )
+
     return next(
         c
         for a in ASSIGNMENTS
         for q in ASSIGNMENTS[a].value_questions
-        if q == name
         for c in all_cases(a)[q]
-        if c["id"] == case_id
+        if c["function"] == variable and kind(c) == (which or "practice")
     )
 
 
-def told(case_id, value):
-    """(passed, message) of the answer ``value`` on the case ``case_id``."""
-    verdict = judge(case_of(case_id), evaluate(value, case_of(case_id)), REFERENCE)
+def told(spec, value):
+    """(passed, message) of the answer ``value`` on the case ``spec`` (see :func:`case_of`)."""
+    verdict = judge(case_of(spec), evaluate(value, case_of(spec)), REFERENCE)
     return verdict.passed, verdict.message
 
 
@@ -176,36 +183,41 @@ def test_numpy_scalars_in_a_list_are_an_origin():
     """origin_B_in_A = list(T_AB[:3, 3]): numpy floats in a list, as indexing gives them."""
     answer = list(T_AB[:3, 3])
     assert type(answer[0]) is np.float64
-    assert told("origins-1", answer) == (
+    assert told("origin_B_in_A:form", answer) == (
         True,
         "origin_B_in_A: the form is right (the value is checked by the autograder)",
     )
-    assert told("origins-3", answer)[0]
-    assert told("origins-3", tuple(answer))[0] and told("origins-3", T_AB[:3, 3])[0]
-    passed, message = told("origins-3", list(np.linalg.inv(T_AB)[:3, 3]))  # the inverse's p
+    assert told("origin_B_in_A:hidden", answer)[0]
+    assert (
+        told("origin_B_in_A:hidden", tuple(answer))[0]
+        and told("origin_B_in_A:hidden", T_AB[:3, 3])[0]
+    )
+    passed, message = told(
+        "origin_B_in_A:hidden", list(np.linalg.inv(T_AB)[:3, 3])
+    )  # the inverse's p
     assert not passed and "likely mistake (inverse taken)" in message
     assert "should be" not in message and "numpy array" not in message
 
 
 def test_numpy_integers_are_counts_and_a_bool_is_not():
-    assert told("mobile_dof-1", np.int64(3))[0] and told("mobile_dof-5", np.int64(3))[0]
-    assert told("mobile_dof-5", np.float64(3.0))[0] and told("mobile_dof-5", np.array(3))[0]
-    assert told("ik_solutions-1", [np.int64(2), np.int64(1), np.int64(0)])[0]
-    passed, message = told("mobile_dof-5", np.int64(2))  # the motors counted
+    assert told("dof_epuck:form", np.int64(3))[0] and told("dof_epuck:hidden", np.int64(3))[0]
+    assert told("dof_epuck:hidden", np.float64(3.0))[0] and told("dof_epuck:hidden", np.array(3))[0]
+    assert told("ik_solutions_practice", [np.int64(2), np.int64(1), np.int64(0)])[0]
+    passed, message = told("dof_epuck:hidden", np.int64(2))  # the motors counted
     assert not passed and "likely mistake (ways to drive it counted)" in message
-    assert told("mobile_dof-1", True) == (
+    assert told("dof_epuck:form", True) == (
         False,
         "dof_epuck: should be a whole number from 0 to "
         "20; you gave True: True and False are not "
         "numbers here",
     )
-    assert not told("mobile_dof-5", True)[0] and not told("mobile_dof-5", np.True_)[0]
-    assert told("mobile_dof-1", [np.int64(3)])[1].endswith(
+    assert not told("dof_epuck:hidden", True)[0] and not told("dof_epuck:hidden", np.True_)[0]
+    assert told("dof_epuck:form", [np.int64(3)])[1].endswith(
         "you gave a list of 1 number: write the number alone"
     )
-    assert told("mobile_dof-1", 2.5)[1].endswith("you gave 2.5")
-    assert told("mobile_dof-1", 25)[1].endswith("from 0 to 20; you gave 25")
-    assert told("mobile_dof-1", "3")[1].endswith(
+    assert told("dof_epuck:form", 2.5)[1].endswith("you gave 2.5")
+    assert told("dof_epuck:form", 25)[1].endswith("from 0 to 20; you gave 25")
+    assert told("dof_epuck:form", "3")[1].endswith(
         "you gave the text '3': write numbers without quotes"
     )
 
@@ -217,45 +229,51 @@ def test_a_tuple_from_wheel_speeds_is_two_numbers_and_its_real_error_is_told():
     v, radius = 0.1, 0.2
     right = wheel_speeds(v, v / radius, 0.0205, 0.052)
     assert type(right) is tuple and type(right[0]) is np.float64
-    assert told("circle_wheels-1", right)[0]
-    assert told("circle_wheels-1", tuple(np.atleast_1d(w)[0] for w in right))[0]
-    assert told("circle_wheels-1", (np.asarray(right[0]), np.asarray(right[1])))[0]  # 0-d arrays
+    assert told("circle_wheels_practice", right)[0]
+    assert told("circle_wheels_practice", tuple(np.atleast_1d(w)[0] for w in right))[0]
+    assert told("circle_wheels_practice", (np.asarray(right[0]), np.asarray(right[1])))[
+        0
+    ]  # 0-d arrays
     millimetres = wheel_speeds(v, v / radius, 20.5, 52)  # r and d in mm, v in m/s
-    passed, message = told("circle_wheels-1", millimetres)
-    assert not passed and message == "circle_wheels: [-0.629268, 0.639024] is not the answer"
-    passed, message = told("circle_wheels-1", wheel_speeds(v, v * radius, 0.0205, 0.052))
+    passed, message = told("circle_wheels_practice", millimetres)
+    assert (
+        not passed and message == "circle_wheels_practice: [-0.629268, 0.639024] is not the answer"
+    )
+    passed, message = told("circle_wheels_practice", wheel_speeds(v, v * radius, 0.0205, 0.052))
     assert not passed and "likely mistake (omega = v R)" in message
     cw = wheel_speeds(0.05, -0.05 / 0.5, 20.5, 52)
-    assert told("circle_wheels-2", cw)[0]  # the public case checks the form only: it is right
-    assert not told("circle_wheels-3", cw)[0]
-    assert told("circle_wheels-3", wheel_speeds(0.05, -0.05 / 0.5, 0.0205, 0.052))[0]
+    assert told("circle_wheels_cw:form", cw)[0]  # the public case checks the form only: it is right
+    assert not told("circle_wheels_cw:hidden", cw)[0]
+    assert told("circle_wheels_cw:hidden", wheel_speeds(0.05, -0.05 / 0.5, 0.0205, 0.052))[0]
 
 
 def test_a_refusal_says_what_to_change():
-    assert told("circle_wheels-2", (2.5659, 2.3122, 1.0)) == (
+    assert told("circle_wheels_cw:form", (2.5659, 2.3122, 1.0)) == (
         False,
         "circle_wheels_cw: should be a list of 2 numbers, e.g. [0.5, -0.3]; you gave 3 "
         "numbers: [2.5659, 2.3122, 1]",
     )
-    assert told("circle_wheels-2", 2.5659)[1].endswith("you gave the single number 2.5659")
-    assert told("circle_wheels-2", [2.5659, True])[1].endswith(
+    assert told("circle_wheels_cw:form", 2.5659)[1].endswith("you gave the single number 2.5659")
+    assert told("circle_wheels_cw:form", [2.5659, True])[1].endswith(
         "you gave a list whose item 1 is True: True and False are not numbers here"
     )
-    assert told("circle_wheels-2", [2.5659, None])[1].endswith(
+    assert told("circle_wheels_cw:form", [2.5659, None])[1].endswith(
         "you gave a list whose item 1 is None, not a number"
     )
-    assert told("circle_wheels-2", {2.5659, 2.3122})[1].endswith(
+    assert told("circle_wheels_cw:form", {2.5659, 2.3122})[1].endswith(
         "you gave a set: a set has no order, write a list [...] instead"
     )
-    assert told("circle_wheels-2", (np.array([2.5]), np.array([2.3])))[1].endswith(
+    assert told("circle_wheels_cw:form", (np.array([2.5]), np.array([2.3])))[1].endswith(
         "you gave an array of shape (2, 1): flatten it with np.ravel(...)"
     )
-    assert told("circle_wheels-2", [2.5, np.nan])[1] == (
+    assert told("circle_wheels_cw:form", [2.5, np.nan])[1] == (
         "circle_wheels_cw: contains NaN or infinity: [2.5, nan]; give finite numbers"
     )
-    assert told("R_AB_drawn-1", [[0, 0, -1], [-1, 0, 0], [0, 1, 0]])[0]  # rows as lists
-    assert told("R_AB_drawn-1", np.zeros(9))[1].endswith("reshape it with np.reshape(..., (3, 3))")
-    assert "put the options in a set, e.g. {'B'}" in told("dof-2", "B")[1]
+    assert told("R_AB_drawn:form", [[0, 0, -1], [-1, 0, 0], [0, 1, 0]])[0]  # rows as lists
+    assert told("R_AB_drawn:form", np.zeros(9))[1].endswith(
+        "reshape it with np.reshape(..., (3, 3))"
+    )
+    assert "put the options in a set, e.g. {'B'}" in told("redundant:form", "B")[1]
 
 
 def numeric_forms(value):
@@ -499,3 +517,104 @@ def test_otter_gives_the_same_scores_on_wrong_values(tmp_path, build_dir):
         if "score" in t
     }
     assert ours == theirs
+
+
+# --------------------------------------------------------------------------- practice attempts
+# tests/corpus/values/<assignment>/: realistic first attempts at the practice instances, each
+# with the lines ``# expect:`` of what grader.check must say to it (issue 23: "what the student
+# wrote, what the check says").
+
+VALUE_CORPUS = ROOT / "tests" / "corpus" / "values"
+ATTEMPTS = sorted(VALUE_CORPUS.glob("*/*.py"))
+
+
+def attempt(path):
+    """(expected phrases, the variables it assigns) of a corpus file of practice attempts."""
+    text = path.read_text()
+    first = text.splitlines()[0]
+    assert first.startswith("# ") and len(first) > 10, f"{path}: no description line"
+    expect = [l.split(":", 1)[1].strip() for l in text.splitlines() if l.startswith("# expect:")]
+    assert expect, f"{path}: no '# expect:' line"
+    namespace = {}
+    exec(compile(text, str(path), "exec"), namespace)
+    variables = {
+        c["function"]: namespace[c["function"]]
+        for q in ASSIGNMENTS[path.parent.name].value_questions
+        for c in all_cases(path.parent.name)[q]
+        if c["function"] in namespace
+    }
+    assert variables, f"{path} assigns no variable of {path.parent.name}"
+    return expect, variables
+
+
+def practice_cases(name, variables):
+    return [
+        c
+        for q in ASSIGNMENTS[name].value_questions
+        for c in all_cases(name)[q]
+        if c.get("practice") and c["function"] in variables
+    ]
+
+
+def test_every_practice_instance_has_an_attempt_in_the_corpus():
+    tried = {v for path in ATTEMPTS for v in attempt(path)[1]}
+    practices = {
+        c["function"]
+        for a in ASSIGNMENTS
+        for q in ASSIGNMENTS[a].value_questions
+        for c in all_cases(a)[q]
+        if c.get("practice")
+    }
+    assert practices - tried == set()
+
+
+@pytest.mark.parametrize("path", ATTEMPTS, ids=lambda p: f"{p.parent.name}/{p.stem}")
+def test_a_practice_attempt_is_told_what_is_wrong(path):
+    """grader.check's own loop (the public cases) fails the attempt and says what the file
+    expects; the reference's practice answer passes the same cases."""
+    expect, variables = attempt(path)
+    cases = practice_cases(path.parent.name, variables)
+    with pytest.raises(AssertionError) as err:
+        check_cases(variables, cases, REFERENCE)
+    for phrase in expect:
+        assert phrase in str(err.value), (phrase, str(err.value))
+    check_cases(master_answers(path.parent.name), cases, REFERENCE)
+
+
+@pytest.mark.parametrize("name", sorted({p.parent.name for p in ATTEMPTS}))
+def test_the_batch_grader_tells_the_practice_attempts_the_same(tmp_path, name):
+    """Each attempt appended to the correct notebook: the batch grader's feedback says the same,
+    and only the public test of its question fails (the practice and the forms checked with it:
+    the hidden graded answers keep their points)."""
+    correct = json.loads(
+        (ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text()
+    )
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    paths = sorted((VALUE_CORPUS / name).glob("*.py"))
+    for path in paths:
+        nb = json.loads(json.dumps(correct))
+        nb["cells"].append(
+            {
+                "cell_type": "code",
+                "metadata": {},
+                "outputs": [],
+                "execution_count": None,
+                "source": path.read_text(),
+            }
+        )
+        (subs / f"{path.stem}.ipynb").write_text(json.dumps(nb))
+    run = batch.grade(name, [subs], tmp_path / "out", jobs=2, progress=False, summary=False)
+    entries = {Path(e["submission"]).stem: e for e in run.entries}
+    for path in paths:
+        entry = entries[path.stem]
+        assert entry["status"] == "graded", entry["detail"]
+        feedback = (tmp_path / "out" / "feedback" / f"{path.stem}.ipynb.md").read_text()
+        for phrase in attempt(path)[0]:
+            assert phrase in feedback, (path.name, phrase)
+        lost = {q: entry["possible_q"][q] - s for q, s in entry["scores"].items()}
+        public = {
+            q: sum(c["points"] for c in all_cases(name)[q] if not c["hidden"])
+            for q in {c["id"].rsplit("-", 1)[0] for c in practice_cases(name, attempt(path)[1])}
+        }
+        assert {q: v for q, v in lost.items() if v} == public, path.name

@@ -685,24 +685,39 @@ ROBOTS = {  # (robot DoF, task DoF, task DoF counting position only)
 """The robot-and-task pairs of the redundant question."""
 
 
+ROBOTS_PRACTICE = {  # the same, for its practice (redundant_practice)
+    "G": (4, 3, 2),  # planar 4R arm: tip position and orientation in the plane
+    "H": (2, 3, 2),  # planar 2R arm: tip position and orientation in the plane
+    "I": (3, 3, 3),  # 3R arm in space: tip at a point in space
+    "J": (7, 3, 3),  # 7R arm: tip at a point in space, any orientation
+    "K": (5, 6, 3),  # 5R arm: gripper pose in space
+}
+
+
 DOF_HUMAN_ARM = 3 + 1 + 3
 """Shoulder (ball joint) 3, elbow 1, forearm twist and wrist 3: the chapter's count."""
 
 
+def _redundant(robots):
+    return {k for k, (n, task, _) in robots.items() if n > task}
+
+
 def _dof(cases):
+    practice = ROBOTS_PRACTICE
+    cases.practice("redundant_practice", _redundant(practice), practice, "redundant")
     cases.value(PUBLIC, "dof_human_arm", None, form={"type": "count", "low": 0, "high": 50})
     cases.value(PUBLIC, "redundant", None, form={"type": "choices", "options": sorted(ROBOTS)})
     cases.value("human", "dof_human_arm", DOF_HUMAN_ARM, points=3)
     cases.value(
         "redundant",
         "redundant",
-        {k for k, (n, task, _) in ROBOTS.items() if n > task},
+        _redundant(ROBOTS),
         ROBOTS,
         points=8,
     )
 
 
-IK_EXAMPLE = (np.array([1.2, 1.6, 0.1]), np.array([0.5, 0.0, 0.2]))
+IK_PRACTICE = (np.array([1.2, 1.6, 0.1]), np.array([0.5, 0.0, 0.2]))
 
 
 IK_TARGETS = (
@@ -729,13 +744,8 @@ def _ik_count(px, py):
 
 
 def _ik_solutions(cases):
-    cases.value(
-        PUBLIC,
-        "ik_solutions_example",
-        _ik_count(*IK_EXAMPLE),
-        (*IK_EXAMPLE, L1, L2),
-        mistakes="ik_solutions",
-        points=2,
+    cases.practice(
+        "ik_solutions_practice", _ik_count(*IK_PRACTICE), (*IK_PRACTICE, L1, L2), "ik_solutions"
     )
     cases.value(
         PUBLIC, "ik_solutions", None, form={"type": "numbers", "length": len(IK_TARGETS[0])}
@@ -754,6 +764,16 @@ ARMS = {  # (arm, first joint's value, second joint's value) of the singular que
 }
 """The configurations of the singular question: the 2R arm (l1 = 1, l2 = 0.6) at (q1, q2), and
 the RP arm at (q1, d), whose tip is at (d cos q1, d sin q1)."""
+
+
+ARMS_PRACTICE = {  # the same, for its practice (singular_practice)
+    "H": ("2R", 0.5, -np.pi),
+    "I": ("2R", 0.0, 0.3),
+    "J": ("2R", np.pi / 2, np.pi / 2),
+    "K": ("RP", 0.0, 0.3),
+    "L": ("RP", 2.0, 0.0),
+    "M": ("2R", 1.0, -2 * np.pi),
+}
 
 
 def _rp_jacobian(q1, d):
@@ -778,6 +798,8 @@ def _is_singular(arm, a, b):
 
 
 def _singular(cases):
+    practice = {k for k, arm in ARMS_PRACTICE.items() if _is_singular(*arm)}
+    cases.practice("singular_practice", practice, ARMS_PRACTICE, "singular")
     cases.value(PUBLIC, "singular", None, form={"type": "choices", "options": sorted(ARMS)})
     cases.value(
         "singular", "singular", {k for k, arm in ARMS.items() if _is_singular(*arm)}, ARMS, points=8
@@ -791,9 +813,20 @@ RATES_AT = {"rates_bent": (0.2, 1.6), "rates_near": (0.2, 0.05)}
 """Tip velocity (m/s) and configurations (q1, q2) of the joint_rates question (arm L1, L2)."""
 
 
+RATES_PRACTICE = (0.5, 1.0, L1, L2, (0.1, 0.0))
+"""Its practice: (q1, q2, l1, l2, tip velocity)."""
+
+
 def _joint_rates(cases):
     from solutions import arm2r
 
+    cases.practice(
+        "rates_practice",
+        arm2r.joint_rates_2r(*RATES_PRACTICE),
+        RATES_PRACTICE,
+        "joint_rates",
+        dict(TOLERANCE_HAND),
+    )
     for variable in RATES_AT:
         cases.value(PUBLIC, variable, None, form={"type": "numbers", "length": 2})
     for variable, q in RATES_AT.items():
@@ -818,9 +851,17 @@ MECHANISMS = {  # (space, bodies with the ground, joints) of the mobility questi
 """The mechanisms of the mobility question, in the order of its list."""
 
 
+MECHANISMS_PRACTICE = {  # the same, for its practice (mobility_practice)
+    "six-bar": ("planar", 6, "R" * 7),
+    "3-RPS": ("spatial", 8, "RPS" * 3),
+}
+
+
 def _mobility(cases):
     from solutions.mobility import grubler
 
+    practice = list(MECHANISMS_PRACTICE.values())
+    cases.practice("mobility_practice", [grubler(*m) for m in practice], practice, "mobility")
     cases.value(PUBLIC, "mobility", None, form={"type": "numbers", "length": len(MECHANISMS)})
     cases.value(
         "mobility",
@@ -846,10 +887,16 @@ ASSIGNMENT = Assignment(
             mistakes=MISTAKES,
         ),
         function("ik_2r", _ik_2r, components=("q1", "q2"), per_case=ik_residual, mistakes=MISTAKES),
-        values("dof", ["dof_human_arm", "redundant"], _dof, mistakes=MISTAKES),
+        values(
+            "dof",
+            ["redundant_practice", "dof_human_arm", "redundant"],
+            _dof,
+            MISTAKES,
+            ["dof_human_arm", "redundant"],
+        ),
         values(
             "ik_solutions",
-            ["ik_solutions_example", "ik_solutions"],
+            ["ik_solutions_practice", "ik_solutions"],
             _ik_solutions,
             mistakes=MISTAKES,
         ),
@@ -870,8 +917,14 @@ ASSIGNMENT = Assignment(
             asks="apply",
             mistakes=MISTAKES,
         ),
-        values("singular", ["singular"], _singular, mistakes=MISTAKES),
-        values("joint_rates", list(RATES), _joint_rates, mistakes=MISTAKES, keys=("joint_rates",)),
-        values("mobility", ["mobility"], _mobility, mistakes=MISTAKES),
+        values("singular", ["singular_practice", "singular"], _singular, MISTAKES, ["singular"]),
+        values(
+            "joint_rates",
+            ["rates_practice", *RATES],
+            _joint_rates,
+            mistakes=MISTAKES,
+            keys=("joint_rates",),
+        ),
+        values("mobility", ["mobility_practice", "mobility"], _mobility, MISTAKES, ["mobility"]),
     ),
 )

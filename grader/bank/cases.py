@@ -84,6 +84,15 @@ class Cases:
         case["group"] = group
         self.cases.append(case)
 
+    def practice(self, variable, expect, data, mistakes, compare=None):
+        """A practice case: ``variable`` holds the answer to a second instance of the question
+        (its ``data``: other numbers, another drawing or option set), checked in the notebook
+        against ``expect``, the mistakes of the graded variable ``mistakes`` worked out on ``data``
+        and named when the answer shows one. Worth a requirement's points: its answer is public.
+        """
+        self.value(PUBLIC, variable, expect, data, mistakes=mistakes, compare=compare)
+        self.cases[-1]["practice"] = True
+
     def angles(self, n=None, low=-np.pi, high=np.pi):
         """``n`` random angles (one float for None) in [low, high)."""
         return self.rng.uniform(low, high, n)

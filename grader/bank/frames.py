@@ -171,8 +171,9 @@ def _to_coords(cases):
 # Questions whose answer is a number, a choice or a set of choices, not a function. Each builder
 # computes its answer from the reference (or, for a definition, from the data that the prompt
 # shows) and its wrong answers from the question's mistakes. A public case either checks
-# the value (the answer is then in the student's files: practice) or only the form (the value is
-# checked by the hidden cases alone, and no student file holds it).
+# the value of a practice instance (other numbers: its answer is in the student's files, so it is
+# worth a requirement's points) or only the form (the graded value is checked by the hidden cases
+# alone, and no student file holds it).
 
 FRAMES = {  # the axes x, y, z of a frame {B} written in {A}, as the columns of a matrix
     "A": np.eye(3),
@@ -186,9 +187,24 @@ FRAMES = {  # the axes x, y, z of a frame {B} written in {A}, as the columns of 
 """The axis triples of the right_handed question (column j: axis j of {B} in {A})."""
 
 
+FRAMES_PRACTICE = {  # the same, for its practice (right_handed_practice)
+    "H": np.array([[0.0, 0, 1], [0, 1, 0], [1, 0, 0]]),
+    "I": np.array([[0.0, 0, 1], [1, 0, 0], [0, 1, 0]]),
+    "J": np.array([[0.8, 0, -0.6], [0, 1, 0], [0.6, 0, 0.8]]),
+    "K": np.diag([2.0, 2.0, 4.0]),
+    "L": np.array([[1.0, 0.8, 0], [0, 0.6, 0], [0, 0, 1]]),
+}
+
+
+def _frames(options):
+    return {k for k, M in options.items() if rotations.is_rotation(M)}
+
+
 def _right_handed(cases):
-    answer = {k for k, M in FRAMES.items() if rotations.is_rotation(M)}
-    cases.value(PUBLIC, "right_handed", answer, FRAMES, points=9)
+    practice = FRAMES_PRACTICE
+    cases.practice("right_handed_practice", _frames(practice), practice, "right_handed")
+    cases.value(PUBLIC, "right_handed", None, form={"type": "choices", "options": sorted(FRAMES)})
+    cases.value("right_handed", "right_handed", _frames(FRAMES), FRAMES, points=9)
 
 
 ASSIGNMENT = Assignment(
@@ -198,6 +214,12 @@ ASSIGNMENT = Assignment(
     (
         function("from_coords", _from_coords, mistakes=MISTAKES),
         function("to_coords", _to_coords, mistakes=MISTAKES),
-        values("right_handed", ["right_handed"], _right_handed, mistakes=MISTAKES),
+        values(
+            "right_handed",
+            ["right_handed_practice", "right_handed"],
+            _right_handed,
+            MISTAKES,
+            ["right_handed"],
+        ),
     ),
 )

@@ -843,12 +843,26 @@ CONSTRAINTS = {  # what kind of constraint each option of the holonomic question
 integrate to an equation on positions and angles."""
 
 
+CONSTRAINTS_PRACTICE = {  # the same, for its practice (holonomic_practice)
+    "G": "position",  # pendulum bob on a rigid rod of length l: x^2 + y^2 = l^2
+    "H": "nonintegrable",  # ice skate: no sideways motion, -x_dot sin(theta) + y_dot cos(theta) = 0
+    "I": "integrable",  # cart on a straight rail along x: y_dot = 0
+    "J": "integrable",  # two gears in mesh: r1 theta1_dot = r2 theta2_dot
+}
+
+
+def _holonomic_letters(constraints):
+    return {k for k, v in constraints.items() if v != "nonintegrable"}
+
+
 def _holonomic(cases):
+    practice = CONSTRAINTS_PRACTICE
+    cases.practice("holonomic_practice", _holonomic_letters(practice), practice, "holonomic")
     cases.value(PUBLIC, "holonomic", None, form={"type": "choices", "options": sorted(CONSTRAINTS)})
     cases.value(
         "holonomic",
         "holonomic",
-        {k for k, v in CONSTRAINTS.items() if v != "nonintegrable"},
+        _holonomic_letters(CONSTRAINTS),
         CONSTRAINTS,
         points=9,
     )
@@ -864,7 +878,7 @@ def _mobile_dof(cases):
         cases.value(robot, f"controls_{robot}", 2, mistakes="dof_control", points=2)
 
 
-CIRCLE_EXAMPLE = (0.2, 0.1)
+CIRCLE_PRACTICE = (0.2, 0.1)
 
 
 CIRCLE_HIDDEN = (-0.5, 0.05)
@@ -885,21 +899,20 @@ def _wheels_for(radius, v):
 
 
 def _circle_wheels(cases):
-    for variable, (radius, v), group, points in (
-        ("circle_wheels", CIRCLE_EXAMPLE, PUBLIC, 2),
-        ("circle_wheels_cw", CIRCLE_HIDDEN, "cw", 4),
-    ):
-        if group != PUBLIC:
-            cases.value(PUBLIC, variable, None, form={"type": "numbers", "length": 2})
-        cases.value(
-            group,
-            variable,
-            _wheels_for(radius, v),
-            (v, v / radius, R_E, D_E),
-            mistakes="circle_wheels",
-            points=points,
-            compare=dict(TOLERANCE_HAND),
-        )
+    (radius, v), hand = CIRCLE_PRACTICE, dict(TOLERANCE_HAND)
+    data = (v, v / radius, R_E, D_E)
+    cases.practice("circle_wheels_practice", _wheels_for(radius, v), data, "circle_wheels", hand)
+    radius, v = CIRCLE_HIDDEN
+    cases.value(PUBLIC, "circle_wheels_cw", None, form={"type": "numbers", "length": 2})
+    cases.value(
+        "cw",
+        "circle_wheels_cw",
+        _wheels_for(radius, v),
+        (v, v / radius, R_E, D_E),
+        mistakes="circle_wheels",
+        points=4,
+        compare=hand,
+    )
 
 
 L_TRICYCLE = 0.4
@@ -981,9 +994,21 @@ TRICYCLE_L = 0.5
 segment, from the pose (0, 0, 0), wheelbase 0.5 m."""
 
 
+TRICYCLE_PRACTICE = ((0.5, 0.0, 1.0), (0.5, np.pi / 2, 2.0), (0.5, 0.0, 1.0))
+"""Its practice, on the same tricycle."""
+
+
 def _tricycle_trace(cases):
-    cases.value(PUBLIC, "tricycle_trace", None, form={"type": "numbers", "length": 3})
     from solutions.steered import tricycle_trace
+
+    cases.practice(
+        "tricycle_trace_practice",
+        tricycle_trace(TRICYCLE_PRACTICE, TRICYCLE_L)[-1],
+        (TRICYCLE_PRACTICE, TRICYCLE_L),
+        "tricycle_trace",
+        dict(TOLERANCE_HAND, angle_index=[2]),
+    )
+    cases.value(PUBLIC, "tricycle_trace", None, form={"type": "numbers", "length": 3})
 
     cases.value(
         "tricycle_trace",
@@ -1152,13 +1177,16 @@ ASSIGNMENT = Assignment(
             mistakes=MISTAKES,
             keys=("dof_pose", "dof_control"),
         ),
-        values("holonomic", ["holonomic"], _holonomic, mistakes=MISTAKES),
+        values(
+            "holonomic", ["holonomic_practice", "holonomic"], _holonomic, MISTAKES, ["holonomic"]
+        ),
         function("wheel_speeds", _wheel_speeds, item_ndim=0, mistakes=MISTAKES),
         values(
             "circle_wheels",
-            ["circle_wheels", "circle_wheels_cw"],
+            ["circle_wheels_practice", "circle_wheels_cw"],
             _circle_wheels,
-            mistakes=MISTAKES,
+            MISTAKES,
+            ["circle_wheels"],
         ),
         function("odometry_from_ticks", _odometry_from_ticks, HEADING, mistakes=MISTAKES),
         function("calibrate_drive", _calibrate_drive, item_ndim=0, mistakes=MISTAKES),
@@ -1170,7 +1198,13 @@ ASSIGNMENT = Assignment(
             asks="apply",
             mistakes=MISTAKES,
         ),
-        values("tricycle_trace", ["tricycle_trace"], _tricycle_trace, mistakes=MISTAKES),
+        values(
+            "tricycle_trace",
+            ["tricycle_trace_practice", "tricycle_trace"],
+            _tricycle_trace,
+            MISTAKES,
+            ["tricycle_trace"],
+        ),
         values(
             "tricycle_constraints",
             ["tricycle_constraints", "tricycle_holonomic"],

@@ -3,7 +3,7 @@ its feedback names and what the instant check verifies (README's questions table
 
 >>> q = summary("arm2r")["ik_solutions"]
 >>> q.kind, q.names, q.instant
-('value', ('ik_solutions_example', 'ik_solutions'), 'value (example) + form')
+('value', ('ik_solutions_practice', 'ik_solutions'), 'practice + form')
 >>> "other elbow" in summary("arm2r")["ik_2r"].misconceptions
 True
 """
@@ -37,14 +37,15 @@ class Summary:
 
 
 def _instant(cases):
-    """What the public cases (``grader.check``) verify: the values, or only the form."""
+    """What the public cases (``grader.check``) verify: the values, only the form, or the value
+    of a practice instance and the form of the graded answers."""
     public = [c for c in cases if not c["hidden"]]
     if public[0].get("kind") != "value":
         return "value (public inputs)"
     forms = {c["function"]: c["compare"]["how"] == "form" for c in public}
     if not any(forms.values()):
         return "value"
-    return "form" if all(forms.values()) else "value (example) + form"
+    return "form" if all(forms.values()) else "practice + form"
 
 
 def summary(assignment):

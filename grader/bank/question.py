@@ -201,16 +201,24 @@ def is_requirement(case):
     )
 
 
+def is_practice(case):
+    """True for a practice case: a second instance of a value question (other numbers, another
+    drawing or option set) whose answer the public check tells, so that the student learns from it
+    before the hidden instance is graded (:meth:`grader.bank.cases.Cases.practice`)."""
+    return bool(case.get("practice"))
+
+
 def points(q, case):
     """The points of ``case`` of question ``q``: its builder's points times :data:`WEIGHT`, at most
-    :data:`REQUIREMENT_POINTS` for a requirement, in quarters of a point (at least one quarter).
+    :data:`REQUIREMENT_POINTS` for a requirement or a practice case (the check tells its answer),
+    in quarters of a point (at least one quarter).
 
     >>> points(function("rot2d", None), {"group": "random", "points": 1,
     ...        "expect": {"kind": "array"}, "compare": {"how": "allclose"}})
     0.25
     """
     value = float(case["points"]) * WEIGHT[q.asks]
-    if is_requirement(case):
+    if is_requirement(case) or is_practice(case):
         value = min(value, REQUIREMENT_POINTS)
     value = max(0.25, round(value * 4) / 4)
     return int(value) if value.is_integer() else value

@@ -384,7 +384,13 @@ R_AB_DRAWN = np.array([[0.0, 0, -1], [-1, 0, 0], [0, 1, 0]])
 """^A_B R of the question R_AB_drawn: x_B = -y_A, y_B = z_A (given), z_B = x_B × y_B = -x_A."""
 
 
+R_AB_PRACTICE = np.array([[0.0, 0, -1], [1, 0, 0], [0, -1, 0]])
+"""^A_B R of its practice: x_B = y_A, y_B = -z_A (given), z_B = x_B × y_B = -x_A."""
+
+
 def _R_AB_drawn(cases):
+    practice = rotations.rotation_from_axes(np.eye(3), R_AB_PRACTICE.T)
+    cases.practice("R_AB_practice", practice, practice, "R_AB_drawn", dict(TOLERANCE_HAND))
     answer = rotations.rotation_from_axes(np.eye(3), R_AB_DRAWN.T)  # rows: B's axes in A
     cases.value(PUBLIC, "R_AB_drawn", answer, form={"type": "matrix", "shape": [3, 3]})
     cases.value("value", "R_AB_drawn", answer, answer, points=8, compare=dict(TOLERANCE_HAND))
@@ -394,7 +400,18 @@ SEQUENCE = (("moving", "x", np.pi / 2), ("moving", "z", np.pi), ("fixed", "y", n
 """The turns of the sequence question, in order: (axes, axis, angle), starting from {S}."""
 
 
+SEQUENCE_PRACTICE = (("moving", "y", np.pi / 2), ("fixed", "z", np.pi / 2), ("moving", "x", np.pi))
+"""The turns of its practice."""
+
+
 def _sequence(cases):
+    cases.practice(
+        "R_sequence_practice",
+        rotations.turn_sequence(SEQUENCE_PRACTICE),
+        SEQUENCE_PRACTICE,
+        "R_sequence",
+        dict(TOLERANCE_HAND),
+    )
     cases.value(PUBLIC, "R_sequence", None, form={"type": "matrix", "shape": [3, 3]})
     cases.value(
         "R_sequence",
@@ -413,6 +430,10 @@ RPY_LOCKED = rotations.rpy(0.3, -np.pi / 2, 0.9)
 """The matrices of the rpy_angles question (the prompt prints them to 6 decimals)."""
 
 
+RPY_PRACTICE = rotations.rpy(2.6, 0.3, -2.2)
+"""The matrix of its practice (roll and yaw beyond ±90°, where atan loses the quadrant)."""
+
+
 GIMBAL_OPTIONS = {
     "A": "the roll alone",
     "B": "the yaw alone",
@@ -424,6 +445,10 @@ GIMBAL_OPTIONS = {
 
 
 def _rpy_angles(cases):
+    angles = dict(TOLERANCE_HAND, angle_index=[0, 1, 2])
+    cases.practice(
+        "rpy_practice", rotations.rpy_angles(RPY_PRACTICE), RPY_PRACTICE, "rpy_R1", angles
+    )
     cases.value(PUBLIC, "rpy_R1", None, form={"type": "numbers", "length": 3})
     cases.value(
         PUBLIC,
@@ -438,7 +463,7 @@ def _rpy_angles(cases):
         rotations.rpy_angles(RPY_R1),
         RPY_R1,
         points=5,
-        compare=dict(TOLERANCE_HAND, angle_index=[0, 1, 2]),
+        compare=angles,
     )
     cases.value("gimbal_determined", "gimbal_determined", "C", GIMBAL_OPTIONS, points=3)
     cases.value(
@@ -455,7 +480,15 @@ AXIS_ANGLE_R3 = rotations.rodrigues(np.array([2.0, -3.0, 6.0]) / 7, 2.1)
 """The matrix of the axis_angle_of question (printed to 6 decimals in the prompt)."""
 
 
+AXIS_ANGLE_PRACTICE = rotations.rodrigues(np.array([6.0, 2.0, -3.0]) / 7, 1.3)
+"""The matrix of its practice."""
+
+
 def _axis_angle_of(cases):
+    axis, angle = rotations.axis_angle(AXIS_ANGLE_PRACTICE)
+    hand = dict(TOLERANCE_HAND)
+    cases.practice("angle_practice", float(angle), AXIS_ANGLE_PRACTICE, "angle_R3", hand)
+    cases.practice("axis_practice", axis, AXIS_ANGLE_PRACTICE, "axis_R3", hand)
     cases.value(PUBLIC, "angle_R3", None, form={"type": "number"})
     cases.value(PUBLIC, "axis_R3", None, form={"type": "numbers", "length": 3})
     axis, angle = rotations.axis_angle(AXIS_ANGLE_R3)
@@ -551,14 +584,29 @@ ASSIGNMENT = Assignment(
         function("is_rotation", _is_rotation, {"how": "exact"}, item_ndim=0, mistakes=MISTAKES),
         function("compose", _compose, item_ndim=2, mistakes=MISTAKES),
         function("invert_rotation", _invert_rotation, item_ndim=2, mistakes=MISTAKES),
-        values("R_AB_drawn", ["R_AB_drawn"], _R_AB_drawn, mistakes=MISTAKES),
-        values("sequence", ["R_sequence"], _sequence, mistakes=MISTAKES),
+        values(
+            "R_AB_drawn", ["R_AB_practice", "R_AB_drawn"], _R_AB_drawn, MISTAKES, ["R_AB_drawn"]
+        ),
+        values(
+            "sequence",
+            ["R_sequence_practice", "R_sequence"],
+            _sequence,
+            MISTAKES,
+            ["R_sequence"],
+        ),
         values(
             "rpy_angles",
-            ["rpy_R1", "gimbal_determined", "gimbal_value"],
+            ["rpy_practice", "rpy_R1", "gimbal_determined", "gimbal_value"],
             _rpy_angles,
-            mistakes=MISTAKES,
+            MISTAKES,
+            ["rpy_R1", "gimbal_determined", "gimbal_value"],
         ),
-        values("axis_angle_of", ["angle_R3", "axis_R3"], _axis_angle_of, mistakes=MISTAKES),
+        values(
+            "axis_angle_of",
+            ["angle_practice", "axis_practice", "angle_R3", "axis_R3"],
+            _axis_angle_of,
+            MISTAKES,
+            ["angle_R3", "axis_R3"],
+        ),
     ),
 )

@@ -415,9 +415,20 @@ T_AB_GIVEN = np.array([[0.0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, 0.5], [0, 0, 0, 
 """T_AB of the question origins (a quarter turn about z, then p = (2, 1, 0.5))."""
 
 
+T_AB_PRACTICE = np.array([[1.0, 0, 0, 1], [0, 0, -1, -2], [0, 1, 0, 3], [0, 0, 0, 1]])
+"""T_AB of its practice (a quarter turn about x, then p = (1, -2, 3))."""
+
+
 def _origins(cases):
     from solutions import transforms
 
+    for variable, origin in (
+        ("origin_B_in_A", transforms.transform_point(T_AB_PRACTICE, [0, 0, 0])),
+        ("origin_A_in_B", transforms.invert_transform(T_AB_PRACTICE)[:3, 3]),
+    ):
+        cases.practice(
+            f"{variable}_practice", origin, T_AB_PRACTICE, variable, dict(TOLERANCE_HAND)
+        )
     numbers = {"type": "numbers", "length": 3}
     cases.value(PUBLIC, "origin_B_in_A", None, form=numbers)
     cases.value(PUBLIC, "origin_A_in_B", None, form=numbers)
@@ -554,7 +565,18 @@ ASSIGNMENT = Assignment(
         function("invert_transform", _invert_transform, item_ndim=2, mistakes=MISTAKES),
         function("camera_to_world", _camera_to_world, mistakes=MISTAKES),
         function("world_to_camera", _world_to_camera, mistakes=MISTAKES),
-        values("origins", ["origin_B_in_A", "origin_A_in_B"], _origins, mistakes=MISTAKES),
+        values(
+            "origins",
+            [
+                "origin_B_in_A_practice",
+                "origin_A_in_B_practice",
+                "origin_B_in_A",
+                "origin_A_in_B",
+            ],
+            _origins,
+            MISTAKES,
+            ["origin_B_in_A", "origin_A_in_B"],
+        ),
         function("fk_scara", _fk_scara, item_ndim=2, module=scara, asks="apply", mistakes=MISTAKES),
     ),
 )

@@ -40,6 +40,7 @@ from kinlab.checks import counted, groups, hidden_checks, joined
 from .. import ROOT
 from ..bank import ASSIGNMENTS, all_cases, assignment
 from ..bank.cases import write_cases
+from ..bank.question import is_practice
 
 KINLAB = ROOT / "book" / "kinlab"
 SOLUTIONS = ROOT / "solutions"
@@ -84,15 +85,19 @@ def pass_note(cases):
     'passed the 5 public cases; the hidden tests also check random inputs, edge cases, batches and
     bad input (ValueError)'
     >>> pass_note(all_cases("odometry")["circle_wheels"])  # doctest: +NORMALIZE_WHITESPACE
-    'the value of circle_wheels_cw is not checked here, only its form; passed the 2 public cases;
-    the hidden tests also check the value of circle_wheels_cw (the clockwise circle)'
-    >>> pass_note(all_cases("rotations")["R_AB_drawn"])  # doctest: +NORMALIZE_WHITESPACE
-    'the value is not checked here, only its form (R_AB_drawn); the hidden tests also check the
-    value of R_AB_drawn'
+    'the value of circle_wheels_cw is not checked here, only its form; circle_wheels_practice is
+    right; the hidden tests also check the value of circle_wheels_cw (the clockwise circle)'
+    >>> pass_note(all_cases("odometry")["mobile_dof"])  # doctest: +NORMALIZE_WHITESPACE
+    'the values are not checked here, only their form (dof_epuck, controls_epuck, dof_car and
+    controls_car); the hidden tests also check the values of dof_epuck and controls_epuck (the
+    e-puck) and the values of dof_car and controls_car (the car)'
     """
     public = [c for c in cases if not c["hidden"]]
+    practice = [c["function"] for c in public if is_practice(c)]
     text = (
-        "passed the public case"
+        f"{joined(practice)} {'are' if len(practice) > 1 else 'is'} right"
+        if practice
+        else "passed the public case"
         if len(public) == 1
         else f"passed the {counted(len(public), 'public case')}"
     )

@@ -1,4 +1,4 @@
-"""The corpora (hostile and known-wrong submissions) are data, never test code: pytest
+"""The corpora (hostile submissions, known-wrong functions and values) are data, never test code: pytest
 (``--doctest-modules``) must not import them."""
 
-collect_ignore_glob = ["hostile/*", "wrong/*", "class/*"]
+collect_ignore_glob = ["hostile/*", "wrong/*", "values/*", "class/*"]
