@@ -535,6 +535,8 @@ README_EXAMPLES = (
     "odometry/wheel_speeds_rim_speeds.py",
 )
 """Corpus files whose public-case feedback the README shows, in this order."""
+README_PRACTICE = ("rotations/axes_as_rows.py", "arm2r/only_zero_and_pi.py")
+"""Practice attempts (``tests/corpus/values/``) whose feedback the README shows after them."""
 START, END = "<!-- feedback examples -->\n```\n", "```\n<!-- end of feedback examples -->"
 
 
@@ -548,6 +550,16 @@ def feedback_examples():
         assignment, names = _defined(path, namespace)
         public = [c for n in names for c in cases_of(assignment, n) if not c["hidden"]]
         blocks.append(_feedback(namespace, public).rstrip())
+    for rel in README_PRACTICE:
+        path = CORPUS.parent / "values" / rel
+        _, _, namespace = parse(path)
+        practice = [
+            c
+            for cases in all_cases(path.parent.name).values()
+            for c in cases
+            if c.get("practice") and c["function"] in namespace
+        ]
+        blocks.append(_feedback(namespace, practice).rstrip())
     return "\n\n".join(blocks) + "\n"
 
 
