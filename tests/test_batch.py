@@ -777,3 +777,28 @@ def test_a_sandbox_that_cannot_start_is_an_error_row_that_a_rerun_grades(tmp_pat
     assert {e["submission"]: e for e in again.entries}["correct.ipynb"]["total"] == POSSIBLE[
         "rotations"
     ]
+
+
+BLANK = r"not written yet|is not set"
+
+
+def test_a_blank_answer_is_told_once_per_question(tmp_path):
+    """Issue 23: a blank answer repeated "not written yet" in every group of its question (on
+    Gradescope too, which shows the same text). It is told in the first group; the later ones
+    say it in a few words; and every count agrees with its noun."""
+    blanks = tmp_path / "subs"
+    blanks.mkdir()
+    for name in bank.ASSIGNMENTS:
+        (blanks / f"{name}.ipynb").write_bytes((SAMPLES / name / "blank.ipynb").read_bytes())
+        run = grade.grade(name, [blanks / f"{name}.ipynb"], tmp_path / name, jobs=1, progress=False)
+        assert run.entries[0]["total"] == 0
+        text = (tmp_path / name / "feedback" / f"{name}.ipynb.md").read_text()
+        assert not re.search(r"\b1 (points|cases)\b", text)
+        for section in text.split("\n## ")[1:]:
+            question = bank.question(name, section.split(":", 1)[0])
+            lines = section.splitlines()
+            told = [l for l in lines if l.startswith("  ") and re.search(BLANK, l)]
+            assert len(told) == len(question.names), (question.name, told)
+            for k, line in enumerate(lines):
+                if line.startswith("- `"):
+                    assert line.endswith(", as above") or lines[k + 1] == "  ```", line

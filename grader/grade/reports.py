@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TypedDict
 
-from kinlab.checks import hidden_feedback
+from kinlab.checks import NOT_WRITTEN, counted, hidden_feedback, joined
 from kinlab.schema import text as schema_text
 
 from .scoring import STATUSES
@@ -127,20 +127,48 @@ def md_block(text, indent="  "):
     return [indent + fence, *(indent + line for line in text.splitlines()), indent + fence]
 
 
-def _group_lines(group):
+def missing(case, got):
+    """Why ``case`` failed if its function or variable is not there yet (a stub left ``...``, a
+    name no cell defines, an answer left ``...``), else None.
+
+    >>> missing({"function": "rot2d"}, {"kind": "error", "type": "NotWritten"})
+    'is not written yet'
+    >>> missing({"function": "rot2d"}, {"kind": "error", "type": "ValueError"}) is None
+    True
+    """
+    if not isinstance(got, dict):
+        return None
+    if got.get("kind") == "error" and got.get("type") == NOT_WRITTEN:
+        return "is not written yet"
+    if got.get("kind") == "error" and str(got.get("message", "")).startswith(
+        f"{case['function']} is not defined (no cell"
+    ):
+        return "is not defined"
+    if case.get("kind") == "value" and (got.get("kind") == "none" or got.get("type") == "ellipsis"):
+        return "is not set"
+    return None
+
+
+def _group_lines(group, told):
+    """The lines of one group; ``told`` holds the functions whose absence an earlier group of
+    the question has shown (a later group then says so in a few words, not in a block again)."""
     hidden = " hidden," if group.hidden else ""
-    n = f"{group.size} case{'s' * (group.size != 1)}"
-    head = f"- `{group.name}` ({num(group.points)} points,{hidden} {n})"
+    head = f"- `{group.name}` ({counted(num(group.points), 'point')},{hidden} "
+    head += f"{counted(group.size, 'case')})"
     if not group.failed:
         return [f"{head}: passed"]
     lines = [f"{head}: **failed** ({len(group.failed)} of {group.size})"]
     first = {}  # the first failing case of each function (a group may test several)
     for case, got, verdict in group.failed:
         first.setdefault(case["function"], (case, got, verdict))
+    why = {f: missing(case, got) for f, (case, got, _) in first.items()}
+    if all(why.values()) and set(why) <= told:
+        return [f"{lines[0]}: {joined(f'{f} {w}' for f, w in why.items())}, as above"]
     for case, got, verdict in first.values():
         lines += md_block(
             hidden_feedback(case, got, verdict) if case["hidden"] else verdict.message
         )
+    told.update(f for f, w in why.items() if w)
     return lines
 
 
@@ -175,7 +203,8 @@ def question_lines(groups):
     """The feedback of one question (markdown): each of its groups, passed or failed, with the
     first failing case of each function (a hidden one by :func:`kinlab.checks.hidden_feedback`).
     The same text in the feedback file and on Gradescope."""
-    return [line for group in groups for line in _group_lines(group)]
+    told = set()
+    return [line for group in groups for line in _group_lines(group, told)]
 
 
 # --------------------------------------------------------------------------- journal, gradebook
