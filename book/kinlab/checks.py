@@ -266,7 +266,14 @@ def _example(shape):
 
 
 def _shown(got):
-    """An encoded answer as a student writes it: ``[4.2439, 5.5122]``, ``3``, ``{'A', 'C'}``."""
+    """An encoded answer as a student writes it: ``[4.2439, 5.5122]``, ``3``, ``{'A', 'C'}``.
+
+    >>> _shown(encode(answer({"c", "A "}))), _shown(encode(answer([2, 1.5])))
+    ("{'A', 'C'}", '[2, 1.5]')
+    """
+    items = got.get("items") if got.get("kind") == "list" else None
+    if items is not None and all(i.get("kind") == "str" for i in items):  # a set of options
+        return "{" + ", ".join(repr(i["value"]) for i in items) + "}" if items else "set()"
     if got.get("kind") == "number" and isinstance(got.get("value"), float):
         return f"{got['value']:.6g}"
     if got.get("kind") == "array" and got.get("dtype") != "bool" and len(got["shape"]) == 1:
