@@ -105,14 +105,56 @@ def our_processes():
     return alive
 
 
+SITE_MODULES = {
+    "test_site_build",
+    "test_site_browser",
+    "test_site_3d_browser",
+    "test_site_widgets_browser",
+    "test_leaks",
+}
+"""The modules that use the session's site (:func:`site_built`): one unit of work, one build."""
+HEAVIEST_FIRST = (
+    "site",
+    "test_batch",
+    "test_assign",
+    "test_gradescope",
+    "test_hostile",
+    "test_sandbox_mounts",
+    "test_hostile_class",
+    "test_unprivileged",
+    "test_value_questions",
+)
+"""Units of work that take a minute or more, longest first (``--durations`` of a full run): the
+workers start on them, and the short ones fill in at the end."""
+
+
+def _unit(item):
+    module = Path(str(item.path)).stem
+    return "site" if module in SITE_MODULES else module
+
+
+@pytest.hookimpl(tryfirst=True)  # before xdist reads the groups
+def pytest_collection_modifyitems(config, items):
+    """Units of work for the two workers (``--dist loadgroup``): every test module is one (its
+    module fixtures are made once), the site's modules together, the heaviest first."""
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group(_unit(item)))
+    rank = {unit: k for k, unit in enumerate(HEAVIEST_FIRST)}
+    items.sort(key=lambda item: rank.get(_unit(item), len(rank)))
+
+
 @pytest.fixture(scope="session")
 def build_dir(tmp_path_factory):
     """The session's build folder, what ``_build/`` is to ``python -m grader build`` (the student
     folders, autograders, the site, venv caches): tests build here, never into the checkout's
     ``_build/``, so two test runs on one machine cannot meet. ``KINLAB_TEST_BUILD`` names a folder
-    to reuse across runs instead (a faster loop while editing; CI never sets it)."""
+    to reuse across runs instead (a faster loop while editing; CI never sets it), a subfolder
+    per worker."""
     reuse = os.environ.get("KINLAB_TEST_BUILD")
-    path = Path(reuse).resolve() if reuse else tmp_path_factory.mktemp("project") / "_build"
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "main")
+    path = (
+        Path(reuse).resolve() / worker if reuse else tmp_path_factory.mktemp("project") / "_build"
+    )
     path.mkdir(parents=True, exist_ok=True)
     return path
 
