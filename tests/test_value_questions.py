@@ -16,6 +16,7 @@ from grader.bank.cases import write_cases
 from kinlab.checks import check_cases, decode, evaluate, judge
 
 ROOT = Path(__file__).resolve().parent.parent
+SAMPLES = ROOT / "grader" / "exercises" / "samples"
 VALUES = [
     (a, q) for a, qs in ((a.name, a.value_questions) for a in ASSIGNMENTS.values()) for q in qs
 ]
@@ -416,9 +417,7 @@ def test_hidden_answers_are_in_no_public_case(tmp_path):
 
 @pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_student_notebook_holds_no_answer(name):
-    blank = json.loads(
-        (ROOT / "grader" / "exercises" / "samples" / name / "blank.ipynb").read_text()
-    )
+    blank = json.loads((SAMPLES / name / "blank.ipynb").read_text())
     answers = master_answers(name)
     variables = {
         c["function"] for q in ASSIGNMENTS[name].value_questions for c in all_cases(name)[q]
@@ -451,27 +450,22 @@ def wrong_rounds(name):
     return rounds
 
 
+def correct_with(name, source):
+    """The correct sample notebook of ``name`` with one more code cell, ``source``, at its end."""
+    nb = json.loads((SAMPLES / name / "correct.ipynb").read_text())
+    cell = {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None}
+    nb["cells"].append(dict(cell, source=source))
+    return nb
+
+
 @pytest.mark.parametrize("name", list(ASSIGNMENTS))
 def test_batch_grader_names_the_same_misconceptions(tmp_path, name):
-    correct = json.loads(
-        (ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text()
-    )
     subs = tmp_path / "subs"
     subs.mkdir()
     rounds = wrong_rounds(name)
     for k, (source, _) in enumerate(rounds):
-        nb = json.loads(json.dumps(correct))
-        nb["cells"].append(
-            {
-                "cell_type": "code",
-                "metadata": {},
-                "outputs": [],
-                "execution_count": None,
-                "source": source,
-            }
-        )
-        (subs / f"wrong{k}.ipynb").write_text(json.dumps(nb))
-    (subs / "correct.ipynb").write_text(json.dumps(correct))
+        (subs / f"wrong{k}.ipynb").write_text(json.dumps(correct_with(name, source)))
+    (subs / "correct.ipynb").write_bytes(SAMPLES.joinpath(name, "correct.ipynb").read_bytes())
     run = batch.grade(name, [subs], tmp_path / "out", jobs=2, progress=False, summary=False)
     entries = {Path(e["submission"]).stem: e for e in run.entries}
     assert entries["correct"]["scores"] == entries["correct"]["possible_q"]
@@ -493,19 +487,7 @@ def test_otter_gives_the_same_scores_on_wrong_values(tmp_path, build_dir):
     name = "arm2r"
     refresh(build_dir)
     zip_path = build_dir / "autograder" / f"{name}-autograder.zip"
-    correct = json.loads(
-        (ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text()
-    )
-    source, _ = wrong_rounds(name)[0]
-    correct["cells"].append(
-        {
-            "cell_type": "code",
-            "metadata": {},
-            "outputs": [],
-            "execution_count": None,
-            "source": source,
-        }
-    )
+    correct = correct_with(name, wrong_rounds(name)[0][0])
     sub = tmp_path / "subs" / "wrong.ipynb"
     sub.parent.mkdir()
     sub.write_text(json.dumps(correct))
@@ -586,24 +568,11 @@ def test_the_batch_grader_tells_the_practice_attempts_the_same(tmp_path, name):
     """Each attempt appended to the correct notebook: the batch grader's feedback says the same,
     and only the public test of its question fails (the practice and the forms checked with it:
     the hidden graded answers keep their points)."""
-    correct = json.loads(
-        (ROOT / "grader" / "exercises" / "samples" / name / "correct.ipynb").read_text()
-    )
     subs = tmp_path / "subs"
     subs.mkdir()
     paths = sorted((VALUE_CORPUS / name).glob("*.py"))
     for path in paths:
-        nb = json.loads(json.dumps(correct))
-        nb["cells"].append(
-            {
-                "cell_type": "code",
-                "metadata": {},
-                "outputs": [],
-                "execution_count": None,
-                "source": path.read_text(),
-            }
-        )
-        (subs / f"{path.stem}.ipynb").write_text(json.dumps(nb))
+        (subs / f"{path.stem}.ipynb").write_text(json.dumps(correct_with(name, path.read_text())))
     run = batch.grade(name, [subs], tmp_path / "out", jobs=2, progress=False, summary=False)
     entries = {Path(e["submission"]).stem: e for e in run.entries}
     for path in paths:
