@@ -224,6 +224,8 @@ def _written_entries(nb, written, submissions):
         answers, problem = submissions.written_answers(nb or {}, names), None
     except ValueError as err:
         answers, problem = {}, f"The written answers could not be read: {err}"
+    from kinlab.checks import counted  # the zip's kinlab, on the path main() set
+
     entries = []
     for w in written:
         answer = answers.get(w["name"], "")
@@ -231,7 +233,8 @@ def _written_entries(nb, written, submissions):
             answer = answer[:MAX_ANSWER] + f"\n\n[... cut at {MAX_ANSWER} characters]"
         entries.append(
             {
-                "name": f"{w['name']} (written answer, {w['points']} points, graded by hand)",
+                "name": f"{w['name']} (written answer, {counted(w['points'], 'point')}, "
+                "graded by hand)",
                 "visibility": "visible",
                 "output_format": "text",
                 "output": problem or answer or "(no answer)",

@@ -21,7 +21,7 @@ is aggregated: it holds counts, never a submission's name or text.
 {'full': 1, 'some': 0, 'none': 1, 'unnamed': 0, 'mistakes': [('transpose', 1, 'rows and columns swapped')]}
 """
 
-from kinlab.checks import named_mistakes
+from kinlab.checks import counted, named_mistakes
 
 from .reports import _scored, one_line
 
@@ -113,7 +113,7 @@ def report_text(questions, entries, top=None):
     n = len(_scored(entries))
     width = max([len("question"), *map(len, questions)])
     lines = [
-        f"class report: {n} scored submissions",
+        f"class report: {counted(n, 'scored submission')}",
         "",
         f"{'question'.ljust(width)}  {'full':>5}  {'some':>5}  {'none':>5}  {UNNAMED:>29}",
     ]
@@ -187,7 +187,9 @@ def report_figure(path, name, questions, entries, top=4):
     ax1.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax1.set_xlabel("students", fontsize=9)
     ax1.legend(ncol=3, fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
-    ax1.set_title(f"{name}: who got each question ({n} scored submissions)", fontsize=10, pad=22)
+    ax1.set_title(
+        f"{name}: who got each question ({counted(n, 'scored submission')})", fontsize=10, pad=22
+    )
     if rows:
         bars = ax2.barh(range(len(rows)), [r[2] for r in rows], color=[r[3] for r in rows])
         ax2.bar_label(bars, fontsize=8, padding=2)

@@ -67,6 +67,8 @@ from decimal import Decimal, InvalidOperation
 from pathlib import Path
 
 from ..exercises.assign import read_master, written_questions
+from kinlab.checks import counted
+
 from .reports import csv_cell, visible
 from .submissions import Invalid, load_submission, written_answers
 
@@ -150,11 +152,11 @@ def _page(name, questions, answers, out):
         "pre{white-space:pre-wrap;background:#f4f4f4;padding:.6em;border-left:4px solid #888}"
         "</style>",
         f"<h1>{_shown(name)}: written answers</h1>",
-        f"<p>{len(answers)} submissions. Enter the scores in <code>{SCORES}</code>, then run "
+        f"<p>{counted(len(answers), 'submission')}. Enter the scores in <code>{SCORES}</code>, then run "
         f"<code class='command'>{html.escape(command)}</code></p>",
     ]
     for q, most in questions.items():
-        parts.append(f"<h2>{_shown(q)} ({most} points)</h2>")
+        parts.append(f"<h2>{_shown(q)} ({counted(most, 'point')})</h2>")
         for sub, got in answers.items():
             text = got if isinstance(got, str) else got.get(q) or "(no answer)"
             parts.append(f"<h3>{_shown(sub)}</h3><pre>{_shown(text)}</pre>")
