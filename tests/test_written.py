@@ -421,3 +421,24 @@ def test_the_page_gives_the_hand_scores_command_that_runs_as_written(tmp_path, m
     )
     assert done.returncode == 0, done.stderr
     assert _book(out / "gradebook.csv")["ann.ipynb"] == ("2", "14", "14")
+
+
+def test_a_gradebook_saved_again_by_a_spreadsheet_still_merges(tmp_path):
+    """The gradebook opened in Excel (German) and saved as CSV: a BOM, ``;``, decimal commas and
+    CRLF. The merge reads it as it reads hand scores and writes it back in the grader's format."""
+    book, hand = tmp_path / "gradebook.csv", tmp_path / written.SCORES
+    rows = [line.split(",") for line in BOOK.replace("10,10", "10.5,10.5").splitlines()]
+    excel = "".join(
+        ";".join(c.replace(".", ",") if re.fullmatch(r"[\d.]+", c) else c for c in row) + "\r\n"
+        for row in rows
+    )
+    assert "10,5;10,5" in excel
+    book.write_bytes(("\ufeff" + excel).encode("utf-8"))
+    hand.write_text("submission,dof\nann.ipynb,1.5\nbob.ipynb,0.5\n")
+    assert written.merge(book, hand, {"dof": 2}) == [("cat.ipynb", "dof")]
+    merged = {r["submission"]: (r["dof"], r["total"], r["possible"]) for r in _rows(book)}
+    plain = tmp_path / "plain.csv"
+    plain.write_text(BOOK.replace("10,10", "10.5,10.5"))
+    written.merge(plain, hand, {"dof": 2})
+    assert merged == {r["submission"]: (r["dof"], r["total"], r["possible"]) for r in _rows(plain)}
+    assert book.read_bytes() == plain.read_bytes()

@@ -397,12 +397,19 @@ decimals (ASCII digits and at most one decimal point, no sign or exponent: 1.5)
 
 
 def _read_gradebook(path):
-    with open(path, newline="", encoding="utf-8") as f:
-        reader = csv.DictReader(f)
-        rows, fields = list(reader), list(reader.fieldnames or ())
-    if "total" not in fields or "possible" not in fields:
+    """``(rows, fields)`` of a gradebook as the grader wrote it, or as a spreadsheet saved it
+    again (a BOM, ``;`` with decimal commas, CRLF: read as :func:`read_scores` reads a file);
+    the numbers with a decimal point. :func:`merge` writes it back in the grader's format."""
+    table = read_scores(path)
+    if "total" not in table.fields or "possible" not in table.fields:
         raise ValueError(f"{path}: not a gradebook (no total and possible columns)")
-    return rows, fields
+    rows = [row for _, row in table.rows]
+    if table.sep != ",":  # a decimal comma, where the spreadsheet wrote one
+        for row in rows:
+            for key, cell in row.items():
+                if key != "submission" and _PLAIN_COMMA.fullmatch(cell or ""):
+                    row[key] = cell.replace(",", ".")
+    return rows, table.fields
 
 
 def _by_name(table, names, path):
