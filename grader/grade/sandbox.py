@@ -326,6 +326,8 @@ def staged_site_packages() -> Path:
     root = _cache_root()
     final = root / f"site-packages-{key}"
     if final.is_dir():
+        os.utime(final)  # in use: not stale (see prune_staged)
+        prune_staged(root, keep=final)
         return final
     with open(root / f".{key}.lock", "a") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
@@ -364,7 +366,41 @@ def staged_site_packages() -> Path:
             "hard links" if link else "copies",
             time.monotonic() - start,
         )
+    prune_staged(root, keep=final)
     return final
+
+
+STALE_DAYS = 30
+"""A staged site-packages folder that no grading has used for this long is removed."""
+
+
+def prune_staged(root, keep, days=STALE_DAYS):
+    """Remove the staged site-packages folders of ``root`` (other installs, older versions) that
+    no grading used for ``days`` days, but ``keep``; one being staged (its lock held) is left.
+    Returns the folders removed.
+
+    >>> import tempfile
+    >>> root = Path(tempfile.mkdtemp())
+    >>> old, new = root / "site-packages-old", root / "site-packages-new"
+    >>> old.mkdir(); new.mkdir(); os.utime(old, (0, 0))
+    >>> [p.name for p in prune_staged(root, keep=new)], sorted(p.name for p in root.glob("s*"))
+    (['site-packages-old'], ['site-packages-new'])
+    """
+    removed, cutoff = [], time.time() - days * 86400
+    for folder in Path(root).glob("site-packages-*"):
+        if folder == keep or not folder.is_dir() or folder.stat().st_mtime > cutoff:
+            continue
+        key = folder.name.removeprefix("site-packages-")
+        with open(Path(root) / f".{key}.lock", "a") as lock:
+            try:
+                fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                continue  # being staged or pruned by another grader
+            shutil.rmtree(folder, ignore_errors=True)  # the lock file stays: unlinking it
+        removed.append(folder)  # could let two graders stage one key under two locks
+    if removed:
+        log.info("removed %d staged site-packages unused for %d days", len(removed), days)
+    return removed
 
 
 @functools.cache
