@@ -128,6 +128,8 @@ def cmd_assign(args):
 
 def cmd_grade(args):
     """0 if every row is graded, 1 if some row needs a look."""
+    from kinlab.checks import counted
+
     from .grade import grade
 
     try:
@@ -147,8 +149,9 @@ def cmd_grade(args):
         )
     look = {s: n for s, n in run.statuses.items() if n and s != "graded"}
     if look:
+        k = sum(look.values())
         print(
-            f"{sum(look.values())} of {len(run.entries)} rows need a look ("
+            f"{k} of {counted(len(run.entries), 'row')} need{'s' * (k == 1)} a look ("
             + ", ".join(f"{n} {s}" for s, n in look.items())
             + "): see their detail column"
         )
