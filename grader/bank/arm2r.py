@@ -797,13 +797,15 @@ def _is_singular(arm, a, b):
     return abs(np.linalg.det(_rp_jacobian(a, b))) < 1e-6
 
 
+def _singular_letters(arms):
+    return {k for k, arm in arms.items() if _is_singular(*arm)}
+
+
 def _singular(cases):
-    practice = {k for k, arm in ARMS_PRACTICE.items() if _is_singular(*arm)}
-    cases.practice("singular_practice", practice, ARMS_PRACTICE, "singular")
+    practice = ARMS_PRACTICE
+    cases.practice("singular_practice", _singular_letters(practice), practice, "singular")
     cases.value(PUBLIC, "singular", None, form={"type": "choices", "options": sorted(ARMS)})
-    cases.value(
-        "singular", "singular", {k for k, arm in ARMS.items() if _is_singular(*arm)}, ARMS, points=8
-    )
+    cases.value("singular", "singular", _singular_letters(ARMS), ARMS, points=8)
 
 
 RATES_P_DOT = (0.0, 0.1)
@@ -887,13 +889,7 @@ ASSIGNMENT = Assignment(
             mistakes=MISTAKES,
         ),
         function("ik_2r", _ik_2r, components=("q1", "q2"), per_case=ik_residual, mistakes=MISTAKES),
-        values(
-            "dof",
-            ["redundant_practice", "dof_human_arm", "redundant"],
-            _dof,
-            MISTAKES,
-            ["dof_human_arm", "redundant"],
-        ),
+        values("dof", ["redundant_practice", "dof_human_arm", "redundant"], _dof, MISTAKES),
         values(
             "ik_solutions",
             ["ik_solutions_practice", "ik_solutions"],
@@ -917,7 +913,7 @@ ASSIGNMENT = Assignment(
             asks="apply",
             mistakes=MISTAKES,
         ),
-        values("singular", ["singular_practice", "singular"], _singular, MISTAKES, ["singular"]),
+        values("singular", ["singular_practice", "singular"], _singular, MISTAKES),
         values(
             "joint_rates",
             ["rates_practice", *RATES],
@@ -925,6 +921,6 @@ ASSIGNMENT = Assignment(
             mistakes=MISTAKES,
             keys=("joint_rates",),
         ),
-        values("mobility", ["mobility_practice", "mobility"], _mobility, MISTAKES, ["mobility"]),
+        values("mobility", ["mobility_practice", "mobility"], _mobility, MISTAKES),
     ),
 )

@@ -214,12 +214,6 @@ ASSIGNMENT = Assignment(
     (
         function("from_coords", _from_coords, mistakes=MISTAKES),
         function("to_coords", _to_coords, mistakes=MISTAKES),
-        values(
-            "right_handed",
-            ["right_handed_practice", "right_handed"],
-            _right_handed,
-            MISTAKES,
-            ["right_handed"],
-        ),
+        values("right_handed", ["right_handed_practice", "right_handed"], _right_handed, MISTAKES),
     ),
 )

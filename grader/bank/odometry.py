@@ -898,17 +898,19 @@ def _wheels_for(radius, v):
     return np.linalg.solve(M, [v, v / radius])
 
 
+def _circle(radius, v):
+    """(wheel speeds, the data of the circle_wheels mistakes) of the circle (radius, speed v)."""
+    return _wheels_for(radius, v), (v, v / radius, R_E, D_E)
+
+
 def _circle_wheels(cases):
-    (radius, v), hand = CIRCLE_PRACTICE, dict(TOLERANCE_HAND)
-    data = (v, v / radius, R_E, D_E)
-    cases.practice("circle_wheels_practice", _wheels_for(radius, v), data, "circle_wheels", hand)
-    radius, v = CIRCLE_HIDDEN
+    hand = dict(TOLERANCE_HAND)
+    cases.practice("circle_wheels_practice", *_circle(*CIRCLE_PRACTICE), "circle_wheels", hand)
     cases.value(PUBLIC, "circle_wheels_cw", None, form={"type": "numbers", "length": 2})
     cases.value(
         "cw",
         "circle_wheels_cw",
-        _wheels_for(radius, v),
-        (v, v / radius, R_E, D_E),
+        *_circle(*CIRCLE_HIDDEN),
         mistakes="circle_wheels",
         points=4,
         compare=hand,
@@ -1177,9 +1179,7 @@ ASSIGNMENT = Assignment(
             mistakes=MISTAKES,
             keys=("dof_pose", "dof_control"),
         ),
-        values(
-            "holonomic", ["holonomic_practice", "holonomic"], _holonomic, MISTAKES, ["holonomic"]
-        ),
+        values("holonomic", ["holonomic_practice", "holonomic"], _holonomic, MISTAKES),
         function("wheel_speeds", _wheel_speeds, item_ndim=0, mistakes=MISTAKES),
         values(
             "circle_wheels",
@@ -1203,7 +1203,6 @@ ASSIGNMENT = Assignment(
             ["tricycle_trace_practice", "tricycle_trace"],
             _tricycle_trace,
             MISTAKES,
-            ["tricycle_trace"],
         ),
         values(
             "tricycle_constraints",

@@ -584,29 +584,19 @@ ASSIGNMENT = Assignment(
         function("is_rotation", _is_rotation, {"how": "exact"}, item_ndim=0, mistakes=MISTAKES),
         function("compose", _compose, item_ndim=2, mistakes=MISTAKES),
         function("invert_rotation", _invert_rotation, item_ndim=2, mistakes=MISTAKES),
-        values(
-            "R_AB_drawn", ["R_AB_practice", "R_AB_drawn"], _R_AB_drawn, MISTAKES, ["R_AB_drawn"]
-        ),
-        values(
-            "sequence",
-            ["R_sequence_practice", "R_sequence"],
-            _sequence,
-            MISTAKES,
-            ["R_sequence"],
-        ),
+        values("R_AB_drawn", ["R_AB_practice", "R_AB_drawn"], _R_AB_drawn, MISTAKES),
+        values("sequence", ["R_sequence_practice", "R_sequence"], _sequence, MISTAKES),
         values(
             "rpy_angles",
             ["rpy_practice", "rpy_R1", "gimbal_determined", "gimbal_value"],
             _rpy_angles,
             MISTAKES,
-            ["rpy_R1", "gimbal_determined", "gimbal_value"],
         ),
         values(
             "axis_angle_of",
             ["angle_practice", "axis_practice", "angle_R3", "axis_R3"],
             _axis_angle_of,
             MISTAKES,
-            ["angle_R3", "axis_R3"],
         ),
     ),
 )

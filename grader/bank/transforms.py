@@ -419,35 +419,25 @@ T_AB_PRACTICE = np.array([[1.0, 0, 0, 1], [0, 0, -1, -2], [0, 1, 0, 3], [0, 0, 0
 """T_AB of its practice (a quarter turn about x, then p = (1, -2, 3))."""
 
 
-def _origins(cases):
+def _origins_of(T):
+    """``{variable: origin}`` of the origins question for the transform ``T`` = T_AB."""
     from solutions import transforms
 
-    for variable, origin in (
-        ("origin_B_in_A", transforms.transform_point(T_AB_PRACTICE, [0, 0, 0])),
-        ("origin_A_in_B", transforms.invert_transform(T_AB_PRACTICE)[:3, 3]),
-    ):
-        cases.practice(
-            f"{variable}_practice", origin, T_AB_PRACTICE, variable, dict(TOLERANCE_HAND)
-        )
+    return {
+        "origin_B_in_A": transforms.transform_point(T, [0, 0, 0]),
+        "origin_A_in_B": transforms.invert_transform(T)[:3, 3],
+    }
+
+
+def _origins(cases):
+    hand = dict(TOLERANCE_HAND)
+    for variable, origin in _origins_of(T_AB_PRACTICE).items():
+        cases.practice(f"{variable}_practice", origin, T_AB_PRACTICE, variable, hand)
     numbers = {"type": "numbers", "length": 3}
     cases.value(PUBLIC, "origin_B_in_A", None, form=numbers)
     cases.value(PUBLIC, "origin_A_in_B", None, form=numbers)
-    cases.value(
-        "origin_B_in_A",
-        "origin_B_in_A",
-        transforms.transform_point(T_AB_GIVEN, [0, 0, 0]),
-        T_AB_GIVEN,
-        points=4,
-        compare=dict(TOLERANCE_HAND),
-    )
-    cases.value(
-        "origin_A_in_B",
-        "origin_A_in_B",
-        transforms.invert_transform(T_AB_GIVEN)[:3, 3],
-        T_AB_GIVEN,
-        points=5,
-        compare=dict(TOLERANCE_HAND),
-    )
+    for (variable, origin), points in zip(_origins_of(T_AB_GIVEN).items(), (4, 5)):
+        cases.value(variable, variable, origin, T_AB_GIVEN, points=points, compare=hand)
 
 
 def _pose(R, p):
@@ -575,7 +565,6 @@ ASSIGNMENT = Assignment(
             ],
             _origins,
             MISTAKES,
-            ["origin_B_in_A", "origin_A_in_B"],
         ),
         function("fk_scara", _fk_scara, item_ndim=2, module=scara, asks="apply", mistakes=MISTAKES),
     ),

@@ -219,13 +219,13 @@ def _notebook(folder, name, submissions):
 
 
 def _written_entries(nb, written, submissions):
+    from kinlab.checks import counted  # the zip's kinlab, on the path main() set
+
     names = [w["name"] for w in written]
     try:
         answers, problem = submissions.written_answers(nb or {}, names), None
     except ValueError as err:
         answers, problem = {}, f"The written answers could not be read: {err}"
-    from kinlab.checks import counted  # the zip's kinlab, on the path main() set
-
     entries = []
     for w in written:
         answer = answers.get(w["name"], "")

@@ -32,6 +32,7 @@ from typing import TypedDict
 from kinlab.checks import NOT_WRITTEN, counted, hidden_feedback, joined
 from kinlab.schema import text as schema_text
 
+from .runner import NOT_DEFINED
 from .scoring import STATUSES
 
 
@@ -140,9 +141,7 @@ def missing(case, got):
         return None
     if got.get("kind") == "error" and got.get("type") == NOT_WRITTEN:
         return "is not written yet"
-    if got.get("kind") == "error" and str(got.get("message", "")).startswith(
-        f"{case['function']} is not defined (no cell"
-    ):
+    if got.get("kind") == "error" and got.get("message") == f"{case['function']} {NOT_DEFINED}":
         return "is not defined"
     if case.get("kind") == "value" and (got.get("kind") == "none" or got.get("type") == "ellipsis"):
         return "is not set"

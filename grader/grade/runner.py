@@ -56,6 +56,9 @@ import time
 
 MAX_JOB = 64 << 20
 """Bytes of the job read from stdin (its own limits, grader.grade.limits.Limits.job, come inside)."""
+NOT_DEFINED = "is not defined (no cell defines it, or the cell that does failed)"
+"""What the worker records, after the name, for a graded function or variable that no cell left
+defined (``grader.grade.reports.missing`` reads it)."""
 WITHHELD = (
     "an error (its message is not shown: the cell ran again after hidden cases had run, "
     "so it could tell their inputs)"
@@ -327,8 +330,7 @@ def _worker(job, fd, skip_cells, todo, evaluate):
                 value = {
                     "kind": "error",
                     "type": "NameError",
-                    "message": f"{call['function']} is not defined (no cell defines it, or "
-                    f"the cell that does failed)",
+                    "message": f"{call['function']} {NOT_DEFINED}",
                 }
             else:
 
