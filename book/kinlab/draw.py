@@ -108,6 +108,21 @@ def plane(ax, limit, title=None, grid=True):
     return ax
 
 
+def _axis_label(ax, at, style, name, alpha):
+    """The label ``x_name`` (``style``'s letter and colour) of a frame's axis, centred at ``at``
+    (2 or 3 coordinates: a 2D or a 3D axes)."""
+    sub = f"_{{{name}}}" if name else ""
+    ax.text(
+        *at,
+        f"${style['label']}{sub}$",
+        color=style["color"],
+        ha="center",
+        va="center",
+        fontsize=9,
+        alpha=alpha,
+    )
+
+
 def draw_frame_2d(ax, R, origin=(0.0, 0.0), name="", scale=1.0, alpha=1.0, labels=True, tag=True):
     """Draw a planar frame whose axes are the columns of ``R`` (2x2), at ``origin``.
 
@@ -144,16 +159,7 @@ def draw_frame_2d(ax, R, origin=(0.0, 0.0), name="", scale=1.0, alpha=1.0, label
             },
         )
         if labels:
-            sub = f"_{{{name}}}" if name else ""
-            ax.text(
-                *(o + 1.16 * scale * R[:, j]),
-                f"${style['label']}{sub}$",
-                color=style["color"],
-                ha="center",
-                va="center",
-                fontsize=9,
-                alpha=alpha,
-            )
+            _axis_label(ax, o + 1.16 * scale * R[:, j], style, name, alpha)
         shafts.append(line)
     ax.plot(*o, "o", color=OKABE_ITO["black"], markersize=3, alpha=alpha)
     if name and labels and tag:
@@ -187,16 +193,7 @@ def draw_frame_3d(ax, R, origin=(0.0, 0.0, 0.0), name="", scale=1.0, alpha=1.0):
             alpha=alpha,
         )
         ax.plot(*([c] for c in tip), marker="o", markersize=3.5, color=style["color"], alpha=alpha)
-        sub = f"_{{{name}}}" if name else ""
-        ax.text(
-            *(o + 1.18 * scale * R[:, j]),
-            f"${style['label']}{sub}$",
-            color=style["color"],
-            ha="center",
-            va="center",
-            fontsize=9,
-            alpha=alpha,
-        )
+        _axis_label(ax, o + 1.18 * scale * R[:, j], style, name, alpha)
         lines.append(line)
     return lines
 
